@@ -1,0 +1,31 @@
+#include <stdio.h>
+#include <string.h>
+
+#include "version.h"
+
+static int failures = 0;
+#define CHECK(cond)                                                      \
+    do {                                                                 \
+        if (!(cond)) {                                                   \
+            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+            failures++;                                                  \
+        }                                                                \
+    } while (0)
+
+int main(void) {
+    char buf[160];
+    size_t n = teddyx_describe_library(buf, sizeof buf);
+    CHECK(n == strlen(buf));
+    CHECK(strstr(buf, teddyx_library_version()) != NULL);
+    CHECK(strstr(buf, "libusb 1.") != NULL);
+    CHECK(strstr(buf, "hidapi 0.") != NULL);
+
+    /* A short buffer is truncated, never overrun. */
+    char small[8];
+    memset(small, 'x', sizeof small);
+    n = teddyx_describe_library(small, sizeof small);
+    CHECK(n == 7 && small[7] == '\0');
+
+    if (failures == 0) printf("test_version: all checks passed\n");
+    return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,152 @@
+package org.teddyx.mesh;
+
+import java.util.Arrays;
+
+/**
+ * An immutable indexed triangle mesh: vertex positions and counter-clockwise (outward-facing)
+ * triangles. This is the value that crosses from the geometry pipeline to the renderer, the
+ * haptic collider and the OBJ writer; algorithms that edit a mesh build their own structures.
+ */
+public final class TriangleMesh {
+    private final double[] positions;
+    private final int[] triangles;
+
+    /**
+     * @param positions x, y, z of each vertex, flat
+     * @param triangles three vertex indices per triangle, flat
+     * @throws IllegalArgumentException when the arrays are ragged, an index is out of range
+     *         or a coordinate is not finite (naming the offending vertex or triangle)
+     */
+    public TriangleMesh(double[] positions, int[] triangles) {
+        if (positions.length % 3 != 0) {
+            throw new IllegalArgumentException("positions length " + positions.length + " is not a multiple of 3");
+        }
+        if (triangles.length % 3 != 0) {
+            throw new IllegalArgumentException("triangles length " + triangles.length + " is not a multiple of 3");
+        }
+        for (int i = 0; i < positions.length; i++) {
+            if (!Double.isFinite(positions[i])) {
+                throw new IllegalArgumentException("vertex " + (i / 3) + " has a non-finite coordinate " + positions[i]);
+            }
+        }
+        int n = positions.length / 3;
+        for (int i = 0; i < triangles.length; i++) {
+            if (triangles[i] < 0 || triangles[i] >= n) {
+                throw new IllegalArgumentException("triangle " + (i / 3) + " refers to vertex " + triangles[i]
+                        + " of " + n);
+            }
+        }
+        this.positions = positions.clone();
+        this.triangles = triangles.clone();
+    }
+
+    public int vertexCount() {
+        return positions.length / 3;
+    }
+
+    public int triangleCount() {
+        return triangles.length / 3;
+    }
+
+    public double x(int v) {
+        return positions[3 * v];
+    }
+
+    public double y(int v) {
+        return positions[3 * v + 1];
+    }
+
+    public double z(int v) {
+        return positions[3 * v + 2];
+    }
+
+    /** Vertex {@code corner} (0, 1 or 2) of triangle {@code t}. */
+    public int corner(int t, int corner) {
+        return triangles[3 * t + corner];
+    }
+
+    /** A copy of the flat positions. */
+    public double[] positions() {
+        return positions.clone();
+    }
+
+    /** A copy of the flat triangle indices. */
+    public int[] triangles() {
+        return triangles.clone();
+    }
+
+    /** Writes the unit normal of triangle {@code t} (right-hand rule) into {@code out}; zero for a degenerate one. */
+    public void faceNormal(int t, double[] out) {
+        int a = 3 * triangles[3 * t], b = 3 * triangles[3 * t + 1], c = 3 * triangles[3 * t + 2];
+        double ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
+        double vx = positions[c] - positions[a], vy = positions[c + 1] - positions[a + 1], vz = positions[c + 2] - positions[a + 2];
+        double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+        double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+        if (len == 0) {
+            out[0] = out[1] = out[2] = 0;
+        } else {
+            out[0] = nx / len;
+            out[1] = ny / len;
+            out[2] = nz / len;
+        }
+    }
+
+    /**
+     * Area-weighted vertex normals: each face adds its unnormalised cross product (twice its area
+     * times its unit normal) to its corners, so large faces count more than slivers.
+     */
+    public double[] vertexNormals() {
+        double[] n = new double[positions.length];
+        for (int t = 0; t < triangleCount(); t++) {
+            int a = 3 * triangles[3 * t], b = 3 * triangles[3 * t + 1], c = 3 * triangles[3 * t + 2];
+            double ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
+            double vx = positions[c] - positions[a], vy = positions[c + 1] - positions[a + 1], vz = positions[c + 2] - positions[a + 2];
+            double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+            for (int k : new int[] {a, b, c}) {
+                n[k] += nx;
+                n[k + 1] += ny;
+                n[k + 2] += nz;
+            }
+        }
+        for (int i = 0; i < n.length; i += 3) {
+            double len = Math.sqrt(n[i] * n[i] + n[i + 1] * n[i + 1] + n[i + 2] * n[i + 2]);
+            if (len > 0) {
+                n[i] /= len;
+                n[i + 1] /= len;
+                n[i + 2] /= len;
+            }
+        }
+        return n;
+    }
+
+    /** The axis-aligned bounds: min x, y, z, max x, y, z (all zero for an empty mesh). */
+    public double[] bounds() {
+        if (positions.length == 0) {
+            return new double[6];
+        }
+        double[] b = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY,
+            Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
+        for (int i = 0; i < positions.length; i += 3) {
+            for (int k = 0; k < 3; k++) {
+                b[k] = Math.min(b[k], positions[i + k]);
+                b[k + 3] = Math.max(b[k + 3], positions[i + k]);
+            }
+        }
+        return b;
+    }
+
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof TriangleMesh m && Arrays.equals(positions, m.positions) && Arrays.equals(triangles, m.triangles);
+    }
+
+    @Override
+    public int hashCode() {
+        return 31 * Arrays.hashCode(positions) + Arrays.hashCode(triangles);
+    }
+
+    @Override
+    public String toString() {
+        return "TriangleMesh[" + vertexCount() + " vertices, " + triangleCount() + " triangles]";
+    }
+}

@@ -1,0 +1,52 @@
+package org.teddyx.render;
+
+import com.jogamp.common.nio.Buffers;
+import java.nio.FloatBuffer;
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * A mesh unrolled for {@code glDrawArrays(GL_TRIANGLES, ...)} as the thesis draws it (Section IV):
+ * three positions and three normals per triangle, in direct buffers OpenGL reads from.
+ */
+public final class MeshBuffers {
+    private final FloatBuffer positions;
+    private final FloatBuffer normals;
+    private final int vertexCount;
+
+    private MeshBuffers(FloatBuffer positions, FloatBuffer normals, int vertexCount) {
+        this.positions = positions;
+        this.normals = normals;
+        this.vertexCount = vertexCount;
+    }
+
+    /** Smooth shading: the normal of each corner is the area-weighted normal of its vertex. */
+    public static MeshBuffers of(TriangleMesh mesh) {
+        double[] vn = mesh.vertexNormals();
+        int corners = 3 * mesh.triangleCount();
+        FloatBuffer p = Buffers.newDirectFloatBuffer(3 * corners);
+        FloatBuffer n = Buffers.newDirectFloatBuffer(3 * corners);
+        for (int t = 0; t < mesh.triangleCount(); t++) {
+            for (int c = 0; c < 3; c++) {
+                int v = mesh.corner(t, c);
+                p.put((float) mesh.x(v)).put((float) mesh.y(v)).put((float) mesh.z(v));
+                n.put((float) vn[3 * v]).put((float) vn[3 * v + 1]).put((float) vn[3 * v + 2]);
+            }
+        }
+        p.flip();
+        n.flip();
+        return new MeshBuffers(p, n, corners);
+    }
+
+    public FloatBuffer positions() {
+        return positions.duplicate();
+    }
+
+    public FloatBuffer normals() {
+        return normals.duplicate();
+    }
+
+    /** The number of vertices to draw: three per triangle. */
+    public int vertexCount() {
+        return vertexCount;
+    }
+}

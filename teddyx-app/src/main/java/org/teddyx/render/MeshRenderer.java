@@ -1,0 +1,60 @@
+package org.teddyx.render;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL2;
+import com.jogamp.opengl.fixedfunc.GLLightingFunc;
+import com.jogamp.opengl.fixedfunc.GLMatrixFunc;
+import com.jogamp.opengl.fixedfunc.GLPointerFunc;
+
+/**
+ * Draws a mesh with the GL2 fixed-function pipeline from client-side vertex and normal arrays
+ * with a single {@code glDrawArrays} call, lit by one headlight so that the clay colour shows
+ * the figure's shape.
+ */
+public final class MeshRenderer {
+    /** The clear colour, RGB in 0..1: a light grey-blue backdrop. */
+    public static final float[] BACKGROUND = {0.92f, 0.94f, 0.97f};
+    /** The figure's clay colour (diffuse). */
+    public static final float[] CLAY = {0.86f, 0.62f, 0.42f, 1f};
+    public static final double FOVY_DEGREES = 35;
+
+    private MeshRenderer() {}
+
+    /** Sets up depth testing and the headlight; call once per GL context. */
+    public static void init(GL2 gl) {
+        gl.glEnable(GL.GL_DEPTH_TEST);
+        gl.glEnable(GLLightingFunc.GL_LIGHTING);
+        gl.glEnable(GLLightingFunc.GL_LIGHT0);
+        gl.glEnable(GLLightingFunc.GL_NORMALIZE);
+        gl.glShadeModel(GLLightingFunc.GL_SMOOTH);
+        gl.glLightModeli(GL2.GL_LIGHT_MODEL_TWO_SIDE, GL.GL_TRUE);
+        gl.glLightfv(GLLightingFunc.GL_LIGHT0, GLLightingFunc.GL_AMBIENT, new float[] {0.25f, 0.25f, 0.25f, 1}, 0);
+        gl.glLightfv(GLLightingFunc.GL_LIGHT0, GLLightingFunc.GL_DIFFUSE, new float[] {0.8f, 0.8f, 0.8f, 1}, 0);
+        gl.glLightfv(GLLightingFunc.GL_LIGHT0, GLLightingFunc.GL_SPECULAR, new float[] {0.3f, 0.3f, 0.3f, 1}, 0);
+    }
+
+    /** Clears the frame and draws {@code buffers} with the given matrices. */
+    public static void draw(GL2 gl, MeshBuffers buffers, double[] projection, double[] modelView) {
+        gl.glClearColor(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2], 1);
+        gl.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT);
+        gl.glMatrixMode(GLMatrixFunc.GL_PROJECTION);
+        gl.glLoadMatrixd(projection, 0);
+        gl.glMatrixMode(GLMatrixFunc.GL_MODELVIEW);
+        gl.glLoadIdentity();
+        // Headlight: positioned in eye space before the model-view is loaded, so it follows the viewer.
+        gl.glLightfv(GLLightingFunc.GL_LIGHT0, GLLightingFunc.GL_POSITION, new float[] {0.3f, 0.5f, 1f, 0f}, 0);
+        gl.glLoadMatrixd(modelView, 0);
+
+        gl.glMaterialfv(GL.GL_FRONT_AND_BACK, GLLightingFunc.GL_AMBIENT_AND_DIFFUSE, CLAY, 0);
+        gl.glMaterialfv(GL.GL_FRONT_AND_BACK, GLLightingFunc.GL_SPECULAR, new float[] {0.2f, 0.2f, 0.2f, 1}, 0);
+        gl.glMaterialf(GL.GL_FRONT_AND_BACK, GLLightingFunc.GL_SHININESS, 24f);
+
+        gl.glEnableClientState(GLPointerFunc.GL_VERTEX_ARRAY);
+        gl.glEnableClientState(GLPointerFunc.GL_NORMAL_ARRAY);
+        gl.glVertexPointer(3, GL.GL_FLOAT, 0, buffers.positions());
+        gl.glNormalPointer(GL.GL_FLOAT, 0, buffers.normals());
+        gl.glDrawArrays(GL.GL_TRIANGLES, 0, buffers.vertexCount());
+        gl.glDisableClientState(GLPointerFunc.GL_NORMAL_ARRAY);
+        gl.glDisableClientState(GLPointerFunc.GL_VERTEX_ARRAY);
+    }
+}

@@ -1,0 +1,134 @@
+package org.teddyx.render;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Test;
+import org.teddyx.mesh.Icosphere;
+import org.teddyx.mesh.SampleFigure;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.testing.Displays;
+
+class OffscreenRenderTest {
+    private static final int W = 200;
+    private static final int H = 160;
+
+    @Test
+    void renderedSilhouetteMatchesTheMeshProjection() throws Exception {
+        Displays.require();
+        TriangleMesh mesh = SampleFigure.mesh();
+        double a = Math.toRadians(30);
+        // A rotation about x so the check is not of a symmetric, axis-aligned view only.
+        double[] rot = {1, 0, 0, 0, Math.cos(a), Math.sin(a), 0, -Math.sin(a), Math.cos(a)};
+        OffscreenRenderer.Frame frame = OffscreenRenderer.render(mesh, W, H, rot);
+        Path out = Path.of("target", "render-test", "sample-mesh.png");
+        Files.createDirectories(out.getParent());
+        ImageIO.write(frame.toImage(), "png", out.toFile());
+
+        boolean[] expected = softwareSilhouette(mesh, frame);
+        int both = 0, either = 0, lit = 0;
+        int minRed = 255, maxRed = 0;
+        for (int y = 0; y < H; y++) {
+            for (int x = 0; x < W; x++) {
+                boolean drawn = !isBackground(frame, x, y);
+                boolean want = expected[y * W + x];
+                if (drawn && want) both++;
+                if (drawn || want) either++;
+                if (drawn) {
+                    lit++;
+                    minRed = Math.min(minRed, frame.red(x, y));
+                    maxRed = Math.max(maxRed, frame.red(x, y));
+                }
+            }
+        }
+        double iou = (double) both / either;
+        assertTrue(lit > W * H / 10, "the figure covers too little of the frame: " + lit + " pixels");
+        assertTrue(iou > 0.97, "silhouette IoU against the projected mesh is " + iou + " (see " + out + ")");
+        // Lighting uses the normals: a lit sphere is not one flat colour.
+        assertTrue(maxRed - minRed > 40, "shading range of red is only " + (maxRed - minRed));
+    }
+
+    @Test
+    void viewerRotationMovesAnOffCentreFeatureAcrossTheFrame() {
+        Displays.require();
+        // Two spheres side by side along x; a 90 degree turn about y puts them one behind the other.
+        TriangleMesh pair = twoSpheres();
+        OffscreenRenderer.Frame front = OffscreenRenderer.render(pair, W, H, Camera.identityRotation());
+        OffscreenRenderer.Frame turned = OffscreenRenderer.render(pair, W, H, new double[] {0, 0, -1, 0, 1, 0, 1, 0, 0});
+        int frontWidth = silhouetteWidth(front), turnedWidth = silhouetteWidth(turned);
+        assertTrue(frontWidth > 1.6 * turnedWidth, "front " + frontWidth + " px vs turned " + turnedWidth + " px");
+    }
+
+    private static TriangleMesh twoSpheres() {
+        TriangleMesh s = Icosphere.create(2, 1);
+        double[] p = s.positions();
+        int[] t = s.triangles();
+        double[] pp = new double[2 * p.length];
+        int[] tt = new int[2 * t.length];
+        for (int i = 0; i < p.length; i += 3) {
+            pp[i] = p[i] - 1.5;
+            pp[i + 1] = p[i + 1];
+            pp[i + 2] = p[i + 2];
+            pp[p.length + i] = p[i] + 1.5;
+            pp[p.length + i + 1] = p[i + 1];
+            pp[p.length + i + 2] = p[i + 2];
+        }
+        for (int i = 0; i < t.length; i++) {
+            tt[i] = t[i];
+            tt[t.length + i] = t[i] + s.vertexCount();
+        }
+        return new TriangleMesh(pp, tt);
+    }
+
+    private static int silhouetteWidth(OffscreenRenderer.Frame f) {
+        int min = W, max = -1;
+        for (int y = 0; y < H; y++) {
+            for (int x = 0; x < W; x++) {
+                if (!isBackground(f, x, y)) {
+                    min = Math.min(min, x);
+                    max = Math.max(max, x);
+                }
+            }
+        }
+        return max - min + 1;
+    }
+
+    private static boolean isBackground(OffscreenRenderer.Frame f, int x, int y) {
+        int r = Math.round(MeshRenderer.BACKGROUND[0] * 255), g = Math.round(MeshRenderer.BACKGROUND[1] * 255),
+                b = Math.round(MeshRenderer.BACKGROUND[2] * 255);
+        return Math.abs(f.red(x, y) - r) <= 2 && Math.abs(f.green(x, y) - g) <= 2 && Math.abs(f.blue(x, y) - b) <= 2;
+    }
+
+    /** Pixel centres covered by some projected triangle: an oracle independent of the GL rasterizer. */
+    private static boolean[] softwareSilhouette(TriangleMesh m, OffscreenRenderer.Frame f) {
+        boolean[] cover = new boolean[W * H];
+        double[] pa = new double[3], pb = new double[3], pc = new double[3];
+        for (int t = 0; t < m.triangleCount(); t++) {
+            int a = m.corner(t, 0), b = m.corner(t, 1), c = m.corner(t, 2);
+            Camera.project(f.modelView(), f.projection(), m.x(a), m.y(a), m.z(a), W, H, pa);
+            Camera.project(f.modelView(), f.projection(), m.x(b), m.y(b), m.z(b), W, H, pb);
+            Camera.project(f.modelView(), f.projection(), m.x(c), m.y(c), m.z(c), W, H, pc);
+            int x0 = (int) Math.max(0, Math.floor(Math.min(pa[0], Math.min(pb[0], pc[0]))));
+            int x1 = (int) Math.min(W - 1, Math.ceil(Math.max(pa[0], Math.max(pb[0], pc[0]))));
+            int y0 = (int) Math.max(0, Math.floor(Math.min(pa[1], Math.min(pb[1], pc[1]))));
+            int y1 = (int) Math.min(H - 1, Math.ceil(Math.max(pa[1], Math.max(pb[1], pc[1]))));
+            for (int y = y0; y <= y1; y++) {
+                for (int x = x0; x <= x1; x++) {
+                    double px = x + 0.5, py = y + 0.5;
+                    double d1 = edge(pa, pb, px, py), d2 = edge(pb, pc, px, py), d3 = edge(pc, pa, px, py);
+                    boolean neg = d1 < 0 || d2 < 0 || d3 < 0, pos = d1 > 0 || d2 > 0 || d3 > 0;
+                    if (!(neg && pos)) {
+                        cover[y * W + x] = true;
+                    }
+                }
+            }
+        }
+        return cover;
+    }
+
+    private static double edge(double[] p, double[] q, double x, double y) {
+        return (q[0] - p[0]) * (y - p[1]) - (q[1] - p[1]) * (x - p[0]);
+    }
+}
