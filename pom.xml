@@ -123,6 +123,8 @@
             <systemPropertyVariables>
               <teddyx.requireDisplay>${teddyx.requireDisplay}</teddyx.requireDisplay>
               <teddyx.shared>${maven.multiModuleProjectDirectory}/../shared</teddyx.shared>
+              <!-- Each build tests the native library it just made, never one cached by another build. -->
+              <teddyx.falcon.cache>${project.build.directory}/native-cache</teddyx.falcon.cache>
             </systemPropertyVariables>
             <trimStackTrace>false</trimStackTrace>
           </configuration>

@@ -104,10 +104,6 @@
         <artifactId>maven-surefire-plugin</artifactId>
         <configuration>
           <argLine>-Xcheck:jni</argLine>
-          <systemPropertyVariables>
-            <!-- Tests load the library the build just made, not a stale cached copy. -->
-            <teddyx.falcon.cache>${project.build.directory}/native-cache</teddyx.falcon.cache>
-          </systemPropertyVariables>
         </configuration>
       </plugin>
     </plugins>
