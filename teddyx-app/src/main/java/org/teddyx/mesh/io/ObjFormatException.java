@@ -1,0 +1,20 @@
+package org.teddyx.mesh.io;
+
+import java.io.IOException;
+
+/** A malformed OBJ file: the message names the file, the line number and what is wrong. */
+public final class ObjFormatException extends IOException {
+    private static final long serialVersionUID = 1L;
+
+    private final int line;
+
+    public ObjFormatException(String source, int line, String problem) {
+        super(source + ":" + line + ": " + problem);
+        this.line = line;
+    }
+
+    /** The 1-based line number of the problem (0 when it concerns the whole file). */
+    public int line() {
+        return line;
+    }
+}

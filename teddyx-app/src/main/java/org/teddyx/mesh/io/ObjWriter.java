@@ -1,0 +1,72 @@
+package org.teddyx.mesh.io;
+
+import java.io.BufferedWriter;
+import java.io.IOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.Map;
+import org.teddyx.Version;
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * Writes a mesh as Wavefront OBJ: a comment header naming the generator and the parameters that
+ * made the figure, {@code v} lines, {@code vn} lines (area-weighted vertex normals) and
+ * {@code f v//vn} faces. Files are written atomically: to a temporary file beside the target,
+ * then renamed over it, so a failure never leaves a half-written figure behind.
+ */
+public final class ObjWriter {
+    private ObjWriter() {}
+
+    /** Writes {@code mesh} to {@code target} atomically; {@code parameters} go into the header. */
+    public static void write(TriangleMesh mesh, Map<String, String> parameters, Path target) throws IOException {
+        Path dir = target.toAbsolutePath().getParent();
+        Files.createDirectories(dir);
+        Path tmp = Files.createTempFile(dir, "." + target.getFileName(), ".tmp");
+        try {
+            try (BufferedWriter out = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8)) {
+                write(mesh, parameters, out);
+            }
+            try {
+                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
+            }
+        } finally {
+            Files.deleteIfExists(tmp);
+        }
+    }
+
+    /** Writes {@code mesh} as OBJ text to {@code out}. */
+    public static void write(TriangleMesh mesh, Map<String, String> parameters, Writer out) throws IOException {
+        out.write("# TeddyX " + Version.get() + "\n");
+        for (Map.Entry<String, String> e : parameters.entrySet()) {
+            out.write("# " + e.getKey() + " = " + e.getValue().replace('\n', ' ') + "\n");
+        }
+        out.write("# " + mesh.vertexCount() + " vertices, " + mesh.triangleCount() + " triangles\n");
+        StringBuilder sb = new StringBuilder(64);
+        for (int v = 0; v < mesh.vertexCount(); v++) {
+            sb.setLength(0);
+            sb.append("v ").append(mesh.x(v)).append(' ').append(mesh.y(v)).append(' ').append(mesh.z(v)).append('\n');
+            out.append(sb);
+        }
+        double[] n = mesh.vertexNormals();
+        for (int v = 0; v < mesh.vertexCount(); v++) {
+            sb.setLength(0);
+            sb.append("vn ").append(n[3 * v]).append(' ').append(n[3 * v + 1]).append(' ').append(n[3 * v + 2]).append('\n');
+            out.append(sb);
+        }
+        for (int t = 0; t < mesh.triangleCount(); t++) {
+            sb.setLength(0);
+            sb.append('f');
+            for (int c = 0; c < 3; c++) {
+                int i = mesh.corner(t, c) + 1;
+                sb.append(' ').append(i).append("//").append(i);
+            }
+            out.append(sb.append('\n'));
+        }
+    }
+}

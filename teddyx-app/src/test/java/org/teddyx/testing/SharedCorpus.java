@@ -1,0 +1,18 @@
+package org.teddyx.testing;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Assumptions;
+
+/** The shared corpus of others' polygons and meshes, beside the project; tests skip without it. */
+public final class SharedCorpus {
+    private SharedCorpus() {}
+
+    /** The corpus folder {@code sub} (e.g. "meshes"), or the test is skipped when it is absent. */
+    public static Path require(String sub) {
+        String shared = System.getProperty("teddyx.shared");
+        Path dir = shared == null ? null : Path.of(shared, "corpus", sub);
+        Assumptions.assumeTrue(dir != null && Files.isDirectory(dir), "shared corpus absent: " + dir);
+        return dir;
+    }
+}
