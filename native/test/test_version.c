@@ -1,16 +1,7 @@
-#include <stdio.h>
 #include <string.h>
 
+#include "check.h"
 #include "version.h"
-
-static int failures = 0;
-#define CHECK(cond)                                                      \
-    do {                                                                 \
-        if (!(cond)) {                                                   \
-            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-            failures++;                                                  \
-        }                                                                \
-    } while (0)
 
 int main(void) {
     char buf[160];
@@ -26,6 +17,5 @@ int main(void) {
     n = teddyx_describe_library(small, sizeof small);
     CHECK(n == 7 && small[7] == '\0');
 
-    if (failures == 0) printf("test_version: all checks passed\n");
-    return failures == 0 ? 0 : 1;
+    return finish("test_version");
 }

@@ -1,0 +1,31 @@
+#ifndef TEDDYX_CHECK_H
+#define TEDDYX_CHECK_H
+
+#include <math.h>
+#include <stdio.h>
+
+/* The C tests' one assertion: reports file, line and the failed condition, and counts it. */
+static int failures = 0;
+#define CHECK(cond)                                                                  \
+    do {                                                                             \
+        if (!(cond)) {                                                               \
+            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+            failures++;                                                              \
+        }                                                                            \
+    } while (0)
+#define CHECK_NEAR(a, b, tolerance)                                                                       \
+    do {                                                                                                  \
+        double check_a_ = (a), check_b_ = (b);                                                            \
+        if (!(fabs(check_a_ - check_b_) <= (tolerance))) {                                                \
+            fprintf(stderr, "%s:%d: CHECK_NEAR failed: %s = %.9g, %s = %.9g\n", __FILE__, __LINE__, #a, check_a_, \
+                    #b, check_b_);                                                                        \
+            failures++;                                                                                   \
+        }                                                                                                 \
+    } while (0)
+
+static int finish(const char *name) {
+    if (failures == 0) printf("%s: all checks passed\n", name);
+    return failures == 0 ? 0 : 1;
+}
+
+#endif
