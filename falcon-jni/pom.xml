@@ -21,6 +21,8 @@
     <native.jar.dir>${project.build.outputDirectory}/natives/linux/x86_64</native.jar.dir>
     <native.build.type>Release</native.build.type>
     <native.sanitize>OFF</native.sanitize>
+    <!-- The C tests once more, under AddressSanitizer + UBSan (the C core only, no JNI library). -->
+    <native.sanitize.build.dir>${project.build.directory}/native-build-sanitize</native.sanitize.build.dir>
   </properties>
 
   <dependencies>
@@ -95,6 +97,53 @@
               <arguments>
                 <argument>--output-on-failure</argument>
               </arguments>
+            </configuration>
+          </execution>
+          <execution>
+            <id>native-sanitize-configure</id>
+            <phase>test</phase>
+            <goals><goal>exec</goal></goals>
+            <configuration>
+              <skip>${skipTests}</skip>
+              <executable>cmake</executable>
+              <arguments>
+                <argument>-S</argument><argument>${native.source.dir}</argument>
+                <argument>-B</argument><argument>${native.sanitize.build.dir}</argument>
+                <argument>-DCMAKE_BUILD_TYPE=Debug</argument>
+                <argument>-DTEDDYX_VERSION=${project.version}</argument>
+                <argument>-DTEDDYX_JNI=OFF</argument>
+                <argument>-DTEDDYX_SANITIZE=ON</argument>
+              </arguments>
+            </configuration>
+          </execution>
+          <execution>
+            <id>native-sanitize-build</id>
+            <phase>test</phase>
+            <goals><goal>exec</goal></goals>
+            <configuration>
+              <skip>${skipTests}</skip>
+              <executable>cmake</executable>
+              <arguments>
+                <argument>--build</argument><argument>${native.sanitize.build.dir}</argument>
+                <argument>--parallel</argument><argument>2</argument>
+              </arguments>
+            </configuration>
+          </execution>
+          <execution>
+            <id>native-sanitize-test</id>
+            <phase>test</phase>
+            <goals><goal>exec</goal></goals>
+            <configuration>
+              <skip>${skipTests}</skip>
+              <executable>ctest</executable>
+              <workingDirectory>${native.sanitize.build.dir}</workingDirectory>
+              <arguments>
+                <argument>--output-on-failure</argument>
+              </arguments>
+              <environmentVariables>
+                <ASAN_OPTIONS>detect_leaks=1:abort_on_error=1</ASAN_OPTIONS>
+                <UBSAN_OPTIONS>print_stacktrace=1:halt_on_error=1</UBSAN_OPTIONS>
+              </environmentVariables>
             </configuration>
           </execution>
         </executions>

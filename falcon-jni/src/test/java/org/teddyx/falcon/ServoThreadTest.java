@@ -1,0 +1,269 @@
+package org.teddyx.falcon;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotSame;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicLong;
+import java.util.concurrent.atomic.AtomicReference;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+
+/** The native servo thread of the HDAL, through the real library, on the simulated device. */
+class ServoThreadTest {
+    private HapticDevice device;
+
+    @BeforeEach
+    void open() throws HdalException {
+        while (HDAL.hdlGetError() != HDAL.HDL_NO_ERROR) {
+            // start from an empty error stack
+        }
+        HdalExtensions.setBlockingTimeoutMillis(2000);
+        device = HapticDevice.open("simulated");
+        device.start();
+    }
+
+    @AfterEach
+    void close() {
+        device.close();
+        assertEquals(0, HdalExtensions.liveServoOps());
+        assertEquals(0, HdalExtensions.liveServoOpRefs());
+    }
+
+    /** A servo op that counts its calls and returns CONTINUE. */
+    static final class Counter extends ServoOp {
+        final AtomicLong calls = new AtomicLong();
+
+        @Override
+        public int doIt() {
+            calls.incrementAndGet();
+            return HDAL.HDL_SERVOOP_CONTINUE;
+        }
+    }
+
+    @Test
+    void servoLoopTicksAt1000HzWithinOnePercent() throws Exception {
+        Counter counter = new Counter();
+        device.createServoOp(counter, false);
+        Thread.sleep(200); // let the loop settle
+        long c0 = counter.calls.get();
+        long t0 = System.nanoTime();
+        Thread.sleep(3000);
+        long c1 = counter.calls.get();
+        long t1 = System.nanoTime();
+        double hz = (c1 - c0) / ((t1 - t0) * 1e-9);
+        assertTrue(Math.abs(hz - 1000) <= 10, "servo loop ran at " + hz + " Hz");
+    }
+
+    @Test
+    void blockingOpHasRunOnceOnTheServoThreadWhenCreateReturns() throws Exception {
+        AtomicInteger calls = new AtomicInteger();
+        AtomicReference<Thread> ranOn = new AtomicReference<>();
+        double[] seen = new double[3];
+        ServoOp snapshot = new ServoOp() {
+            @Override
+            public int doIt() {
+                ranOn.set(Thread.currentThread());
+                device.toolPosition(seen);
+                calls.incrementAndGet();
+                return HDAL.HDL_SERVOOP_CONTINUE; // a blocking op runs once whatever it returns
+            }
+        };
+        int handle = device.createServoOp(snapshot, true);
+        assertEquals(1, calls.get());
+        assertEquals(handle, snapshot.handle);
+        assertNotSame(Thread.currentThread(), ranOn.get());
+        assertEquals("HDAL servo", ranOn.get().getName());
+        assertTrue(ranOn.get().isDaemon());
+        Thread.sleep(20);
+        assertEquals(1, calls.get());
+        assertEquals(0, HdalExtensions.liveServoOps());
+    }
+
+    @Test
+    void blockingOpThatOutlastsTheTimeoutFailsWithAnErrorNotADeadlock() throws Exception {
+        HdalExtensions.setBlockingTimeoutMillis(100);
+        ServoOp slow = new ServoOp() {
+            @Override
+            public int doIt() {
+                try {
+                    Thread.sleep(400);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+                return HDAL.HDL_SERVOOP_EXIT;
+            }
+        };
+        long t0 = System.nanoTime();
+        HdalException e = assertThrows(HdalException.class, () -> device.createServoOp(slow, true));
+        assertTrue((System.nanoTime() - t0) / 1e6 < 350, "the caller waited for the op rather than the timeout");
+        assertEquals(HDAL.HDL_ERROR_INTERNAL, e.code());
+        assertTrue(e.getMessage().contains("did not finish within 100 ms"), e.getMessage());
+        Thread.sleep(500); // the servo thread finishes the call, then frees the op itself
+        assertEquals(0, HdalExtensions.liveServoOpRefs());
+    }
+
+    @Test
+    void blockingOpWithoutARunningServoThreadFailsAtOnce() {
+        device.stop();
+        Counter never = new Counter();
+        HdalException e = assertThrows(HdalException.class, () -> device.createServoOp(never, true));
+        assertTrue(e.getMessage().contains("call hdlStart first"), e.getMessage());
+        assertEquals(0, never.calls.get());
+    }
+
+    @Test
+    void blockingOpCreatedOnTheServoThreadFailsInsteadOfWaitingForItself() throws Exception {
+        AtomicReference<HdalException> failure = new AtomicReference<>();
+        ServoOp nested = new ServoOp() {
+            @Override
+            public int doIt() {
+                try {
+                    device.createServoOp(new Counter(), true);
+                } catch (HdalException e) {
+                    failure.set(e);
+                }
+                return HDAL.HDL_SERVOOP_EXIT;
+            }
+        };
+        device.createServoOp(nested, true);
+        assertTrue(failure.get().getMessage().contains("would wait for itself"), String.valueOf(failure.get()));
+    }
+
+    @Test
+    void exitRemovesTheOpAfterExactlyThatManyCalls() throws Exception {
+        AtomicInteger calls = new AtomicInteger();
+        device.createServoOp(new ServoOp() {
+            @Override
+            public int doIt() {
+                return calls.incrementAndGet() < 7 ? HDAL.HDL_SERVOOP_CONTINUE : HDAL.HDL_SERVOOP_EXIT;
+            }
+        }, false);
+        for (int i = 0; i < 200 && HdalExtensions.liveServoOps() > 0; i++) {
+            Thread.sleep(5);
+        }
+        Thread.sleep(20);
+        assertEquals(7, calls.get());
+        assertEquals(0, HdalExtensions.liveServoOps());
+        assertEquals(0, HdalExtensions.liveServoOpRefs());
+    }
+
+    @Test
+    void destroyedOpIsNeverStartedAgain() throws Exception {
+        Counter counter = new Counter();
+        int handle = device.createServoOp(counter, false);
+        Thread.sleep(20);
+        device.destroyServoOp(handle);
+        long after = counter.calls.get();
+        Thread.sleep(30);
+        assertTrue(counter.calls.get() <= after + 1, "ran " + (counter.calls.get() - after) + " times after destroy");
+        assertTrue(after > 0);
+        device.destroyServoOp(handle); // twice is harmless
+        assertEquals(0, HdalExtensions.liveServoOpRefs());
+    }
+
+    @Test
+    void exceptionInDoItIsReportedTheOpRemovedAndTheForceZeroed() throws Exception {
+        double[] push = {2, 0, 0};
+        ServoOp pusher = new ServoOp() {
+            @Override
+            public int doIt() {
+                device.setToolForce(push);
+                return HDAL.HDL_SERVOOP_EXIT;
+            }
+        };
+        device.createServoOp(pusher, true);
+        Thread.sleep(10);
+        double[] written = new double[3];
+        HdalExtensions.lastWrittenForce(written);
+        assertEquals(2, written[0]);
+
+        AtomicInteger calls = new AtomicInteger();
+        IllegalStateException boom = new IllegalStateException("boom");
+        Counter survivor = new Counter();
+        device.createServoOp(survivor, false);
+        int handle = device.createServoOp(new ServoOp() {
+            @Override
+            public int doIt() {
+                calls.incrementAndGet();
+                throw boom;
+            }
+        }, false);
+        for (int i = 0; i < 200 && calls.get() == 0; i++) {
+            Thread.sleep(5);
+        }
+        Thread.sleep(20);
+        assertEquals(1, calls.get());
+        HdalExtensions.lastWrittenForce(written);
+        assertEquals(0, written[0]);
+        String detail = HdalExtensions.lastErrorDetail();
+        assertTrue(detail.contains("servo op " + handle + " threw java.lang.IllegalStateException: boom"), detail);
+        assertEquals(HDAL.HDL_ERROR_INTERNAL, HDAL.hdlGetError());
+        assertSame(boom, HdalExtensions.takeServoOpException());
+        long before = survivor.calls.get();
+        Thread.sleep(20);
+        assertTrue(survivor.calls.get() > before, "the other ops and the loop go on");
+        assertEquals(1, HdalExtensions.liveServoOps());
+    }
+
+    @Test
+    void exceptionInABlockingOpBecomesTheCauseOfTheCreatorsException() {
+        IllegalArgumentException cause = new IllegalArgumentException("bad snapshot");
+        HdalException e = assertThrows(HdalException.class, () -> device.createServoOp(new ServoOp() {
+            @Override
+            public int doIt() {
+                throw cause;
+            }
+        }, true));
+        assertSame(cause, e.getCause());
+    }
+
+    @Test
+    void startStopCyclesAttachAndDetachTheServoThread() throws Exception {
+        Counter counter = new Counter();
+        device.createServoOp(counter, false);
+        for (int i = 0; i < 30; i++) {
+            device.start();
+            assertEquals(HDAL.HDAL_ISREADY, waitReady());
+            device.stop();
+            assertEquals(HDAL.HDAL_SERVO_NOT_STARTED, device.state() & HDAL.HDAL_SERVO_NOT_STARTED);
+            assertFalse(servoThreadAlive(), "a stopped servo thread is detached from the JVM");
+        }
+        long calls = counter.calls.get();
+        Thread.sleep(20);
+        assertEquals(calls, counter.calls.get(), "a stopped loop runs nothing");
+        device.start();
+        Thread.sleep(20);
+        assertTrue(counter.calls.get() > calls, "the op runs again after a restart");
+    }
+
+    @Test
+    void closingTheLastDeviceStopsTheLoopAndFreesEveryOp() throws Exception {
+        for (int i = 0; i < 10; i++) {
+            device.createServoOp(new Counter(), false);
+        }
+        assertEquals(10, HdalExtensions.liveServoOpRefs());
+        device.close();
+        assertEquals(0, HdalExtensions.liveServoOps());
+        assertEquals(0, HdalExtensions.liveServoOpRefs());
+        assertFalse(servoThreadAlive());
+        assertEquals(HDAL.HDAL_UNINITIALIZED, device.state());
+        assertThrows(HdalException.class, () -> device.start());
+    }
+
+    private int waitReady() throws InterruptedException {
+        for (int i = 0; i < 100 && device.state() != HDAL.HDAL_ISREADY; i++) {
+            Thread.sleep(1);
+        }
+        return device.state();
+    }
+
+    static boolean servoThreadAlive() {
+        return Thread.getAllStackTraces().keySet().stream().anyMatch(t -> t.getName().equals("HDAL servo"));
+    }
+}
