@@ -1,0 +1,45 @@
+package org.teddyx.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.junit.jupiter.api.Test;
+
+class ServoBenchTest {
+
+    private static String[] run(String... args) {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        int status = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
+                new PrintStream(err, true, StandardCharsets.UTF_8));
+        return new String[] {String.valueOf(status), out.toString(StandardCharsets.UTF_8),
+            err.toString(StandardCharsets.UTF_8)};
+    }
+
+    @Test
+    void badSecondsIsAUsageErrorNamingTheValue() {
+        String[] r = run("bench", "servo", "--seconds", "soon");
+        assertEquals("2", r[0]);
+        assertTrue(r[2].contains("--seconds soon: expected a whole number of seconds"), r[2]);
+    }
+
+    @Test
+    void oneSecondRunPrintsUpcallCostAndBothPhasesWhoseTicksAddUp() {
+        String[] r = run("bench", "servo", "--seconds", "1");
+        assertEquals("0", r[0], r[2]);
+        assertTrue(r[1].matches("(?s).*upcall doIt\\(\\) from native: [0-9.]+ ns/call; plain Java->native call \\(peer\\).*"),
+                r[1]);
+        for (String phase : new String[] {"idle", "garbage"}) {
+            Matcher m = Pattern.compile("(?m)^" + phase + " +(\\d+) +(\\d+) ").matcher(r[1]);
+            assertTrue(m.find(), r[1]);
+            // Ticks run plus deadlines missed cover the second the phase lasted (one period either side).
+            long covered = Long.parseLong(m.group(1)) + Long.parseLong(m.group(2));
+            assertTrue(covered >= 980 && covered <= 1100, phase + ": " + covered + " ticks in 1 s\n" + r[1]);
+        }
+    }
+}
