@@ -6,6 +6,8 @@ import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
 import org.teddyx.mesh.SampleFigure;
+import org.teddyx.ui.FigurePipeline;
+import org.teddyx.ui.StrokeFiles;
 import org.teddyx.ui.TeddyWindow;
 
 /** Opens the TeddyX window (the default when no command is given). */
@@ -40,7 +42,7 @@ final class GuiCommand implements Command {
         CountDownLatch closed = new CountDownLatch(1);
         try {
             SwingUtilities.invokeAndWait(() -> {
-                TeddyWindow window = new TeddyWindow(SampleFigure.mesh());
+                TeddyWindow window = new TeddyWindow(FigurePipeline.unavailable(), StrokeFiles.unavailable(), SampleFigure.mesh());
                 window.addWindowListener(new java.awt.event.WindowAdapter() {
                     @Override
                     public void windowClosed(java.awt.event.WindowEvent e) {

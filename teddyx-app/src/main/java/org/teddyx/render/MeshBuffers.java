@@ -6,7 +6,9 @@ import org.teddyx.mesh.TriangleMesh;
 
 /**
  * A mesh unrolled for {@code glDrawArrays(GL_TRIANGLES, ...)} as the thesis draws it (Section IV):
- * three positions and three normals per triangle, in direct buffers OpenGL reads from.
+ * three positions and three normals per triangle, in direct buffers OpenGL reads from. The
+ * normals are the file's own when it gave one per corner, and computed otherwise, as the thesis
+ * does "for faces without them".
  */
 public final class MeshBuffers {
     private final FloatBuffer positions;
@@ -21,16 +23,32 @@ public final class MeshBuffers {
 
     /** Smooth shading: the normal of each corner is the area-weighted normal of its vertex. */
     public static MeshBuffers of(TriangleMesh mesh) {
-        double[] vn = mesh.vertexNormals();
+        return of(mesh, null);
+    }
+
+    /**
+     * With {@code cornerNormals} (three floats per triangle corner, in triangle order, as
+     * {@code ObjModel} holds them) those normals are used; with {@code null}, computed ones.
+     */
+    public static MeshBuffers of(TriangleMesh mesh, float[] cornerNormals) {
         int corners = 3 * mesh.triangleCount();
+        if (cornerNormals != null && cornerNormals.length != 3 * corners) {
+            throw new IllegalArgumentException(cornerNormals.length + " corner normal floats for " + corners + " corners");
+        }
+        double[] vn = cornerNormals == null ? mesh.vertexNormals() : null;
         FloatBuffer p = Buffers.newDirectFloatBuffer(3 * corners);
         FloatBuffer n = Buffers.newDirectFloatBuffer(3 * corners);
         for (int t = 0; t < mesh.triangleCount(); t++) {
             for (int c = 0; c < 3; c++) {
                 int v = mesh.corner(t, c);
                 p.put((float) mesh.x(v)).put((float) mesh.y(v)).put((float) mesh.z(v));
-                n.put((float) vn[3 * v]).put((float) vn[3 * v + 1]).put((float) vn[3 * v + 2]);
+                if (vn != null) {
+                    n.put((float) vn[3 * v]).put((float) vn[3 * v + 1]).put((float) vn[3 * v + 2]);
+                }
             }
+        }
+        if (cornerNormals != null) {
+            n.put(cornerNormals);
         }
         p.flip();
         n.flip();

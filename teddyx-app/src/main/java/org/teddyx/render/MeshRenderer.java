@@ -7,9 +7,9 @@ import com.jogamp.opengl.fixedfunc.GLMatrixFunc;
 import com.jogamp.opengl.fixedfunc.GLPointerFunc;
 
 /**
- * Draws a mesh with the GL2 fixed-function pipeline from client-side vertex and normal arrays
- * with a single {@code glDrawArrays} call, lit by one headlight so that the clay colour shows
- * the figure's shape.
+ * Draws a figure with the GL2 fixed-function pipeline, one {@code glDrawArrays} call from vertex
+ * and normal arrays (client-side {@link MeshBuffers} or uploaded {@link GpuMesh}), lit by one
+ * headlight so that the clay colour shows the figure's shape.
  */
 public final class MeshRenderer {
     /** The clear colour, RGB in 0..1: a light grey-blue backdrop. */
@@ -17,6 +17,8 @@ public final class MeshRenderer {
     /** The figure's clay colour (diffuse). */
     public static final float[] CLAY = {0.86f, 0.62f, 0.42f, 1f};
     public static final double FOVY_DEGREES = 35;
+
+    private static final float[] SPECULAR = {0.2f, 0.2f, 0.2f, 1};
 
     private MeshRenderer() {}
 
@@ -27,28 +29,35 @@ public final class MeshRenderer {
         gl.glEnable(GLLightingFunc.GL_LIGHT0);
         gl.glEnable(GLLightingFunc.GL_NORMALIZE);
         gl.glShadeModel(GLLightingFunc.GL_SMOOTH);
+        // Open meshes (the corpus has several) show their inside: light it too.
         gl.glLightModeli(GL2.GL_LIGHT_MODEL_TWO_SIDE, GL.GL_TRUE);
         gl.glLightfv(GLLightingFunc.GL_LIGHT0, GLLightingFunc.GL_AMBIENT, new float[] {0.25f, 0.25f, 0.25f, 1}, 0);
         gl.glLightfv(GLLightingFunc.GL_LIGHT0, GLLightingFunc.GL_DIFFUSE, new float[] {0.8f, 0.8f, 0.8f, 1}, 0);
         gl.glLightfv(GLLightingFunc.GL_LIGHT0, GLLightingFunc.GL_SPECULAR, new float[] {0.3f, 0.3f, 0.3f, 1}, 0);
     }
 
-    /** Clears the frame and draws {@code buffers} with the given matrices. */
-    public static void draw(GL2 gl, MeshBuffers buffers, double[] projection, double[] modelView) {
+    /** Clears the frame, loads the matrices and places the headlight. */
+    public static void beginFrame(GL2 gl, CameraMatrices camera) {
         gl.glClearColor(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2], 1);
         gl.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT);
         gl.glMatrixMode(GLMatrixFunc.GL_PROJECTION);
-        gl.glLoadMatrixd(projection, 0);
+        gl.glLoadMatrixd(camera.projection(), 0);
         gl.glMatrixMode(GLMatrixFunc.GL_MODELVIEW);
         gl.glLoadIdentity();
         // Headlight: positioned in eye space before the model-view is loaded, so it follows the viewer.
         gl.glLightfv(GLLightingFunc.GL_LIGHT0, GLLightingFunc.GL_POSITION, new float[] {0.3f, 0.5f, 1f, 0f}, 0);
-        gl.glLoadMatrixd(modelView, 0);
+        gl.glLoadMatrixd(camera.modelView(), 0);
+    }
 
-        gl.glMaterialfv(GL.GL_FRONT_AND_BACK, GLLightingFunc.GL_AMBIENT_AND_DIFFUSE, CLAY, 0);
-        gl.glMaterialfv(GL.GL_FRONT_AND_BACK, GLLightingFunc.GL_SPECULAR, new float[] {0.2f, 0.2f, 0.2f, 1}, 0);
+    /** Sets the diffuse colour (RGBA) of what is drawn next. */
+    public static void material(GL2 gl, float[] rgba) {
+        gl.glMaterialfv(GL.GL_FRONT_AND_BACK, GLLightingFunc.GL_AMBIENT_AND_DIFFUSE, rgba, 0);
+        gl.glMaterialfv(GL.GL_FRONT_AND_BACK, GLLightingFunc.GL_SPECULAR, SPECULAR, 0);
         gl.glMaterialf(GL.GL_FRONT_AND_BACK, GLLightingFunc.GL_SHININESS, 24f);
+    }
 
+    /** Draws client-side arrays with the current matrices and material. */
+    public static void drawArrays(GL2 gl, MeshBuffers buffers) {
         gl.glEnableClientState(GLPointerFunc.GL_VERTEX_ARRAY);
         gl.glEnableClientState(GLPointerFunc.GL_NORMAL_ARRAY);
         gl.glVertexPointer(3, GL.GL_FLOAT, 0, buffers.positions());
@@ -56,5 +65,25 @@ public final class MeshRenderer {
         gl.glDrawArrays(GL.GL_TRIANGLES, 0, buffers.vertexCount());
         gl.glDisableClientState(GLPointerFunc.GL_NORMAL_ARRAY);
         gl.glDisableClientState(GLPointerFunc.GL_VERTEX_ARRAY);
+    }
+
+    /** Clears the frame and draws {@code buffers} in clay with the given matrices (client arrays). */
+    public static void draw(GL2 gl, MeshBuffers buffers, double[] projection, double[] modelView) {
+        beginFrame(gl, new CameraMatrices(projection, modelView));
+        material(gl, CLAY);
+        drawArrays(gl, buffers);
+    }
+
+    /**
+     * One frame of the mesh viewing pane: the figure in clay, drawn by {@code figure} (from a
+     * {@link GpuMesh} or client arrays), and the haptic cursor when there is one.
+     */
+    public static void drawScene(GL2 gl, CameraMatrices camera, java.util.function.Consumer<GL2> figure, HapticView cursor) {
+        beginFrame(gl, camera);
+        material(gl, CLAY);
+        figure.accept(gl);
+        if (cursor != null) {
+            HapticCursorRenderer.draw(gl, cursor);
+        }
     }
 }

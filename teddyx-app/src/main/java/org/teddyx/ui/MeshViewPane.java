@@ -7,41 +7,145 @@ import com.jogamp.opengl.GLEventListener;
 import com.jogamp.opengl.GLProfile;
 import com.jogamp.opengl.awt.GLJPanel;
 import java.awt.Dimension;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import java.util.concurrent.atomic.AtomicLong;
+import javax.swing.SwingUtilities;
 import org.teddyx.mesh.TriangleMesh;
-import org.teddyx.render.Camera;
+import org.teddyx.render.Arcball;
+import org.teddyx.render.CameraMatrices;
+import org.teddyx.render.GpuMesh;
+import org.teddyx.render.HapticView;
 import org.teddyx.render.MeshBuffers;
 import org.teddyx.render.MeshRenderer;
+import org.teddyx.render.ViewPose;
 
-/** The mesh viewing pane: the figure drawn with JOGL from vertex and normal buffers. */
+/**
+ * The Mesh Viewing Pane: the figure drawn with JOGL from vertex and normal buffers, one
+ * {@code glDrawArrays} per frame out of vertex buffer objects filled once per figure. Drag to
+ * turn it (arcball), wheel to zoom; the haptic cursor and its force are drawn from the last
+ * {@link HapticView} given, and not at all without one.
+ */
 public final class MeshViewPane extends GLJPanel implements GLEventListener {
     private static final long serialVersionUID = 1L;
 
-    private transient volatile TriangleMesh mesh;
-    private transient volatile MeshBuffers buffers;
+    /** One wheel notch zooms by this factor. */
+    public static final double ZOOM_PER_NOTCH = 1.1;
+
+    /** A figure with its draw buffers, replaced as a whole so a frame never mixes two figures. */
+    private record Shown(TriangleMesh mesh, MeshBuffers buffers) { }
+
+    private transient volatile Shown shown;
+    private transient volatile HapticView cursor;
+    private transient volatile ViewPose pose = ViewPose.initial();
+    private transient volatile CameraMatrices lastCamera;
+    private transient GpuMesh gpu;
+    private transient Shown uploaded;
+    private final transient AtomicLong frames = new AtomicLong();
     private int width = 1;
     private int height = 1;
 
     public MeshViewPane(TriangleMesh initial) {
         super(new GLCapabilities(GLProfile.get(GLProfile.GL2)));
         setPreferredSize(new Dimension(520, 480));
+        setMinimumSize(new Dimension(160, 120));
         addGLEventListener(this);
-        setMesh(initial);
+        showFigure(initial, MeshBuffers.of(initial));
+        MouseAdapter mouse = new MouseAdapter() {
+            private double[] grabbed;
+            private ViewPose grabbedPose;
+
+            @Override
+            public void mousePressed(MouseEvent e) {
+                if (SwingUtilities.isLeftMouseButton(e)) {
+                    grabbed = Arcball.pointOnBall(e.getX(), e.getY(), getWidth(), getHeight());
+                    grabbedPose = pose;
+                }
+            }
+
+            @Override
+            public void mouseDragged(MouseEvent e) {
+                if (grabbed != null) {
+                    double[] now = Arcball.pointOnBall(e.getX(), e.getY(), getWidth(), getHeight());
+                    double[] turn = Arcball.dragRotation(grabbed, now);
+                    ViewPose p = grabbedPose.turnedBy(turn);
+                    setPose(new ViewPose(Arcball.orthonormalize(p.rotation3()), p.zoom()));
+                }
+            }
+
+            @Override
+            public void mouseReleased(MouseEvent e) {
+                grabbed = null;
+            }
+
+            @Override
+            public void mouseWheelMoved(MouseWheelEvent e) {
+                // Wheel away from the user (negative rotation) brings the figure closer.
+                setPose(pose.zoomedBy(Math.pow(ZOOM_PER_NOTCH, -e.getPreciseWheelRotation())));
+            }
+        };
+        addMouseListener(mouse);
+        addMouseMotionListener(mouse);
+        addMouseWheelListener(mouse);
     }
 
-    /** Shows another figure; safe from any thread. */
-    public void setMesh(TriangleMesh m) {
-        this.buffers = MeshBuffers.of(m);
-        this.mesh = m;
+    /** Shows another figure, its normals computed; safe from any thread. */
+    public void showFigure(TriangleMesh m) {
+        showFigure(m, MeshBuffers.of(m));
+    }
+
+    /** Shows another figure with prepared buffers (made off the Event Dispatch Thread for big meshes). */
+    public void showFigure(TriangleMesh m, MeshBuffers buffers) {
+        this.shown = new Shown(m, buffers);
         repaint();
     }
 
+    /** The figure on screen. */
     public TriangleMesh mesh() {
-        return mesh;
+        return shown.mesh();
+    }
+
+    /** Draws the haptic cursor and force from {@code view}; {@code null} hides the cursor. Safe from any thread. */
+    public void setHapticView(HapticView view) {
+        this.cursor = view;
+        repaint();
+    }
+
+    public HapticView hapticView() {
+        return cursor;
+    }
+
+    public ViewPose pose() {
+        return pose;
+    }
+
+    public void setPose(ViewPose p) {
+        this.pose = p;
+        repaint();
+    }
+
+    /** View > Reset View: the figure unturned and fitted to the pane. */
+    public void resetView() {
+        setPose(ViewPose.initial());
+    }
+
+    /** The matrices of the last frame drawn, or {@code null} before the first. */
+    public CameraMatrices lastCamera() {
+        return lastCamera;
+    }
+
+    /** How many frames have been drawn since the pane was made. */
+    public long framesDrawn() {
+        return frames.get();
     }
 
     @Override
     public void init(GLAutoDrawable drawable) {
         MeshRenderer.init(drawable.getGL().getGL2());
+        // A new context (the pane was re-parented or resized past its surface) has no buffers yet.
+        gpu = null;
+        uploaded = null;
     }
 
     @Override
@@ -53,16 +157,27 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     @Override
     public void display(GLAutoDrawable drawable) {
         GL2 gl = drawable.getGL().getGL2();
-        TriangleMesh m = mesh;
-        double[] bounds = m.bounds();
-        double[] nf = Camera.nearFar(bounds, 1, MeshRenderer.FOVY_DEGREES);
-        double[] projection = Camera.perspective(MeshRenderer.FOVY_DEGREES, (double) width / height, nf[0], nf[1]);
-        double[] modelView = Camera.fitModelView(bounds, Camera.identityRotation(), 1, MeshRenderer.FOVY_DEGREES);
-        MeshRenderer.draw(gl, buffers, projection, modelView);
+        Shown s = shown;
+        if (s != uploaded) {
+            if (gpu != null) {
+                gpu.dispose(gl);
+            }
+            gpu = GpuMesh.upload(gl, s.buffers());
+            uploaded = s;
+        }
+        CameraMatrices camera = CameraMatrices.fit(s.mesh().bounds(), pose, width, height);
+        GpuMesh figure = gpu;
+        MeshRenderer.drawScene(gl, camera, figure::draw, cursor);
+        lastCamera = camera;
+        frames.incrementAndGet();
     }
 
     @Override
     public void dispose(GLAutoDrawable drawable) {
-        // Buffers are client-side arrays: nothing to free on the GL side.
+        if (gpu != null) {
+            gpu.dispose(drawable.getGL().getGL2());
+            gpu = null;
+            uploaded = null;
+        }
     }
 }

@@ -23,12 +23,22 @@ public final class ObjWriter {
 
     /** Writes {@code mesh} to {@code target} atomically; {@code parameters} go into the header. */
     public static void write(TriangleMesh mesh, Map<String, String> parameters, Path target) throws IOException {
+        write(mesh, null, parameters, target);
+    }
+
+    /**
+     * Writes {@code mesh} with {@code cornerNormals} (three floats per triangle corner, as
+     * {@link ObjModel} holds them; {@code null} for area-weighted vertex normals) to {@code target}
+     * atomically; {@code parameters} go into the header.
+     */
+    public static void write(TriangleMesh mesh, float[] cornerNormals, Map<String, String> parameters, Path target)
+            throws IOException {
         Path dir = target.toAbsolutePath().getParent();
         Files.createDirectories(dir);
         Path tmp = Files.createTempFile(dir, "." + target.getFileName(), ".tmp");
         try {
             try (BufferedWriter out = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8)) {
-                write(mesh, parameters, out);
+                write(mesh, cornerNormals, parameters, out);
             }
             try {
                 Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
@@ -42,6 +52,16 @@ public final class ObjWriter {
 
     /** Writes {@code mesh} as OBJ text to {@code out}. */
     public static void write(TriangleMesh mesh, Map<String, String> parameters, Writer out) throws IOException {
+        write(mesh, null, parameters, out);
+    }
+
+    /** Writes {@code mesh} with {@code cornerNormals} (or computed ones when {@code null}) as OBJ text to {@code out}. */
+    public static void write(TriangleMesh mesh, float[] cornerNormals, Map<String, String> parameters, Writer out)
+            throws IOException {
+        if (cornerNormals != null && cornerNormals.length != 9 * mesh.triangleCount()) {
+            throw new IllegalArgumentException(cornerNormals.length + " corner normal floats for "
+                    + 3 * mesh.triangleCount() + " corners");
+        }
         out.write("# TeddyX " + Version.get() + "\n");
         for (Map.Entry<String, String> e : parameters.entrySet()) {
             out.write("# " + e.getKey() + " = " + e.getValue().replace('\n', ' ') + "\n");
@@ -53,20 +73,50 @@ public final class ObjWriter {
             sb.append("v ").append(mesh.x(v)).append(' ').append(mesh.y(v)).append(' ').append(mesh.z(v)).append('\n');
             out.append(sb);
         }
-        double[] n = mesh.vertexNormals();
-        for (int v = 0; v < mesh.vertexCount(); v++) {
-            sb.setLength(0);
-            sb.append("vn ").append(n[3 * v]).append(' ').append(n[3 * v + 1]).append(' ').append(n[3 * v + 2]).append('\n');
-            out.append(sb);
+        if (cornerNormals == null) {
+            double[] n = mesh.vertexNormals();
+            for (int v = 0; v < mesh.vertexCount(); v++) {
+                sb.setLength(0);
+                sb.append("vn ").append(n[3 * v]).append(' ').append(n[3 * v + 1]).append(' ').append(n[3 * v + 2]).append('\n');
+                out.append(sb);
+            }
         }
+        int[] normalIndex = cornerNormals == null ? null : writeDistinctNormals(cornerNormals, out);
         for (int t = 0; t < mesh.triangleCount(); t++) {
             sb.setLength(0);
             sb.append('f');
             for (int c = 0; c < 3; c++) {
                 int i = mesh.corner(t, c) + 1;
-                sb.append(' ').append(i).append("//").append(i);
+                int n = normalIndex == null ? i : normalIndex[3 * t + c] + 1;
+                sb.append(' ').append(i).append("//").append(n);
             }
             out.append(sb.append('\n'));
         }
+    }
+
+    /**
+     * Writes each distinct corner normal once (files from other tools share a normal among the
+     * corners of a smooth vertex) and returns the 0-based {@code vn} index of every corner.
+     * A float printed by {@code Float.toString} reads back as the same float.
+     */
+    private static int[] writeDistinctNormals(float[] cornerNormals, Writer out) throws IOException {
+        record Key(int x, int y, int z) { }
+        java.util.Map<Key, Integer> seen = new java.util.HashMap<>();
+        int[] index = new int[cornerNormals.length / 3];
+        StringBuilder sb = new StringBuilder(64);
+        for (int c = 0; c < index.length; c++) {
+            float x = cornerNormals[3 * c], y = cornerNormals[3 * c + 1], z = cornerNormals[3 * c + 2];
+            Key k = new Key(Float.floatToIntBits(x), Float.floatToIntBits(y), Float.floatToIntBits(z));
+            Integer known = seen.get(k);
+            if (known == null) {
+                known = seen.size();
+                seen.put(k, known);
+                sb.setLength(0);
+                sb.append("vn ").append(x).append(' ').append(y).append(' ').append(z).append('\n');
+                out.append(sb);
+            }
+            index[c] = known;
+        }
+        return index;
     }
 }

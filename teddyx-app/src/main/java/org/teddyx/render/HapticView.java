@@ -1,0 +1,30 @@
+package org.teddyx.render;
+
+/**
+ * What the viewer shows of the haptic device at one instant: the cursor sphere (the tool's
+ * position in figure coordinates and its radius), the force the device is pushing with, in
+ * newtons, and the device's rated maximum force, which scales the force arrow. The haptics loop
+ * publishes these; the viewer draws whichever it was given last.
+ */
+public record HapticView(double x, double y, double z, double radius, double fx, double fy, double fz,
+                         double maxForce, boolean touching) {
+    public HapticView {
+        for (double d : new double[] {x, y, z, radius, fx, fy, fz, maxForce}) {
+            if (!Double.isFinite(d)) {
+                throw new IllegalArgumentException("haptic view has a non-finite value: " + describe(x, y, z, fx, fy, fz));
+            }
+        }
+        if (radius <= 0 || maxForce <= 0) {
+            throw new IllegalArgumentException("cursor radius " + radius + " and max force " + maxForce + " must be positive");
+        }
+    }
+
+    private static String describe(double px, double py, double pz, double qx, double qy, double qz) {
+        return "cursor (" + px + ", " + py + ", " + pz + "), force (" + qx + ", " + qy + ", " + qz + ")";
+    }
+
+    /** The magnitude of the force, in newtons. */
+    public double forceMagnitude() {
+        return Math.sqrt(fx * fx + fy * fy + fz * fz);
+    }
+}

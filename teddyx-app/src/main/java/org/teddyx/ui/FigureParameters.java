@@ -1,0 +1,120 @@
+package org.teddyx.ui;
+
+import java.util.LinkedHashMap;
+import java.util.Map;
+
+/**
+ * The knobs that shape the figure (thesis Section III, "Polygonal mesh construction" and
+ * "Smoothing"): the elevation (how far chordal points rise, in units of their mean edge length),
+ * which elevation rule to use, the roundness (subdivisions of each sleeve arc), the smoothing of
+ * the chordal axis and its iteration count, and whether the pruned triangulation is refined.
+ */
+public record FigureParameters(double elevation, ElevationMode elevationMode, int roundness, Smoothing smoothing,
+                               int iterations, boolean refinement) {
+    public static final double MIN_ELEVATION = 0.1;
+    public static final double MAX_ELEVATION = 5;
+    public static final int MAX_ROUNDNESS = 32;
+    public static final int MAX_ITERATIONS = 20;
+
+    /** How a chordal point's height is chosen. */
+    public enum ElevationMode {
+        /** The thesis's rule: the mean length of the edges meeting the chordal point. */
+        THESIS("thesis"),
+        /** Igarashi's Teddy: the mean distance from the chordal point to its connected boundary points. */
+        TEDDY("teddy");
+
+        private final String word;
+
+        ElevationMode(String word) {
+            this.word = word;
+        }
+
+        /** The word used in OBJ headers and on the command line. */
+        public String word() {
+            return word;
+        }
+
+        @Override
+        public String toString() {
+            return word;
+        }
+    }
+
+    /** How the chordal axis is smoothed before inflation. */
+    public enum Smoothing {
+        NONE("none"),
+        /** The thesis's localized B-spline fitting between junctions, repeated {@code iterations} times. */
+        BSPLINE("bspline");
+
+        private final String word;
+
+        Smoothing(String word) {
+            this.word = word;
+        }
+
+        public String word() {
+            return word;
+        }
+
+        @Override
+        public String toString() {
+            return word;
+        }
+    }
+
+    public FigureParameters {
+        if (!(elevation >= MIN_ELEVATION && elevation <= MAX_ELEVATION)) {
+            throw new IllegalArgumentException("elevation " + elevation + " outside " + MIN_ELEVATION + ".." + MAX_ELEVATION);
+        }
+        if (roundness < 0 || roundness > MAX_ROUNDNESS) {
+            throw new IllegalArgumentException("roundness " + roundness + " outside 0.." + MAX_ROUNDNESS);
+        }
+        if (iterations < 0 || iterations > MAX_ITERATIONS) {
+            throw new IllegalArgumentException("iterations " + iterations + " outside 0.." + MAX_ITERATIONS);
+        }
+        if (elevationMode == null || smoothing == null) {
+            throw new IllegalArgumentException("elevation mode and smoothing must be given");
+        }
+    }
+
+    /** The thesis's defaults: elevation 1, its own elevation rule, round sleeves, B-spline smoothing. */
+    public static FigureParameters defaults() {
+        return new FigureParameters(1.0, ElevationMode.THESIS, 6, Smoothing.BSPLINE, 3, true);
+    }
+
+    public FigureParameters withElevation(double e) {
+        return new FigureParameters(e, elevationMode, roundness, smoothing, iterations, refinement);
+    }
+
+    public FigureParameters withElevationMode(ElevationMode m) {
+        return new FigureParameters(elevation, m, roundness, smoothing, iterations, refinement);
+    }
+
+    public FigureParameters withRoundness(int r) {
+        return new FigureParameters(elevation, elevationMode, r, smoothing, iterations, refinement);
+    }
+
+    public FigureParameters withSmoothing(Smoothing s) {
+        return new FigureParameters(elevation, elevationMode, roundness, s, iterations, refinement);
+    }
+
+    public FigureParameters withIterations(int i) {
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, i, refinement);
+    }
+
+    public FigureParameters withRefinement(boolean r) {
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, r);
+    }
+
+    /** The parameters as OBJ header lines record them, in a fixed order. */
+    public Map<String, String> asHeader() {
+        Map<String, String> m = new LinkedHashMap<>();
+        m.put("elevation", Double.toString(elevation));
+        m.put("elevation mode", elevationMode.word());
+        m.put("roundness", Integer.toString(roundness));
+        m.put("smoothing", smoothing.word());
+        m.put("iterations", Integer.toString(iterations));
+        m.put("refinement", refinement ? "on" : "off");
+        return m;
+    }
+}

@@ -1,0 +1,26 @@
+package org.teddyx.ui;
+
+/**
+ * Stroke in, figure out: the 2D pipeline (polygon, convex splits, constrained Delaunay
+ * triangulation, chordal axis, pruning; thesis Section III) followed by the inflation into a
+ * closed mesh. The window calls it on a worker thread, never on the Event Dispatch Thread, and
+ * calls it again whenever a parameter changes, so an implementation must be safe to call from
+ * any one thread at a time and must not touch Swing.
+ */
+public interface FigurePipeline {
+    /**
+     * Builds the overlays and the figure for {@code stroke}.
+     *
+     * @throws InvalidStrokeException the stroke cannot be a figure's outline; the message says why
+     * @throws PipelineUnavailableException this build cannot triangulate or inflate strokes
+     */
+    FigureResult build(SketchedStroke stroke, FigureParameters parameters)
+            throws InvalidStrokeException, PipelineUnavailableException;
+
+    /** The pipeline of a build whose geometry stages have not been wired in: it says so for every stroke. */
+    static FigurePipeline unavailable() {
+        return (stroke, parameters) -> {
+            throw new PipelineUnavailableException("the stroke-to-figure pipeline is not available yet in this build");
+        };
+    }
+}

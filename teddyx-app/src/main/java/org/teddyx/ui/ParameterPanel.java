@@ -1,0 +1,117 @@
+package org.teddyx.ui;
+
+import java.awt.FlowLayout;
+import javax.swing.BorderFactory;
+import javax.swing.JCheckBox;
+import javax.swing.JComboBox;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JSpinner;
+import javax.swing.SpinnerNumberModel;
+import org.teddyx.ui.FigureParameters.ElevationMode;
+import org.teddyx.ui.FigureParameters.Smoothing;
+
+/**
+ * The figure's parameters as controls: elevation, elevation mode, roundness, smoothing with its
+ * iterations, and refinement. Every change is reported at once; the window previews it.
+ */
+public final class ParameterPanel extends JPanel {
+    private static final long serialVersionUID = 1L;
+
+    private final JSpinner elevation;
+    private final JComboBox<ElevationMode> mode = new JComboBox<>(ElevationMode.values());
+    private final JSpinner roundness;
+    private final JComboBox<Smoothing> smoothing = new JComboBox<>(Smoothing.values());
+    private final JSpinner iterations;
+    private final JCheckBox refinement = new JCheckBox("Refinement");
+    private transient Runnable onChange = () -> { };
+    private boolean updating;
+
+    public ParameterPanel(FigureParameters initial) {
+        super(new FlowLayout(FlowLayout.LEFT, 8, 2));
+        setBorder(BorderFactory.createTitledBorder("Figure parameters"));
+        elevation = new JSpinner(new SpinnerNumberModel(initial.elevation(), FigureParameters.MIN_ELEVATION,
+                FigureParameters.MAX_ELEVATION, 0.1));
+        elevation.setEditor(new JSpinner.NumberEditor(elevation, "0.0#"));
+        roundness = new JSpinner(new SpinnerNumberModel(initial.roundness(), 0, FigureParameters.MAX_ROUNDNESS, 1));
+        iterations = new JSpinner(new SpinnerNumberModel(initial.iterations(), 0, FigureParameters.MAX_ITERATIONS, 1));
+        elevation.setName("elevation");
+        mode.setName("elevationMode");
+        roundness.setName("roundness");
+        smoothing.setName("smoothing");
+        iterations.setName("iterations");
+        refinement.setName("refinement");
+        elevation.setToolTipText("How far chordal points rise from the drawing plane, in mean edge lengths (thesis: 1)");
+        mode.setToolTipText("thesis: mean length of the edges at a chordal point; teddy: Igarashi's mean distance to the boundary");
+        roundness.setToolTipText("Subdivisions of each sleeve arc: 0 is crystalline, more is plush");
+        smoothing.setToolTipText("B-spline fitting of the chordal axis between junctions (thesis Section III)");
+        iterations.setToolTipText("How many times the B-spline fitting is repeated");
+        refinement.setToolTipText("Refine the pruned triangulation before inflating");
+
+        add(label("Elevation", elevation));
+        add(elevation);
+        add(label("Mode", mode));
+        add(mode);
+        add(label("Roundness", roundness));
+        add(roundness);
+        add(label("Smoothing", smoothing));
+        add(smoothing);
+        add(label("Iterations", iterations));
+        add(iterations);
+        add(refinement);
+        setParameters(initial);
+
+        elevation.addChangeListener(e -> changed());
+        roundness.addChangeListener(e -> changed());
+        iterations.addChangeListener(e -> changed());
+        mode.addActionListener(e -> changed());
+        smoothing.addActionListener(e -> changed());
+        refinement.addActionListener(e -> changed());
+    }
+
+    private static JLabel label(String text, java.awt.Component target) {
+        JLabel l = new JLabel(text);
+        l.setLabelFor(target);
+        return l;
+    }
+
+    /** Called on every change of a control (not on {@link #setParameters}). */
+    public void setOnChange(Runnable r) {
+        this.onChange = r;
+    }
+
+    /** The parameters the controls show. */
+    public FigureParameters parameters() {
+        return new FigureParameters(((Number) elevation.getValue()).doubleValue(), (ElevationMode) mode.getSelectedItem(),
+                ((Number) roundness.getValue()).intValue(), (Smoothing) smoothing.getSelectedItem(),
+                ((Number) iterations.getValue()).intValue(), refinement.isSelected());
+    }
+
+    /** Shows {@code p} in the controls without reporting a change. */
+    public void setParameters(FigureParameters p) {
+        updating = true;
+        try {
+            elevation.setValue(p.elevation());
+            mode.setSelectedItem(p.elevationMode());
+            roundness.setValue(p.roundness());
+            smoothing.setSelectedItem(p.smoothing());
+            iterations.setValue(p.iterations());
+            refinement.setSelected(p.refinement());
+            iterations.setEnabled(p.smoothing() != Smoothing.NONE);
+        } finally {
+            updating = false;
+        }
+    }
+
+    private void changed() {
+        iterations.setEnabled(smoothing.getSelectedItem() != Smoothing.NONE);
+        if (!updating) {
+            onChange.run();
+        }
+    }
+
+    /** The elevation spinner, for keyboard focus and tests. */
+    JSpinner elevationSpinner() {
+        return elevation;
+    }
+}
