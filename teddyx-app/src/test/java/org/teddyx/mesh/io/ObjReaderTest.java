@@ -102,6 +102,26 @@ class ObjReaderTest {
     }
 
     @Test
+    void aFilesOwnNormalsSurviveSaveAndReopenExactlyAndAreWrittenOnceEach(@TempDir Path dir) throws IOException {
+        // A cube with one normal per face: the look a computed vertex normal cannot give.
+        StringBuilder cube = new StringBuilder();
+        for (int i = 0; i < 8; i++) {
+            cube.append("v ").append(i & 1).append(' ').append(i >> 1 & 1).append(' ').append(i >> 2 & 1).append('\n');
+        }
+        cube.append("vn -1 0 0\nvn 1 0 0\nvn 0 -1 0\nvn 0 1 0\nvn 0 0 -1\nvn 0 0 1\n");
+        cube.append("f 1//1 5//1 7//1 3//1\nf 2//2 4//2 8//2 6//2\nf 1//3 2//3 6//3 5//3\n");
+        cube.append("f 3//4 7//4 8//4 4//4\nf 1//5 3//5 4//5 2//5\nf 5//6 6//6 8//6 7//6\n");
+        ObjModel original = parse(cube.toString());
+        assertEquals(12, original.mesh().triangleCount());
+        Path f = dir.resolve("cube.obj");
+        ObjWriter.write(original.mesh(), original.cornerNormals(), Map.of("source", "cube"), f);
+        ObjModel back = ObjReader.read(f);
+        assertEquals(original.mesh(), back.mesh());
+        assertArrayEquals(original.cornerNormals(), back.cornerNormals());
+        assertEquals(6, Files.readAllLines(f).stream().filter(l -> l.startsWith("vn ")).count(), "one vn per distinct normal");
+    }
+
+    @Test
     void aFailedWriteLeavesTheOldFileIntact(@TempDir Path dir) throws IOException {
         Path f = dir.resolve("figure.obj");
         ObjWriter.write(Icosphere.create(0, 1), Map.of(), f);

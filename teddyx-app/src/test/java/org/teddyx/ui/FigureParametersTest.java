@@ -1,0 +1,38 @@
+package org.teddyx.ui;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.teddyx.ui.FigureParameters.ElevationMode;
+import org.teddyx.ui.FigureParameters.Smoothing;
+
+class FigureParametersTest {
+    @Test
+    void theThesisDefaultsAreElevationOneWithItsOwnRuleAndBSplines() {
+        FigureParameters d = FigureParameters.defaults();
+        assertEquals(1.0, d.elevation());
+        assertEquals(ElevationMode.THESIS, d.elevationMode());
+        assertEquals(Smoothing.BSPLINE, d.smoothing());
+    }
+
+    @Test
+    void valuesOutsideTheirRangeAreRefusedNamingTheParameter() {
+        FigureParameters d = FigureParameters.defaults();
+        for (Runnable bad : List.<Runnable>of(() -> d.withElevation(0), () -> d.withElevation(Double.NaN),
+                () -> d.withElevation(99), () -> d.withRoundness(-1), () -> d.withIterations(FigureParameters.MAX_ITERATIONS + 1))) {
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class, bad::run);
+            assertTrue(e.getMessage().matches("(elevation|roundness|iterations) .*"), e.getMessage());
+        }
+    }
+
+    @Test
+    void theObjHeaderRecordsEveryParameterInAFixedOrder() {
+        FigureParameters p = new FigureParameters(1.5, ElevationMode.TEDDY, 3, Smoothing.NONE, 0, false);
+        assertEquals(List.of("elevation", "elevation mode", "roundness", "smoothing", "iterations", "refinement"),
+                List.copyOf(p.asHeader().keySet()));
+        assertEquals(List.of("1.5", "teddy", "3", "none", "0", "off"), List.copyOf(p.asHeader().values()));
+    }
+}
