@@ -1,0 +1,216 @@
+package org.teddyx.ui;
+
+import java.awt.Component;
+import java.awt.Container;
+import java.awt.Dialog;
+import java.awt.Point;
+import java.awt.Rectangle;
+import java.awt.Robot;
+import java.awt.Window;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.awt.image.BufferedImage;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.Callable;
+import java.util.function.BooleanSupplier;
+import javax.swing.JFileChooser;
+import javax.swing.JOptionPane;
+import javax.swing.JTextField;
+import javax.swing.SwingUtilities;
+
+/** Drives the real window as a person would: the mouse and the keyboard through java.awt.Robot. */
+final class WindowDriver {
+    private static final long TIMEOUT_MS = 20_000;
+
+    final Robot robot;
+
+    WindowDriver() throws Exception {
+        robot = new Robot();
+        robot.setAutoDelay(4);
+        robot.setAutoWaitForIdle(false);
+    }
+
+    /** Evaluates {@code c} on the Event Dispatch Thread. */
+    static <T> T onEdt(Callable<T> c) throws Exception {
+        Object[] out = new Object[1];
+        Exception[] err = new Exception[1];
+        SwingUtilities.invokeAndWait(() -> {
+            try {
+                out[0] = c.call();
+            } catch (Exception e) {
+                err[0] = e;
+            }
+        });
+        if (err[0] != null) {
+            throw err[0];
+        }
+        @SuppressWarnings("unchecked")
+        T t = (T) out[0];
+        return t;
+    }
+
+    /** Waits until {@code condition}, evaluated on the Event Dispatch Thread, holds. */
+    static void await(String what, BooleanSupplier condition) throws Exception {
+        long end = System.currentTimeMillis() + TIMEOUT_MS;
+        while (!WindowDriver.<Boolean>onEdt(condition::getAsBoolean)) {
+            if (System.currentTimeMillis() > end) {
+                throw new AssertionError("timed out waiting for " + what);
+            }
+            Thread.sleep(25);
+        }
+    }
+
+    static Point onScreen(Component c, double x, double y) throws Exception {
+        Point p = onEdt(c::getLocationOnScreen);
+        return new Point((int) Math.round(p.x + x), (int) Math.round(p.y + y));
+    }
+
+    /** Presses at the first pad point, drags through the others and releases; points in the component's pixels. */
+    void drag(Component c, double[] xy) throws Exception {
+        Point p = onScreen(c, xy[0], xy[1]);
+        robot.mouseMove(p.x, p.y);
+        robot.waitForIdle();
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        for (int i = 2; i < xy.length; i += 2) {
+            p = onScreen(c, xy[i], xy[i + 1]);
+            robot.mouseMove(p.x, p.y);
+            robot.delay(6);
+        }
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+    }
+
+    void click(Component c) throws Exception {
+        Rectangle r = onEdt(() -> new Rectangle(c.getLocationOnScreen(), c.getSize()));
+        robot.mouseMove(r.x + r.width / 2, r.y + r.height / 2);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+    }
+
+    /** Ctrl plus {@code key} (and Shift when asked): the window's accelerators. */
+    void ctrl(int key, boolean shift) {
+        robot.keyPress(KeyEvent.VK_CONTROL);
+        if (shift) {
+            robot.keyPress(KeyEvent.VK_SHIFT);
+        }
+        robot.keyPress(key);
+        robot.keyRelease(key);
+        if (shift) {
+            robot.keyRelease(KeyEvent.VK_SHIFT);
+        }
+        robot.keyRelease(KeyEvent.VK_CONTROL);
+        robot.waitForIdle();
+    }
+
+    void key(int key) {
+        robot.keyPress(key);
+        robot.keyRelease(key);
+        robot.waitForIdle();
+    }
+
+    /** Types {@code text} on a US keyboard layout, as Xvfb has. */
+    void type(String text) {
+        for (char ch : text.toCharArray()) {
+            int code;
+            boolean shift = false;
+            if (ch >= 'a' && ch <= 'z') {
+                code = KeyEvent.VK_A + (ch - 'a');
+            } else if (ch >= 'A' && ch <= 'Z') {
+                code = KeyEvent.VK_A + (ch - 'A');
+                shift = true;
+            } else if (ch >= '0' && ch <= '9') {
+                code = KeyEvent.VK_0 + (ch - '0');
+            } else {
+                switch (ch) {
+                    case '/' -> code = KeyEvent.VK_SLASH;
+                    case '.' -> code = KeyEvent.VK_PERIOD;
+                    case '-' -> code = KeyEvent.VK_MINUS;
+                    case '_' -> {
+                        code = KeyEvent.VK_MINUS;
+                        shift = true;
+                    }
+                    case ' ' -> code = KeyEvent.VK_SPACE;
+                    case ':' -> {
+                        code = KeyEvent.VK_SEMICOLON;
+                        shift = true;
+                    }
+                    case '+' -> {
+                        code = KeyEvent.VK_EQUALS;
+                        shift = true;
+                    }
+                    case '=' -> code = KeyEvent.VK_EQUALS;
+                    case ',' -> code = KeyEvent.VK_COMMA;
+                    default -> throw new IllegalArgumentException("cannot type '" + ch + "' in " + text);
+                }
+            }
+            if (shift) {
+                robot.keyPress(KeyEvent.VK_SHIFT);
+            }
+            robot.keyPress(code);
+            robot.keyRelease(code);
+            if (shift) {
+                robot.keyRelease(KeyEvent.VK_SHIFT);
+            }
+        }
+        robot.waitForIdle();
+    }
+
+    /** The showing modal dialog holding a component of {@code type}, once one appears. */
+    static Dialog awaitDialogWith(Class<? extends Component> type) throws Exception {
+        Dialog[] found = new Dialog[1];
+        await("a dialog with a " + type.getSimpleName(), () -> {
+            for (Window w : Window.getWindows()) {
+                if (w instanceof Dialog d && d.isShowing() && !find(d, type).isEmpty()) {
+                    found[0] = d;
+                    return true;
+                }
+            }
+            return false;
+        });
+        return found[0];
+    }
+
+    /** In the open file dialog, types {@code path} into the file name field like a person and presses Enter. */
+    void chooseFile(java.nio.file.Path path) throws Exception {
+        Dialog d = awaitDialogWith(JFileChooser.class);
+        JTextField name = onEdt(() -> find(d, JTextField.class).get(0));
+        click(name);
+        await("the file name field to have the keyboard focus", name::isFocusOwner);
+        ctrl(KeyEvent.VK_A, false);
+        type(path.toAbsolutePath().toString());
+        key(KeyEvent.VK_ENTER);
+        await("the file dialog to close", () -> !d.isShowing());
+    }
+
+    /** The message of the showing option pane (an error dialog), after which Enter closes it. */
+    String dismissMessage() throws Exception {
+        Dialog d = awaitDialogWith(JOptionPane.class);
+        String text = onEdt(() -> String.valueOf(find(d, JOptionPane.class).get(0).getMessage()));
+        await("the dialog to take the keyboard focus", d::isFocused);
+        key(KeyEvent.VK_ENTER);
+        await("the message dialog to close", () -> !d.isShowing());
+        return text;
+    }
+
+    static <T extends Component> List<T> find(Container root, Class<T> type) {
+        List<T> out = new ArrayList<>();
+        for (Component c : root.getComponents()) {
+            if (type.isInstance(c)) {
+                out.add(type.cast(c));
+            }
+            if (c instanceof Container k) {
+                out.addAll(find(k, type));
+            }
+        }
+        return out;
+    }
+
+    /** What is on screen over {@code c}, as a person sees it. */
+    BufferedImage capture(Component c) throws Exception {
+        robot.waitForIdle();
+        Rectangle r = onEdt(() -> new Rectangle(c.getLocationOnScreen(), c.getSize()));
+        return robot.createScreenCapture(r);
+    }
+}
