@@ -125,6 +125,14 @@ public final class OffscreenRenderer {
             return drawable.getGL().getGL2();
         }
 
+        public int width() {
+            return width;
+        }
+
+        public int height() {
+            return height;
+        }
+
         /** Waits for drawing to finish and reads the frame back. */
         public Frame read(CameraMatrices camera) {
             GL2 gl = gl();
