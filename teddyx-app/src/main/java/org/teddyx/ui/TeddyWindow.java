@@ -98,6 +98,8 @@ public final class TeddyWindow extends JFrame {
         split.setContinuousLayout(true);
 
         status.setBorder(BorderFactory.createEmptyBorder(3, 8, 3, 8));
+        // A long message is cut short with an ellipsis rather than widening the window.
+        status.setPreferredSize(new java.awt.Dimension(320, status.getPreferredSize().height));
         figureInfo.setBorder(BorderFactory.createEmptyBorder(3, 8, 3, 8));
         JPanel statusBar = new JPanel(new BorderLayout());
         statusBar.setBorder(BorderFactory.createMatteBorder(1, 0, 0, 0, new Color(190, 190, 200)));
@@ -268,7 +270,7 @@ public final class TeddyWindow extends JFrame {
     private void exportToObj() {
         SketchedStroke s = acceptedStroke();
         if (s == null) {
-            setError("Nothing to export: draw a stroke in the sketchpad first (File > Save Mesh saves the figure on screen).");
+            setError("Nothing to export: draw a stroke first (File > Save Mesh saves the figure on screen).");
             return;
         }
         Path target = choose("Export to OBJ", "obj", "Wavefront OBJ meshes", true);
@@ -495,11 +497,13 @@ public final class TeddyWindow extends JFrame {
     public void setStatus(String text) {
         status.setForeground(null);
         status.setText(text);
+        status.setToolTipText(text);
     }
 
     private void setError(String text) {
         status.setForeground(ERROR_COLOUR);
         status.setText(text);
+        status.setToolTipText(text);
     }
 
     /** The status bar's message. */
