@@ -30,6 +30,11 @@
       <groupId>org.ode4j</groupId>
       <artifactId>core</artifactId>
     </dependency>
+    <dependency>
+      <!-- Least-squares solves of the per-vertex quadric fits (QR, not the normal equations). -->
+      <groupId>org.ejml</groupId>
+      <artifactId>ejml-ddense</artifactId>
+    </dependency>
 
     <dependency>
       <groupId>org.junit.jupiter</groupId>

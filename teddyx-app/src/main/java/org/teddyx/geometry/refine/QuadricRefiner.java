@@ -1,0 +1,106 @@
+package org.teddyx.geometry.refine;
+
+import java.util.stream.IntStream;
+import org.teddyx.geometry.halfedge.HalfEdgeMesh;
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * Refines a mesh on local quadric surfaces (thesis Section III, the Skin idea of Teddy): every
+ * pass fits a quadric around each vertex to its gathered neighbours, relaxes the vertex towards
+ * evenly spaced neighbours and projects it back onto its quadric (see {@code VertexUpdate}), so
+ * the triangles become more nearly equilateral while the surface, its volume and its sharp
+ * edges stay. The connectivity never changes: a closed manifold stays one.
+ *
+ * <p>A pass reads the positions as they were at its start and writes all new ones at its end
+ * (Jacobi order), so the result does not depend on the order of the vertices or on how many
+ * threads a global pass runs on. The sharp edges are found once, before the first pass.
+ *
+ * <p>Use the static {@link #refine(TriangleMesh, RefineOptions)} for a whole figure; keep an
+ * instance to refine small vertex sets again and again (what one sculpting step touches), so its
+ * workspace is reused.
+ */
+public final class QuadricRefiner {
+    private final RefineOptions options;
+    private final VertexUpdate update;
+    private double[] buffer = new double[3 * 256];
+
+    public QuadricRefiner(RefineOptions options) {
+        this.options = options;
+        this.update = new VertexUpdate(options);
+    }
+
+    /** Refines a closed manifold figure: {@code options.iterations()} passes over all its vertices. */
+    public static TriangleMesh refine(TriangleMesh mesh, RefineOptions options) {
+        HalfEdgeMesh m = HalfEdgeMesh.of(mesh);
+        refine(m, options);
+        return m.toTriangleMesh();
+    }
+
+    /**
+     * Refines {@code mesh} in place: finds its sharp edges, then runs the passes.
+     *
+     * @return the sharp edges it kept
+     */
+    public static SharpEdges refine(HalfEdgeMesh mesh, RefineOptions options) {
+        SharpEdges sharp = SharpEdges.detect(mesh, options.sharpAngle());
+        for (int k = 0; k < options.iterations(); k++) {
+            pass(mesh, sharp, options);
+        }
+        return sharp;
+    }
+
+    /** One pass over every live vertex of {@code mesh}, on all cores. */
+    public static void pass(HalfEdgeMesh mesh, SharpEdges sharp, RefineOptions options) {
+        double[] xyz = mesh.copyPositions();
+        double[] faceNormals = unitFaceNormals(mesh, xyz);
+        double[] out = xyz.clone();
+        ThreadLocal<VertexUpdate> workspace = ThreadLocal.withInitial(() -> new VertexUpdate(options));
+        IntStream.range(0, mesh.vertexSlots()).parallel().forEach(v -> {
+            if (!mesh.isVertexDeleted(v)) {
+                workspace.get().update(mesh, xyz, faceNormals, sharp, v, out, v);
+            }
+        });
+        mesh.setPositions(out);
+    }
+
+    /**
+     * Refines only {@code vertices} of {@code mesh}, in place, by {@code iterations()} passes
+     * over them; the rest of the mesh holds still and serves as their neighbourhood.
+     *
+     * @param sharp the mesh's sharp edges, e.g. from {@link SharpEdges#detect}, kept up to date by the caller
+     */
+    public void refineLocal(HalfEdgeMesh mesh, int[] vertices, SharpEdges sharp) {
+        if (buffer.length < 3 * vertices.length) {
+            buffer = new double[3 * vertices.length];
+        }
+        for (int k = 0; k < options.iterations(); k++) {
+            double[] xyz = mesh.positionArray();
+            for (int i = 0; i < vertices.length; i++) {
+                int v = vertices[i];
+                System.arraycopy(xyz, 3 * v, buffer, 3 * i, 3);
+                update.update(mesh, xyz, null, sharp, v, buffer, i);
+            }
+            for (int i = 0; i < vertices.length; i++) {
+                mesh.setPosition(vertices[i], buffer[3 * i], buffer[3 * i + 1], buffer[3 * i + 2]);
+            }
+        }
+    }
+
+    private static double[] unitFaceNormals(HalfEdgeMesh mesh, double[] xyz) {
+        double[] normals = new double[3 * mesh.faceSlots()];
+        IntStream.range(0, mesh.faceSlots()).parallel().forEach(f -> {
+            if (mesh.isFaceDeleted(f)) {
+                return;
+            }
+            double[] c = new double[3];
+            mesh.faceCross(f, xyz, c);
+            double len = Math.sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+            if (len > 0) {
+                normals[3 * f] = c[0] / len;
+                normals[3 * f + 1] = c[1] / len;
+                normals[3 * f + 2] = c[2] / len;
+            }
+        });
+        return normals;
+    }
+}

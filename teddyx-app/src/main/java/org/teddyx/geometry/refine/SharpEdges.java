@@ -1,0 +1,122 @@
+package org.teddyx.geometry.refine;
+
+import java.util.Arrays;
+import org.teddyx.geometry.halfedge.HalfEdgeMesh;
+
+/**
+ * The sharp edges of a mesh (thesis Section III): edges where the surface folds so much that
+ * one quadric cannot describe both sides, such as the rim left by cutting a figure with a plane.
+ *
+ * <p>The thesis sets the limit at the angle between two faces of a regular tetrahedron,
+ * arctan(2 sqrt 2) = 70.5288 degrees, so that the sharpest point a closed mesh can need (a
+ * slender horn whose tip is a tetrahedron) is the bound. We measure the angle as the turn
+ * between the two faces, the angle between their normals (0 on a flat sheet), and call an edge
+ * sharp when it turns by more than the limit, i.e. when the solid angle inside it is less than
+ * 180 - 70.5288 = 109.47 degrees. Read as the inside angle itself, the rule would leave a box's
+ * 90-degree edges and the roughly 90-degree rim of a plane cut (the very case the thesis wants
+ * kept crisp) unmarked, and repeated refinement would round them off.
+ *
+ * <p>A mark set per edge; {@link #redetectAround} refreshes it after an edit.
+ */
+public final class SharpEdges {
+    /** arctan(2 sqrt 2), in radians: the dihedral angle of a regular tetrahedron. */
+    public static final double THESIS_ANGLE = Math.atan(2 * Math.sqrt(2));
+
+    private final double angle;
+    private boolean[] sharp;
+    private int count;
+
+    private SharpEdges(double angle, int edgeSlots) {
+        this.angle = angle;
+        this.sharp = new boolean[edgeSlots];
+    }
+
+    /** Marks every edge whose faces' normals differ by more than {@code angle} radians. */
+    public static SharpEdges detect(HalfEdgeMesh mesh, double angle) {
+        SharpEdges s = new SharpEdges(angle, mesh.halfEdgeSlots() / 2);
+        for (int h = 0; h < mesh.halfEdgeSlots(); h += 2) {
+            if (!mesh.isHalfEdgeDeleted(h)) {
+                s.set(h, turn(mesh, h) > angle);
+            }
+        }
+        return s;
+    }
+
+    /** No sharp edges at all: refinement then treats the whole surface as smooth. */
+    public static SharpEdges none(HalfEdgeMesh mesh) {
+        return new SharpEdges(Math.PI, mesh.halfEdgeSlots() / 2);
+    }
+
+    /** Re-examines the edges at the given vertices, e.g. after they moved, or after new edges appeared. */
+    public void redetectAround(HalfEdgeMesh mesh, int[] vertices) {
+        if (sharp.length < mesh.halfEdgeSlots() / 2) {
+            sharp = Arrays.copyOf(sharp, mesh.halfEdgeSlots() / 2);
+        }
+        for (int v : vertices) {
+            if (mesh.isVertexDeleted(v)) {
+                continue;
+            }
+            int h0 = mesh.halfEdge(v), h = h0;
+            do {
+                set(h, turn(mesh, h) > angle);
+                h = mesh.rotate(h);
+            } while (h != h0);
+        }
+    }
+
+    /** Whether the edge of half-edge {@code h} is sharp. */
+    public boolean isSharp(int h) {
+        int e = h >> 1;
+        return e < sharp.length && sharp[e];
+    }
+
+    /** How many edges are sharp. */
+    public int count() {
+        return count;
+    }
+
+    /** How many sharp edges meet at vertex {@code v}. */
+    public int countAt(HalfEdgeMesh mesh, int v) {
+        int h0 = mesh.halfEdge(v), h = h0, n = 0;
+        do {
+            if (isSharp(h)) {
+                n++;
+            }
+            h = mesh.rotate(h);
+        } while (h != h0);
+        return n;
+    }
+
+    /** The limit in radians. */
+    public double angle() {
+        return angle;
+    }
+
+    /**
+     * The angle in radians between the normals of the two triangles on the edge of {@code h}:
+     * 0 where the surface is flat, pi where it folds back onto itself; 0 when either triangle has
+     * no area (it has no normal to compare).
+     */
+    public static double turn(HalfEdgeMesh mesh, int h) {
+        double[] n0 = new double[3], n1 = new double[3];
+        mesh.faceCross(mesh.face(h), n0);
+        mesh.faceCross(mesh.face(h ^ 1), n1);
+        double l0 = Math.sqrt(n0[0] * n0[0] + n0[1] * n0[1] + n0[2] * n0[2]);
+        double l1 = Math.sqrt(n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]);
+        if (l0 == 0 || l1 == 0) {
+            return 0;
+        }
+        // atan2 of |cross| and dot keeps its precision near 0 and pi, where acos loses it.
+        double cx = n0[1] * n1[2] - n0[2] * n1[1], cy = n0[2] * n1[0] - n0[0] * n1[2], cz = n0[0] * n1[1] - n0[1] * n1[0];
+        double dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
+        return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), dot);
+    }
+
+    private void set(int h, boolean value) {
+        int e = h >> 1;
+        if (sharp[e] != value) {
+            sharp[e] = value;
+            count += value ? 1 : -1;
+        }
+    }
+}

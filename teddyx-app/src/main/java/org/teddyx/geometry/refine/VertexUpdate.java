@@ -1,0 +1,221 @@
+package org.teddyx.geometry.refine;
+
+import org.teddyx.geometry.halfedge.HalfEdgeMesh;
+
+/**
+ * One vertex's refinement step (thesis Section III, after the Skin algorithm): move the vertex
+ * part of the way towards the centre of its neighbours, so that its triangles tend to be
+ * equilateral, keeping to the surface's tangent plane; then project it back onto the quadric
+ * fitted around it.
+ *
+ * <p>A vertex on exactly two sharp edges lies on a crease: it gets one quadric per side (each
+ * fitted to the points of its side, the crease vertices belonging to both), slides along the
+ * crease towards the middle of its two crease neighbours, and is projected onto the
+ * intersection of the two quadrics, so the crease stays where it is and as sharp as it was. A
+ * vertex on one sharp edge (where a crease fades out) or on three or more (a corner) stays put.
+ * Any step that would fold one of the vertex's triangles over, or that finds no surface near
+ * the vertex, leaves the vertex where it is.
+ *
+ * <p>One instance is a reusable workspace for one thread.
+ */
+final class VertexUpdate {
+    /** A quadric needs this many points besides its vertex before we trust it. */
+    private static final int FEWEST_POINTS = 5;
+    /** Newton steps onto the intersection of two quadrics; it converges quadratically from nearby. */
+    private static final int CREASE_STEPS = 6;
+    /** How far projection may move a vertex, as a fraction of its mean edge length. */
+    private static final double MAX_PROJECTION = 0.5;
+
+    private final double relaxation;
+    private final NeighbourGathering gathering;
+    private final QuadricFit fit;
+    private double[] points = new double[3 * 32];
+    private double[] normals = new double[3 * 32];
+    private final double[] n = new double[3];
+    private final double[] side = new double[6];
+    private final double[] g1 = new double[3];
+    private final double[] g2 = new double[3];
+    private final double[] cross = new double[3];
+    private final int[] sharpOut = new int[3];
+
+    VertexUpdate(RefineOptions options) {
+        this.relaxation = options.relaxation();
+        this.gathering = new NeighbourGathering(options.minimumNeighbours());
+        this.fit = new QuadricFit(options.offset(), options.offsetWeight());
+    }
+
+    /**
+     * Computes the new position of {@code v} from positions {@code xyz} and writes it to
+     * {@code dst} at {@code 3 * at}.
+     *
+     * @param faceNormals unit normals per triangle slot, or null to compute them on the way
+     * @return whether the vertex moves (when not, {@code dst} is left alone)
+     */
+    boolean update(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, double[] dst,
+            int at) {
+        int sharpCount = 0;
+        int h0 = mesh.halfEdge(v), h = h0;
+        do {
+            if (sharp.isSharp(h)) {
+                if (sharpCount < 3) {
+                    sharpOut[sharpCount] = h;
+                }
+                sharpCount++;
+            }
+            h = mesh.rotate(h);
+        } while (h != h0);
+        return switch (sharpCount) {
+            case 0 -> smooth(mesh, xyz, faceNormals, sharp, v, dst, at);
+            case 2 -> crease(mesh, xyz, faceNormals, sharp, v, sharpOut[0], sharpOut[1], dst, at);
+            default -> false;
+        };
+    }
+
+    private boolean smooth(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v,
+            double[] dst, int at) {
+        int h0 = mesh.halfEdge(v);
+        gathering.gather(mesh, xyz, faceNormals, sharp, v, h0, h0);
+        gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(h0), n, 0);
+        Quadric q = fitGathered(xyz, v, n, 0);
+        if (q == null) {
+            return false;
+        }
+        double px = xyz[3 * v], py = xyz[3 * v + 1], pz = xyz[3 * v + 2];
+        // The uniform centroid of the one-ring: where the vertex would be were its edges even.
+        double cx = 0, cy = 0, cz = 0, length = 0;
+        int valence = 0;
+        int h = h0;
+        do {
+            int w = 3 * mesh.target(h);
+            cx += xyz[w];
+            cy += xyz[w + 1];
+            cz += xyz[w + 2];
+            length += Math.sqrt(sq(xyz[w] - px) + sq(xyz[w + 1] - py) + sq(xyz[w + 2] - pz));
+            valence++;
+            h = mesh.rotate(h);
+        } while (h != h0);
+        cx = cx / valence - px;
+        cy = cy / valence - py;
+        cz = cz / valence - pz;
+        length /= valence;
+        // Relax in the tangent plane only: the normal part is the quadric's job.
+        double along = cx * n[0] + cy * n[1] + cz * n[2];
+        double rx = px + relaxation * (cx - along * n[0]);
+        double ry = py + relaxation * (cy - along * n[1]);
+        double rz = pz + relaxation * (cz - along * n[2]);
+        double t = q.intersectLine(rx, ry, rz, n[0], n[1], n[2], MAX_PROJECTION * length);
+        if (Double.isNaN(t)) {
+            return false;
+        }
+        return accept(mesh, xyz, faceNormals, v, rx + t * n[0], ry + t * n[1], rz + t * n[2], dst, at);
+    }
+
+    private boolean crease(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, int s1,
+            int s2, double[] dst, int at) {
+        // The two sides of the crease, each a sector of v's fan from one sharp edge to the other.
+        gathering.gather(mesh, xyz, faceNormals, sharp, v, s1, s2);
+        gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(s1), side, 0);
+        Quadric qa = fitGathered(xyz, v, side, 0);
+        gathering.gather(mesh, xyz, faceNormals, sharp, v, s2, s1);
+        gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(s2), side, 3);
+        Quadric qb = fitGathered(xyz, v, side, 3);
+        if (qa == null || qb == null) {
+            return false;
+        }
+        double px = xyz[3 * v], py = xyz[3 * v + 1], pz = xyz[3 * v + 2];
+        int a = 3 * mesh.target(s1), b = 3 * mesh.target(s2);
+        double tx = xyz[b] - xyz[a], ty = xyz[b + 1] - xyz[a + 1], tz = xyz[b + 2] - xyz[a + 2];
+        double span = Math.sqrt(tx * tx + ty * ty + tz * tz);
+        if (span == 0) {
+            return false;
+        }
+        tx /= span;
+        ty /= span;
+        tz /= span;
+        double mx = 0.5 * (xyz[a] + xyz[b]) - px, my = 0.5 * (xyz[a + 1] + xyz[b + 1]) - py, mz = 0.5 * (xyz[a + 2] + xyz[b + 2]) - pz;
+        double slide = relaxation * (mx * tx + my * ty + mz * tz);
+        double rx = px + slide * tx, ry = py + slide * ty, rz = pz + slide * tz;
+        double limit = MAX_PROJECTION * 0.5 * span;
+        // Gauss-Newton onto {qa = 0} and {qb = 0}: the least-norm step that zeroes both
+        // linearisations, i.e. a move across the crease line, never along it.
+        double x = rx, y = ry, z = rz;
+        for (int k = 0; k < CREASE_STEPS; k++) {
+            double f1 = qa.value(x, y, z), f2 = qb.value(x, y, z);
+            qa.gradient(x, y, z, g1);
+            qb.gradient(x, y, z, g2);
+            double a11 = dot(g1, g1), a12 = dot(g1, g2), a22 = dot(g2, g2);
+            double det = a11 * a22 - a12 * a12;
+            if (!(det > 1e-6 * a11 * a22)) {
+                return false;
+            }
+            double l1 = (a22 * f1 - a12 * f2) / det, l2 = (a11 * f2 - a12 * f1) / det;
+            x -= l1 * g1[0] + l2 * g2[0];
+            y -= l1 * g1[1] + l2 * g2[1];
+            z -= l1 * g1[2] + l2 * g2[2];
+        }
+        if (!(qa.distance(x, y, z) < 1e-6 * span && qb.distance(x, y, z) < 1e-6 * span)
+                || sq(x - rx) + sq(y - ry) + sq(z - rz) > limit * limit) {
+            return false;
+        }
+        return accept(mesh, xyz, faceNormals, v, x, y, z, dst, at);
+    }
+
+    /** Fits the quadric to v (with normal {@code vn} at {@code k}) and the points just gathered. */
+    private Quadric fitGathered(double[] xyz, int v, double[] vn, int k) {
+        int count = gathering.count();
+        if (count < FEWEST_POINTS) {
+            return null;
+        }
+        if (points.length < 3 * (count + 1)) {
+            points = new double[6 * (count + 1)];
+            normals = new double[6 * (count + 1)];
+        }
+        System.arraycopy(xyz, 3 * v, points, 0, 3);
+        System.arraycopy(vn, k, normals, 0, 3);
+        double[] gathered = gathering.normals();
+        for (int i = 0; i < count; i++) {
+            System.arraycopy(xyz, 3 * gathering.point(i), points, 3 * (i + 1), 3);
+            System.arraycopy(gathered, 3 * i, normals, 3 * (i + 1), 3);
+        }
+        return fit.fit(points, normals, count + 1);
+    }
+
+    /** Takes the new position unless it folds one of v's triangles over. */
+    private boolean accept(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, int v, double x, double y, double z,
+            double[] dst, int at) {
+        if (!Double.isFinite(x) || !Double.isFinite(y) || !Double.isFinite(z)) {
+            return false;
+        }
+        int h0 = mesh.halfEdge(v), h = h0;
+        do {
+            int b = 3 * mesh.target(h), c = 3 * mesh.target(mesh.next(h));
+            double ux = xyz[b] - x, uy = xyz[b + 1] - y, uz = xyz[b + 2] - z;
+            double wx = xyz[c] - x, wy = xyz[c + 1] - y, wz = xyz[c + 2] - z;
+            double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+            int f = mesh.face(h);
+            if (faceNormals != null) {
+                cross[0] = faceNormals[3 * f];
+                cross[1] = faceNormals[3 * f + 1];
+                cross[2] = faceNormals[3 * f + 2];
+            } else {
+                mesh.faceCross(f, xyz, cross);
+            }
+            if (nx * cross[0] + ny * cross[1] + nz * cross[2] <= 0) {
+                return false;
+            }
+            h = mesh.rotate(h);
+        } while (h != h0);
+        dst[3 * at] = x;
+        dst[3 * at + 1] = y;
+        dst[3 * at + 2] = z;
+        return true;
+    }
+
+    private static double dot(double[] a, double[] b) {
+        return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    }
+
+    private static double sq(double x) {
+        return x * x;
+    }
+}
