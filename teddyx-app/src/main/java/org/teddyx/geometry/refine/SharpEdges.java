@@ -16,7 +16,9 @@ import org.teddyx.geometry.halfedge.HalfEdgeMesh;
  * 90-degree edges and the roughly 90-degree rim of a plane cut (the very case the thesis wants
  * kept crisp) unmarked, and repeated refinement would round them off.
  *
- * <p>A mark set per edge; {@link #redetectAround} refreshes it after an edit.
+ * <p>A sharp edge that touches no other sharp edge is not kept: cuts and creases are chains,
+ * and a lone sharp edge is the noise of a sliver triangle. A mark set per edge;
+ * {@link #redetectAround} refreshes it after an edit.
  */
 public final class SharpEdges {
     /** arctan(2 sqrt 2), in radians: the dihedral angle of a regular tetrahedron. */
@@ -24,11 +26,13 @@ public final class SharpEdges {
 
     private final double angle;
     private boolean[] sharp;
+    private double[] detectedTurn;
     private int count;
 
     private SharpEdges(double angle, int edgeSlots) {
         this.angle = angle;
         this.sharp = new boolean[edgeSlots];
+        this.detectedTurn = new double[edgeSlots];
     }
 
     /** Marks every edge whose faces' normals differ by more than {@code angle} radians. */
@@ -36,8 +40,11 @@ public final class SharpEdges {
         SharpEdges s = new SharpEdges(angle, mesh.halfEdgeSlots() / 2);
         for (int h = 0; h < mesh.halfEdgeSlots(); h += 2) {
             if (!mesh.isHalfEdgeDeleted(h)) {
-                s.set(h, turn(mesh, h) > angle);
+                s.set(h, turn(mesh, h));
             }
+        }
+        for (int h = 0; h < mesh.halfEdgeSlots(); h += 2) {
+            s.dropIfIsolated(mesh, h);
         }
         return s;
     }
@@ -51,6 +58,7 @@ public final class SharpEdges {
     public void redetectAround(HalfEdgeMesh mesh, int[] vertices) {
         if (sharp.length < mesh.halfEdgeSlots() / 2) {
             sharp = Arrays.copyOf(sharp, mesh.halfEdgeSlots() / 2);
+            detectedTurn = Arrays.copyOf(detectedTurn, sharp.length);
         }
         for (int v : vertices) {
             if (mesh.isVertexDeleted(v)) {
@@ -58,9 +66,29 @@ public final class SharpEdges {
             }
             int h0 = mesh.halfEdge(v), h = h0;
             do {
-                set(h, turn(mesh, h) > angle);
+                set(h, turn(mesh, h));
                 h = mesh.rotate(h);
             } while (h != h0);
+        }
+        for (int v : vertices) {
+            if (!mesh.isVertexDeleted(v)) {
+                int h0 = mesh.halfEdge(v), h = h0;
+                do {
+                    dropIfIsolated(mesh, h);
+                    h = mesh.rotate(h);
+                } while (h != h0);
+            }
+        }
+    }
+
+    /**
+     * Unmarks a sharp edge that touches no other: a cut or a crease is a chain of sharp edges,
+     * while a lone one is the noise of a sliver triangle whose normal says little.
+     */
+    private void dropIfIsolated(HalfEdgeMesh mesh, int h) {
+        if (isSharp(h) && countAt(mesh, mesh.origin(h)) == 1 && countAt(mesh, mesh.target(h)) == 1) {
+            sharp[h >> 1] = false;
+            count--;
         }
     }
 
@@ -68,6 +96,12 @@ public final class SharpEdges {
     public boolean isSharp(int h) {
         int e = h >> 1;
         return e < sharp.length && sharp[e];
+    }
+
+    /** The turn (see {@link #turn}) of the edge of {@code h} when it was last examined. */
+    public double detectedTurn(int h) {
+        int e = h >> 1;
+        return e < detectedTurn.length ? detectedTurn[e] : 0;
     }
 
     /** How many edges are sharp. */
@@ -112,8 +146,10 @@ public final class SharpEdges {
         return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), dot);
     }
 
-    private void set(int h, boolean value) {
+    private void set(int h, double turn) {
         int e = h >> 1;
+        detectedTurn[e] = turn;
+        boolean value = turn > angle;
         if (sharp[e] != value) {
             sharp[e] = value;
             count += value ? 1 : -1;

@@ -3,10 +3,12 @@ package org.teddyx.geometry.refine;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 
 /**
- * One vertex's refinement step (thesis Section III, after the Skin algorithm): move the vertex
- * part of the way towards the centre of its neighbours, so that its triangles tend to be
- * equilateral, keeping to the surface's tangent plane; then project it back onto the quadric
- * fitted around it.
+ * One vertex's refinement step (thesis Section III, after the Skin algorithm). First fit the
+ * vertex's quadric to its gathered neighbourhood, once, on the mesh as refinement found it, so
+ * that repeated passes cannot drift: the quadrics play the part of Skin's skeleton surface. Then,
+ * in each pass, move the vertex part of the way towards the centre of its neighbours, so that its
+ * triangles tend to be equilateral, keeping to the tangent plane, and project it back onto its
+ * quadric along its normal.
  *
  * <p>A vertex on exactly two sharp edges lies on a crease: it gets one quadric per side (each
  * fitted to the points of its side, the crease vertices belonging to both), slides along the
@@ -25,6 +27,13 @@ final class VertexUpdate {
     private static final int CREASE_STEPS = 6;
     /** How far projection may move a vertex, as a fraction of its mean edge length. */
     private static final double MAX_PROJECTION = 0.5;
+    /**
+     * How far (radians) a move may turn a sharp edge of the vertex's triangles away from the
+     * angle it had when found. A triangle beside a crease whose far corner slides over a curved
+     * side tilts with it, and with it the crease angle; keeping that under a degree keeps the cut
+     * as crisp as it was.
+     */
+    private static final double CREASE_TURN_TOLERANCE = Math.toRadians(1);
 
     private final double relaxation;
     private final NeighbourGathering gathering;
@@ -36,6 +45,8 @@ final class VertexUpdate {
     private final double[] g1 = new double[3];
     private final double[] g2 = new double[3];
     private final double[] cross = new double[3];
+    private final double[] moved = new double[3];
+    private final double[] turned = new double[3];
     private final int[] sharpOut = new int[3];
 
     VertexUpdate(RefineOptions options) {
@@ -45,14 +56,57 @@ final class VertexUpdate {
     }
 
     /**
-     * Computes the new position of {@code v} from positions {@code xyz} and writes it to
-     * {@code dst} at {@code 3 * at}.
+     * Fits the quadrics of {@code v} to its neighbourhood in {@code xyz}: one for a smooth
+     * vertex, one per side for a crease vertex, none for a vertex that stays put.
      *
      * @param faceNormals unit normals per triangle slot, or null to compute them on the way
+     * @param out receives the quadrics at {@code 2 * at} and {@code 2 * at + 1} (null where none)
+     */
+    void fit(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, Quadric[] out, int at) {
+        out[2 * at] = null;
+        out[2 * at + 1] = null;
+        int sharpCount = sharpEdgesAt(mesh, sharp, v);
+        if (sharpCount == 0) {
+            int h0 = mesh.halfEdge(v);
+            gathering.gather(mesh, xyz, faceNormals, sharp, v, h0, h0);
+            gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(h0), n, 0);
+            out[2 * at] = fitGathered(xyz, v, n, 0);
+        } else if (sharpCount == 2) {
+            // The two sides of the crease, each a sector of v's fan from one sharp edge to the other.
+            int s1 = sharpOut[0], s2 = sharpOut[1];
+            gathering.gather(mesh, xyz, faceNormals, sharp, v, s1, s2);
+            gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(s1), side, 0);
+            Quadric qa = fitGathered(xyz, v, side, 0);
+            gathering.gather(mesh, xyz, faceNormals, sharp, v, s2, s1);
+            gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(s2), side, 3);
+            Quadric qb = fitGathered(xyz, v, side, 3);
+            if (qa != null && qb != null) {
+                out[2 * at] = qa;
+                out[2 * at + 1] = qb;
+            }
+        }
+    }
+
+    /**
+     * Computes the new position of {@code v} from positions {@code xyz} and its quadrics (from
+     * {@link #fit}) and writes it to {@code dst} at {@code 3 * at}.
+     *
      * @return whether the vertex moves (when not, {@code dst} is left alone)
      */
-    boolean update(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, double[] dst,
-            int at) {
+    boolean move(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, Quadric first,
+            Quadric second, double[] dst, int at) {
+        if (first == null) {
+            return false;
+        }
+        if (second == null) {
+            return smooth(mesh, xyz, faceNormals, sharp, v, first, dst, at);
+        }
+        return sharpEdgesAt(mesh, sharp, v) == 2
+                && crease(mesh, xyz, faceNormals, sharp, v, sharpOut[0], sharpOut[1], first, second, dst, at);
+    }
+
+    /** Counts the sharp edges at v, keeping the first three (counter-clockwise) in {@code sharpOut}. */
+    private int sharpEdgesAt(HalfEdgeMesh mesh, SharpEdges sharp, int v) {
         int sharpCount = 0;
         int h0 = mesh.halfEdge(v), h = h0;
         do {
@@ -64,22 +118,13 @@ final class VertexUpdate {
             }
             h = mesh.rotate(h);
         } while (h != h0);
-        return switch (sharpCount) {
-            case 0 -> smooth(mesh, xyz, faceNormals, sharp, v, dst, at);
-            case 2 -> crease(mesh, xyz, faceNormals, sharp, v, sharpOut[0], sharpOut[1], dst, at);
-            default -> false;
-        };
+        return sharpCount;
     }
 
-    private boolean smooth(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v,
+    private boolean smooth(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, Quadric q,
             double[] dst, int at) {
         int h0 = mesh.halfEdge(v);
-        gathering.gather(mesh, xyz, faceNormals, sharp, v, h0, h0);
         gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(h0), n, 0);
-        Quadric q = fitGathered(xyz, v, n, 0);
-        if (q == null) {
-            return false;
-        }
         double px = xyz[3 * v], py = xyz[3 * v + 1], pz = xyz[3 * v + 2];
         // The uniform centroid of the one-ring: where the vertex would be were its edges even.
         double cx = 0, cy = 0, cz = 0, length = 0;
@@ -107,21 +152,11 @@ final class VertexUpdate {
         if (Double.isNaN(t)) {
             return false;
         }
-        return accept(mesh, xyz, faceNormals, v, rx + t * n[0], ry + t * n[1], rz + t * n[2], dst, at);
+        return accept(mesh, xyz, faceNormals, sharp, v, rx + t * n[0], ry + t * n[1], rz + t * n[2], dst, at);
     }
 
     private boolean crease(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, int s1,
-            int s2, double[] dst, int at) {
-        // The two sides of the crease, each a sector of v's fan from one sharp edge to the other.
-        gathering.gather(mesh, xyz, faceNormals, sharp, v, s1, s2);
-        gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(s1), side, 0);
-        Quadric qa = fitGathered(xyz, v, side, 0);
-        gathering.gather(mesh, xyz, faceNormals, sharp, v, s2, s1);
-        gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(s2), side, 3);
-        Quadric qb = fitGathered(xyz, v, side, 3);
-        if (qa == null || qb == null) {
-            return false;
-        }
+            int s2, Quadric qa, Quadric qb, double[] dst, int at) {
         double px = xyz[3 * v], py = xyz[3 * v + 1], pz = xyz[3 * v + 2];
         int a = 3 * mesh.target(s1), b = 3 * mesh.target(s2);
         double tx = xyz[b] - xyz[a], ty = xyz[b + 1] - xyz[a + 1], tz = xyz[b + 2] - xyz[a + 2];
@@ -132,7 +167,9 @@ final class VertexUpdate {
         tx /= span;
         ty /= span;
         tz /= span;
-        double mx = 0.5 * (xyz[a] + xyz[b]) - px, my = 0.5 * (xyz[a + 1] + xyz[b + 1]) - py, mz = 0.5 * (xyz[a + 2] + xyz[b + 2]) - pz;
+        // Slide along the crease, towards the middle of the two crease neighbours.
+        double mx = 0.5 * (xyz[a] + xyz[b]) - px, my = 0.5 * (xyz[a + 1] + xyz[b + 1]) - py;
+        double mz = 0.5 * (xyz[a + 2] + xyz[b + 2]) - pz;
         double slide = relaxation * (mx * tx + my * ty + mz * tz);
         double rx = px + slide * tx, ry = py + slide * ty, rz = pz + slide * tz;
         double limit = MAX_PROJECTION * 0.5 * span;
@@ -157,7 +194,7 @@ final class VertexUpdate {
                 || sq(x - rx) + sq(y - ry) + sq(z - rz) > limit * limit) {
             return false;
         }
-        return accept(mesh, xyz, faceNormals, v, x, y, z, dst, at);
+        return accept(mesh, xyz, faceNormals, sharp, v, x, y, z, dst, at);
     }
 
     /** Fits the quadric to v (with normal {@code vn} at {@code k}) and the points just gathered. */
@@ -180,19 +217,20 @@ final class VertexUpdate {
         return fit.fit(points, normals, count + 1);
     }
 
-    /** Takes the new position unless it folds one of v's triangles over. */
-    private boolean accept(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, int v, double x, double y, double z,
-            double[] dst, int at) {
+    /**
+     * Takes the new position unless it folds one of v's triangles over or turns one of their
+     * sharp edges by more than the tolerance.
+     */
+    private boolean accept(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, double x,
+            double y, double z, double[] dst, int at) {
         if (!Double.isFinite(x) || !Double.isFinite(y) || !Double.isFinite(z)) {
             return false;
         }
         int h0 = mesh.halfEdge(v), h = h0;
+        boolean nearSharp = false;
         do {
-            int b = 3 * mesh.target(h), c = 3 * mesh.target(mesh.next(h));
-            double ux = xyz[b] - x, uy = xyz[b + 1] - y, uz = xyz[b + 2] - z;
-            double wx = xyz[c] - x, wy = xyz[c + 1] - y, wz = xyz[c + 2] - z;
-            double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
             int f = mesh.face(h);
+            crossWith(mesh, xyz, f, v, x, y, z, moved);
             if (faceNormals != null) {
                 cross[0] = faceNormals[3 * f];
                 cross[1] = faceNormals[3 * f + 1];
@@ -200,15 +238,56 @@ final class VertexUpdate {
             } else {
                 mesh.faceCross(f, xyz, cross);
             }
-            if (nx * cross[0] + ny * cross[1] + nz * cross[2] <= 0) {
+            if (dot(moved, cross) <= 0) {
                 return false;
             }
+            nearSharp |= sharp.isSharp(h) || sharp.isSharp(mesh.next(h));
             h = mesh.rotate(h);
         } while (h != h0);
+        if (nearSharp) {
+            do {
+                for (int e : new int[] {h, mesh.next(h)}) {
+                    if (sharp.isSharp(e)) {
+                        crossWith(mesh, xyz, mesh.face(e), v, x, y, z, moved);
+                        crossWith(mesh, xyz, mesh.face(e ^ 1), v, x, y, z, cross);
+                        double turn = Math.atan2(length(crossOf(moved, cross)), dot(moved, cross));
+                        if (Math.abs(turn - sharp.detectedTurn(e)) > CREASE_TURN_TOLERANCE) {
+                            return false;
+                        }
+                    }
+                }
+                h = mesh.rotate(h);
+            } while (h != h0);
+        }
         dst[3 * at] = x;
         dst[3 * at + 1] = y;
         dst[3 * at + 2] = z;
         return true;
+    }
+
+    /** The cross product of triangle f's edges with vertex v at (x, y, z) and the others at {@code xyz}. */
+    private static void crossWith(HalfEdgeMesh mesh, double[] xyz, int f, int v, double x, double y, double z,
+            double[] out) {
+        int h = mesh.faceHalfEdge(f);
+        int a = mesh.origin(h), b = mesh.target(h), c = mesh.target(mesh.next(h));
+        double ax = a == v ? x : xyz[3 * a], ay = a == v ? y : xyz[3 * a + 1], az = a == v ? z : xyz[3 * a + 2];
+        double bx = b == v ? x : xyz[3 * b], by = b == v ? y : xyz[3 * b + 1], bz = b == v ? z : xyz[3 * b + 2];
+        double cx = c == v ? x : xyz[3 * c], cy = c == v ? y : xyz[3 * c + 1], cz = c == v ? z : xyz[3 * c + 2];
+        double ux = bx - ax, uy = by - ay, uz = bz - az, wx = cx - ax, wy = cy - ay, wz = cz - az;
+        out[0] = uy * wz - uz * wy;
+        out[1] = uz * wx - ux * wz;
+        out[2] = ux * wy - uy * wx;
+    }
+
+    private double[] crossOf(double[] a, double[] b) {
+        turned[0] = a[1] * b[2] - a[2] * b[1];
+        turned[1] = a[2] * b[0] - a[0] * b[2];
+        turned[2] = a[0] * b[1] - a[1] * b[0];
+        return turned;
+    }
+
+    private static double length(double[] a) {
+        return Math.sqrt(dot(a, a));
     }
 
     private static double dot(double[] a, double[] b) {
