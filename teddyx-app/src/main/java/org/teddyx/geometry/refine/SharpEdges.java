@@ -40,11 +40,13 @@ public final class SharpEdges {
         SharpEdges s = new SharpEdges(angle, mesh.halfEdgeSlots() / 2);
         for (int h = 0; h < mesh.halfEdgeSlots(); h += 2) {
             if (!mesh.isHalfEdgeDeleted(h)) {
-                s.set(h, turn(mesh, h));
+                s.detectedTurn[h >> 1] = turn(mesh, h);
             }
         }
         for (int h = 0; h < mesh.halfEdgeSlots(); h += 2) {
-            s.dropIfIsolated(mesh, h);
+            if (!mesh.isHalfEdgeDeleted(h)) {
+                s.classify(mesh, h);
+            }
         }
         return s;
     }
@@ -54,41 +56,36 @@ public final class SharpEdges {
         return new SharpEdges(Math.PI, mesh.halfEdgeSlots() / 2);
     }
 
-    /** Re-examines the edges at the given vertices, e.g. after they moved, or after new edges appeared. */
+    /**
+     * Re-examines the edges whose angle depends on the given vertices (those of their
+     * triangles), e.g. after they moved or new edges appeared, and the marks that depend on those.
+     */
     public void redetectAround(HalfEdgeMesh mesh, int[] vertices) {
         if (sharp.length < mesh.halfEdgeSlots() / 2) {
             sharp = Arrays.copyOf(sharp, mesh.halfEdgeSlots() / 2);
             detectedTurn = Arrays.copyOf(detectedTurn, sharp.length);
         }
         for (int v : vertices) {
-            if (mesh.isVertexDeleted(v)) {
-                continue;
-            }
-            int h0 = mesh.halfEdge(v), h = h0;
-            do {
-                set(h, turn(mesh, h));
-                h = mesh.rotate(h);
-            } while (h != h0);
-        }
-        for (int v : vertices) {
             if (!mesh.isVertexDeleted(v)) {
                 int h0 = mesh.halfEdge(v), h = h0;
                 do {
-                    dropIfIsolated(mesh, h);
+                    detectedTurn[h >> 1] = turn(mesh, h);
+                    detectedTurn[mesh.next(h) >> 1] = turn(mesh, mesh.next(h));
                     h = mesh.rotate(h);
                 } while (h != h0);
             }
         }
-    }
-
-    /**
-     * Unmarks a sharp edge that touches no other: a cut or a crease is a chain of sharp edges,
-     * while a lone one is the noise of a sliver triangle whose normal says little.
-     */
-    private void dropIfIsolated(HalfEdgeMesh mesh, int h) {
-        if (isSharp(h) && countAt(mesh, mesh.origin(h)) == 1 && countAt(mesh, mesh.target(h)) == 1) {
-            sharp[h >> 1] = false;
-            count--;
+        // A mark depends on the angles at both ends of its edge: classify every edge that
+        // touches the vertices or their neighbours.
+        for (int v : vertices) {
+            if (!mesh.isVertexDeleted(v)) {
+                int h0 = mesh.halfEdge(v), h = h0;
+                do {
+                    classifyAround(mesh, mesh.target(h));
+                    h = mesh.rotate(h);
+                } while (h != h0);
+                classifyAround(mesh, v);
+            }
         }
     }
 
@@ -146,13 +143,42 @@ public final class SharpEdges {
         return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), dot);
     }
 
-    private void set(int h, double turn) {
+    private void classifyAround(HalfEdgeMesh mesh, int v) {
+        int h0 = mesh.halfEdge(v), h = h0;
+        do {
+            classify(mesh, h);
+            h = mesh.rotate(h);
+        } while (h != h0);
+    }
+
+    /**
+     * Marks the edge of h sharp when it turns by more than the limit, unless it is a lone one:
+     * a cut or a crease is a chain of sharp edges, while a sharp edge that touches no other is
+     * the noise of a sliver triangle whose normal says little.
+     */
+    private void classify(HalfEdgeMesh mesh, int h) {
+        boolean value = turnsSharply(h)
+                && !(turningAt(mesh, mesh.origin(h)) == 1 && turningAt(mesh, mesh.target(h)) == 1);
         int e = h >> 1;
-        detectedTurn[e] = turn;
-        boolean value = turn > angle;
         if (sharp[e] != value) {
             sharp[e] = value;
             count += value ? 1 : -1;
         }
+    }
+
+    private boolean turnsSharply(int h) {
+        return detectedTurn[h >> 1] > angle;
+    }
+
+    /** How many edges at v turn by more than the limit. */
+    private int turningAt(HalfEdgeMesh mesh, int v) {
+        int h0 = mesh.halfEdge(v), h = h0, n = 0;
+        do {
+            if (turnsSharply(h)) {
+                n++;
+            }
+            h = mesh.rotate(h);
+        } while (h != h0);
+        return n;
     }
 }
