@@ -1,0 +1,133 @@
+package org.teddyx.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.teddyx.geometry.halfedge.HalfEdgeMesh;
+import org.teddyx.geometry.halfedge.NonManifoldMeshException;
+import org.teddyx.geometry.refine.QuadricRefiner;
+import org.teddyx.geometry.refine.RefineOptions;
+import org.teddyx.geometry.refine.SharpEdges;
+import org.teddyx.mesh.Distribution;
+import org.teddyx.mesh.MeshQuality;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.io.ObjFormatException;
+import org.teddyx.mesh.io.ObjReader;
+import org.teddyx.mesh.io.ObjWriter;
+
+/**
+ * {@code ./teddyx refine IN.obj [--iterations K] [--report] -o OUT.obj}: quadric-surface
+ * refinement (thesis Section III) of a closed mesh, written atomically; {@code --report} prints
+ * the triangle-quality distributions before and after and the change in volume.
+ */
+final class RefineCommand implements Command {
+    @Override
+    public String name() {
+        return "refine";
+    }
+
+    @Override
+    public String synopsis() {
+        return "refine IN.obj [--iterations K] [--report] -o OUT.obj";
+    }
+
+    @Override
+    public String summary() {
+        return "even out a closed mesh's triangles on local quadric surfaces, keeping sharp edges";
+    }
+
+    @Override
+    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
+        Path in = null, target = null;
+        int iterations = RefineOptions.defaults().iterations();
+        boolean report = false;
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            switch (a) {
+                case "-o", "--output" -> target = Path.of(value(args, ++i, a));
+                case "--iterations", "-k" -> {
+                    String k = value(args, ++i, a);
+                    try {
+                        iterations = Integer.parseInt(k);
+                    } catch (NumberFormatException e) {
+                        throw new UsageException("--iterations wants a whole number, got '" + k + "'");
+                    }
+                    if (iterations < 0 || iterations > 1000) {
+                        throw new UsageException("--iterations must be 0..1000, got " + iterations);
+                    }
+                }
+                case "--report" -> report = true;
+                default -> {
+                    if (a.startsWith("-") || in != null) {
+                        throw new UsageException("unexpected argument '" + a + "'");
+                    }
+                    in = Path.of(a);
+                }
+            }
+        }
+        if (in == null || target == null) {
+            throw new UsageException(in == null ? "name the input mesh" : "name the output with -o OUT.obj");
+        }
+        if (!Files.isRegularFile(in)) {
+            err.println("teddyx refine: " + in + ": no such file");
+            return BAD_INPUT;
+        }
+        TriangleMesh mesh;
+        HalfEdgeMesh half;
+        try {
+            mesh = ObjReader.read(in).mesh();
+            half = HalfEdgeMesh.of(mesh);
+        } catch (ObjFormatException e) {
+            err.println("teddyx refine: " + e.getMessage());
+            return BAD_INPUT;
+        } catch (NonManifoldMeshException e) {
+            err.println("teddyx refine: " + in + ": " + e.getMessage());
+            return BAD_INPUT;
+        } catch (NoSuchFileException e) {
+            err.println("teddyx refine: " + in + ": no such file");
+            return BAD_INPUT;
+        }
+        RefineOptions options = RefineOptions.defaults().withIterations(iterations);
+        long t0 = System.nanoTime();
+        SharpEdges sharp = QuadricRefiner.refine(half, options);
+        long t1 = System.nanoTime();
+        TriangleMesh refined = half.toTriangleMesh();
+
+        Map<String, String> header = new LinkedHashMap<>();
+        header.put("command", "refine");
+        header.put("input", in.getFileName().toString());
+        header.put("iterations", Integer.toString(iterations));
+        header.put("sharp angle (degrees)", String.format(Locale.ROOT, "%.4f", Math.toDegrees(options.sharpAngle())));
+        ObjWriter.write(refined, header, target);
+
+        if (report) {
+            out.printf(Locale.ROOT, "%s: %d vertices, %d triangles, %d sharp edges; %d iterations in %.1f ms%n", in,
+                    mesh.vertexCount(), mesh.triangleCount(), sharp.count(), iterations, (t1 - t0) / 1e6);
+            printDistribution(out, "minimum angle (degrees)", MeshQuality.minimumAngles(mesh),
+                    MeshQuality.minimumAngles(refined), "%7.2f");
+            printDistribution(out, "aspect ratio (1 = equilateral)", MeshQuality.aspectRatios(mesh),
+                    MeshQuality.aspectRatios(refined), "%7.3f");
+            double v0 = MeshQuality.volume(mesh), v1 = MeshQuality.volume(refined);
+            out.printf(Locale.ROOT, "volume: before %.6g, after %.6g, change %+.4f%%%n", v0, v1, 100 * (v1 - v0) / v0);
+        }
+        return OK;
+    }
+
+    private static void printDistribution(PrintStream out, String what, double[] before, double[] after, String number) {
+        out.println(what + ":");
+        out.println("  before  " + Distribution.of(before).format(number));
+        out.println("  after   " + Distribution.of(after).format(number));
+    }
+
+    private static String value(List<String> args, int i, String option) throws UsageException {
+        if (i >= args.size()) {
+            throw new UsageException(option + " needs a value");
+        }
+        return args.get(i);
+    }
+}
