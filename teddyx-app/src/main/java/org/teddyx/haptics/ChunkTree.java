@@ -1,0 +1,158 @@
+package org.teddyx.haptics;
+
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * A bounding volume hierarchy over a mesh's triangles whose leaves are chunks of at most a given
+ * number of spatially close triangles: median splits of the triangle centroids along the longest
+ * axis, boxes from the triangles' corners. Flat arrays; the query walks it with a caller's stack
+ * and allocates nothing.
+ */
+final class ChunkTree {
+    /** Triangle ids, permuted so that each leaf's triangles are contiguous. */
+    final int[] order;
+    /** Leaf {@code k} holds {@code order[leafStart[k] .. leafStart[k + 1])}. */
+    final int[] leafStart;
+    /** Per node: min x, y, z, max x, y, z. */
+    final double[] box;
+    /** Per node: the children, or in {@code left} {@code -1 - leaf} for a leaf. */
+    private final int[] left, right;
+    private int nodes, leaves;
+
+    private ChunkTree(int triangles, int chunk) {
+        order = new int[triangles];
+        int maxLeaves = 2 * ((triangles + chunk - 1) / chunk) + 1;
+        leafStart = new int[maxLeaves + 1];
+        int maxNodes = 2 * maxLeaves;
+        box = new double[6 * maxNodes];
+        left = new int[maxNodes];
+        right = new int[maxNodes];
+    }
+
+    static ChunkTree build(TriangleMesh mesh, int chunk) {
+        int n = mesh.triangleCount();
+        ChunkTree tree = new ChunkTree(n, chunk);
+        double[] centroid = new double[3 * n];
+        for (int t = 0; t < n; t++) {
+            tree.order[t] = t;
+            for (int c = 0; c < 3; c++) {
+                int v = mesh.corner(t, c);
+                centroid[3 * t] += mesh.x(v) / 3;
+                centroid[3 * t + 1] += mesh.y(v) / 3;
+                centroid[3 * t + 2] += mesh.z(v) / 3;
+            }
+        }
+        tree.split(mesh, centroid, 0, n, chunk);
+        tree.leafStart[tree.leaves] = n;
+        return tree;
+    }
+
+    int leafCount() {
+        return leaves;
+    }
+
+    /** Builds the subtree over {@code order[lo, hi)} and returns its node. */
+    private int split(TriangleMesh mesh, double[] centroid, int lo, int hi, int chunk) {
+        int node = nodes++;
+        if (hi - lo <= chunk) {
+            left[node] = -1 - leaves;
+            leafStart[leaves++] = lo;
+            setBoxFromTriangles(node, mesh, lo, hi);
+            return node;
+        }
+        double[] lo3 = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
+        double[] hi3 = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
+        for (int i = lo; i < hi; i++) {
+            for (int k = 0; k < 3; k++) {
+                double c = centroid[3 * order[i] + k];
+                lo3[k] = Math.min(lo3[k], c);
+                hi3[k] = Math.max(hi3[k], c);
+            }
+        }
+        int axis = 0;
+        for (int k = 1; k < 3; k++) {
+            if (hi3[k] - lo3[k] > hi3[axis] - lo3[axis]) {
+                axis = k;
+            }
+        }
+        int mid = (lo + hi) >>> 1;
+        select(centroid, axis, lo, hi - 1, mid);
+        int a = split(mesh, centroid, lo, mid, chunk);
+        int b = split(mesh, centroid, mid, hi, chunk);
+        left[node] = a;
+        right[node] = b;
+        for (int k = 0; k < 3; k++) {
+            box[6 * node + k] = Math.min(box[6 * a + k], box[6 * b + k]);
+            box[6 * node + 3 + k] = Math.max(box[6 * a + 3 + k], box[6 * b + 3 + k]);
+        }
+        return node;
+    }
+
+    private void setBoxFromTriangles(int node, TriangleMesh mesh, int lo, int hi) {
+        double[] b = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY,
+            Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
+        for (int i = lo; i < hi; i++) {
+            for (int c = 0; c < 3; c++) {
+                int v = mesh.corner(order[i], c);
+                double[] p = {mesh.x(v), mesh.y(v), mesh.z(v)};
+                for (int k = 0; k < 3; k++) {
+                    b[k] = Math.min(b[k], p[k]);
+                    b[k + 3] = Math.max(b[k + 3], p[k]);
+                }
+            }
+        }
+        System.arraycopy(b, 0, box, 6 * node, 6);
+    }
+
+    /** Hoare's selection: afterwards {@code order[k]} has the k-th centroid along {@code axis}, smaller ones before it. */
+    private void select(double[] centroid, int axis, int lo, int hi, int k) {
+        while (lo < hi) {
+            double pivot = centroid[3 * order[(lo + hi) >>> 1] + axis];
+            int i = lo, j = hi;
+            while (i <= j) {
+                while (centroid[3 * order[i] + axis] < pivot) {
+                    i++;
+                }
+                while (centroid[3 * order[j] + axis] > pivot) {
+                    j--;
+                }
+                if (i <= j) {
+                    int t = order[i];
+                    order[i++] = order[j];
+                    order[j--] = t;
+                }
+            }
+            if (k <= j) {
+                hi = j;
+            } else if (k >= i) {
+                lo = i;
+            } else {
+                return;
+            }
+        }
+    }
+
+    /**
+     * Writes into {@code leavesOut} the leaves whose boxes overlap the box (min xyz, max xyz) and
+     * returns their number. {@code stack} must hold the tree's depth (64 is ample).
+     */
+    int query(double x0, double y0, double z0, double x1, double y1, double z1, int[] stack, int[] leavesOut) {
+        int found = 0, top = 0;
+        stack[top++] = 0;
+        while (top > 0) {
+            int node = stack[--top];
+            int b = 6 * node;
+            if (box[b] > x1 || box[b + 1] > y1 || box[b + 2] > z1 || box[b + 3] < x0 || box[b + 4] < y0 || box[b + 5] < z0) {
+                continue;
+            }
+            int l = left[node];
+            if (l < 0) {
+                leavesOut[found++] = -1 - l;
+            } else {
+                stack[top++] = l;
+                stack[top++] = right[node];
+            }
+        }
+        return found;
+    }
+}

@@ -1,0 +1,191 @@
+package org.teddyx.haptics;
+
+import java.util.concurrent.atomic.AtomicReference;
+
+/**
+ * The thesis's Collider (Section IV, "Open Dynamics Engine"): each servo tick it places the tool
+ * sphere at the device's position, collides it with the mesh through ode4j and turns the contacts
+ * into the force to send, by the chosen {@link ForceModel}, through a spring-damper clamped to the
+ * device's maximum force.
+ *
+ * <p>A servo op calls {@link #tick} from the servo thread; nothing else may. The user interface
+ * hands over a new mesh ({@link #setModel}, prepared off the servo thread) and a new rotation
+ * ({@link #setView}) from any thread; the tick picks both up at its start, so a tick sees one
+ * mesh from beginning to end and never waits for the user interface. The tick allocates nothing
+ * itself (ode4j's GIMPACT allocates small temporaries inside {@code collide}).
+ *
+ * <p>Safety: the force is zero until the computed force has been small for a few ticks, and
+ * zero (with the gate closed again) on any fault: a non-finite position or force, time running
+ * backward, or an exception anywhere in the tick. A new mesh that changes the force by more than a
+ * small force at once (a figure loaded around the cursor) closes the gate too; a sculpting edit
+ * that moves the surface a little under the cursor does not.
+ */
+public final class Collider {
+    /** Forces below this fraction of the maximum count as small for the gate. */
+    static final double SMALL_FORCE_FRACTION = 0.05;
+    /** Consecutive small ticks (ms at 1 kHz) before forces are sent. */
+    static final int TICKS_TO_ARM = 10;
+    /** Velocity filter cutoff: well above hand motion, well below the servo rate. */
+    static final double VELOCITY_CUTOFF_HZ = 100;
+
+    private final HapticSettings settings;
+    private final double stiffness;
+    private final AtomicReference<CollisionModel> nextModel = new AtomicReference<>();
+    private volatile HapticView nextView = HapticView.identity();
+
+    private CollisionModel model;
+    private final Contacts contacts = new Contacts(256);
+    private final FaceNormalFilter filter = new FaceNormalFilter(256, FaceNormalFilter.DEFAULT_PARALLEL_DEGREES);
+    private final VirtualProxy proxy = new VirtualProxy(new Contacts(256));
+    private final ForceGate gate;
+    private final VelocityEstimator velocity = new VelocityEstimator(VELOCITY_CUTOFF_HZ);
+    private final double[] goal = new double[3];
+    private final double[] spring = new double[3];
+    private final double[] extension = new double[3];
+    private double lastFx, lastFy, lastFz;
+    private final double gateThreshold;
+    private boolean swappedThisTick;
+    private int lastContacts;
+    private long faults;
+    private volatile Throwable lastFault;
+
+    public Collider(HapticSettings settings) {
+        this.settings = settings;
+        this.stiffness = settings.stiffness();
+        this.gateThreshold = SMALL_FORCE_FRACTION * settings.device().maxForce();
+        this.gate = new ForceGate(gateThreshold, TICKS_TO_ARM);
+    }
+
+    public HapticSettings settings() {
+        return settings;
+    }
+
+    /** Hands over the mesh to feel (null: none); any thread. Taken up at the start of the next tick. */
+    public void setModel(CollisionModel next) {
+        nextModel.set(next);
+    }
+
+    /** Hands over where the mesh sits in the workspace; any thread. Taken up at the start of the next tick. */
+    public void setView(HapticView view) {
+        if (view == null) {
+            throw new IllegalArgumentException("view is required");
+        }
+        nextView = view;
+    }
+
+    /**
+     * One servo tick: reads the device position, computes the interaction force, writes the force
+     * to send. Never throws.
+     *
+     * @param position the device's position, device frame, m (x, y, z)
+     * @param timeNanos the time of the reading, ns, non-decreasing
+     * @param forceOut receives the force to send, N
+     * @return whether forces are enabled (false: forceOut is zero)
+     */
+    public boolean tick(double[] position, long timeNanos, double[] forceOut) {
+        try {
+            computeForce(position, timeNanos, forceOut);
+            if (!(Double.isFinite(forceOut[0]) && Double.isFinite(forceOut[1]) && Double.isFinite(forceOut[2]))) {
+                throw new ArithmeticException("non-finite force (" + forceOut[0] + ", " + forceOut[1] + ", " + forceOut[2] + ")");
+            }
+            double jx = forceOut[0] - lastFx, jy = forceOut[1] - lastFy, jz = forceOut[2] - lastFz;
+            lastFx = forceOut[0];
+            lastFy = forceOut[1];
+            lastFz = forceOut[2];
+            if (swappedThisTick && Math.sqrt(jx * jx + jy * jy + jz * jz) >= gateThreshold) {
+                gate.close(); // the new mesh would jerk the handle (it engulfs the cursor): re-arm once the force is small
+            }
+            gate.apply(forceOut);
+            return gate.open();
+        } catch (Throwable fault) {
+            // Whatever went wrong, the device must not keep pushing: zero now, re-arm from small forces.
+            forceOut[0] = forceOut[1] = forceOut[2] = 0;
+            lastFx = lastFy = lastFz = 0;
+            gate.close();
+            velocity.reset();
+            faults++;
+            lastFault = fault;
+            return false;
+        }
+    }
+
+    private void computeForce(double[] position, long timeNanos, double[] out) {
+        double x = position[0], y = position[1], z = position[2];
+        if (!(Double.isFinite(x) && Double.isFinite(y) && Double.isFinite(z))) {
+            throw new ArithmeticException("non-finite device position (" + x + ", " + y + ", " + z + ")");
+        }
+        if (!velocity.update(x, y, z, timeNanos)) {
+            throw new IllegalStateException("servo time ran backward to " + timeNanos + " ns");
+        }
+        HapticView view = nextView;
+        double radius = settings.cursorRadius() / view.scale();
+        CollisionModel next = nextModel.get();
+        boolean swapped = next != model;
+        swappedThisTick = swapped;
+        if (swapped) {
+            model = next;
+            if (model != null) {
+                proxy.modelChanged(model, radius);
+            }
+        }
+        lastContacts = 0;
+        if (model == null) {
+            out[0] = out[1] = out[2] = 0;
+            return;
+        }
+        view.toMesh(x, y, z, goal);
+        switch (settings.model()) {
+            case THESIS -> {
+                lastContacts = model.collide(goal[0], goal[1], goal[2], radius, contacts);
+                filter.springVector(model.mesh(), model.sidedness(), contacts, goal[0], goal[1], goal[2], radius, spring);
+            }
+            case NAIVE -> {
+                lastContacts = model.collide(goal[0], goal[1], goal[2], radius, contacts);
+                ReportedNormalSum.springVector(contacts, spring);
+            }
+            case PROXY -> {
+                if (proxy.update(model, goal[0], goal[1], goal[2], radius)) {
+                    spring[0] = proxy.x() - goal[0];
+                    spring[1] = proxy.y() - goal[1];
+                    spring[2] = proxy.z() - goal[2];
+                } else {
+                    spring[0] = spring[1] = spring[2] = 0;
+                }
+            }
+            default -> throw new IllegalStateException("force model " + settings.model());
+        }
+        view.vectorToDevice(spring[0], spring[1], spring[2], extension);
+        DeviceCapabilities device = settings.device();
+        SpringDamper.force(extension[0], extension[1], extension[2], velocity.vx(), velocity.vy(), velocity.vz(),
+                stiffness, device.damping(), device.maxForce(), out);
+    }
+
+    /** Whether forces are being sent. Servo thread. */
+    public boolean forcesEnabled() {
+        return gate.open();
+    }
+
+    /** Contacts ode4j reported in the last tick (penalty models). Servo thread. */
+    public int lastContactCount() {
+        return lastContacts;
+    }
+
+    /** Faults so far. Servo thread. */
+    public long faultCount() {
+        return faults;
+    }
+
+    /** The last fault, or null; any thread. */
+    public Throwable lastFault() {
+        return lastFault;
+    }
+
+    /** Writes the proxy's position (device frame, m) into {@code out}; returns false when it is not placed. Servo thread. */
+    public boolean proxyPosition(double[] out) {
+        if (!proxy.placed()) {
+            return false;
+        }
+        nextView.toDevice(proxy.x(), proxy.y(), proxy.z(), out);
+        return true;
+    }
+}

@@ -1,0 +1,161 @@
+package org.teddyx.haptics;
+
+import org.ode4j.ode.DContactGeom;
+import org.ode4j.ode.DContactGeomBuffer;
+import org.ode4j.ode.DGeom;
+import org.ode4j.ode.DSphere;
+import org.ode4j.ode.OdeHelper;
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * A mesh prepared for the servo loop: the graphic mesh (whose face normals the thesis's filter
+ * reads), its sidedness and its ode4j geometry with a tool sphere. Built off the servo thread
+ * (building a million-triangle model takes seconds), then handed to the {@link Collider}, which
+ * swaps it in between two ticks. Once handed over, only the servo thread touches it: its sphere
+ * geom moves on every query.
+ */
+public abstract class CollisionModel {
+    /** Contacts ode4j may return per collide call; it keeps the deepest when there are more. */
+    static final int CONTACTS_PER_COLLIDE = 64;
+
+    private final TriangleMesh mesh;
+    private final Sidedness sidedness;
+    /** ode4j's frame: {@code (p - origin) * odeScale}, so that the median edge is one unit long. */
+    private final double ox, oy, oz;
+    final double odeScale;
+    final DSphere sphere;
+    final DContactGeomBuffer buffer = new DContactGeomBuffer(CONTACTS_PER_COLLIDE);
+
+    CollisionModel(TriangleMesh mesh) {
+        OdeRuntime.ensureStarted();
+        if (mesh.triangleCount() == 0) {
+            throw new IllegalArgumentException("a mesh with no triangles cannot be felt");
+        }
+        this.mesh = mesh;
+        this.sidedness = Sidedness.of(mesh);
+        double[] b = mesh.bounds();
+        ox = (b[0] + b[3]) / 2;
+        oy = (b[1] + b[4]) / 2;
+        oz = (b[2] + b[5]) / 2;
+        odeScale = 1 / medianEdge(mesh);
+        this.sphere = OdeHelper.createSphere(null, 1);
+    }
+
+    /**
+     * GIMPACT computes in floats and takes a triangle whose squared cross product is below 1e-7 for
+     * degenerate: its normal comes out zero and its contact is garbage. In metres, or in the units
+     * of a finely tessellated scan, most triangles are that small. Scaling the mesh so its median
+     * edge is one unit puts every reasonable triangle far above that limit while a million-triangle
+     * mesh still spans only some hundreds of units, well inside float precision.
+     */
+    private static double medianEdge(TriangleMesh mesh) {
+        int n = mesh.triangleCount();
+        int samples = Math.min(n, 20_000);
+        double[] edge = new double[samples];
+        for (int i = 0; i < samples; i++) {
+            int t = (int) ((long) i * n / samples);
+            int a = mesh.corner(t, 0), c = mesh.corner(t, 1);
+            double dx = mesh.x(c) - mesh.x(a), dy = mesh.y(c) - mesh.y(a), dz = mesh.z(c) - mesh.z(a);
+            edge[i] = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        }
+        java.util.Arrays.sort(edge);
+        double median = edge[samples / 2];
+        if (!(median > 0)) {
+            throw new IllegalArgumentException("the mesh's triangles are degenerate (median edge " + median + ")");
+        }
+        return median;
+    }
+
+    /** The mesh's vertex positions in ode4j's frame, as the floats ode4j stores. */
+    final float[] odePositions(int[] vertices, int count) {
+        float[] f = new float[3 * count];
+        for (int i = 0; i < count; i++) {
+            int v = vertices == null ? i : vertices[i];
+            f[3 * i] = (float) ((mesh.x(v) - ox) * odeScale);
+            f[3 * i + 1] = (float) ((mesh.y(v) - oy) * odeScale);
+            f[3 * i + 2] = (float) ((mesh.z(v) - oz) * odeScale);
+        }
+        return f;
+    }
+
+    /**
+     * The model the Collider uses: the mesh split into small ode4j trimeshes behind a bounding
+     * volume hierarchy of our own, so a query costs what the few nearby triangles cost.
+     */
+    public static CollisionModel prepare(TriangleMesh mesh) {
+        return new ChunkedMeshModel(mesh, ChunkedMeshModel.DEFAULT_CHUNK_TRIANGLES);
+    }
+
+    /**
+     * The thesis's model: the whole mesh as one ode4j trimesh in a space with the sphere,
+     * {@code spaceCollide} for the bounding-box test, then {@code collide}. GIMPACT tests every
+     * triangle's box on each call, so this is kept to compare against.
+     */
+    public static CollisionModel prepareWhole(TriangleMesh mesh) {
+        return new WholeMeshModel(mesh);
+    }
+
+    public TriangleMesh mesh() {
+        return mesh;
+    }
+
+    public Sidedness sidedness() {
+        return sidedness;
+    }
+
+    /**
+     * Collides a sphere of {@code radius} centred at mesh point (x, y, z) with the mesh, writing
+     * the contacts (face indices of {@link #mesh()}) into {@code out}; returns their number.
+     * Servo thread only.
+     */
+    public final int collide(double x, double y, double z, double radius, Contacts out) {
+        out.clear();
+        double s = odeScale, r = radius * s;
+        double sx = (x - ox) * s, sy = (y - oy) * s, sz = (z - oz) * s;
+        sphere.setRadius(r);
+        sphere.setPosition(sx, sy, sz);
+        collideSphere(x, y, z, radius, out);
+        return out.count();
+    }
+
+    /**
+     * Collides {@link #sphere} with the mesh geometry; the sphere is already placed in ode4j's
+     * frame, (x, y, z) and {@code radius} are its centre and radius in the mesh's frame.
+     */
+    abstract void collideSphere(double x, double y, double z, double radius, Contacts out);
+
+    /**
+     * Runs ode4j's {@code collide} for one trimesh geom against the sphere and copies the contacts,
+     * mapping the geom's face index through {@code faceMap} (null when it is the mesh's own).
+     */
+    final void collideGeom(DGeom trimesh, int[] faceMap, Contacts out) {
+        int n = OdeHelper.collide(trimesh, sphere, CONTACTS_PER_COLLIDE, buffer);
+        double toMesh = 1 / odeScale;
+        for (int i = 0; i < n; i++) {
+            DContactGeom c = buffer.get(i);
+            double nx = c.normal.get0(), ny = c.normal.get1(), nz = c.normal.get2();
+            if (!(nx * nx + ny * ny + nz * nz > 0.25)) {
+                continue; // a triangle GIMPACT found degenerate: no normal, and a made-up depth
+            }
+            int face = faceMap == null ? c.side1 : faceMap[c.side1];
+            out.add(face, nx, ny, nz, c.depth * toMesh);
+        }
+    }
+
+    /**
+     * Only ode4j's {@code collide} calls of a query, contacts left in ode4j's buffer: the raw cost
+     * of the collision engine, for benchmarks. Returns the number of contacts ode4j reported.
+     */
+    public final int odeCollideOnly(double x, double y, double z, double radius) {
+        double s = odeScale, r = radius * s;
+        double sx = (x - ox) * s, sy = (y - oy) * s, sz = (z - oz) * s;
+        sphere.setRadius(r);
+        sphere.setPosition(sx, sy, sz);
+        return odeCollide(x, y, z, radius);
+    }
+
+    abstract int odeCollide(double x, double y, double z, double radius);
+
+    /** Number of ode4j trimesh geoms the mesh is held in. */
+    public abstract int geomCount();
+}
