@@ -2,9 +2,11 @@ package org.teddyx.haptics;
 
 /**
  * The thesis's spring-damper contact (Section V calls the project's models "simple spring damper
- * models"): a spring along the penetration, damping of the velocity along it only (sliding is not
- * slowed), never pulling the cursor into the surface when it leaves quickly, and clamped to the
- * device's maximum force.
+ * models"): a spring along the penetration and damping of the velocity along it only, so sliding
+ * is not slowed. The damping force is bounded by the spring force, as in Hunt and Crossley's
+ * contact model where damping grows with the penetration: the force starts from zero at first
+ * touch instead of with a velocity kick, and a quickly withdrawn cursor is never pulled into the
+ * surface. The result is clamped to the device's maximum force.
  */
 final class SpringDamper {
     private SpringDamper() {}
@@ -23,8 +25,9 @@ final class SpringDamper {
             return;
         }
         double nx = ex / len, ny = ey / len, nz = ez / len;
-        double along = stiffness * len - damping * (vx * nx + vy * ny + vz * nz);
-        double f = Math.min(Math.max(along, 0), maxForce);
+        double spring = stiffness * len;
+        double damper = Math.max(-spring, Math.min(spring, damping * (vx * nx + vy * ny + vz * nz)));
+        double f = Math.min(spring - damper, maxForce);
         out[0] = f * nx;
         out[1] = f * ny;
         out[2] = f * nz;

@@ -91,6 +91,12 @@ final class VirtualProxy {
                 break;
             }
             double t = freeFraction(model, radius, len);
+            if (t == 1 && move[0] == dx && move[1] == dy && move[2] == dz) {
+                px = gx; // nothing in the way: exactly on the device, no rounding residue for the spring
+                py = gy;
+                pz = gz;
+                break;
+            }
             px += t * move[0];
             py += t * move[1];
             pz += t * move[2];
