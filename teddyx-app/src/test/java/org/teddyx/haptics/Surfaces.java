@@ -48,8 +48,8 @@ final class Surfaces {
                         for (int c = 0; c < 4; c++) {
                             double[] pt = new double[3];
                             pt[axis] = side == 0 ? lo[axis] : hi[axis];
-                            pt[u] = lo[u] + (hi[u] - lo[u]) * corners[c][0] / n;
-                            pt[v] = lo[v] + (hi[v] - lo[v]) * corners[c][1] / n;
+                            pt[u] = lerp(lo[u], hi[u], corners[c][0], n);
+                            pt[v] = lerp(lo[v], hi[v], corners[c][1], n);
                             quad[c] = w.vertex(pt);
                         }
                         // (u, v, axis) is right-handed, so u x v points along +axis: reverse on the low side.
@@ -65,6 +65,11 @@ final class Surfaces {
             }
         }
         return w.mesh();
+    }
+
+    /** Step i of n from a to b, exactly a and b at the ends so that faces meeting at an edge weld. */
+    private static double lerp(double a, double b, int i, int n) {
+        return i == n ? b : a + (b - a) * i / n;
     }
 
     private static final class Welder {
