@@ -137,7 +137,7 @@ public final class Collider {
         switch (settings.model()) {
             case THESIS -> {
                 lastContacts = model.collide(goal[0], goal[1], goal[2], radius, contacts);
-                filter.springVector(model.mesh(), model.sidedness(), contacts, goal[0], goal[1], goal[2], radius, spring);
+                filter.springVector(model.mesh(), model.sidedness(), contacts, radius, spring);
             }
             case NAIVE -> {
                 lastContacts = model.collide(goal[0], goal[1], goal[2], radius, contacts);

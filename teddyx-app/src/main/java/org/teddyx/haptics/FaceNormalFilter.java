@@ -39,10 +39,9 @@ final class FaceNormalFilter {
      * Writes the sum of the distinct face normals scaled by their deepest contact's depth into
      * {@code out} (mesh units; the spring's extension) and returns how many distinct normals there were.
      *
-     * @param cx the sphere centre, mesh frame, used to orient faces of a two-sided mesh
+     * @param radius the sphere's radius, mesh frame
      */
-    int springVector(TriangleMesh mesh, Sidedness sidedness, Contacts contacts,
-            double cx, double cy, double cz, double radius, double[] out) {
+    int springVector(TriangleMesh mesh, Sidedness sidedness, Contacts contacts, double radius, double[] out) {
         int count = contacts.count();
         // Deepest first, so that each group of parallel normals is led by its deepest contact.
         for (int i = 0; i < count; i++) {
@@ -63,9 +62,11 @@ final class FaceNormalFilter {
             }
             double depth = contacts.depth(i);
             if (sidedness == Sidedness.TWO_SIDED) {
-                int v = mesh.corner(face, 0);
-                double side = (cx - mesh.x(v)) * n[0] + (cy - mesh.y(v)) * n[1] + (cz - mesh.z(v)) * n[2];
-                if (side < 0) {
+                // The face pushes toward the cursor's side of it: the side its closest point sees
+                // the centre from (the reported normal points from the centre toward that point).
+                double toCentre = -contacts.towardSurface(i, radius)
+                        * (contacts.nx(i) * n[0] + contacts.ny(i) * n[1] + contacts.nz(i) * n[2]);
+                if (toCentre < 0) {
                     n[0] = -n[0];
                     n[1] = -n[1];
                     n[2] = -n[2];
