@@ -1,0 +1,187 @@
+package org.teddyx.cli;
+
+import java.io.IOException;
+import java.io.PrintStream;
+import java.lang.management.ManagementFactory;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.stream.Stream;
+import org.teddyx.haptics.CollisionModel;
+import org.teddyx.haptics.Collider;
+import org.teddyx.haptics.DeviceCapabilities;
+import org.teddyx.haptics.ForceModel;
+import org.teddyx.haptics.HapticSettings;
+import org.teddyx.haptics.HapticView;
+import org.teddyx.haptics.SlidePath;
+import org.teddyx.mesh.Icosphere;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.io.ObjReader;
+
+/**
+ * {@code ./teddyx bench haptics}: servo-tick time (collision and force) along a sliding lap over
+ * meshes of about 1k, 20k, 80k and 1.3M triangles (and the OBJ files of {@code --corpus DIR}),
+ * beside ode4j's raw {@code collide} on the same path in the same run: p50 / p99 / max per tick,
+ * contacts and bytes allocated per tick, for the thesis's whole-mesh set-up and for the chunked one.
+ */
+final class HapticsBench implements BenchCommand.Bench {
+    private static final com.sun.management.ThreadMXBean THREADS =
+            (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
+    /** A lap at about 0.1 m/s around a figure filling the Falcon's workspace. */
+    private static final int LAP_TICKS = 2500;
+    private static final double DEPTH = 0.001;
+
+    @Override
+    public String name() {
+        return "haptics";
+    }
+
+    @Override
+    public String summary() {
+        return "servo-tick time sliding over 1k..1M-triangle meshes, beside raw ode4j collide";
+    }
+
+    @Override
+    public int run(List<String> args, PrintStream out, PrintStream err) throws IOException, UsageException {
+        int ticks = 3000;
+        long maxTriangles = 2_000_000;
+        Path corpus = null;
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            if (i + 1 >= args.size()) {
+                throw new UsageException("option " + a + " needs a value");
+            }
+            String value = args.get(++i);
+            switch (a) {
+                case "--ticks" -> ticks = positive(a, value);
+                case "--max-triangles" -> maxTriangles = positive(a, value);
+                case "--corpus" -> corpus = Path.of(value);
+                default -> throw new UsageException("unknown option " + a + " (expected --ticks N, --max-triangles N, --corpus DIR)");
+            }
+        }
+        List<Object[]> meshes = new ArrayList<>();
+        for (int level : new int[] {3, 5, 6, 8}) {
+            meshes.add(new Object[] {"icosphere L" + level, Icosphere.create(level, 1)});
+        }
+        if (corpus != null) {
+            if (!Files.isDirectory(corpus)) {
+                throw new UsageException("--corpus " + corpus + " is not a folder");
+            }
+            try (Stream<Path> files = Files.list(corpus)) {
+                for (Path p : files.filter(f -> f.toString().endsWith(".obj")).sorted().toList()) {
+                    meshes.add(new Object[] {p.getFileName().toString(), ObjReader.read(p).mesh()});
+                }
+            }
+        }
+        HapticSettings defaults = HapticSettings.defaults(ForceModel.THESIS);
+        out.printf(Locale.ROOT, "haptics bench: %d ticks per row after a half-lap warm-up; cursor %.1f mm, %.1f mm deep, lap %d ticks;%n",
+                ticks, 1000 * defaults.cursorRadius(), 1000 * DEPTH, LAP_TICKS);
+        out.printf(Locale.ROOT, "figure fitted to the Falcon's workspace (radius %.0f mm); %s, %s%n",
+                800 * DeviceCapabilities.NOVINT_FALCON.workspaceHalfWidth(), System.getProperty("java.vm.name"),
+                System.getProperty("java.version"));
+        out.printf(Locale.ROOT, "%-26s %9s %-28s %9s %9s %9s %9s %10s%n", "mesh", "triangles", "measure", "p50 us", "p99 us", "max us",
+                "contacts", "bytes/tick");
+        for (Object[] m : meshes) {
+            TriangleMesh mesh = (TriangleMesh) m[1];
+            if (mesh.triangleCount() > maxTriangles) {
+                continue;
+            }
+            benchMesh((String) m[0], mesh, ticks, out);
+        }
+        return Command.OK;
+    }
+
+    private static int positive(String option, String value) throws UsageException {
+        try {
+            int n = Integer.parseInt(value);
+            if (n > 0) {
+                return n;
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw new UsageException(option + " needs a positive integer, got '" + value + "'");
+    }
+
+    private static void benchMesh(String name, TriangleMesh mesh, int ticks, PrintStream out) {
+        HapticView view = HapticView.fit(mesh.bounds(), DeviceCapabilities.NOVINT_FALCON, new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
+        long t0 = System.nanoTime();
+        CollisionModel chunked = CollisionModel.prepare(mesh);
+        long t1 = System.nanoTime();
+        CollisionModel whole = CollisionModel.prepareWhole(mesh);
+        long t2 = System.nanoTime();
+        double radius = HapticSettings.DEFAULT_CURSOR_RADIUS;
+        double[] path = SlidePath.lap(mesh, view, radius, DEPTH, LAP_TICKS);
+        if (path.length == 0) {
+            out.printf(Locale.ROOT, "%-26s %9d no surface found along the lap%n", name, mesh.triangleCount());
+            return;
+        }
+        String label = String.format(Locale.ROOT, "%-26s %9d", name, mesh.triangleCount());
+        out.printf(Locale.ROOT, "%s build: chunked %.0f ms (%d ode4j trimeshes), whole %.0f ms%n", label, (t1 - t0) / 1e6,
+                chunked.geomCount(), (t2 - t1) / 1e6);
+        // The thesis's single trimesh costs milliseconds per call on the largest meshes: fewer ticks there.
+        int wholeTicks = mesh.triangleCount() > 300_000 ? Math.min(ticks, 300) : ticks;
+        double rMesh = radius / view.scale();
+        row(label, "ode4j collide, whole mesh", wholeTicks, path, (p, i) -> {
+            double[] q = new double[3];
+            view.toMesh(p[3 * i], p[3 * i + 1], p[3 * i + 2], q);
+            return whole.odeCollideOnly(q[0], q[1], q[2], rMesh);
+        }, out);
+        row(label, "ode4j collide, chunks", ticks, path, (p, i) -> {
+            double[] q = new double[3];
+            view.toMesh(p[3 * i], p[3 * i + 1], p[3 * i + 2], q);
+            return chunked.odeCollideOnly(q[0], q[1], q[2], rMesh);
+        }, out);
+        tickRow(label, "tick thesis, whole (thesis)", whole, view, ForceModel.THESIS, wholeTicks, path, out);
+        for (ForceModel model : ForceModel.values()) {
+            tickRow(label, "tick " + model.word() + ", chunked", chunked, view, model, ticks, path, out);
+        }
+    }
+
+    private interface Step {
+        int run(double[] path, int i);
+    }
+
+    private static void tickRow(String label, String measure, CollisionModel model, HapticView view, ForceModel mode, int ticks,
+            double[] path, PrintStream out) {
+        Collider collider = new Collider(HapticSettings.defaults(mode));
+        collider.setModel(model);
+        collider.setView(view);
+        double[] position = new double[3], force = new double[3];
+        long[] clock = {0};
+        row(label, measure, ticks, path, (p, i) -> {
+            System.arraycopy(p, 3 * i, position, 0, 3);
+            clock[0] += 1_000_000;
+            collider.tick(position, clock[0], force);
+            return collider.lastContactCount();
+        }, out);
+        if (collider.faultCount() > 0) {
+            out.println("  faults: " + collider.faultCount() + ", last: " + collider.lastFault());
+        }
+    }
+
+    private static void row(String label, String measure, int ticks, double[] path, Step step, PrintStream out) {
+        int samples = path.length / 3;
+        int warmup = Math.max(200, Math.min(ticks, samples / 2));
+        for (int i = 0; i < warmup; i++) {
+            step.run(path, i % samples);
+        }
+        long[] times = new long[ticks];
+        long contacts = 0;
+        long id = Thread.currentThread().getId();
+        long allocated = THREADS.getThreadAllocatedBytes(id);
+        for (int i = 0; i < ticks; i++) {
+            int k = (warmup + i) % samples;
+            long a = System.nanoTime();
+            contacts += step.run(path, k);
+            times[i] = System.nanoTime() - a;
+        }
+        allocated = THREADS.getThreadAllocatedBytes(id) - allocated;
+        Arrays.sort(times);
+        out.printf(Locale.ROOT, "%s %-28s %9.1f %9.1f %9.1f %9.1f %10d%n", label, measure, times[ticks / 2] / 1e3,
+                times[(int) (ticks * 0.99)] / 1e3, times[ticks - 1] / 1e3, (double) contacts / ticks, allocated / ticks);
+    }
+}
