@@ -33,6 +33,7 @@ import javax.swing.Timer;
 import javax.swing.WindowConstants;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import org.teddyx.Version;
+import org.teddyx.io.AtomicFile;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;

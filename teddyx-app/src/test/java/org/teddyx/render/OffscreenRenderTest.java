@@ -10,6 +10,7 @@ import org.teddyx.mesh.Icosphere;
 import org.teddyx.mesh.SampleFigure;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.testing.Displays;
+import org.teddyx.testing.Silhouettes;
 
 class OffscreenRenderTest {
     private static final int W = 200;
@@ -27,7 +28,7 @@ class OffscreenRenderTest {
         Files.createDirectories(out.getParent());
         ImageIO.write(frame.toImage(), "png", out.toFile());
 
-        boolean[] expected = softwareSilhouette(mesh, frame);
+        boolean[] expected = Silhouettes.project(mesh, frame.camera(), W, H);
         int both = 0, either = 0, lit = 0;
         int minRed = 255, maxRed = 0;
         for (int y = 0; y < H; y++) {
@@ -99,36 +100,5 @@ class OffscreenRenderTest {
         int r = Math.round(MeshRenderer.BACKGROUND[0] * 255), g = Math.round(MeshRenderer.BACKGROUND[1] * 255),
                 b = Math.round(MeshRenderer.BACKGROUND[2] * 255);
         return Math.abs(f.red(x, y) - r) <= 2 && Math.abs(f.green(x, y) - g) <= 2 && Math.abs(f.blue(x, y) - b) <= 2;
-    }
-
-    /** Pixel centres covered by some projected triangle: an oracle independent of the GL rasterizer. */
-    private static boolean[] softwareSilhouette(TriangleMesh m, OffscreenRenderer.Frame f) {
-        boolean[] cover = new boolean[W * H];
-        double[] pa = new double[3], pb = new double[3], pc = new double[3];
-        for (int t = 0; t < m.triangleCount(); t++) {
-            int a = m.corner(t, 0), b = m.corner(t, 1), c = m.corner(t, 2);
-            Camera.project(f.modelView(), f.projection(), m.x(a), m.y(a), m.z(a), W, H, pa);
-            Camera.project(f.modelView(), f.projection(), m.x(b), m.y(b), m.z(b), W, H, pb);
-            Camera.project(f.modelView(), f.projection(), m.x(c), m.y(c), m.z(c), W, H, pc);
-            int x0 = (int) Math.max(0, Math.floor(Math.min(pa[0], Math.min(pb[0], pc[0]))));
-            int x1 = (int) Math.min(W - 1, Math.ceil(Math.max(pa[0], Math.max(pb[0], pc[0]))));
-            int y0 = (int) Math.max(0, Math.floor(Math.min(pa[1], Math.min(pb[1], pc[1]))));
-            int y1 = (int) Math.min(H - 1, Math.ceil(Math.max(pa[1], Math.max(pb[1], pc[1]))));
-            for (int y = y0; y <= y1; y++) {
-                for (int x = x0; x <= x1; x++) {
-                    double px = x + 0.5, py = y + 0.5;
-                    double d1 = edge(pa, pb, px, py), d2 = edge(pb, pc, px, py), d3 = edge(pc, pa, px, py);
-                    boolean neg = d1 < 0 || d2 < 0 || d3 < 0, pos = d1 > 0 || d2 > 0 || d3 > 0;
-                    if (!(neg && pos)) {
-                        cover[y * W + x] = true;
-                    }
-                }
-            }
-        }
-        return cover;
-    }
-
-    private static double edge(double[] p, double[] q, double x, double y) {
-        return (q[0] - p[0]) * (y - p[1]) - (q[1] - p[1]) * (x - p[0]);
     }
 }

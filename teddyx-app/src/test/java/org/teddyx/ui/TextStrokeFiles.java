@@ -5,6 +5,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.teddyx.io.AtomicFile;
 
 /** Stroke files for UI tests: one "x y" line per point. The product's format belongs to the stroke package. */
 final class TextStrokeFiles implements StrokeFiles {

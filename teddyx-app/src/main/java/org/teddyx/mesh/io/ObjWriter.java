@@ -2,14 +2,13 @@ package org.teddyx.mesh.io;
 
 import java.io.BufferedWriter;
 import java.io.IOException;
+import java.io.OutputStreamWriter;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.Map;
 import org.teddyx.Version;
+import org.teddyx.io.AtomicFile;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -33,21 +32,11 @@ public final class ObjWriter {
      */
     public static void write(TriangleMesh mesh, float[] cornerNormals, Map<String, String> parameters, Path target)
             throws IOException {
-        Path dir = target.toAbsolutePath().getParent();
-        Files.createDirectories(dir);
-        Path tmp = Files.createTempFile(dir, "." + target.getFileName(), ".tmp");
-        try {
-            try (BufferedWriter out = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8)) {
-                write(mesh, cornerNormals, parameters, out);
-            }
-            try {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        AtomicFile.write(target, out -> {
+            Writer w = new BufferedWriter(new OutputStreamWriter(out, StandardCharsets.UTF_8));
+            write(mesh, cornerNormals, parameters, w);
+            w.flush();
+        });
     }
 
     /** Writes {@code mesh} as OBJ text to {@code out}. */

@@ -1,4 +1,4 @@
-package org.teddyx.ui;
+package org.teddyx.io;
 
 import java.io.IOException;
 import java.io.OutputStream;
@@ -8,14 +8,16 @@ import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 
 /** Writes a file through a temporary file beside it and a rename, so a failure never leaves half a file. */
-final class AtomicFile {
-    interface Content {
+public final class AtomicFile {
+    /** What goes into the file. */
+    public interface Content {
         void writeTo(OutputStream out) throws IOException;
     }
 
     private AtomicFile() {}
 
-    static void write(Path target, Content content) throws IOException {
+    /** Writes {@code target} from {@code content}: all of it, or (on failure) none of it. */
+    public static void write(Path target, Content content) throws IOException {
         Path dir = target.toAbsolutePath().getParent();
         Files.createDirectories(dir);
         Path tmp = Files.createTempFile(dir, "." + target.getFileName(), ".tmp");
