@@ -39,6 +39,14 @@ add_library(teddyx_core STATIC
   src/device_falcon.c
   src/device_registry.c
   src/hdal_core.c
+  # ---- Novint Falcon driver over libusb (falcon/*) ----
+  src/falcon/falcon_result.c
+  src/falcon/falcon_packet.c
+  src/falcon/falcon_kinematics.c
+  src/falcon/falcon_ftdi.c
+  src/falcon/falcon_firmware.c
+  src/falcon/falcon_usb.c
+  # ---- end of the Falcon driver ----
 )
 target_include_directories(teddyx_core PUBLIC src)
 target_compile_options(teddyx_core PRIVATE ${TEDDYX_WARNINGS} ${TEDDYX_SAN_FLAGS} -fvisibility=hidden)

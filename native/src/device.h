@@ -36,6 +36,12 @@ typedef struct {
     void (*set_buttons)(device *d, int buttons);
     /* Sends zero force and frees the device. */
     void (*close)(device *d);
+    /*
+     * Why the device has failed (unplugged, stalled, sending garbage), or NULL while it works.
+     * A failed device stays failed: the HDAL reports HDL_INIT_DEVICE_FAILURE once, sends it zero
+     * force from then on, and the application reopens it. NULL op: the device cannot fail.
+     */
+    const char *(*failure)(device *d);
 } device_ops;
 
 struct device {

@@ -20,6 +20,7 @@ typedef struct {
     device_reading reading; /* this tick's sample */
     double force[3];        /* commanded by the ops, sent at the end of the tick */
     double written[3];      /* what was last sent */
+    int failed;             /* the device reported a failure: zero force until it is reopened */
 } device_slot;
 
 /* Guards the device table, the readings and the forces. The servo thread holds it only while it
@@ -241,6 +242,19 @@ int hdal_tool_position(double out[3]) {
 
 int hdal_tool_buttons(int *out) { WITH_CURRENT_DEVICE("hdlToolButtons", *out = slot->reading.buttons); }
 
+int hdal_device_failure(char *buffer, size_t size) {
+    int failed = -1;
+    pthread_mutex_lock(&io_lock);
+    device_slot *slot = current_slot();
+    if (slot != NULL) {
+        const char *why = slot->dev->ops->failure != NULL ? slot->dev->ops->failure(slot->dev) : NULL;
+        failed = why != NULL;
+        snprintf(buffer, size, "%s", why != NULL ? why : "");
+    }
+    pthread_mutex_unlock(&io_lock);
+    return failed;
+}
+
 int hdal_set_tool_force(const double force[3]) {
     WITH_CURRENT_DEVICE("hdlSetToolForce", memcpy(slot->force, force, sizeof slot->force));
 }
@@ -267,7 +281,15 @@ int hdal_simulate_buttons(int buttons) {
 static void read_devices(double dt) {
     pthread_mutex_lock(&io_lock);
     for (int i = 0; i < HDAL_MAX_DEVICES; i++) {
-        if (devices[i].dev != NULL) devices[i].dev->ops->read(devices[i].dev, dt, &devices[i].reading);
+        device_slot *slot = &devices[i];
+        if (slot->dev == NULL) continue;
+        slot->dev->ops->read(slot->dev, dt, &slot->reading);
+        /* A device fault: reported once, and the device gets zero force from now on. */
+        const char *why = slot->dev->ops->failure != NULL ? slot->dev->ops->failure(slot->dev) : NULL;
+        if (why != NULL && !slot->failed) {
+            slot->failed = 1;
+            hdal_report_error(HDL_INIT_DEVICE_FAILURE, "device %d (%s) failed: %s", i, slot->dev->caps.model, why);
+        }
     }
     pthread_mutex_unlock(&io_lock);
 }
@@ -287,7 +309,7 @@ static void write_devices(void) {
         if (slot->dev == NULL) continue;
         double f[3] = {slot->force[0], slot->force[1], slot->force[2]};
         double magnitude = sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-        if (!isfinite(magnitude)) {
+        if (!isfinite(magnitude) || slot->failed) {
             memset(f, 0, sizeof f);
         } else if (magnitude > slot->dev->caps.max_force) {
             double scale = slot->dev->caps.max_force / magnitude;

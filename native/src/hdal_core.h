@@ -54,6 +54,8 @@ int hdal_get_state(void);
 int hdal_device_caps(device_caps *out);
 int hdal_tool_position(double out[3]);
 int hdal_tool_buttons(int *out);
+/* 1 and the reason when the current device has failed (see device_ops.failure), 0 if it works, -1 if none. */
+int hdal_device_failure(char *buffer, size_t size);
 int hdal_set_tool_force(const double force[3]);
 int hdal_last_written_force(double out[3]);
 int hdal_simulate_buttons(int buttons);

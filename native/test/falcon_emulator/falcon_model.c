@@ -98,7 +98,11 @@ static void follow_path(falcon_model *m) {
     long seg = m->path_tick / m->path_ticks;
     double t = (double)(m->path_tick % m->path_ticks) / m->path_ticks;
     if (seg >= m->path_len - 1) {
+        /* The path is over: the hand relaxes to a light hold where it ended. */
         memcpy(m->pos, m->path[m->path_len - 1], sizeof m->pos);
+        memcpy(m->hand, m->pos, sizeof m->hand);
+        m->hand_mode = HAND_SPRING;
+        m->path_len = 0;
     } else {
         for (int i = 0; i < 3; i++) m->pos[i] = m->path[seg][i] + t * (m->path[seg + 1][i] - m->path[seg][i]);
     }
