@@ -46,6 +46,9 @@ add_library(teddyx_core STATIC
   src/falcon/falcon_ftdi.c
   src/falcon/falcon_firmware.c
   src/falcon/falcon_usb.c
+  src/falcon/spacemouse_reports.c
+  src/device_spacemouse.c
+  src/device_list.c
   # ---- end of the Falcon driver ----
 )
 target_include_directories(teddyx_core PUBLIC src)
@@ -57,6 +60,7 @@ target_link_libraries(teddyx_core PUBLIC PkgConfig::LIBUSB PkgConfig::HIDAPI Thr
 if(TEDDYX_JNI)
 add_library(falconjni SHARED
   src/jni_hdal.c
+  src/jni_falcon.c
 )
 target_include_directories(falconjni PRIVATE
   "${TEDDYX_JAVA_HOME}/include" "${TEDDYX_JAVA_HOME}/include/linux" ${TEDDYX_JNI_HEADER_DIR})

@@ -62,6 +62,8 @@ typedef struct {
 
 extern const device_driver device_simulated_driver;
 extern const device_driver device_falcon_driver;
+/* A 3Dconnexion 3D mouse (hidapi): position only, no force. */
+extern const device_driver device_spacemouse_driver;
 
 /* The driver a device name names ("simulated", "simulated:replay=track.txt", "falcon"), or NULL. */
 const device_driver *device_driver_for(const char *name, const char **options);

@@ -2,7 +2,8 @@
 
 #include "device.h"
 
-static const device_driver *const drivers[] = {&device_simulated_driver, &device_falcon_driver};
+static const device_driver *const drivers[] = {&device_simulated_driver, &device_falcon_driver,
+                                               &device_spacemouse_driver};
 
 const device_driver *device_driver_for(const char *name, const char **options) {
     const char *colon = strchr(name, ':');

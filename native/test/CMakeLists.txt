@@ -45,6 +45,12 @@ if(UMOCKDEV_FOUND AND UMOCKDEV_WRAPPER AND NOT TEDDYX_SANITIZE)
   target_link_libraries(test_falcon_emulated PRIVATE falcon_emulator teddyx_core)
   add_test(NAME test_falcon_emulated COMMAND ${UMOCKDEV_WRAPPER} $<TARGET_FILE:test_falcon_emulated>)
   set_tests_properties(test_falcon_emulated PROPERTIES TIMEOUT 120)
+
+  # Runs a program (the JVM of the end-to-end test) against the emulated Falcon.
+  add_executable(falcon-emulator-run falcon_emulator/falcon_emulator_run.c)
+  target_compile_options(falcon-emulator-run PRIVATE ${TEDDYX_WARNINGS})
+  target_compile_definitions(falcon-emulator-run PRIVATE _POSIX_C_SOURCE=200809L)
+  target_link_libraries(falcon-emulator-run PRIVATE falcon_emulator)
 elseif(NOT TEDDYX_SANITIZE)
   message(WARNING "umockdev-1.0 or umockdev-wrapper not found: the emulated-Falcon tests are not built "
                   "(apt-get install umockdev libumockdev-dev)")

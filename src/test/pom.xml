@@ -55,6 +55,7 @@
             <teddyx.falconJniJar>${project.basedir}/../../falcon-jni/target/falcon-jni-${project.version}.jar</teddyx.falconJniJar>
             <teddyx.appJar>${project.basedir}/../../teddyx-app/target/teddyx-app-${project.version}.jar</teddyx.appJar>
             <teddyx.root>${project.basedir}/../..</teddyx.root>
+            <teddyx.falconEmulator>${project.basedir}/../../falcon-jni/target/native-build/test/falcon-emulator-run</teddyx.falconEmulator>
           </systemPropertyVariables>
         </configuration>
       </plugin>

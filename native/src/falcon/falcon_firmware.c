@@ -9,6 +9,11 @@
 #include "falcon_packet.h"
 
 bool falcon_firmware_running(const falcon_transport *t, int timeout_ms) {
+    falcon_report ignored;
+    return falcon_firmware_probe(t, timeout_ms, &ignored);
+}
+
+bool falcon_firmware_probe(const falcon_transport *t, int timeout_ms, falcon_report *first) {
     if (falcon_ftdi_normal_mode(t, NULL, 0) != FALCON_OK) return false;
     falcon_command zero = {{0, 0, 0}, 0, false};
     uint8_t pkt[FALCON_PACKET_SIZE];
@@ -23,8 +28,7 @@ bool falcon_firmware_running(const falcon_transport *t, int timeout_ms) {
         falcon_result r = t->ops->read(t->self, buf, sizeof buf, &got, 10, NULL, 0);
         if (r != FALCON_OK && r != FALCON_ERR_TIMEOUT) return false;
         falcon_stream_push(&s, buf, got);
-        falcon_report rep;
-        if (falcon_stream_next(&s, &rep)) return true;
+        if (falcon_stream_next(&s, first)) return true;
     }
     return false;
 }

@@ -9,6 +9,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "falcon_packet.h"
 #include "falcon_transport.h"
 
 /* The loader takes the image in blocks of 62 bytes (a 64-byte USB packet less 2 status bytes). */
@@ -22,6 +23,8 @@
  * timeout_ms and waits for any valid packet back.
  */
 bool falcon_firmware_running(const falcon_transport *t, int timeout_ms);
+/* The same, keeping the first report the firmware sends back (encoders, buttons, homed bits). */
+bool falcon_firmware_probe(const falcon_transport *t, int timeout_ms, falcon_report *first);
 
 /*
  * Loads an image: loader mode, the 0a 43 0d / 0a 44 2c 0d handshake (up to 100 tries), the

@@ -192,7 +192,9 @@ falcon_transport falcon_usb_transport(falcon_usb *u) {
 static void fail_stream(falcon_usb *u, falcon_result code, const char *fmt, const char *detail) {
     if (u->failure != FALCON_OK) return;
     u->failure = code;
-    snprintf(u->failure_msg, sizeof u->failure_msg, fmt, u->where, detail);
+    /* However it shows (a failed submit, a transfer's status), an unplug reads the same. */
+    if (code == FALCON_ERR_NO_DEVICE) snprintf(u->failure_msg, sizeof u->failure_msg, "the Falcon (%s) was unplugged", u->where);
+    else snprintf(u->failure_msg, sizeof u->failure_msg, fmt, u->where, detail);
 }
 
 static void transfer_failed(falcon_usb *u, enum libusb_transfer_status status, const char *endpoint) {
