@@ -24,7 +24,7 @@ target_compile_options(falcon_model PRIVATE ${TEDDYX_WARNINGS} ${TEDDYX_SAN_FLAG
 target_compile_definitions(falcon_model PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(falcon_model PUBLIC teddyx_core)
 
-foreach(t test_falcon_packet test_falcon_kinematics test_falcon_firmware)
+foreach(t test_falcon_packet test_falcon_kinematics test_falcon_firmware test_spacemouse)
   teddyx_c_test(${t})
   target_link_libraries(${t} PRIVATE falcon_model)
 endforeach()

@@ -5,7 +5,10 @@ import java.io.PrintStream;
 import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
+import org.teddyx.falcon.HdalException;
+import org.teddyx.haptics.DeviceSession;
 import org.teddyx.mesh.SampleFigure;
+import org.teddyx.ui.DevicePrompts;
 import org.teddyx.ui.TeddyWindow;
 
 /** Opens the TeddyX window (the default when no command is given). */
@@ -17,19 +20,17 @@ final class GuiCommand implements Command {
 
     @Override
     public String synopsis() {
-        return "gui";
+        return "gui [--device NAME] [--firmware FILE]";
     }
 
     @Override
     public String summary() {
-        return "open the TeddyX window on the built-in sample figure (the default)";
+        return "open the TeddyX window (the default); --device falcon|spacemouse|simulated, --firmware FILE for a Falcon";
     }
 
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        if (!args.isEmpty()) {
-            throw new UsageException("gui takes no arguments, got " + args);
-        }
+        String deviceName = deviceName(args);
         if (GraphicsEnvironment.isHeadless()) {
             err.println("teddyx: no display: the TeddyX window needs an X display (set DISPLAY, or run under xvfb-run);"
                     + " the command-line tools below work without one.");
@@ -37,10 +38,23 @@ final class GuiCommand implements Command {
             Main.printUsage(err);
             return FAILURE;
         }
+        DeviceSession session = null;
+        if (deviceName != null) {
+            try {
+                session = DeviceSession.open(deviceName);
+            } catch (HdalException e) {
+                err.println("teddyx: " + e.getMessage() + " (the window opens without the device)");
+            }
+        }
+        DeviceSession device = session;
         CountDownLatch closed = new CountDownLatch(1);
         try {
             SwingUtilities.invokeAndWait(() -> {
                 TeddyWindow window = new TeddyWindow(SampleFigure.mesh());
+                if (device != null) {
+                    DevicePrompts prompts = new DevicePrompts(device, window, window::setStatus);
+                    prompts.start();
+                }
                 window.addWindowListener(new java.awt.event.WindowAdapter() {
                     @Override
                     public void windowClosed(java.awt.event.WindowEvent e) {
@@ -60,6 +74,40 @@ final class GuiCommand implements Command {
             throw e;
         }
         closed.await();
+        if (device != null) {
+            device.close();
+        }
         return OK;
+    }
+
+    /**
+     * The device to open: {@code --device NAME}, and {@code --firmware FILE} (which implies the
+     * Falcon) adds the firmware to load when the Falcon has none running.
+     */
+    static String deviceName(List<String> args) throws UsageException {
+        String device = null;
+        String firmware = null;
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            if ((a.equals("--device") || a.equals("--firmware")) && i + 1 >= args.size()) {
+                throw new UsageException(a + " needs a value");
+            }
+            switch (a) {
+                case "--device" -> device = args.get(++i);
+                case "--firmware" -> firmware = args.get(++i);
+                default -> throw new UsageException("unknown argument '" + a + "'");
+            }
+        }
+        if (firmware != null) {
+            if (device != null && !device.startsWith("falcon")) {
+                throw new UsageException("--firmware is for a Falcon, not for --device " + device);
+            }
+            if (!java.nio.file.Files.isReadable(java.nio.file.Path.of(firmware))) {
+                throw new UsageException("cannot read the firmware file " + firmware);
+            }
+            String base = device != null ? device : "falcon";
+            return base + (base.contains(":") ? "," : ":") + "firmware=" + java.nio.file.Path.of(firmware).toAbsolutePath();
+        }
+        return device;
     }
 }
