@@ -79,6 +79,12 @@ static uint64_t emu_commands(void) {
     return n;
 }
 
+static uint64_t forced_commands(void) {
+    uint64_t n = falcon_emulator_lock(emu)->forced_commands;
+    falcon_emulator_unlock(emu);
+    return n;
+}
+
 static uint64_t commands_since_homed(void) {
     uint64_t n = falcon_emulator_lock(emu)->commands_since_homed;
     falcon_emulator_unlock(emu);
@@ -254,9 +260,8 @@ static void check_fault(const char *name, void (*inject)(void), const char *expe
     WAIT_FOR(falcon_usb_count() == 1, 2000);
     int h = open_and_home(&op);
     if (h == HDL_INVALID_HANDLE) return;
-    sleep_ms(200);
-    CHECK(falcon_emulator_lock(emu)->forced_commands > 0);
-    falcon_emulator_unlock(emu);
+    WAIT_FOR(forced_commands() > 0, 3000);
+    CHECK(forced_commands() > 0);
     inject();
     char detail[300] = "";
     WAIT_FOR(hdal_device_failure(detail, sizeof detail) == 1, 3000);
@@ -266,7 +271,7 @@ static void check_fault(const char *name, void (*inject)(void), const char *expe
     printf("%s: %s\n", name, detail);
     /* The servo thread keeps running the ops; the force the core sends is zero. */
     long calls = atomic_load(&op.calls);
-    sleep_ms(50);
+    WAIT_FOR(atomic_load(&op.calls) > calls + 20, 3000);
     CHECK(atomic_load(&op.calls) > calls + 20);
     CHECK(hdal_servo_running());
     double written[3];
@@ -306,7 +311,7 @@ static void after_an_unplug_the_falcon_reconnects(void) {
     int h = open_and_home(&op);
     if (h == HDL_INVALID_HANDLE) return;
     uint64_t before = emu_commands();
-    sleep_ms(300);
+    WAIT_FOR(emu_commands() > before + 200, 5000);
     CHECK(emu_commands() > before + 200);
     hdal_uninit_device(h);
 }
