@@ -36,6 +36,12 @@ typedef struct {
     void (*set_buttons)(device *d, int buttons);
     /* Sends zero force and frees the device. */
     void (*close)(device *d);
+    /*
+     * Why the device has failed (unplugged, stalled, sending garbage), or NULL while it works.
+     * A failed device stays failed: the HDAL reports HDL_INIT_DEVICE_FAILURE once, sends it zero
+     * force from then on, and the application reopens it. NULL op: the device cannot fail.
+     */
+    const char *(*failure)(device *d);
 } device_ops;
 
 struct device {
@@ -56,6 +62,8 @@ typedef struct {
 
 extern const device_driver device_simulated_driver;
 extern const device_driver device_falcon_driver;
+/* A 3Dconnexion 3D mouse (hidapi): position only, no force. */
+extern const device_driver device_spacemouse_driver;
 
 /* The driver a device name names ("simulated", "simulated:replay=track.txt", "falcon"), or NULL. */
 const device_driver *device_driver_for(const char *name, const char **options);
