@@ -1,0 +1,23 @@
+package org.teddyx.geometry.inflation;
+
+import java.util.List;
+import org.teddyx.geometry.smoothing.AxisCurve;
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * What the inflation made: the closed mesh, the raised chordal axis it was built on (x, y and
+ * height of every point of the flat figure, boundary points at height 0), the axis curves, and
+ * the roughness of the heights along them ({@link org.teddyx.geometry.smoothing.HumpRoughness}).
+ */
+public record InflatedFigure(TriangleMesh mesh, double[] spine, List<AxisCurve> curves, double roughness,
+        int pointsKeptInPlane) {
+    public InflatedFigure {
+        spine = spine.clone();
+        curves = List.copyOf(curves);
+    }
+
+    @Override
+    public double[] spine() {
+        return spine.clone();
+    }
+}
