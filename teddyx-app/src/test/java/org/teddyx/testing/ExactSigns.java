@@ -1,12 +1,11 @@
 package org.teddyx.testing;
 
-import java.math.BigDecimal;
-
 /**
  * Signs of orientation determinants for the mesh checker, exact: a floating-point value is
  * trusted when it is larger than its worst rounding error (Shewchuk's first error bounds),
- * otherwise the determinant is evaluated again in exact decimal arithmetic. Independent of the
- * product's own predicates on purpose.
+ * otherwise the determinant is evaluated again exactly, from error-free differences and products
+ * ({@code Math.fma}) summed into a non-overlapping expansion. Written for the tests, independent
+ * of the product's own predicates on purpose.
  */
 final class ExactSigns {
     private static final double EPS = Math.ulp(1.0) / 2;
@@ -23,9 +22,17 @@ final class ExactSigns {
         if (Math.abs(det) > bound) {
             return det > 0 ? 1 : -1;
         }
-        BigDecimal acx = d(ax).subtract(d(cx)), acy = d(ay).subtract(d(cy));
-        BigDecimal bcx = d(bx).subtract(d(cx)), bcy = d(by).subtract(d(cy));
-        return acx.multiply(bcy).subtract(acy.multiply(bcx)).signum();
+        double[] terms = new double[32];
+        double[] ac = {ax - cx, twoDiffTail(ax, cx, ax - cx)}, acy = {ay - cy, twoDiffTail(ay, cy, ay - cy)};
+        double[] bc = {bx - cx, twoDiffTail(bx, cx, bx - cx)}, bcy = {by - cy, twoDiffTail(by, cy, by - cy)};
+        int n = 0;
+        for (int i = 0; i < 2; i++) {
+            for (int j = 0; j < 2; j++) {
+                n = product(ac[i], bcy[j], 1, 1, terms, n);
+                n = product(acy[i], bc[j], 1, -1, terms, n);
+            }
+        }
+        return signOfSum(terms, n);
     }
 
     /**
@@ -54,20 +61,84 @@ final class ExactSigns {
         return -sign;
     }
 
+    /** The exact sign of det[a-d; b-d; c-d], from exact differences and products summed exactly. */
     private static int exact3d(double[] p, int a, int b, int c, int d) {
-        BigDecimal[] ad = diff(p, a, d), bd = diff(p, b, d), cd = diff(p, c, d);
-        BigDecimal x = bd[1].multiply(cd[2]).subtract(bd[2].multiply(cd[1]));
-        BigDecimal y = bd[2].multiply(cd[0]).subtract(bd[0].multiply(cd[2]));
-        BigDecimal z = bd[0].multiply(cd[1]).subtract(bd[1].multiply(cd[0]));
-        return ad[0].multiply(x).add(ad[1].multiply(y)).add(ad[2].multiply(z)).signum();
+        double[][] rows = {difference(p, a, d), difference(p, b, d), difference(p, c, d)};
+        int[][] permutations = {{0, 1, 2, 1}, {1, 2, 0, 1}, {2, 0, 1, 1}, {0, 2, 1, -1}, {2, 1, 0, -1}, {1, 0, 2, -1}};
+        double[] terms = new double[6 * 8 * 4];
+        int n = 0;
+        for (int[] perm : permutations) {
+            // rows[r] holds, per coordinate k, the exact difference as hi (2k) + lo (2k + 1).
+            for (int i = 0; i < 2; i++) {
+                for (int j = 0; j < 2; j++) {
+                    for (int k = 0; k < 2; k++) {
+                        double x = rows[0][2 * perm[0] + i], y = rows[1][2 * perm[1] + j], z = rows[2][2 * perm[2] + k];
+                        n = product(x, y, z, perm[3], terms, n);
+                    }
+                }
+            }
+        }
+        return signOfSum(terms, n);
     }
 
-    private static BigDecimal[] diff(double[] p, int a, int b) {
-        return new BigDecimal[] {d(p[3 * a]).subtract(d(p[3 * b])), d(p[3 * a + 1]).subtract(d(p[3 * b + 1])),
-            d(p[3 * a + 2]).subtract(d(p[3 * b + 2]))};
+    /** Per coordinate, the exact difference p[a] - p[b] as two doubles (hi, lo). */
+    private static double[] difference(double[] p, int a, int b) {
+        double[] out = new double[6];
+        for (int k = 0; k < 3; k++) {
+            double x = p[3 * a + k], y = p[3 * b + k];
+            double hi = x - y;
+            out[2 * k] = hi;
+            out[2 * k + 1] = twoDiffTail(x, y, hi);
+        }
+        return out;
     }
 
-    private static BigDecimal d(double v) {
-        return new BigDecimal(v);
+    /** The rounding error of hi = x - y (Knuth's TwoSum, for a difference). */
+    private static double twoDiffTail(double x, double y, double hi) {
+        double bVirtual = x - hi;
+        double aVirtual = hi + bVirtual;
+        double bRound = bVirtual - y;
+        double aRound = x - aVirtual;
+        return aRound + bRound;
+    }
+
+    /** Appends sign * x * y * z exactly, as four doubles, to terms. */
+    private static int product(double x, double y, double z, int sign, double[] terms, int n) {
+        double xy = x * y, xyError = Math.fma(x, y, -xy);
+        double a = xy * z, aError = Math.fma(xy, z, -a);
+        double b = xyError * z, bError = Math.fma(xyError, z, -b);
+        terms[n++] = sign * a;
+        terms[n++] = sign * aError;
+        terms[n++] = sign * b;
+        terms[n++] = sign * bError;
+        return n;
+    }
+
+    /** The exact sign of the sum of terms[0..n): grown into a non-overlapping expansion (Shewchuk). */
+    private static int signOfSum(double[] terms, int n) {
+        double[] e = new double[n];
+        int size = 0;
+        for (int t = 0; t < n; t++) {
+            double q = terms[t];
+            if (q == 0) {
+                continue;
+            }
+            int kept = 0;
+            for (int i = 0; i < size; i++) {
+                double sum = q + e[i];
+                double bVirtual = sum - q, aVirtual = sum - bVirtual;
+                double error = (q - aVirtual) + (e[i] - bVirtual);
+                q = sum;
+                if (error != 0) {
+                    e[kept++] = error;
+                }
+            }
+            size = kept;
+            if (q != 0) {
+                e[size++] = q;
+            }
+        }
+        // The last component is the largest in magnitude and carries the sign of the whole sum.
+        return size == 0 ? 0 : e[size - 1] > 0 ? 1 : -1;
     }
 }

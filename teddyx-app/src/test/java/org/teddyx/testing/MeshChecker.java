@@ -1,9 +1,7 @@
 package org.teddyx.testing;
 
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -66,25 +64,28 @@ public final class MeshChecker {
         if (!problems.isEmpty()) {
             return;
         }
-        Map<Long, Integer> directed = new HashMap<>();
+        DirectedEdges directed = new DirectedEdges(f.length);
         for (int t = 0; t < faces; t++) {
             for (int c = 0; c < 3; c++) {
                 int a = f[3 * t + c], b = f[3 * t + (c + 1) % 3];
-                Integer other = directed.put(key(a, b), t);
-                if (other != null) {
+                int other = directed.put(key(a, b), t);
+                if (other >= 0) {
                     problem("edge " + a + "->" + b + " runs the same way in faces " + other + " and " + t
                             + " (inconsistent orientation or non-manifold edge)");
                 }
             }
         }
         int undirected = 0;
-        for (long k : directed.keySet()) {
-            int a = (int) (k >>> 32), b = (int) k;
-            if (!directed.containsKey(key(b, a))) {
-                problem("edge " + a + "-" + b + " has a face on one side only (a hole in the surface)");
-            }
-            if (a < b || !directed.containsKey(key(b, a))) {
-                undirected++;
+        for (int t = 0; t < faces; t++) {
+            for (int c = 0; c < 3; c++) {
+                int a = f[3 * t + c], b = f[3 * t + (c + 1) % 3];
+                boolean twin = directed.get(key(b, a)) >= 0;
+                if (!twin) {
+                    problem("edge " + a + "-" + b + " has a face on one side only (a hole in the surface)");
+                }
+                if (a < b || !twin) {
+                    undirected++;
+                }
             }
         }
         if (!problems.isEmpty()) {
@@ -104,7 +105,7 @@ public final class MeshChecker {
     }
 
     /** Around each vertex, following face to face across edges must visit all its faces in one cycle. */
-    private void checkVertexFans(Map<Long, Integer> directed, int vertices) {
+    private void checkVertexFans(DirectedEdges directed, int vertices) {
         int[] incident = new int[vertices];
         for (int v : f) {
             incident[v]++;
@@ -122,8 +123,8 @@ public final class MeshChecker {
                 int steps = 0, face = t, corner = c;
                 do {
                     int b = f[3 * face + (corner + 2) % 3];
-                    Integer next = directed.get(key(v, b));
-                    if (next == null) {
+                    int next = directed.get(key(v, b));
+                    if (next < 0) {
                         break;
                     }
                     face = next;
@@ -222,5 +223,47 @@ public final class MeshChecker {
 
     private static long key(int a, int b) {
         return ((long) a << 32) | (b & 0xffffffffL);
+    }
+
+    /** Directed edge to face, open addressing (a boxed map spends most of the check hashing). */
+    private static final class DirectedEdges {
+        private final long[] keys;
+        private final int[] faces;
+        private final int mask;
+
+        DirectedEdges(int expected) {
+            int capacity = Integer.highestOneBit(Math.max(8, expected) * 4);
+            keys = new long[capacity];
+            java.util.Arrays.fill(keys, -1);
+            faces = new int[capacity];
+            mask = capacity - 1;
+        }
+
+        /** Stores face for key; returns the face stored before, or -1. */
+        int put(long key, int face) {
+            int slot = slot(key);
+            while (keys[slot] != -1 && keys[slot] != key) {
+                slot = (slot + 1) & mask;
+            }
+            int before = keys[slot] == key ? faces[slot] : -1;
+            keys[slot] = key;
+            faces[slot] = face;
+            return before;
+        }
+
+        int get(long key) {
+            int slot = slot(key);
+            while (keys[slot] != -1) {
+                if (keys[slot] == key) {
+                    return faces[slot];
+                }
+                slot = (slot + 1) & mask;
+            }
+            return -1;
+        }
+
+        private int slot(long key) {
+            return (int) ((key * 0x9E3779B97F4A7C15L) >>> 40) & mask;
+        }
     }
 }

@@ -7,10 +7,12 @@ import org.teddyx.mesh.TriangleMesh;
 /**
  * What the inflation made: the closed mesh, the raised chordal axis it was built on (x, y and
  * height of every point of the flat figure, boundary points at height 0), the axis curves, and
- * the roughness of the heights along them ({@link org.teddyx.geometry.smoothing.HumpRoughness}).
+ * the roughness of the heights along them, over the whole axis and along the sleeves only
+ * ({@link org.teddyx.geometry.smoothing.HumpRoughness}), and how many chordal points the
+ * smoothing had to leave where they were in the plane so that no flat triangle turned over.
  */
 public record InflatedFigure(TriangleMesh mesh, double[] spine, List<AxisCurve> curves, double roughness,
-        int pointsKeptInPlane) {
+        double sleeveRoughness, int pointsKeptInPlane) {
     public InflatedFigure {
         spine = spine.clone();
         curves = List.copyOf(curves);

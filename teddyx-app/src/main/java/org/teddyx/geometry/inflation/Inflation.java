@@ -26,7 +26,7 @@ public final class Inflation {
             placed = figure.withPoints(planar(spine));
         }
         TriangleMesh mesh = MeshConstruction.build(placed, heights(spine), options.roundness());
-        return new InflatedFigure(mesh, spine, curves, HumpRoughness.of(curves, spine), kept);
+        return new InflatedFigure(mesh, spine, curves, HumpRoughness.of(curves, spine), HumpRoughness.ofSleeves(curves, spine), kept);
     }
 
     /** x, y and height of every point of {@code figure}, before any smoothing. */

@@ -10,12 +10,29 @@ import java.util.List;
  * it dimensionless: for evenly spaced points it is {@code (h[i-1] - 2 h[i] + h[i+1]) / spacing}.
  * The roughness is the root mean square of that over every inner point of every curve. A figure
  * scaled as a whole keeps its roughness; doubling the elevation doubles it.
+ *
+ * <p>The sleeve roughness leaves out the {@link #END_MARGIN} points next to each end of a curve:
+ * at a terminal fan or a junction the height changes for reasons of its own (many spokes meet
+ * there), which smoothing does not remove because curve ends stay put, while the humps the
+ * thesis describes are those along the sleeves between them.
  */
 public final class HumpRoughness {
     private HumpRoughness() {}
 
+    /** Points next to each curve end that the sleeve roughness leaves out. */
+    public static final int END_MARGIN = 2;
+
     /** The roughness of the heights ({@code z}) of {@code xyz} along {@code curves}; 0 with no inner point. */
     public static double of(List<AxisCurve> curves, double[] xyz) {
+        return of(curves, xyz, 0);
+    }
+
+    /** The roughness along the sleeves only, {@link #END_MARGIN} points away from every curve end. */
+    public static double ofSleeves(List<AxisCurve> curves, double[] xyz) {
+        return of(curves, xyz, END_MARGIN);
+    }
+
+    private static double of(List<AxisCurve> curves, double[] xyz, int margin) {
         double sum = 0;
         int count = 0;
         for (AxisCurve curve : curves) {
@@ -31,7 +48,7 @@ public final class HumpRoughness {
             if (spacing == 0) {
                 continue;
             }
-            for (int i = 1; i < n - 1; i++) {
+            for (int i = 1 + margin; i < n - 1 - margin; i++) {
                 double ds0 = s[i] - s[i - 1], ds1 = s[i + 1] - s[i];
                 if (ds0 == 0 || ds1 == 0) {
                     continue; // coincident points have no slope between them
