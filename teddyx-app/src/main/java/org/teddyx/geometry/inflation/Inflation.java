@@ -19,13 +19,11 @@ public final class Inflation {
         double[] spine = raise(figure, options);
         List<AxisCurve> curves = curves(figure);
         int kept = 0;
-        PlanarFigure placed = figure;
         if (options.smoothing() == Smoothing.BSPLINE && options.iterations() > 0) {
             spine = BSplineSmoothing.smooth(curves, spine, options.iterations());
             kept = FoldGuard.unfold(figure, spine);
-            placed = figure.withPoints(planar(spine));
         }
-        TriangleMesh mesh = MeshConstruction.build(placed, heights(spine), options.roundness());
+        TriangleMesh mesh = MeshConstruction.build(figure, planar(spine), heights(spine), options.roundness());
         return new InflatedFigure(mesh, spine, curves, HumpRoughness.of(curves, spine), HumpRoughness.ofSleeves(curves, spine), kept);
     }
 

@@ -23,19 +23,30 @@ public final class MeshConstruction {
     private final EdgeTable edges;
     private final int[] pointVertex;
     private final int[] arcStart;
+    private final double[] cos;
+    private final double[] sin;
     private double[] positions;
     private int vertexCount;
     private int[] faces;
     private int faceCount;
 
-    private MeshConstruction(PlanarFigure figure, double[] heights, int roundness) {
+    private MeshConstruction(PlanarFigure figure, double[] xy, double[] heights, int roundness) {
         this.figure = figure;
-        this.xy = figure.xy();
+        this.xy = xy;
         this.heights = heights;
         this.roundness = roundness;
         this.edges = EdgeTable.of(figure.triangles());
         this.pointVertex = new int[figure.pointCount()];
         this.arcStart = new int[edges.size()];
+        // A quarter ellipse centred below the chordal point: at angle 0 on the boundary point, at a
+        // right angle on the raised chordal point; roundness + 1 equal steps of angle.
+        this.cos = new double[roundness + 2];
+        this.sin = new double[roundness + 2];
+        for (int i = 0; i <= roundness + 1; i++) {
+            double angle = Math.PI / 2 * i / (roundness + 1);
+            cos[i] = i == roundness + 1 ? 0 : Math.cos(angle);
+            sin[i] = i == roundness + 1 ? 1 : Math.sin(angle);
+        }
     }
 
     /**
@@ -45,6 +56,14 @@ public final class MeshConstruction {
      * @param roundness the number of points inserted into each arc (0: straight edges)
      */
     public static TriangleMesh build(PlanarFigure figure, double[] heights, int roundness) {
+        return build(figure, figure.xy(), heights, roundness);
+    }
+
+    /**
+     * As {@link #build(PlanarFigure, double[], int)} with the points moved to {@code xy}, which the
+     * caller has made sure leaves every triangle counter-clockwise (as {@link FoldGuard} does).
+     */
+    static TriangleMesh build(PlanarFigure figure, double[] xy, double[] heights, int roundness) {
         if (roundness < 0) {
             throw new IllegalArgumentException("roundness must be at least 0, got " + roundness);
         }
@@ -57,7 +76,7 @@ public final class MeshConstruction {
                         + " has height " + heights[p]);
             }
         }
-        return new MeshConstruction(figure, heights, roundness).build();
+        return new MeshConstruction(figure, xy, heights, roundness).build();
     }
 
     private TriangleMesh build() {
@@ -102,11 +121,7 @@ public final class MeshConstruction {
             for (int side = 0; side < 2; side++) {
                 double sign = side == 0 ? 1 : -1;
                 for (int i = 1; i <= roundness; i++) {
-                    // A quarter ellipse centred below the chordal point: at angle 0 on the boundary
-                    // point, at a right angle on the raised chordal point.
-                    double angle = Math.PI / 2 * i / (roundness + 1);
-                    double cos = Math.cos(angle), sin = Math.sin(angle);
-                    add(cx + (bx - cx) * cos, cy + (by - cy) * cos, sign * h * sin);
+                    add(cx + (bx - cx) * cos[i], cy + (by - cy) * cos[i], sign * h * sin[i]);
                 }
             }
         }
@@ -138,16 +153,17 @@ public final class MeshConstruction {
     /**
      * Vertex {@code i} of the arc from boundary point {@code boundary} to chordal point
      * {@code chordal} on side {@code side} (0 above, 1 below): 0 is the boundary point,
-     * {@code roundness + 1} the chordal point's copy on that side.
+     * {@code roundness + 1} the chordal point's copy on that side; {@code start} is the arc's
+     * first inner vertex, looked up once per flat triangle.
      */
-    private int arc(int boundary, int chordal, int side, int i) {
+    private int arc(int boundary, int chordal, int start, int side, int i) {
         if (i == 0) {
             return pointVertex[boundary];
         }
         if (i == roundness + 1) {
             return pointVertex[chordal] + side;
         }
-        return arcStart[edges.id(boundary, chordal)] + side * roundness + i - 1;
+        return start + side * roundness + i - 1;
     }
 
     /** The faces over and under flat triangle {@code t}, the lower ones turned the other way. */
@@ -177,9 +193,10 @@ public final class MeshConstruction {
      * axis edge c1-c2.
      */
     private void stitchArcsFromOnePoint(int side, int p, int c1, int c2) {
-        face(side, arc(p, c1, side, 0), arc(p, c1, side, 1), arc(p, c2, side, 1));
+        int s1 = arcStart[edges.id(p, c1)], s2 = arcStart[edges.id(p, c2)];
+        face(side, arc(p, c1, s1, side, 0), arc(p, c1, s1, side, 1), arc(p, c2, s2, side, 1));
         for (int i = 1; i <= roundness; i++) {
-            quad(side, arc(p, c1, side, i), arc(p, c1, side, i + 1), arc(p, c2, side, i + 1), arc(p, c2, side, i));
+            quad(side, arc(p, c1, s1, side, i), arc(p, c1, s1, side, i + 1), arc(p, c2, s2, side, i + 1), arc(p, c2, s2, side, i));
         }
     }
 
@@ -188,10 +205,11 @@ public final class MeshConstruction {
      * at the raised point; a ladder of quadrilaterals from the stroke edge p1-p2, then a triangle.
      */
     private void stitchArcsToOnePoint(int side, int p1, int p2, int c) {
+        int s1 = arcStart[edges.id(p1, c)], s2 = arcStart[edges.id(p2, c)];
         for (int i = 0; i < roundness; i++) {
-            quad(side, arc(p1, c, side, i), arc(p2, c, side, i), arc(p2, c, side, i + 1), arc(p1, c, side, i + 1));
+            quad(side, arc(p1, c, s1, side, i), arc(p2, c, s2, side, i), arc(p2, c, s2, side, i + 1), arc(p1, c, s1, side, i + 1));
         }
-        face(side, arc(p1, c, side, roundness), arc(p2, c, side, roundness), arc(p1, c, side, roundness + 1));
+        face(side, arc(p1, c, s1, side, roundness), arc(p2, c, s2, side, roundness), arc(p1, c, s1, side, roundness + 1));
     }
 
     private void quad(int side, int v0, int v1, int v2, int v3) {
