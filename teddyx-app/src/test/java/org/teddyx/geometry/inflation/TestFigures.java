@@ -9,4 +9,9 @@ public final class TestFigures {
         int cells = Math.max(1, (boundaryPoints - 10) / 2);
         return FigureBuilder.straightSleeve(cells * 0.05, 1, cells, 4);
     }
+
+    /** Three sleeves around a junction triangle. */
+    public static PlanarFigure threeArms() {
+        return FigureBuilder.threeArms(1, 0.25, new int[] {8, 5, 3}, 4);
+    }
 }

@@ -10,17 +10,18 @@ import java.util.Arrays;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
- * A software drawing of a mesh with its edges showing, to explain how the mesh is built
- * (Illustration 19): an orthographic view under a rotation, faces flat-shaded and painted back to
- * front with their edges. Needs no OpenGL; meant for meshes of a few thousand faces.
+ * A software drawing of a mesh: an orthographic view under a rotation, faces flat-shaded and
+ * painted back to front, with their edges to show how the mesh is built (Illustration 19) or
+ * without. Needs no OpenGL, so the illustrations can be drawn where there is no display.
  */
-public final class WireframeDrawing {
-    private WireframeDrawing() {}
+public final class MeshDrawing {
+    private MeshDrawing() {}
 
     /**
      * @param rotation3 the viewer's rotation, a column-major 3x3 (as {@link org.teddyx.render.Camera} uses)
+     * @param edges whether to draw the faces' edges
      */
-    public static BufferedImage draw(TriangleMesh mesh, int width, int height, double[] rotation3) {
+    public static BufferedImage draw(TriangleMesh mesh, int width, int height, double[] rotation3, boolean edges) {
         int n = mesh.vertexCount();
         double[] sx = new double[n], sy = new double[n], sz = new double[n];
         double minX = Double.MAX_VALUE, minY = Double.MAX_VALUE, maxX = -Double.MAX_VALUE, maxY = -Double.MAX_VALUE;
@@ -70,11 +71,12 @@ public final class WireframeDrawing {
                     }
                 }
                 path.closePath();
-                int shade = (int) (120 + 120 * facing);
-                g.setColor(new Color(shade * 9 / 10, shade * 8 / 10, shade * 6 / 10));
+                int shade = (int) (110 + 140 * facing);
+                Color fill = new Color(shade, shade * 8 / 10, shade * 6 / 10);
+                g.setColor(fill);
                 g.fill(path);
-                g.setColor(new Color(60, 50, 40));
-                g.draw(path);
+                g.setColor(edges ? new Color(60, 50, 40) : fill);
+                g.draw(path); // without edges, the outline closes the hairline gaps between faces
             }
         } finally {
             g.dispose();
