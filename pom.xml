@@ -41,6 +41,8 @@
 
     <!-- Tests that need an X display skip without one unless this is true (the test command sets it). -->
     <teddyx.requireDisplay>false</teddyx.requireDisplay>
+    <!-- The shared corpus folder tests read (they skip without it); -Dteddyx.shared=DIR points elsewhere. -->
+    <teddyx.shared>${maven.multiModuleProjectDirectory}/../shared</teddyx.shared>
     <skipTests>false</skipTests>
   </properties>
 
@@ -122,7 +124,7 @@
           <configuration>
             <systemPropertyVariables>
               <teddyx.requireDisplay>${teddyx.requireDisplay}</teddyx.requireDisplay>
-              <teddyx.shared>${maven.multiModuleProjectDirectory}/../shared</teddyx.shared>
+              <teddyx.shared>${teddyx.shared}</teddyx.shared>
               <!-- Each build tests the native library it just made, never one cached by another build. -->
               <teddyx.falcon.cache>${project.build.directory}/native-cache</teddyx.falcon.cache>
             </systemPropertyVariables>

@@ -1,0 +1,310 @@
+package org.teddyx.geometry.triangulation;
+
+import java.util.Arrays;
+import org.teddyx.geometry.predicates.Predicates;
+
+/**
+ * The divide-and-conquer Delaunay triangulation of a point set, as the thesis describes it
+ * (Section II, after [7]) and as L. Guibas and J. Stolfi give it ("Primitives for the
+ * manipulation of general subdivisions and the computation of Voronoi diagrams", ACM TOG 4(2),
+ * 1985): sort the points by x, then y; halve them (the odd point going left) until each subset
+ * has two or three points; join those by edges; merge neighbouring subsets from the lowest
+ * common tangent (the base edge) upward, choosing each time between the left and right
+ * candidates that make an angle under 180 degrees with the base edge, deleting candidate edges
+ * whose circumcircle test fails.
+ *
+ * <p>Edges are stored as pairs of half-edges in flat arrays (the twin of e is e ^ 1) with each
+ * half-edge's counter-clockwise successor and predecessor about its origin; a face is walked by
+ * {@code lnext(e) = oprev(twin(e))}, so the dual half of the quad-edge structure is not needed.
+ * One instance is reused for every convex piece of a stroke.
+ */
+final class DelaunayDivideAndConquer {
+    private double[] x;
+    private double[] y;
+    private int[] points;
+    private int[] origin = new int[64];
+    private int[] onext = new int[64];
+    private int[] oprev = new int[64];
+    private int edges;
+    private int free = -1;
+
+    /**
+     * Appends the Delaunay triangles of the given points to {@code out}, three vertex indices per
+     * triangle, counter-clockwise (positive {@link Predicates#orient2d}). The points must be
+     * distinct; collinear points give no triangle.
+     */
+    void triangulate(double[] xs, double[] ys, int[] vertices, IntList out) {
+        int n = vertices.length;
+        if (n < 3) {
+            return;
+        }
+        if (n == 3) {
+            int o = Predicates.orient2d(xs[vertices[0]], ys[vertices[0]], xs[vertices[1]], ys[vertices[1]],
+                    xs[vertices[2]], ys[vertices[2]]);
+            if (o != 0) {
+                out.add(vertices[0]);
+                out.add(o > 0 ? vertices[1] : vertices[2]);
+                out.add(o > 0 ? vertices[2] : vertices[1]);
+            }
+            return;
+        }
+        x = xs;
+        y = ys;
+        points = vertices.clone();
+        sortByXThenY(points);
+        edges = 0;
+        free = -1;
+        ensure(6 * n + 8);
+        build(0, n);
+        collectTriangles(out);
+    }
+
+    // ---- recursion ------------------------------------------------------------------------
+
+    /** Triangulates points[lo, hi); returns the hull edges (leftmost ccw out, rightmost cw out) packed. */
+    private long build(int lo, int hi) {
+        int n = hi - lo;
+        if (n == 2) {
+            int a = makeEdge(points[lo], points[lo + 1]);
+            return pack(a, a ^ 1);
+        }
+        if (n == 3) {
+            int s1 = points[lo], s2 = points[lo + 1], s3 = points[lo + 2];
+            int a = makeEdge(s1, s2);
+            int b = makeEdge(s2, s3);
+            splice(a ^ 1, b);
+            int o = orient(s1, s2, s3);
+            if (o > 0) {
+                connect(b, a);
+                return pack(a, b ^ 1);
+            } else if (o < 0) {
+                int c = connect(b, a);
+                return pack(c ^ 1, c);
+            }
+            return pack(a, b ^ 1);
+        }
+        int mid = lo + (n + 1) / 2;  // the odd point goes to the left subset
+        long left = build(lo, mid);
+        long right = build(mid, hi);
+        return merge(first(left), second(left), first(right), second(right));
+    }
+
+    private long merge(int ldo, int ldi, int rdi, int rdo) {
+        // Lower common tangent of the two hulls.
+        while (true) {
+            if (leftOf(org(rdi), ldi)) {
+                ldi = lnext(ldi);
+            } else if (rightOf(org(ldi), rdi)) {
+                rdi = rprev(rdi);
+            } else {
+                break;
+            }
+        }
+        int basel = connect(rdi ^ 1, ldi);
+        if (org(ldi) == org(ldo)) {
+            ldo = basel ^ 1;
+        }
+        if (org(rdi) == org(rdo)) {
+            rdo = basel;
+        }
+        while (true) {
+            int lcand = onext[basel ^ 1];
+            if (valid(lcand, basel)) {
+                while (Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
+                        x[dest(lcand)], y[dest(lcand)], x[dest(onext[lcand])], y[dest(onext[lcand])]) > 0) {
+                    int t = onext[lcand];
+                    deleteEdge(lcand);
+                    lcand = t;
+                }
+            }
+            int rcand = oprev[basel];
+            if (valid(rcand, basel)) {
+                while (Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
+                        x[dest(rcand)], y[dest(rcand)], x[dest(oprev[rcand])], y[dest(oprev[rcand])]) > 0) {
+                    int t = oprev[rcand];
+                    deleteEdge(rcand);
+                    rcand = t;
+                }
+            }
+            boolean lValid = valid(lcand, basel), rValid = valid(rcand, basel);
+            if (!lValid && !rValid) {
+                break;
+            }
+            if (!lValid || (rValid && Predicates.incircle(x[dest(lcand)], y[dest(lcand)], x[org(lcand)],
+                    y[org(lcand)], x[org(rcand)], y[org(rcand)], x[dest(rcand)], y[dest(rcand)]) > 0)) {
+                basel = connect(rcand, basel ^ 1);
+            } else {
+                basel = connect(basel ^ 1, lcand ^ 1);
+            }
+        }
+        return pack(ldo, rdo);
+    }
+
+    /** A candidate is valid when its far end lies strictly above (to the right of) the base edge. */
+    private boolean valid(int e, int basel) {
+        return rightOf(dest(e), basel);
+    }
+
+    // ---- edge algebra -----------------------------------------------------------------------
+
+    private int makeEdge(int a, int b) {
+        int e;
+        if (free >= 0) {
+            e = free;
+            free = onext[free];
+        } else {
+            ensure(edges + 2);
+            e = edges;
+            edges += 2;
+        }
+        origin[e] = a;
+        origin[e ^ 1] = b;
+        onext[e] = e;
+        oprev[e] = e;
+        onext[e ^ 1] = e ^ 1;
+        oprev[e ^ 1] = e ^ 1;
+        return e;
+    }
+
+    /** Guibas-Stolfi Splice on the primal rings: exchanges the successors of a and b about their origin. */
+    private void splice(int a, int b) {
+        int an = onext[a], bn = onext[b];
+        onext[a] = bn;
+        onext[b] = an;
+        oprev[bn] = a;
+        oprev[an] = b;
+    }
+
+    /** A new edge from the destination of a to the origin of b, with a's left face split. */
+    private int connect(int a, int b) {
+        int e = makeEdge(dest(a), org(b));
+        splice(e, lnext(a));
+        splice(e ^ 1, b);
+        return e;
+    }
+
+    private void deleteEdge(int e) {
+        splice(e, oprev[e]);
+        splice(e ^ 1, oprev[e ^ 1]);
+        int pair = e & ~1;
+        origin[pair] = -1;
+        origin[pair | 1] = -1;
+        onext[pair] = free;
+        free = pair;
+    }
+
+    private int org(int e) {
+        return origin[e];
+    }
+
+    private int dest(int e) {
+        return origin[e ^ 1];
+    }
+
+    private int lnext(int e) {
+        return oprev[e ^ 1];
+    }
+
+    private int rprev(int e) {
+        return onext[e ^ 1];
+    }
+
+    private boolean leftOf(int p, int e) {
+        return orient(p, org(e), dest(e)) > 0;
+    }
+
+    private boolean rightOf(int p, int e) {
+        return orient(p, dest(e), org(e)) > 0;
+    }
+
+    private int orient(int a, int b, int c) {
+        return Predicates.orient2d(x[a], y[a], x[b], y[b], x[c], y[c]);
+    }
+
+    private void collectTriangles(IntList out) {
+        boolean[] seen = new boolean[edges];
+        for (int e = 0; e < edges; e++) {
+            if (seen[e] || origin[e] < 0) {
+                continue;
+            }
+            int e1 = lnext(e), e2 = lnext(e1);
+            if (lnext(e2) == e) {
+                seen[e] = seen[e1] = seen[e2] = true;
+                int a = org(e), b = org(e1), c = org(e2);
+                if (orient(a, b, c) > 0) {
+                    out.add(a);
+                    out.add(b);
+                    out.add(c);
+                }
+            } else {
+                // The outer face (or a larger face): walk it once so it is not visited again.
+                int f = e;
+                do {
+                    seen[f] = true;
+                    f = lnext(f);
+                } while (f != e);
+            }
+        }
+    }
+
+    private void ensure(int size) {
+        if (size > origin.length) {
+            int cap = Math.max(size, origin.length * 2);
+            origin = Arrays.copyOf(origin, cap);
+            onext = Arrays.copyOf(onext, cap);
+            oprev = Arrays.copyOf(oprev, cap);
+        }
+    }
+
+    private static long pack(int a, int b) {
+        return ((long) a << 32) | (b & 0xffffffffL);
+    }
+
+    private static int first(long p) {
+        return (int) (p >>> 32);
+    }
+
+    private static int second(long p) {
+        return (int) p;
+    }
+
+    /** Sorts vertex indices by x, then y (merge sort on ints: no boxing). */
+    private void sortByXThenY(int[] a) {
+        int[] tmp = new int[a.length];
+        mergeSort(a, tmp, 0, a.length);
+    }
+
+    private void mergeSort(int[] a, int[] tmp, int lo, int hi) {
+        if (hi - lo <= 16) {
+            for (int i = lo + 1; i < hi; i++) {
+                int v = a[i];
+                int j = i - 1;
+                while (j >= lo && less(v, a[j])) {
+                    a[j + 1] = a[j];
+                    j--;
+                }
+                a[j + 1] = v;
+            }
+            return;
+        }
+        int mid = (lo + hi) >>> 1;
+        mergeSort(a, tmp, lo, mid);
+        mergeSort(a, tmp, mid, hi);
+        if (!less(a[mid], a[mid - 1])) {
+            return;
+        }
+        System.arraycopy(a, lo, tmp, lo, hi - lo);
+        int i = lo, j = mid;
+        for (int k = lo; k < hi; k++) {
+            if (j >= hi || (i < mid && !less(tmp[j], tmp[i]))) {
+                a[k] = tmp[i++];
+            } else {
+                a[k] = tmp[j++];
+            }
+        }
+    }
+
+    private boolean less(int a, int b) {
+        return x[a] < x[b] || (x[a] == x[b] && y[a] < y[b]);
+    }
+}

@@ -1,0 +1,26 @@
+package org.teddyx.geometry.triangulation;
+
+import java.util.Locale;
+
+/** How {@link Triangulator} triangulates a stroke. */
+public enum TriangulationMethod {
+    /** The thesis's approximate CDT: convex split, then divide-and-conquer Delaunay in each piece, joined. */
+    THESIS,
+    /** The exact CDT: the thesis's approximate CDT, then Lawson flips until every edge is locally Delaunay. */
+    EXACT;
+
+    /** The method named on the command line ({@code thesis} or {@code exact}). */
+    public static TriangulationMethod parse(String name) {
+        for (TriangulationMethod m : values()) {
+            if (m.name().toLowerCase(Locale.ROOT).equals(name)) {
+                return m;
+            }
+        }
+        throw new IllegalArgumentException("unknown triangulation method '" + name + "' (thesis or exact)");
+    }
+
+    /** The name used on the command line. */
+    public String cliName() {
+        return name().toLowerCase(Locale.ROOT);
+    }
+}

@@ -1,0 +1,63 @@
+package org.teddyx.geometry.triangulation;
+
+import java.util.List;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.stroke.StrokeOrientation;
+import org.teddyx.geometry.stroke.StrokeValidator;
+
+/**
+ * The triangulation stage (thesis Section II): convex split ({@link ConvexSplit}), the
+ * divide-and-conquer Delaunay triangulation of each convex piece
+ * ({@link DelaunayDivideAndConquer}), joined into the thesis's approximate CDT; then, for the
+ * exact CDT, Lawson flips ({@link LawsonFlips}) of every non-boundary edge that is not locally
+ * Delaunay.
+ */
+public final class Triangulator {
+    private Triangulator() {}
+
+    /** Every stage's result, for pictures and tests. */
+    public record Stages(Stroke polygon, List<int[]> convexPieces, List<int[]> diagonals,
+            Triangulation approximate, Triangulation exact, int flips) { }
+
+    /**
+     * Triangulates a stroke after validating it.
+     *
+     * @throws org.teddyx.geometry.stroke.InvalidStrokeException when it does not bound a simple polygon
+     */
+    public static Triangulation triangulate(Stroke stroke, TriangulationMethod method) {
+        return triangulateValid(StrokeValidator.validate(stroke), method);
+    }
+
+    /** Triangulates a stroke the caller has validated ({@link StrokeValidator#validate}). */
+    public static Triangulation triangulateValid(Stroke polygon, TriangulationMethod method) {
+        double[] x = polygon.xs(), y = polygon.ys();
+        int[] tris = approximate(x, y, split(polygon, x, y));
+        if (method == TriangulationMethod.EXACT) {
+            LawsonFlips.run(x, y, tris, TriangleAdjacency.neighbors(tris));
+        }
+        return Triangulation.of(x, y, tris);
+    }
+
+    /** Every stage of a stroke the caller has validated. */
+    public static Stages stages(Stroke polygon) {
+        double[] x = polygon.xs(), y = polygon.ys();
+        ConvexSplit.Result split = split(polygon, x, y);
+        int[] tris = approximate(x, y, split);
+        Triangulation approximate = Triangulation.of(x, y, tris);
+        int flips = LawsonFlips.run(x, y, tris, TriangleAdjacency.neighbors(tris));
+        return new Stages(polygon, split.pieces(), split.diagonals(), approximate, Triangulation.of(x, y, tris), flips);
+    }
+
+    private static ConvexSplit.Result split(Stroke polygon, double[] x, double[] y) {
+        return ConvexSplit.split(x, y, StrokeOrientation.of(polygon).determinantSign());
+    }
+
+    private static int[] approximate(double[] x, double[] y, ConvexSplit.Result split) {
+        IntList out = new IntList(3 * x.length);
+        DelaunayDivideAndConquer delaunay = new DelaunayDivideAndConquer();
+        for (int[] piece : split.pieces()) {
+            delaunay.triangulate(x, y, piece, out);
+        }
+        return out.toArray();
+    }
+}
