@@ -31,7 +31,7 @@ final class FoldGuard {
             changed = false;
             for (int t = 0; t < figure.triangleCount(); t++) {
                 int a = figure.corner(t, 0), b = figure.corner(t, 1), c = figure.corner(t, 2);
-                if (PlanarFigureCheck.cross(xy, a, b, c) > 0) {
+                if (PlanarFigureCheck.orientation(xy, a, b, c) > 0) {
                     continue;
                 }
                 for (int p : new int[] {a, b, c}) {

@@ -1,5 +1,7 @@
 package org.teddyx.geometry.inflation;
 
+import org.teddyx.geometry.predicates.Predicates;
+
 /**
  * Checks that a {@link PlanarFigure} is one the mesh construction turns into a closed surface,
  * and says where it is not: the boundary points form the rim of a triangulated disk and the
@@ -38,7 +40,7 @@ final class PlanarFigureCheck {
             if (a == b || b == c || c == a) {
                 throw new IllegalArgumentException("triangle " + t + " repeats a point: " + a + ", " + b + ", " + c);
             }
-            if (cross(xy, a, b, c) <= 0) {
+            if (orientation(xy, a, b, c) <= 0) {
                 throw new IllegalArgumentException("triangle " + t + " " + where(xy, a, b, c)
                         + " is not counter-clockwise (twice its signed area is " + cross(xy, a, b, c) + ")");
             }
@@ -98,7 +100,12 @@ final class PlanarFigureCheck {
         }
     }
 
-    /** Twice the signed area of triangle a, b, c: positive when counter-clockwise. */
+    /** The exact orientation of triangle a, b, c: +1 counter-clockwise, 0 degenerate, -1 clockwise. */
+    static int orientation(double[] xy, int a, int b, int c) {
+        return Predicates.orient2d(xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1], xy[2 * c], xy[2 * c + 1]);
+    }
+
+    /** Twice the signed area of triangle a, b, c (for messages: its sign is not exact). */
     static double cross(double[] xy, int a, int b, int c) {
         return (xy[2 * b] - xy[2 * a]) * (xy[2 * c + 1] - xy[2 * a + 1])
                 - (xy[2 * b + 1] - xy[2 * a + 1]) * (xy[2 * c] - xy[2 * a]);
