@@ -1,0 +1,98 @@
+package org.teddyx.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.teddyx.geometry.inflation.InflatedFigure;
+import org.teddyx.geometry.inflation.Inflation;
+import org.teddyx.geometry.inflation.InflationOptions;
+import org.teddyx.geometry.inflation.PlanarFigure;
+import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.mesh.io.ObjWriter;
+
+/**
+ * {@code ./teddyx inflate STROKE [options] -o OUT.obj}: the stroke through the whole pipeline to a
+ * closed 3D figure (thesis Section II), written as OBJ with the parameters in its header.
+ */
+final class InflateCommand implements Command {
+    private final FlatFigureSource source;
+
+    InflateCommand(FlatFigureSource source) {
+        this.source = source;
+    }
+
+    @Override
+    public String name() {
+        return "inflate";
+    }
+
+    @Override
+    public String synopsis() {
+        return "inflate STROKE [--elevation F] [--elevation-mode thesis|teddy] [--roundness N] "
+                + "[--smooth none|bspline] [--iterations K] [--report] -o OUT.obj";
+    }
+
+    @Override
+    public String summary() {
+        return "inflate a stroke into a closed 3D figure (OBJ); --report prints counts and hump roughness";
+    }
+
+    @Override
+    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
+        InflationArguments parsed = InflationArguments.parse(args);
+        Path stroke = null, target = null;
+        boolean report = false;
+        List<String> rest = parsed.rest;
+        for (int i = 0; i < rest.size(); i++) {
+            String arg = rest.get(i);
+            if (arg.equals("-o") || arg.equals("--output")) {
+                target = Path.of(InflationArguments.value(rest, ++i, arg));
+            } else if (arg.equals("--report")) {
+                report = true;
+            } else if (arg.startsWith("-")) {
+                throw new UsageException("unknown option " + arg);
+            } else if (stroke == null) {
+                stroke = Path.of(arg);
+            } else {
+                throw new UsageException("one stroke only, got " + stroke + " and " + arg);
+            }
+        }
+        if (stroke == null) {
+            throw new UsageException("name the stroke file");
+        }
+        if (target == null) {
+            throw new UsageException("name the output file with -o OUT.obj");
+        }
+        PlanarFigure figure;
+        try {
+            figure = source.read(stroke);
+        } catch (InvalidStrokeException e) {
+            err.println("teddyx inflate: " + e.getMessage());
+            return BAD_INPUT;
+        }
+        InflationOptions options = parsed.options;
+        InflatedFigure inflated = Inflation.inflate(figure, options);
+        Map<String, String> header = new LinkedHashMap<>();
+        header.put("generator", "teddyx inflate");
+        header.put("stroke", String.valueOf(stroke.getFileName()));
+        header.putAll(options.describe());
+        header.put("roughness", format(inflated.roughness()));
+        header.put("sleeve roughness", format(inflated.sleeveRoughness()));
+        ObjWriter.write(inflated.mesh(), header, target);
+        if (report) {
+            out.println("vertices " + inflated.mesh().vertexCount());
+            out.println("faces " + inflated.mesh().triangleCount());
+            out.println("roughness " + format(inflated.roughness()));
+            out.println("sleeve roughness " + format(inflated.sleeveRoughness()));
+            out.println("chordal points kept in plane " + inflated.pointsKeptInPlane());
+        }
+        return OK;
+    }
+
+    private static String format(double v) {
+        return String.format(Locale.ROOT, "%.6f", v);
+    }
+}

@@ -1,0 +1,103 @@
+package org.teddyx.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.teddyx.geometry.inflation.TestFigures;
+import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.mesh.io.ObjModel;
+import org.teddyx.mesh.io.ObjReader;
+import org.teddyx.testing.MeshChecker;
+
+/** The command around the inflation, with the 2D pipeline replaced by hand-made figures. */
+class InflateCommandTest {
+    private static final FlatFigureSource HAND_MADE = file -> {
+        String name = file.getFileName().toString();
+        if (name.startsWith("bad")) {
+            throw new InvalidStrokeException(name + ": segments 1 and 3 cross at (2.0, 1.5)");
+        }
+        return name.startsWith("arms") ? TestFigures.threeArms() : TestFigures.sleeveOfAbout(60);
+    };
+
+    private record Result(int status, String out, String err) {}
+
+    private static Result run(Command command, String... args) throws Exception {
+        ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+        int status;
+        try {
+            status = command.run(new ArrayList<>(List.of(args)), new PrintStream(out, true, StandardCharsets.UTF_8),
+                    new PrintStream(err, true, StandardCharsets.UTF_8));
+        } catch (UsageException e) {
+            return new Result(Command.BAD_INPUT, "", e.getMessage());
+        }
+        return new Result(status, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+    }
+
+    @Test
+    void writesAClosedMeshWithNormalsAndTheParametersInTheHeader(@TempDir Path dir) throws Exception {
+        Path obj = dir.resolve("arms.obj");
+        Result r = run(new InflateCommand(HAND_MADE), "arms.json", "--elevation", "2", "--elevation-mode", "teddy",
+                "--roundness", "3", "--iterations", "5", "--report", "-o", obj.toString());
+        assertEquals(0, r.status(), r.err());
+        String text = Files.readString(obj);
+        for (String expected : List.of("# TeddyX", "# generator = teddyx inflate", "# stroke = arms.json", "# elevation = 2.0",
+                "# elevation-mode = teddy", "# roundness = 3", "# smooth = bspline", "# iterations = 5", "# roughness = ")) {
+            assertTrue(text.contains(expected), "header lacks '" + expected + "'");
+        }
+        ObjModel model = ObjReader.read(obj);
+        MeshChecker.assertWellFormed(model.mesh(), "the written figure");
+        assertTrue(text.contains("\nvn ") && text.contains("//"), "normals and f v//vn faces");
+        assertTrue(r.out().contains("vertices " + model.mesh().vertexCount()), r.out());
+        assertTrue(r.out().contains("faces " + model.mesh().triangleCount()), r.out());
+        assertTrue(r.out().contains("roughness "), r.out());
+        try (var files = Files.list(dir)) {
+            assertEquals(1, files.count(), "no temporary file left behind");
+        }
+    }
+
+    @Test
+    void anInvalidStrokeExitsWithStatusTwoAndOneLineSayingWhere(@TempDir Path dir) throws Exception {
+        Path obj = dir.resolve("out.obj");
+        Result r = run(new InflateCommand(HAND_MADE), "bad.json", "-o", obj.toString());
+        assertEquals(2, r.status());
+        assertEquals("teddyx inflate: bad.json: segments 1 and 3 cross at (2.0, 1.5)", r.err().strip());
+        assertFalse(Files.exists(obj));
+    }
+
+    @Test
+    void badOptionsAreUsageErrors(@TempDir Path dir) throws Exception {
+        String out = dir.resolve("o.obj").toString();
+        assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--elevation", "-1", "-o", out).err().contains("positive"));
+        assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--elevation-mode", "tall", "-o", out).err().contains("thesis or teddy"));
+        assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--roundness", "x", "-o", out).err().contains("whole number"));
+        assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--smooth", "laplace", "-o", out).err().contains("none or bspline"));
+        assertTrue(run(new InflateCommand(HAND_MADE), "s.json").err().contains("-o OUT.obj"));
+        assertTrue(run(new InflateCommand(HAND_MADE), "-o", out).err().contains("stroke"));
+        assertEquals(2, run(new InflateCommand(HAND_MADE), "s.json", "--wobble", "-o", out).status());
+    }
+
+    @Test
+    void theHumpsTableShowsRoughnessGrowingWithTheFactorAndSmoothingRemovingMostOfIt() throws Exception {
+        Result r = run(new HumpsCommand(HAND_MADE), "sleeve.json");
+        assertEquals(0, r.status(), r.err());
+        String[] lines = r.out().strip().split("\n");
+        assertEquals(5, lines.length, r.out());
+        double previous = 0;
+        for (int k = 1; k <= 4; k++) {
+            String[] cells = lines[k].trim().split("\\s+");
+            double raw = Double.parseDouble(cells[1]), smoothed = Double.parseDouble(cells[2]);
+            assertTrue(raw > previous && smoothed < raw, lines[k]);
+            previous = raw;
+        }
+    }
+}
