@@ -53,7 +53,7 @@ public final class TriangleAdjacency {
     }
 
     /** The corner after corner c in its triangle. */
-    static int next(int c) {
+    public static int next(int c) {
         return c % 3 == 2 ? c - 2 : c + 1;
     }
 

@@ -6,7 +6,10 @@ import java.util.Locale;
 public enum TriangulationMethod {
     /** The thesis's approximate CDT: convex split, then divide-and-conquer Delaunay in each piece, joined. */
     THESIS,
-    /** The exact CDT: the thesis's approximate CDT, then Lawson flips until every edge is locally Delaunay. */
+    /**
+     * The exact CDT: what Lawson flips make of the thesis's approximate CDT, computed by
+     * Delaunay triangulation of all the points and recovery of the polygon's edges.
+     */
     EXACT;
 
     /** The method named on the command line ({@code thesis} or {@code exact}). */

@@ -6,18 +6,28 @@ import org.teddyx.geometry.stroke.StrokeOrientation;
 import org.teddyx.geometry.stroke.StrokeValidator;
 
 /**
- * The triangulation stage (thesis Section II): convex split ({@link ConvexSplit}), the
- * divide-and-conquer Delaunay triangulation of each convex piece
- * ({@link DelaunayDivideAndConquer}), joined into the thesis's approximate CDT; then, for the
- * exact CDT, Lawson flips ({@link LawsonFlips}) of every non-boundary edge that is not locally
- * Delaunay.
+ * The triangulation stage (thesis Section II). The thesis's route: convex split
+ * ({@link ConvexSplit}), the divide-and-conquer Delaunay triangulation of each convex piece
+ * ({@link DelaunayDivideAndConquer}), joined into the approximate CDT; then Lawson flips
+ * ({@link LawsonFlips}) of every non-boundary edge that is not locally Delaunay give the exact
+ * CDT ({@link #stages}).
+ *
+ * <p>{@link TriangulationMethod#EXACT} computes that same exact CDT by the faster route of
+ * {@link ConstrainedDelaunay} (Delaunay of all points, then edge recovery): the thesis's walk to
+ * the point that restores the majority sign goes round a whole concavity for every concave point
+ * in it, which is quadratic on large strokes with deep concavities. Tests check that both routes
+ * give the same triangles, and that they equal JTS's.
  */
 public final class Triangulator {
     private Triangulator() {}
 
-    /** Every stage's result, for pictures and tests. */
+    /**
+     * Every stage of the thesis's route, for pictures and tests: the convex pieces and the
+     * diagonals between them, the joined approximate CDT, and the exact CDT Lawson's flips make
+     * of it (with the number of flips).
+     */
     public record Stages(Stroke polygon, List<int[]> convexPieces, List<int[]> diagonals,
-            Triangulation approximate, Triangulation exact, int flips) { }
+            Triangulation approximate, Triangulation flipped, int flips) { }
 
     /**
      * Triangulates a stroke after validating it.
@@ -31,10 +41,10 @@ public final class Triangulator {
     /** Triangulates a stroke the caller has validated ({@link StrokeValidator#validate}). */
     public static Triangulation triangulateValid(Stroke polygon, TriangulationMethod method) {
         double[] x = polygon.xs(), y = polygon.ys();
-        int[] tris = approximate(x, y, split(polygon, x, y));
-        if (method == TriangulationMethod.EXACT) {
-            LawsonFlips.run(x, y, tris, TriangleAdjacency.neighbors(tris));
-        }
+        int[] tris = switch (method) {
+            case THESIS -> approximate(x, y, split(polygon, x, y));
+            case EXACT -> ConstrainedDelaunay.triangulate(x, y, StrokeOrientation.of(polygon).determinantSign());
+        };
         return Triangulation.of(x, y, tris);
     }
 
