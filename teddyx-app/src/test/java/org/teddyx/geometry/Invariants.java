@@ -83,6 +83,31 @@ public final class Invariants {
         return null;
     }
 
+    /** True when some interior edge's quadrilateral has its four corners on one circle (the CDT is not unique). */
+    public static boolean hasCocircularQuadrilateral(List<Point2> pts, List<Triangle> tris) {
+        Map<Long, Integer> directed = new HashMap<>();
+        for (int t = 0; t < tris.size(); t++) {
+            for (int i = 0; i < 3; i++) {
+                directed.put(key(tris.get(t).corner(i), tris.get(t).corner((i + 1) % 3)), t);
+            }
+        }
+        for (Triangle tr : tris) {
+            for (int i = 0; i < 3; i++) {
+                int a = tr.corner(i), b = tr.corner((i + 1) % 3), c = tr.corner((i + 2) % 3);
+                Integer u = directed.get(key(b, a));
+                if (u != null) {
+                    Triangle o = tris.get(u);
+                    int d = o.a() + o.b() + o.c() - a - b;
+                    Point2 pa = pts.get(a), pb = pts.get(b), pc = pts.get(c), pd = pts.get(d);
+                    if (Predicates.incircle(pa.x(), pa.y(), pb.x(), pb.y(), pc.x(), pc.y(), pd.x(), pd.y()) == 0) {
+                        return true;
+                    }
+                }
+            }
+        }
+        return false;
+    }
+
     /** The edges form a tree on the given nodes: one fewer edge than nodes, and connected. */
     public static String isTree(int nodeCount, List<Integer> nodes, List<AxisEdge> edges) {
         if (edges.size() != nodeCount - 1) {

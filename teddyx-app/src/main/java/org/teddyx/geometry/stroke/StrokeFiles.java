@@ -44,6 +44,16 @@ public final class StrokeFiles {
         return file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".dat");
     }
 
+    /** Parses the app's JSON stroke file text ({@link StrokeJson}). */
+    public static Stroke parseJson(String text) {
+        return StrokeJson.parse(text);
+    }
+
+    /** The app's JSON stroke file text for a stroke. */
+    public static String formatJson(Stroke stroke) {
+        return StrokeJson.format(stroke);
+    }
+
     /** Parses poly2tri's .dat text: the outer ring only; holes and Steiner points are refused. */
     public static Stroke parseDat(String text) {
         List<double[]> points = new ArrayList<>();

@@ -37,12 +37,13 @@ public final class StrokeFilter {
                 last = i;
             }
         }
-        // Close the loop: drop kept points at the end that crowd the first one.
-        for (int i = n - 1; i > 0 && kept > 1 && !far(raw, i, 0, minDistance); i--) {
-            if (keep[i]) {
-                keep[i] = false;
-                kept--;
-            }
+        // Close the loop: drop the last kept points while they crowd the first one.
+        while (last > 0 && !far(raw, last, 0, minDistance)) {
+            keep[last] = false;
+            kept--;
+            do {
+                last--;
+            } while (last > 0 && !keep[last]);
         }
         return raw.select(keep, kept);
     }

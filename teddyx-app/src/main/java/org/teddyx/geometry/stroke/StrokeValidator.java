@@ -17,12 +17,7 @@ public final class StrokeValidator {
      * @throws InvalidStrokeException naming the first problem found and where it is
      */
     public static Stroke validate(Stroke stroke) {
-        for (int i = 0; i < stroke.size(); i++) {
-            if (!Double.isFinite(stroke.x(i)) || !Double.isFinite(stroke.y(i))) {
-                throw new InvalidStrokeException("invalid stroke: " + stroke.describePoint(i)
-                        + " has a coordinate that is not a finite number");
-            }
-        }
+        requireFinite(stroke);
         Stroke loop = stroke.withoutRepeats();
         if (loop.size() < 3) {
             throw new InvalidStrokeException("invalid stroke: it has " + loop.size()
@@ -37,6 +32,18 @@ public final class StrokeValidator {
             throw new InvalidStrokeException("invalid stroke: it crosses itself: " + describe(loop, contact.get()));
         }
         return loop;
+    }
+
+    /**
+     * @throws InvalidStrokeException naming the first point with a NaN or infinite coordinate
+     */
+    public static void requireFinite(Stroke stroke) {
+        for (int i = 0; i < stroke.size(); i++) {
+            if (!Double.isFinite(stroke.x(i)) || !Double.isFinite(stroke.y(i))) {
+                throw new InvalidStrokeException("invalid stroke: " + stroke.describePoint(i)
+                        + " has a coordinate that is not a finite number");
+            }
+        }
     }
 
     /** True when the stroke, without repeats, bounds a simple polygon. */

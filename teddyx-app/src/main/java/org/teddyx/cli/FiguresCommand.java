@@ -1,0 +1,72 @@
+package org.teddyx.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.List;
+import org.teddyx.figures.StageFigures;
+import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.samples.Samples;
+
+/**
+ * {@code ./teddyx figures [STROKE] [--no-repair] -o DIR}: PNGs of each 2D stage, for a stroke
+ * file or, without one, for every built-in sample.
+ */
+final class FiguresCommand implements Command {
+    @Override
+    public String name() {
+        return "figures";
+    }
+
+    @Override
+    public String synopsis() {
+        return "figures [STROKE] [--no-repair] -o DIR";
+    }
+
+    @Override
+    public String summary() {
+        return "write PNGs of each 2D stage (stroke, convex split, CDT, chordal axis, pruning, final) for a stroke or the samples";
+    }
+
+    @Override
+    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
+        Path stroke = null, dir = null;
+        boolean repair = true;
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            switch (a) {
+                case "-o", "--output" -> dir = Path.of(TriangulateCommand.value(args, ++i, a));
+                case "--no-repair" -> repair = false;
+                default -> {
+                    if (a.startsWith("-") || stroke != null) {
+                        throw new UsageException(a.startsWith("-") ? "unknown option " + a : "one stroke file at most");
+                    }
+                    stroke = Path.of(a);
+                }
+            }
+        }
+        if (dir == null) {
+            throw new UsageException("name the output folder with -o DIR");
+        }
+        try {
+            if (stroke != null) {
+                report(out, StageFigures.write(StrokeInput.load(stroke, repair, -1), dir, ""));
+            } else {
+                for (String name : Samples.names()) {
+                    Stroke sample = StrokeInput.prepare(Samples.stroke(name), 0, repair, name);
+                    report(out, StageFigures.write(sample, dir, name + "-"));
+                }
+            }
+            return OK;
+        } catch (InvalidStrokeException e) {
+            err.println("teddyx figures: " + e.getMessage());
+            return BAD_INPUT;
+        }
+    }
+
+    private static void report(PrintStream out, List<Path> files) {
+        for (Path f : files) {
+            out.println("wrote " + f);
+        }
+    }
+}
