@@ -12,7 +12,8 @@ public final class Main {
 
     /** Every subcommand, in the order the usage lists them. */
     static List<Command> commands() {
-        return List.of(new GuiCommand(), new InflateCommand(new StrokeFigureSource()), new HumpsCommand(new StrokeFigureSource()),
+        return List.of(new GuiCommand(), new TriangulateCommand(), new FiguresCommand(),
+                new InflateCommand(new StrokeFigureSource()), new HumpsCommand(new StrokeFigureSource()),
                 new RefineCommand(), new DevicesCommand(), new FalconCommand(), new BenchCommand());
     }
 
