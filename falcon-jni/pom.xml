@@ -63,6 +63,8 @@
             <configuration>
               <executable>cmake</executable>
               <arguments>
+                <argument>--log-level=WARNING</argument>
+                <argument>-DCMAKE_RULE_MESSAGES=OFF</argument>
                 <argument>-S</argument><argument>${native.source.dir}</argument>
                 <argument>-B</argument><argument>${native.build.dir}</argument>
                 <argument>-DCMAKE_BUILD_TYPE=${native.build.type}</argument>
@@ -83,6 +85,8 @@
               <arguments>
                 <argument>--build</argument><argument>${native.build.dir}</argument>
                 <argument>--parallel</argument><argument>2</argument>
+                <!-- make -s: compiler warnings and errors only, no progress lines -->
+                <argument>--</argument><argument>-s</argument>
               </arguments>
             </configuration>
           </execution>

@@ -6,11 +6,14 @@ import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
 import org.teddyx.falcon.HdalException;
+import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.haptics.DeviceSession;
-import org.teddyx.mesh.SampleFigure;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.samples.SampleFigure;
 import org.teddyx.ui.DevicePrompts;
-import org.teddyx.ui.FigurePipeline;
-import org.teddyx.ui.StrokeFiles;
+import org.teddyx.ui.JsonStrokeFiles;
+import org.teddyx.ui.SketchedStroke;
+import org.teddyx.ui.StrokeToFigure;
 import org.teddyx.ui.TeddyWindow;
 
 /** Opens the TeddyX window (the default when no command is given). */
@@ -50,9 +53,10 @@ final class GuiCommand implements Command {
         }
         DeviceSession device = session;
         CountDownLatch closed = new CountDownLatch(1);
+        TriangleMesh opening = SampleFigure.mesh(); // off the Event Dispatch Thread
         try {
             SwingUtilities.invokeAndWait(() -> {
-                TeddyWindow window = new TeddyWindow(FigurePipeline.unavailable(), StrokeFiles.unavailable(), SampleFigure.mesh());
+                TeddyWindow window = new TeddyWindow(new StrokeToFigure(), new JsonStrokeFiles(), opening);
                 if (device != null) {
                     DevicePrompts prompts = new DevicePrompts(device, window, window::setStatus);
                     prompts.start();
@@ -64,6 +68,13 @@ final class GuiCommand implements Command {
                     }
                 });
                 window.setVisible(true);
+                // Open on the sample stroke already inflated: the pad shows it and its stages.
+                java.awt.Dimension pad = window.sketchpad().getSize();
+                if (pad.width < 50 || pad.height < 50) {
+                    pad = window.sketchpad().getPreferredSize();
+                }
+                window.showStroke(sampleStroke().fittedTo(pad.width, pad.height, 0.08),
+                        "the sample stroke '" + SampleFigure.SAMPLE + "'");
             });
         } catch (java.lang.reflect.InvocationTargetException e) {
             Throwable cause = e.getCause();
@@ -111,5 +122,15 @@ final class GuiCommand implements Command {
             return base + (base.contains(":") ? "," : ":") + "firmware=" + java.nio.file.Path.of(firmware).toAbsolutePath();
         }
         return device;
+    }
+
+    private static SketchedStroke sampleStroke() {
+        Stroke s = SampleFigure.stroke();
+        double[] xy = new double[2 * s.size()];
+        for (int i = 0; i < s.size(); i++) {
+            xy[2 * i] = s.x(i);
+            xy[2 * i + 1] = s.y(i);
+        }
+        return new SketchedStroke(xy);
     }
 }

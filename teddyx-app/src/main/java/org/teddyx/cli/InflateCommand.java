@@ -10,7 +10,10 @@ import org.teddyx.geometry.inflation.InflatedFigure;
 import org.teddyx.geometry.inflation.Inflation;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
+import org.teddyx.geometry.refine.QuadricRefiner;
+import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjWriter;
 
 /**
@@ -32,7 +35,7 @@ final class InflateCommand implements Command {
     @Override
     public String synopsis() {
         return "inflate STROKE [--elevation F] [--elevation-mode thesis|teddy] [--roundness N] "
-                + "[--smooth none|bspline] [--iterations K] [--report] -o OUT.obj";
+                + "[--smooth none|bspline] [--iterations K] [--refine] [--refine-iterations K] [--report] -o OUT.obj";
     }
 
     @Override
@@ -45,6 +48,8 @@ final class InflateCommand implements Command {
         InflationArguments parsed = InflationArguments.parse(args);
         Path stroke = null, target = null;
         boolean report = false;
+        boolean refine = false;
+        int refineIterations = RefineOptions.defaults().iterations();
         List<String> rest = parsed.rest;
         for (int i = 0; i < rest.size(); i++) {
             String arg = rest.get(i);
@@ -52,6 +57,19 @@ final class InflateCommand implements Command {
                 target = Path.of(InflationArguments.value(rest, ++i, arg));
             } else if (arg.equals("--report")) {
                 report = true;
+            } else if (arg.equals("--refine")) {
+                refine = true;
+            } else if (arg.equals("--refine-iterations")) {
+                refine = true;
+                String k = InflationArguments.value(rest, ++i, arg);
+                try {
+                    refineIterations = Integer.parseInt(k);
+                } catch (NumberFormatException e) {
+                    throw new UsageException("--refine-iterations takes a whole number, got '" + k + "'");
+                }
+                if (refineIterations < 1) {
+                    throw new UsageException("--refine-iterations must be at least 1, got " + refineIterations);
+                }
             } else if (arg.startsWith("-")) {
                 throw new UsageException("unknown option " + arg);
             } else if (stroke == null) {
@@ -81,10 +99,16 @@ final class InflateCommand implements Command {
         header.putAll(options.describe());
         header.put("roughness", format(inflated.roughness()));
         header.put("sleeve roughness", format(inflated.sleeveRoughness()));
-        ObjWriter.write(inflated.mesh(), header, target);
+        TriangleMesh mesh = inflated.mesh();
+        if (refine) {
+            // Thesis Section III: B-splines give the starting mesh, then the quadric-surface refinement.
+            mesh = QuadricRefiner.refine(mesh, RefineOptions.defaults().withIterations(refineIterations));
+            header.put("refinement", "quadric, " + refineIterations + " iterations");
+        }
+        ObjWriter.write(mesh, header, target);
         if (report) {
-            out.println("vertices " + inflated.mesh().vertexCount());
-            out.println("faces " + inflated.mesh().triangleCount());
+            out.println("vertices " + mesh.vertexCount());
+            out.println("faces " + mesh.triangleCount());
             out.println("roughness " + format(inflated.roughness()));
             out.println("sleeve roughness " + format(inflated.sleeveRoughness()));
             out.println("chordal points kept in plane " + inflated.pointsKeptInPlane());

@@ -4,13 +4,16 @@ import java.io.IOException;
 import java.nio.file.Path;
 import org.teddyx.geometry.inflation.FlatFigures;
 import org.teddyx.geometry.inflation.PlanarFigure;
-import org.teddyx.geometry.stroke.StrokeFiles;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 
-/** Stroke files (the app's JSON or poly2tri's .dat) through the 2D pipeline, repaired, exact CDT. */
+/**
+ * Stroke files (the app's JSON or poly2tri's .dat) through the 2D pipeline exactly as
+ * {@code triangulate} takes them (filtered, repaired, validated, errors naming the file), then the
+ * exact CDT, pruned and fanned.
+ */
 final class StrokeFigureSource implements FlatFigureSource {
     @Override
     public PlanarFigure read(Path file) throws IOException {
-        return FlatFigures.of(StrokeFiles.read(file), TriangulationMethod.EXACT, true);
+        return FlatFigures.ofValid(StrokeInput.load(file, true, -1), TriangulationMethod.EXACT);
     }
 }

@@ -6,10 +6,8 @@ import java.nio.file.Path;
 import java.util.Locale;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.geometry.stroke.Stroke;
-import org.teddyx.geometry.stroke.StrokeFilter;
 import org.teddyx.geometry.stroke.StrokeFiles;
-import org.teddyx.geometry.stroke.StrokeRepair;
-import org.teddyx.geometry.stroke.StrokeValidator;
+import org.teddyx.geometry.stroke.StrokePreparation;
 
 /**
  * How the commands turn a STROKE argument into a valid polygon: read the file (the app's JSON
@@ -38,12 +36,9 @@ final class StrokeInput {
     /** Filters, repairs (optionally) and validates; errors start with {@code name}. */
     static Stroke prepare(Stroke raw, double minDistance, boolean repair, String name) {
         try {
-            StrokeValidator.requireFinite(raw);
-            Stroke filtered = minDistance < 0 ? StrokeFilter.filter(raw) : StrokeFilter.filter(raw, minDistance);
-            Stroke repaired = repair ? StrokeRepair.repair(filtered) : filtered;
-            return StrokeValidator.validate(repaired);
+            return StrokePreparation.prepare(raw, minDistance, repair);
         } catch (InvalidStrokeException e) {
-            throw new InvalidStrokeException(name + ": " + e.getMessage());
+            throw e.prefixed(name + ": ");
         }
     }
 

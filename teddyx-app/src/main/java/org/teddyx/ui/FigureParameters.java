@@ -2,6 +2,9 @@ package org.teddyx.ui;
 
 import java.util.LinkedHashMap;
 import java.util.Map;
+import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.geometry.inflation.InflationOptions;
+import org.teddyx.geometry.inflation.Smoothing;
 
 /**
  * The knobs that shape the figure (thesis Section III, "Polygonal mesh construction" and
@@ -15,52 +18,6 @@ public record FigureParameters(double elevation, ElevationMode elevationMode, in
     public static final double MAX_ELEVATION = 5;
     public static final int MAX_ROUNDNESS = 32;
     public static final int MAX_ITERATIONS = 20;
-
-    /** How a chordal point's height is chosen. */
-    public enum ElevationMode {
-        /** The thesis's rule: the mean length of the edges meeting the chordal point. */
-        THESIS("thesis"),
-        /** Igarashi's Teddy: the mean distance from the chordal point to its connected boundary points. */
-        TEDDY("teddy");
-
-        private final String word;
-
-        ElevationMode(String word) {
-            this.word = word;
-        }
-
-        /** The word used in OBJ headers and on the command line. */
-        public String word() {
-            return word;
-        }
-
-        @Override
-        public String toString() {
-            return word;
-        }
-    }
-
-    /** How the chordal axis is smoothed before inflation. */
-    public enum Smoothing {
-        NONE("none"),
-        /** The thesis's localized B-spline fitting between junctions, repeated {@code iterations} times. */
-        BSPLINE("bspline");
-
-        private final String word;
-
-        Smoothing(String word) {
-            this.word = word;
-        }
-
-        public String word() {
-            return word;
-        }
-
-        @Override
-        public String toString() {
-            return word;
-        }
-    }
 
     public FigureParameters {
         if (!(elevation >= MIN_ELEVATION && elevation <= MAX_ELEVATION)) {
@@ -77,9 +34,14 @@ public record FigureParameters(double elevation, ElevationMode elevationMode, in
         }
     }
 
-    /** The thesis's defaults: elevation 1, its own elevation rule, round sleeves, B-spline smoothing. */
+    /**
+     * The defaults: the inflation's own ({@link InflationOptions#DEFAULT}: the thesis's elevation
+     * rule at factor 1, round sleeves, B-spline smoothing), then the quadric refinement the thesis
+     * runs after the B-splines (Section III).
+     */
     public static FigureParameters defaults() {
-        return new FigureParameters(1.0, ElevationMode.THESIS, 6, Smoothing.BSPLINE, 3, true);
+        InflationOptions d = InflationOptions.DEFAULT;
+        return new FigureParameters(d.elevation(), d.mode(), d.roundness(), d.smoothing(), d.iterations(), true);
     }
 
     public FigureParameters withElevation(double e) {
@@ -104,6 +66,11 @@ public record FigureParameters(double elevation, ElevationMode elevationMode, in
 
     public FigureParameters withRefinement(boolean r) {
         return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, r);
+    }
+
+    /** The inflation these parameters ask for (everything but the refinement). */
+    public InflationOptions inflationOptions() {
+        return new InflationOptions(elevation, elevationMode, roundness, smoothing, iterations);
     }
 
     /** The parameters as OBJ header lines record them, in a fixed order. */

@@ -8,8 +8,8 @@ import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
-import org.teddyx.ui.FigureParameters.ElevationMode;
-import org.teddyx.ui.FigureParameters.Smoothing;
+import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.geometry.inflation.Smoothing;
 
 /**
  * The figure's parameters as controls: elevation, elevation mode, roundness, smoothing with its

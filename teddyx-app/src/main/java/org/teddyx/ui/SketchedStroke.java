@@ -26,6 +26,31 @@ public record SketchedStroke(double[] xy) {
         return xy.clone();
     }
 
+    /**
+     * The stroke moved and scaled uniformly so that it is centred in a {@code width} x
+     * {@code height} pad with {@code margin} (a fraction of the smaller side) left on every side:
+     * a sample drawn at another size fits the pad it is shown on.
+     */
+    public SketchedStroke fittedTo(double width, double height, double margin) {
+        double minX = Double.POSITIVE_INFINITY, minY = Double.POSITIVE_INFINITY;
+        double maxX = Double.NEGATIVE_INFINITY, maxY = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < pointCount(); i++) {
+            minX = Math.min(minX, x(i));
+            maxX = Math.max(maxX, x(i));
+            minY = Math.min(minY, y(i));
+            maxY = Math.max(maxY, y(i));
+        }
+        double pad = margin * Math.min(width, height);
+        double scale = Math.min((width - 2 * pad) / Math.max(maxX - minX, 1e-300), (height - 2 * pad) / Math.max(maxY - minY, 1e-300));
+        double cx = (minX + maxX) / 2, cy = (minY + maxY) / 2;
+        double[] out = new double[xy.length];
+        for (int i = 0; i < pointCount(); i++) {
+            out[2 * i] = width / 2 + (x(i) - cx) * scale;
+            out[2 * i + 1] = height / 2 + (y(i) - cy) * scale;
+        }
+        return new SketchedStroke(out);
+    }
+
     public int pointCount() {
         return xy.length / 2;
     }

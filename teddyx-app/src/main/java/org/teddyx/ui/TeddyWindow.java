@@ -399,17 +399,24 @@ public final class TeddyWindow extends JFrame {
             @Override
             protected void done() {
                 try {
-                    SketchedStroke s = get();
-                    builds.cancel();
-                    lastBuilt = null;
-                    sketchpad.setStroke(s);
-                    setStatus("Opened a stroke of " + s.pointCount() + " points from " + source + "; building its figure...");
-                    builds.request(s, parameters.parameters());
+                    showStroke(get(), "a stroke from " + source);
                 } catch (InterruptedException | ExecutionException e) {
                     reportFileError("Could not open the stroke; the sketchpad is unchanged", e.getCause() != null ? e.getCause() : e);
                 }
             }
         }.execute();
+    }
+
+    /**
+     * Puts {@code s} on the sketchpad as if it had been drawn, and builds its figure (File > Open
+     * Stroke, and the sample stroke the window opens on). Call on the Event Dispatch Thread.
+     */
+    public void showStroke(SketchedStroke s, String what) {
+        builds.cancel();
+        lastBuilt = null;
+        sketchpad.setStroke(s);
+        setStatus("Showing " + what + " (" + s.pointCount() + " points); building its figure...");
+        builds.request(s, parameters.parameters());
     }
 
     private void saveSketchpadPng() {

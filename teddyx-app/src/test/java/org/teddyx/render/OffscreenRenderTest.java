@@ -7,8 +7,8 @@ import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.teddyx.mesh.Icosphere;
-import org.teddyx.mesh.SampleFigure;
 import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.samples.SampleFigure;
 import org.teddyx.testing.Displays;
 import org.teddyx.testing.Silhouettes;
 

@@ -12,10 +12,11 @@ import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.teddyx.mesh.Icosphere;
-import org.teddyx.mesh.SampleFigure;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;
+import org.teddyx.samples.SampleFigure;
+import org.teddyx.testing.Cursors;
 import org.teddyx.testing.Displays;
 import org.teddyx.testing.SharedCorpus;
 import org.teddyx.testing.Silhouettes;
@@ -94,7 +95,7 @@ class SceneRenderTest {
     void theHapticCursorIsDrawnWhereItsSphereProjectsAndTheForceArrowPointsAlongTheForce() throws IOException {
         Displays.require();
         TriangleMesh figure = SampleFigure.mesh();
-        HapticView view = new HapticView(0.55, 0.25, 1.25, 0.15, 0, 6, 0, 8, false);
+        HapticView view = Cursors.near(figure, 0.55, 0.25, 1.25, 0.15, 0, 6, 0, 8, false);
         OffscreenRenderer.Frame f = render(figure, null, ViewPose.initial(), view, OffscreenRenderer.Upload.VERTEX_BUFFERS);
         save(f, "haptic-cursor");
 
@@ -128,7 +129,7 @@ class SceneRenderTest {
         }
         assertTrue(redCount > 40, "force arrow pixels: " + redCount);
 
-        HapticView still = new HapticView(0.55, 0.25, 1.25, 0.15, 0, 0, 0, 8, false);
+        HapticView still = Cursors.near(figure, 0.55, 0.25, 1.25, 0.15, 0, 0, 0, 8, false);
         OffscreenRenderer.Frame g = render(figure, null, ViewPose.initial(), still, OffscreenRenderer.Upload.VERTEX_BUFFERS);
         int stillRed = 0;
         for (int y = 0; y < H; y++) {

@@ -6,8 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.teddyx.ui.FigureParameters.ElevationMode;
-import org.teddyx.ui.FigureParameters.Smoothing;
+import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.geometry.inflation.Smoothing;
 
 class FigureParametersTest {
     @Test

@@ -23,7 +23,6 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInfo;
-import org.teddyx.mesh.SampleFigure;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;
@@ -31,6 +30,8 @@ import org.teddyx.render.Arcball;
 import org.teddyx.render.HapticView;
 import org.teddyx.render.MeshRenderer;
 import org.teddyx.render.ViewPose;
+import org.teddyx.samples.SampleFigure;
+import org.teddyx.testing.Cursors;
 import org.teddyx.testing.Displays;
 import org.teddyx.testing.Silhouettes;
 
@@ -316,7 +317,7 @@ class TeddyWindowTest {
 
         assertEquals("no haptic cursor", window.forceText());
         assertEquals(0, bluePixels(driver.capture(viewer)), "no cursor without a haptic view");
-        window.setHapticView(new HapticView(0.4, 0.3, 1.2, 0.12, 0, 4, 0, 8, true));
+        window.setHapticView(Cursors.near(viewer.mesh(), 0.4, 0.3, 1.2, 0.12, 0, 4, 0, 8, true));
         await("the gauge", () -> window.forceText().equals("force 4.00 N of 8.0 N"));
         for (int tries = 0; bluePixels(driver.capture(viewer)) + greenPixels(driver.capture(viewer)) < 200; tries++) {
             assertTrue(tries < 100, "the haptic cursor never appeared in the viewer");

@@ -26,6 +26,12 @@ public enum ElevationMode {
         return word;
     }
 
+    /** The word, as menus and the command line show it. */
+    @Override
+    public String toString() {
+        return word;
+    }
+
     /** The mode named {@code word} ({@code thesis} or {@code teddy}). */
     public static ElevationMode of(String word) {
         for (ElevationMode m : values()) {

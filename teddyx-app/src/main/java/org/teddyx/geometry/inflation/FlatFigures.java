@@ -56,4 +56,9 @@ public final class FlatFigures {
         Stroke polygon = repair ? StrokeRepair.repair(stroke) : stroke;
         return of(Pruning.of(Triangulator.triangulate(polygon, method)).triangulation());
     }
+
+    /** A polygon the caller has prepared and validated ({@code StrokePreparation}) through triangulation and pruning. */
+    public static PlanarFigure ofValid(Stroke polygon, TriangulationMethod method) {
+        return of(Pruning.of(Triangulator.triangulateValid(polygon, method)).triangulation());
+    }
 }

@@ -18,6 +18,12 @@ public enum Smoothing {
         return word;
     }
 
+    /** The word, as menus and the command line show it. */
+    @Override
+    public String toString() {
+        return word;
+    }
+
     /** The smoothing named {@code word} ({@code none} or {@code bspline}). */
     public static Smoothing of(String word) {
         for (Smoothing s : values()) {

@@ -1,6 +1,7 @@
 package org.teddyx.geometry.stroke;
 
 import java.util.Optional;
+import org.teddyx.geometry.Point2;
 
 /**
  * Decides whether a stroke bounds a simple polygon (thesis Section II: "the program then first
@@ -29,7 +30,8 @@ public final class StrokeValidator {
         }
         Optional<SelfIntersections.Contact> contact = SelfIntersections.find(loop.xs(), loop.ys());
         if (contact.isPresent()) {
-            throw new InvalidStrokeException("invalid stroke: it crosses itself: " + describe(loop, contact.get()));
+            throw new InvalidStrokeException("invalid stroke: it crosses itself: " + describe(loop, contact.get()),
+                    meetingPoint(loop, contact.get()));
         }
         return loop;
     }
@@ -54,6 +56,26 @@ public final class StrokeValidator {
         } catch (InvalidStrokeException e) {
             return false;
         }
+    }
+
+    /**
+     * Where two segments that touch meet, for a drawing program to mark: the intersection of their
+     * lines, or for overlapping collinear segments the first end of one lying on the other. Only
+     * for display; the decision that they touch was made with exact predicates.
+     */
+    static Point2 meetingPoint(Stroke loop, SelfIntersections.Contact c) {
+        int n = loop.size();
+        double ax = loop.x(c.first()), ay = loop.y(c.first());
+        double bx = loop.x((c.first() + 1) % n), by = loop.y((c.first() + 1) % n);
+        double cx = loop.x(c.second()), cy = loop.y(c.second());
+        double dx = loop.x((c.second() + 1) % n), dy = loop.y((c.second() + 1) % n);
+        double den = (bx - ax) * (dy - cy) - (by - ay) * (dx - cx);
+        if (den != 0) {
+            double t = ((cx - ax) * (dy - cy) - (cy - ay) * (dx - cx)) / den;
+            t = Math.max(0, Math.min(1, t));
+            return new Point2(ax + t * (bx - ax), ay + t * (by - ay));
+        }
+        return new Point2(cx, cy);
     }
 
     static String describe(Stroke loop, SelfIntersections.Contact c) {

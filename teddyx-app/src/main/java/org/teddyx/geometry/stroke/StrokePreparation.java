@@ -1,0 +1,23 @@
+package org.teddyx.geometry.stroke;
+
+/**
+ * From the points a pen or a file gave to the polygon the triangulation takes, the same way for
+ * every caller (the sketchpad, the command line): reject non-finite coordinates, filter successive
+ * points to the minimum distance (thesis Section II), repair pen artefacts unless told not to
+ * (seam overshoot, tiny corner loops), and validate.
+ */
+public final class StrokePreparation {
+    private StrokePreparation() {}
+
+    /**
+     * @param minDistance the filter's minimum spacing; negative for the default (relative to the
+     *        stroke's size); 0 keeps every distinct point (a polygon file used as given)
+     * @throws InvalidStrokeException naming the first problem and where it is
+     */
+    public static Stroke prepare(Stroke raw, double minDistance, boolean repair) {
+        StrokeValidator.requireFinite(raw);
+        Stroke filtered = minDistance < 0 ? StrokeFilter.filter(raw) : StrokeFilter.filter(raw, minDistance);
+        Stroke repaired = repair ? StrokeRepair.repair(filtered) : filtered;
+        return StrokeValidator.validate(repaired);
+    }
+}

@@ -1,0 +1,43 @@
+package org.teddyx.ui;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.stroke.StrokeFiles;
+
+/**
+ * File > Save Stroke and Open Stroke with the app's JSON stroke file (the format the command
+ * line reads too); Open also takes a poly2tri {@code .dat} polygon.
+ */
+public final class JsonStrokeFiles implements org.teddyx.ui.StrokeFiles {
+    @Override
+    public String extension() {
+        return "json";
+    }
+
+    @Override
+    public void save(SketchedStroke stroke, Path file) throws IOException {
+        StrokeFiles.write(file, StrokeToFigure.toStroke(stroke));
+    }
+
+    @Override
+    public SketchedStroke open(Path file) throws IOException {
+        Stroke s;
+        try {
+            s = StrokeFiles.read(file);
+        } catch (InvalidStrokeException e) {
+            throw new IOException(e.getMessage(), e); // already names the file and line
+        }
+        double[] xy = new double[2 * s.size()];
+        for (int i = 0; i < s.size(); i++) {
+            xy[2 * i] = s.x(i);
+            xy[2 * i + 1] = s.y(i);
+        }
+        try {
+            return new SketchedStroke(xy);
+        } catch (IllegalArgumentException e) {
+            throw new IOException(file.getFileName() + ": " + e.getMessage(), e);
+        }
+    }
+}

@@ -1,0 +1,125 @@
+package org.teddyx.ui;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.teddyx.geometry.Point2;
+import org.teddyx.geometry.chordal.AxisEdge;
+import org.teddyx.geometry.chordal.ChordalAxis;
+import org.teddyx.geometry.chordal.ChordalTriangulation;
+import org.teddyx.geometry.chordal.Pruning;
+import org.teddyx.geometry.inflation.FlatFigures;
+import org.teddyx.geometry.inflation.Inflation;
+import org.teddyx.geometry.refine.QuadricRefiner;
+import org.teddyx.geometry.refine.RefineOptions;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.stroke.StrokePreparation;
+import org.teddyx.geometry.triangulation.Triangle;
+import org.teddyx.geometry.triangulation.Triangulation;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
+import org.teddyx.geometry.triangulation.Triangulator;
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * The whole pipeline behind the sketchpad: the stroke is filtered, repaired and validated, split
+ * into convex pieces and triangulated (thesis Section II), its chordal axis pruned and fanned, and
+ * the result inflated, smoothed and (when asked) refined on quadrics (Section III). Every 2D stage
+ * comes back as an overlay in the pad's coordinates.
+ */
+public final class StrokeToFigure implements FigurePipeline {
+    private final boolean repair;
+
+    /** @param repair trim seam overshoots and tiny corner loops first (the default); false is the thesis's behaviour */
+    public StrokeToFigure(boolean repair) {
+        this.repair = repair;
+    }
+
+    public StrokeToFigure() {
+        this(true);
+    }
+
+    @Override
+    public FigureResult build(SketchedStroke sketched, FigureParameters parameters) throws InvalidStrokeException {
+        Stroke polygon;
+        try {
+            polygon = StrokePreparation.prepare(toStroke(sketched), -1, repair);
+        } catch (org.teddyx.geometry.stroke.InvalidStrokeException e) {
+            double[] where = e.where().map(p -> new double[] {p.x(), p.y()}).orElse(null);
+            throw new InvalidStrokeException(e.getMessage(), where);
+        }
+        Triangulator.Stages stages = Triangulator.stages(polygon);
+        Triangulation cdt = Triangulator.triangulateValid(polygon, TriangulationMethod.EXACT);
+        ChordalTriangulation pruned = Pruning.of(cdt).triangulation();
+
+        List<StageOverlay> overlays = new ArrayList<>();
+        overlays.add(StageOverlay.ofSegments(StageOverlay.Stage.POLYGON, outline(polygon)));
+        overlays.add(StageOverlay.ofSegments(StageOverlay.Stage.CONVEX_SPLITS, diagonals(polygon, stages.diagonals())));
+        overlays.add(StageOverlay.ofTriangles(StageOverlay.Stage.CDT, triangles(cdt.points(), cdt.triangles())));
+        overlays.add(StageOverlay.ofSegments(StageOverlay.Stage.CHORDAL_AXIS, axis(ChordalAxis.of(cdt))));
+        overlays.add(StageOverlay.ofTriangles(StageOverlay.Stage.PRUNED_TRIANGULATION, triangles(pruned.points(), pruned.triangles())));
+
+        TriangleMesh mesh = Inflation.inflate(FlatFigures.of(pruned), parameters.inflationOptions()).mesh();
+        if (parameters.refinement()) {
+            mesh = QuadricRefiner.refine(mesh, RefineOptions.defaults());
+        }
+        return new FigureResult(overlays, mesh);
+    }
+
+    static Stroke toStroke(SketchedStroke s) {
+        double[] xs = new double[s.pointCount()], ys = new double[s.pointCount()];
+        for (int i = 0; i < xs.length; i++) {
+            xs[i] = s.x(i);
+            ys[i] = s.y(i);
+        }
+        return Stroke.of(xs, ys, null);
+    }
+
+    private static double[] outline(Stroke p) {
+        double[] seg = new double[4 * p.size()];
+        for (int i = 0; i < p.size(); i++) {
+            int j = (i + 1) % p.size();
+            seg[4 * i] = p.x(i);
+            seg[4 * i + 1] = p.y(i);
+            seg[4 * i + 2] = p.x(j);
+            seg[4 * i + 3] = p.y(j);
+        }
+        return seg;
+    }
+
+    private static double[] diagonals(Stroke p, List<int[]> diagonals) {
+        double[] seg = new double[4 * diagonals.size()];
+        for (int k = 0; k < diagonals.size(); k++) {
+            int[] d = diagonals.get(k);
+            seg[4 * k] = p.x(d[0]);
+            seg[4 * k + 1] = p.y(d[0]);
+            seg[4 * k + 2] = p.x(d[1]);
+            seg[4 * k + 3] = p.y(d[1]);
+        }
+        return seg;
+    }
+
+    private static double[] triangles(List<Point2> points, List<Triangle> triangles) {
+        double[] out = new double[6 * triangles.size()];
+        int k = 0;
+        for (Triangle t : triangles) {
+            for (int c = 0; c < 3; c++) {
+                Point2 p = points.get(t.corner(c));
+                out[k++] = p.x();
+                out[k++] = p.y();
+            }
+        }
+        return out;
+    }
+
+    private static double[] axis(ChordalAxis axis) {
+        double[] seg = new double[4 * axis.edges().size()];
+        int k = 0;
+        for (AxisEdge e : axis.edges()) {
+            Point2 a = axis.points().get(e.from()), b = axis.points().get(e.to());
+            seg[k++] = a.x();
+            seg[k++] = a.y();
+            seg[k++] = b.x();
+            seg[k++] = b.y();
+        }
+        return seg;
+    }
+}
