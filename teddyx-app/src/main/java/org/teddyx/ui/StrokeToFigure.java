@@ -26,6 +26,7 @@ import org.teddyx.mesh.TriangleMesh;
  * comes back as an overlay in the pad's coordinates.
  */
 public final class StrokeToFigure implements FigurePipeline {
+    private static final String INVALID = "invalid stroke: ";
     private final boolean repair;
 
     /** @param repair trim seam overshoots and tiny corner loops first (the default); false is the thesis's behaviour */
@@ -44,7 +45,9 @@ public final class StrokeToFigure implements FigurePipeline {
             polygon = StrokePreparation.prepare(toStroke(sketched), -1, repair);
         } catch (org.teddyx.geometry.stroke.InvalidStrokeException e) {
             double[] where = e.where().map(p -> new double[] {p.x(), p.y()}).orElse(null);
-            throw new InvalidStrokeException(e.getMessage(), where);
+            // The window says "invalid stroke:" itself, as the thesis's message does.
+            String reason = e.getMessage().startsWith(INVALID) ? e.getMessage().substring(INVALID.length()) : e.getMessage();
+            throw new InvalidStrokeException(reason, where);
         }
         Triangulator.Stages stages = Triangulator.stages(polygon);
         Triangulation cdt = Triangulator.triangulateValid(polygon, TriangulationMethod.EXACT);

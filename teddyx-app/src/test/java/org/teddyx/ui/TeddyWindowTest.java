@@ -47,7 +47,7 @@ class TeddyWindowTest {
             "f 3//4 7//4 8//4 4//4", "f 1//5 3//5 4//5 2//5", "f 5//6 6//6 8//6 7//6", "");
 
     private WindowDriver driver;
-    private EllipsoidTestPipeline pipeline;
+    private RecordingPipeline pipeline;
     private TeddyWindow window;
     private Path out;
 
@@ -65,9 +65,9 @@ class TeddyWindowTest {
         }
         Files.createDirectories(out);
         driver = new WindowDriver();
-        pipeline = new EllipsoidTestPipeline();
+        pipeline = new RecordingPipeline(new StrokeToFigure());
         window = onEdt(() -> {
-            TeddyWindow w = new TeddyWindow(pipeline, new TextStrokeFiles(), SampleFigure.mesh());
+            TeddyWindow w = new TeddyWindow(pipeline, new JsonStrokeFiles(), SampleFigure.mesh());
             w.setLocation(0, 0);
             w.setVisible(true);
             return w;
@@ -183,7 +183,7 @@ class TeddyWindowTest {
             }
             assertTrue(best <= 1, "recorded point " + i + " (" + s.x(i) + ", " + s.y(i) + ") is not where the mouse went");
         }
-        assertEquals(4, window.sketchpad().overlays().size(), "the pipeline's stage overlays are on the pad");
+        assertEquals(StageOverlay.Stage.values().length, window.sketchpad().overlays().size(), "every stage of the pipeline is an overlay on the pad");
         double iou = viewerIou(window.viewer().mesh());
         assertTrue(iou > 0.95, "the viewer shows the stroke's figure: IoU " + iou);
 

@@ -81,7 +81,8 @@ public final class StrokeRepair {
         if (Math.min(innerArea, outerArea) > negligibleArea * total) {
             throw new InvalidStrokeException("invalid stroke: it crosses itself: "
                     + StrokeValidator.describe(loop, c) + ", and both loops it makes are too large to cut off ("
-                    + percent(innerArea, total) + " and " + percent(outerArea, total) + " of the area)");
+                    + percent(innerArea, total) + " and " + percent(outerArea, total) + " of the area)",
+                    StrokeValidator.meetingPoint(loop, c));
         }
         return innerArea > outerArea ? inner : outer;
     }
