@@ -3,9 +3,13 @@ package org.teddyx.cli;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.List;
+import org.teddyx.figures.InflationIllustrations;
 import org.teddyx.figures.StageFigures;
+import org.teddyx.geometry.inflation.FlatFigures;
+import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.samples.Samples;
 
 /**
@@ -25,7 +29,7 @@ final class FiguresCommand implements Command {
 
     @Override
     public String summary() {
-        return "write PNGs of each 2D stage (stroke, convex split, CDT, chordal axis, pruning, final) for a stroke or the samples";
+        return "write PNGs of each 2D stage for a stroke, or of every thesis illustration (1-26) from the built-in samples";
     }
 
     @Override
@@ -56,12 +60,19 @@ final class FiguresCommand implements Command {
                     Stroke sample = StrokeInput.prepare(Samples.stroke(name), 0, repair, name);
                     report(out, StageFigures.write(sample, dir, name + "-"));
                 }
+                // Illustrations 19-26: the 3D construction, the humps and their B-spline cure.
+                report(out, InflationIllustrations.write(new InflationIllustrations.Inputs(
+                        flat("ten-point", repair), flat("elongated", repair), flat("teddy", repair), flat("bean", repair)), dir));
             }
             return OK;
         } catch (InvalidStrokeException e) {
             err.println("teddyx figures: " + e.getMessage());
             return BAD_INPUT;
         }
+    }
+
+    private static PlanarFigure flat(String sample, boolean repair) {
+        return FlatFigures.ofValid(StrokeInput.prepare(Samples.stroke(sample), -1, repair, sample), TriangulationMethod.EXACT);
     }
 
     private static void report(PrintStream out, List<Path> files) {

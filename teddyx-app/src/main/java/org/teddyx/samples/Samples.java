@@ -10,10 +10,11 @@ import org.teddyx.geometry.stroke.StrokeFiles;
 
 /**
  * The built-in sample strokes, stroke files under {@code org/teddyx/samples/}: the thesis's
- * 10-point shape (Illustration 1), a teddy-bear outline and a bean (Illustration 24).
+ * 10-point shape (Illustration 1), a teddy-bear outline, a bean (Illustration 24) and a long
+ * sausage, the elongated shape where the thesis's humps show (Illustration 20).
  */
 public final class Samples {
-    private static final List<String> NAMES = List.of("ten-point", "teddy", "bean");
+    private static final List<String> NAMES = List.of("ten-point", "teddy", "bean", "elongated");
 
     private Samples() {}
 
