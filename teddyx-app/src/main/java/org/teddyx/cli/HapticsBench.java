@@ -12,10 +12,10 @@ import java.util.Locale;
 import java.util.stream.Stream;
 import org.teddyx.haptics.CollisionModel;
 import org.teddyx.haptics.Collider;
-import org.teddyx.haptics.DeviceCapabilities;
+import org.teddyx.falcon.DeviceCapabilities;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.HapticSettings;
-import org.teddyx.haptics.HapticView;
+import org.teddyx.haptics.ViewTransform;
 import org.teddyx.haptics.SlidePath;
 import org.teddyx.mesh.Icosphere;
 import org.teddyx.mesh.TriangleMesh;
@@ -107,7 +107,7 @@ final class HapticsBench implements BenchCommand.Bench {
     }
 
     private static void benchMesh(String name, TriangleMesh mesh, int ticks, PrintStream out) {
-        HapticView view = HapticView.fit(mesh.bounds(), DeviceCapabilities.NOVINT_FALCON, new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
+        ViewTransform view = ViewTransform.fit(mesh.bounds(), DeviceCapabilities.NOVINT_FALCON, new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
         long t0 = System.nanoTime();
         CollisionModel chunked = CollisionModel.prepare(mesh);
         long t1 = System.nanoTime();
@@ -145,7 +145,7 @@ final class HapticsBench implements BenchCommand.Bench {
         int run(double[] path, int i);
     }
 
-    private static void tickRow(String label, String measure, CollisionModel model, HapticView view, ForceModel mode, int ticks,
+    private static void tickRow(String label, String measure, CollisionModel model, ViewTransform view, ForceModel mode, int ticks,
             double[] path, PrintStream out) {
         Collider collider = new Collider(HapticSettings.defaults(mode));
         collider.setModel(model);

@@ -30,8 +30,10 @@ public final class Collider {
 
     private final HapticSettings settings;
     private final double stiffness;
+    private final double damping;
+    private final double maxForce;
     private final AtomicReference<CollisionModel> nextModel = new AtomicReference<>();
-    private volatile HapticView nextView = HapticView.identity();
+    private volatile ViewTransform nextView = ViewTransform.identity();
 
     private CollisionModel model;
     private final Contacts contacts = new Contacts(256);
@@ -52,6 +54,8 @@ public final class Collider {
     public Collider(HapticSettings settings) {
         this.settings = settings;
         this.stiffness = settings.stiffness();
+        this.damping = settings.damping();
+        this.maxForce = settings.device().maxForce();
         this.gateThreshold = SMALL_FORCE_FRACTION * settings.device().maxForce();
         this.gate = new ForceGate(gateThreshold, TICKS_TO_ARM);
     }
@@ -66,7 +70,7 @@ public final class Collider {
     }
 
     /** Hands over where the mesh sits in the workspace; any thread. Taken up at the start of the next tick. */
-    public void setView(HapticView view) {
+    public void setView(ViewTransform view) {
         if (view == null) {
             throw new IllegalArgumentException("view is required");
         }
@@ -117,7 +121,7 @@ public final class Collider {
         if (!velocity.update(x, y, z, timeNanos)) {
             throw new IllegalStateException("servo time ran backward to " + timeNanos + " ns");
         }
-        HapticView view = nextView;
+        ViewTransform view = nextView;
         double radius = settings.cursorRadius() / view.scale();
         CollisionModel next = nextModel.get();
         boolean swapped = next != model;
@@ -155,9 +159,8 @@ public final class Collider {
             default -> throw new IllegalStateException("force model " + settings.model());
         }
         view.vectorToDevice(spring[0], spring[1], spring[2], extension);
-        DeviceCapabilities device = settings.device();
         SpringDamper.force(extension[0], extension[1], extension[2], velocity.vx(), velocity.vy(), velocity.vz(),
-                stiffness, device.damping(), device.maxForce(), out);
+                stiffness, damping, maxForce, out);
     }
 
     /** Whether forces are being sent. Servo thread. */

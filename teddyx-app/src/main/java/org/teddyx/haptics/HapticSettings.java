@@ -1,7 +1,10 @@
 package org.teddyx.haptics;
 
+import org.teddyx.falcon.DeviceCapabilities;
+
 /**
- * How the Collider renders: the force model, the tool sphere (the cursor) and the device.
+ * How the Collider renders: the force model, the tool sphere (the cursor) and the device, whose
+ * capabilities (as the device reports them) bound the spring, the damper and the force.
  *
  * @param model the contact-to-force model
  * @param cursorRadius the tool sphere's radius in the device frame, m
@@ -10,6 +13,11 @@ package org.teddyx.haptics;
 public record HapticSettings(ForceModel model, double cursorRadius, DeviceCapabilities device) {
     /** A 5 mm cursor: about a fingertip, a tenth of the Falcon's half-width. */
     public static final double DEFAULT_CURSOR_RADIUS = 0.005;
+    /**
+     * The contact damping, N s/m: light, for a stable 1 kHz penalty loop (the spring-damper also
+     * bounds the damping force by the spring's), never more than the device renders.
+     */
+    public static final double CONTACT_DAMPING = 2.0;
 
     public HapticSettings {
         if (model == null || device == null) {
@@ -26,6 +34,11 @@ public record HapticSettings(ForceModel model, double cursorRadius, DeviceCapabi
         return new HapticSettings(model, DEFAULT_CURSOR_RADIUS, DeviceCapabilities.NOVINT_FALCON);
     }
 
+    /** The thesis's model with the default cursor on the device that reported {@code device}. */
+    public static HapticSettings defaults(ForceModel model, DeviceCapabilities device) {
+        return new HapticSettings(model, DEFAULT_CURSOR_RADIUS, device);
+    }
+
     /**
      * The thesis's "stiffness parameter based on the size of the cursor": the spring that reaches
      * the device's maximum force when the cursor is pushed in by its whole radius, where its centre
@@ -33,6 +46,11 @@ public record HapticSettings(ForceModel model, double cursorRadius, DeviceCapabi
      * device renders stably.
      */
     public double stiffness() {
-        return Math.min(device.stiffness(), device.maxForce() / cursorRadius);
+        return Math.min(device.maxStiffness(), device.maxForce() / cursorRadius);
+    }
+
+    /** The contact damping, N s/m: {@link #CONTACT_DAMPING}, or less if the device renders less. */
+    public double damping() {
+        return Math.min(CONTACT_DAMPING, device.maxDamping());
     }
 }

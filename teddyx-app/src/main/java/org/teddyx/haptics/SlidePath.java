@@ -16,7 +16,7 @@ public final class SlidePath {
      * @param depth how far the cursor is pushed into the surface, m
      * @return device positions, flat x, y, z per sample (rays that miss an open mesh are left out)
      */
-    public static double[] lap(TriangleMesh mesh, HapticView view, double cursorRadius, double depth, int samples) {
+    public static double[] lap(TriangleMesh mesh, ViewTransform view, double cursorRadius, double depth, int samples) {
         double[] b = mesh.bounds();
         double cx = (b[0] + b[3]) / 2, cy = (b[1] + b[4]) / 2, cz = (b[2] + b[5]) / 2;
         // The plane's axes, tilted so that the path crosses triangles in every direction.

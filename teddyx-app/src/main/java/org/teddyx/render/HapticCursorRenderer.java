@@ -27,7 +27,7 @@ public final class HapticCursorRenderer {
     private HapticCursorRenderer() {}
 
     /** Draws {@code view} on top of the figure already drawn with the current model-view. */
-    public static void draw(GL2 gl, HapticView view) {
+    public static void draw(GL2 gl, CursorSnapshot view) {
         double r = view.radius();
         gl.glPushMatrix();
         gl.glTranslated(view.x(), view.y(), view.z());
@@ -50,7 +50,7 @@ public final class HapticCursorRenderer {
     }
 
     /** Where the arrow's tip lands, in figure coordinates: for tests and for labels. */
-    public static double[] arrowTip(HapticView view) {
+    public static double[] arrowTip(CursorSnapshot view) {
         double f = view.forceMagnitude();
         double r = view.radius();
         double length = ARROW_RADII_AT_MAX_FORCE * r * Math.min(1, f / view.maxForce());
@@ -63,7 +63,7 @@ public final class HapticCursorRenderer {
      * across) onto the force: its foot on the sphere's surface, {@code length} long, as wide as
      * half the cursor.
      */
-    private static double[] arrowPlacement(HapticView view, double[] d, double length) {
+    private static double[] arrowPlacement(CursorSnapshot view, double[] d, double length) {
         // Any vector not parallel to d gives the arrow's cross axes.
         double[] a = Math.abs(d[0]) < 0.9 ? new double[] {1, 0, 0} : new double[] {0, 1, 0};
         double[] u = normalize(cross(d, a));

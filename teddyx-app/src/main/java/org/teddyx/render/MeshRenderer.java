@@ -78,7 +78,7 @@ public final class MeshRenderer {
      * One frame of the mesh viewing pane: the figure in clay, drawn by {@code figure} (from a
      * {@link GpuMesh} or client arrays), and the haptic cursor when there is one.
      */
-    public static void drawScene(GL2 gl, CameraMatrices camera, java.util.function.Consumer<GL2> figure, HapticView cursor) {
+    public static void drawScene(GL2 gl, CameraMatrices camera, java.util.function.Consumer<GL2> figure, CursorSnapshot cursor) {
         beginFrame(gl, camera);
         material(gl, CLAY);
         figure.accept(gl);

@@ -62,7 +62,7 @@ public final class OffscreenRenderer {
     }
 
     /** Renders the viewer's scene: {@code figure} (of the given bounds) under {@code pose}, with the cursor if not null. */
-    public static Frame render(MeshBuffers figure, double[] bounds, ViewPose pose, HapticView cursor, Upload upload,
+    public static Frame render(MeshBuffers figure, double[] bounds, ViewPose pose, CursorSnapshot cursor, Upload upload,
                                int width, int height) {
         try (Surface s = Surface.open(width, height)) {
             GL2 gl = s.gl();

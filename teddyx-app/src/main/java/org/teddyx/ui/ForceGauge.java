@@ -7,20 +7,20 @@ import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import javax.swing.JComponent;
 import org.teddyx.render.HapticCursorRenderer;
-import org.teddyx.render.HapticView;
+import org.teddyx.render.CursorSnapshot;
 
 /** The current haptic force as a bar against the device's maximum, with its value in newtons. */
 final class ForceGauge extends JComponent {
     private static final long serialVersionUID = 1L;
 
-    private transient HapticView view;
+    private transient CursorSnapshot view;
 
     ForceGauge() {
         setPreferredSize(new Dimension(220, 18));
         setToolTipText("The force the haptic device pushes with, against its maximum");
     }
 
-    void setView(HapticView v) {
+    void setView(CursorSnapshot v) {
         this.view = v;
         repaint();
     }

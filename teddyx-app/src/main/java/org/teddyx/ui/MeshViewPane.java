@@ -16,7 +16,7 @@ import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.render.Arcball;
 import org.teddyx.render.CameraMatrices;
 import org.teddyx.render.GpuMesh;
-import org.teddyx.render.HapticView;
+import org.teddyx.render.CursorSnapshot;
 import org.teddyx.render.MeshBuffers;
 import org.teddyx.render.MeshRenderer;
 import org.teddyx.render.ViewPose;
@@ -25,7 +25,7 @@ import org.teddyx.render.ViewPose;
  * The Mesh Viewing Pane: the figure drawn with JOGL from vertex and normal buffers, one
  * {@code glDrawArrays} per frame out of vertex buffer objects filled once per figure. Drag to
  * turn it (arcball), wheel to zoom; the haptic cursor and its force are drawn from the last
- * {@link HapticView} given, and not at all without one.
+ * {@link CursorSnapshot} given, and not at all without one.
  */
 public final class MeshViewPane extends GLJPanel implements GLEventListener {
     private static final long serialVersionUID = 1L;
@@ -37,7 +37,7 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     private record Shown(TriangleMesh mesh, MeshBuffers buffers) { }
 
     private transient volatile Shown shown;
-    private transient volatile HapticView cursor;
+    private transient volatile CursorSnapshot cursor;
     private transient volatile ViewPose pose = ViewPose.initial();
     private transient volatile CameraMatrices lastCamera;
     private transient GpuMesh gpu;
@@ -107,12 +107,12 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     }
 
     /** Draws the haptic cursor and force from {@code view}; {@code null} hides the cursor. Safe from any thread. */
-    public void setHapticView(HapticView view) {
+    public void setCursorSnapshot(CursorSnapshot view) {
         this.cursor = view;
         repaint();
     }
 
-    public HapticView hapticView() {
+    public CursorSnapshot cursorSnapshot() {
         return cursor;
     }
 

@@ -37,7 +37,7 @@ import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;
 import org.teddyx.mesh.io.ObjWriter;
-import org.teddyx.render.HapticView;
+import org.teddyx.render.CursorSnapshot;
 import org.teddyx.render.MeshBuffers;
 import org.teddyx.ui.StageOverlay.Stage;
 
@@ -515,8 +515,8 @@ public final class TeddyWindow extends JFrame {
      * Draws the haptic cursor and its force from {@code view} ({@code null} hides it). Safe from
      * any thread: the haptics loop publishes here.
      */
-    public void setHapticView(HapticView view) {
-        viewer.setHapticView(view);
+    public void setCursorSnapshot(CursorSnapshot view) {
+        viewer.setCursorSnapshot(view);
         SwingUtilities.invokeLater(() -> gauge.setView(view));
     }
 

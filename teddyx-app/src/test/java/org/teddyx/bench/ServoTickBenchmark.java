@@ -14,10 +14,10 @@ import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
 import org.teddyx.haptics.Collider;
 import org.teddyx.haptics.CollisionModel;
-import org.teddyx.haptics.DeviceCapabilities;
+import org.teddyx.falcon.DeviceCapabilities;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.HapticSettings;
-import org.teddyx.haptics.HapticView;
+import org.teddyx.haptics.ViewTransform;
 import org.teddyx.haptics.SlidePath;
 import org.teddyx.mesh.Icosphere;
 import org.teddyx.mesh.TriangleMesh;
@@ -38,7 +38,7 @@ public class ServoTickBenchmark {
 
     Collider thesis, naive, proxy;
     CollisionModel whole, chunked;
-    HapticView view;
+    ViewTransform view;
     double[] path, meshPath;
     int next;
     long clock;
@@ -48,7 +48,7 @@ public class ServoTickBenchmark {
     @Setup
     public void setup() {
         TriangleMesh mesh = Icosphere.create(levels, 1);
-        view = HapticView.fit(mesh.bounds(), DeviceCapabilities.NOVINT_FALCON, new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
+        view = ViewTransform.fit(mesh.bounds(), DeviceCapabilities.NOVINT_FALCON, new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
         chunked = CollisionModel.prepare(mesh);
         whole = CollisionModel.prepareWhole(mesh);
         path = SlidePath.lap(mesh, view, HapticSettings.DEFAULT_CURSOR_RADIUS, 0.001, 2500);

@@ -81,7 +81,7 @@ class CollisionModelTest {
     void viewMapping_roundTripsAndRotatesVectorsLikePoints() {
         double c = Math.cos(0.7), s = Math.sin(0.7);
         double[] rotation = {c, 0, -s, 0, 1, 0, s, 0, c}; // about y, column-major
-        HapticView view = new HapticView(rotation, 0.02, new double[] {1, 2, 3});
+        ViewTransform view = new ViewTransform(rotation, 0.02, new double[] {1, 2, 3});
         double[] m = new double[3], d = new double[3], v = new double[3], o = new double[3];
         view.toMesh(0.01, -0.02, 0.03, m);
         view.toDevice(m[0], m[1], m[2], d);

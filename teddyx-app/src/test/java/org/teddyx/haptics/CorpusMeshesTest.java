@@ -10,6 +10,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.teddyx.falcon.DeviceCapabilities;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjReader;
 import org.teddyx.testing.SharedCorpus;
@@ -28,7 +29,7 @@ class CorpusMeshesTest {
     void touchingNearRandomVertices_everyModelPushesAwayFromTheNearestSurface(String name) throws IOException {
         Path dir = SharedCorpus.require("meshes");
         TriangleMesh mesh = ObjReader.read(dir.resolve(name)).mesh();
-        HapticView view = HapticView.fit(mesh.bounds(), DeviceCapabilities.NOVINT_FALCON, new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
+        ViewTransform view = ViewTransform.fit(mesh.bounds(), DeviceCapabilities.NOVINT_FALCON, new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
         CollisionModel model = CollisionModel.prepare(mesh);
         double[] normals = mesh.vertexNormals();
         Random random = new Random(name.hashCode());

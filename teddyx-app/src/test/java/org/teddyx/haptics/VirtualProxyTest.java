@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Random;
 import org.junit.jupiter.api.Test;
+import org.teddyx.falcon.DeviceCapabilities;
 import org.teddyx.mesh.Icosphere;
 import org.teddyx.mesh.TriangleMesh;
 

@@ -41,17 +41,17 @@ class HapticCursorRendererTest {
 
     @Test
     void theArrowTipLiesAlongTheForceInProportionToTheMaximum() {
-        HapticView half = new HapticView(1, 2, 3, 0.1, 0, 4, 0, 8, false);
+        CursorSnapshot half = new CursorSnapshot(1, 2, 3, 0.1, 0, 4, 0, 8, false);
         double[] tip = HapticCursorRenderer.arrowTip(half);
         // Sphere radius 0.1 plus half of the full-force length of 5 radii.
         assertArrayEquals(new double[] {1, 2 + 0.1 + 0.25, 3}, tip, 1e-12);
-        HapticView over = new HapticView(0, 0, 0, 0.1, 0, 0, -80, 8, true);
+        CursorSnapshot over = new CursorSnapshot(0, 0, 0, 0.1, 0, 0, -80, 8, true);
         assertArrayEquals(new double[] {0, 0, -0.6}, HapticCursorRenderer.arrowTip(over), 1e-12, "capped at the maximum");
     }
 
     @Test
-    void aHapticViewWithNonFiniteValuesIsRefused() {
-        assertThrows(IllegalArgumentException.class, () -> new HapticView(Double.NaN, 0, 0, 0.1, 0, 0, 0, 8, false));
-        assertThrows(IllegalArgumentException.class, () -> new HapticView(0, 0, 0, 0, 0, 0, 0, 8, false));
+    void aCursorSnapshotWithNonFiniteValuesIsRefused() {
+        assertThrows(IllegalArgumentException.class, () -> new CursorSnapshot(Double.NaN, 0, 0, 0.1, 0, 0, 0, 8, false));
+        assertThrows(IllegalArgumentException.class, () -> new CursorSnapshot(0, 0, 0, 0, 0, 0, 0, 8, false));
     }
 }

@@ -29,7 +29,7 @@ class SceneRenderTest {
         return Arcball.multiply(Arcball.axisAngle(0, 1, 0, Math.toRadians(aboutY)), Arcball.axisAngle(1, 0, 0, Math.toRadians(aboutX)));
     }
 
-    private static OffscreenRenderer.Frame render(TriangleMesh m, float[] normals, ViewPose pose, HapticView cursor,
+    private static OffscreenRenderer.Frame render(TriangleMesh m, float[] normals, ViewPose pose, CursorSnapshot cursor,
                                                   OffscreenRenderer.Upload upload) {
         return OffscreenRenderer.render(MeshBuffers.of(m, normals), m.bounds(), pose, cursor, upload, W, H);
     }
@@ -94,7 +94,7 @@ class SceneRenderTest {
     void theHapticCursorIsDrawnWhereItsSphereProjectsAndTheForceArrowPointsAlongTheForce() throws IOException {
         Displays.require();
         TriangleMesh figure = SampleFigure.mesh();
-        HapticView view = new HapticView(0.55, 0.25, 1.25, 0.15, 0, 6, 0, 8, false);
+        CursorSnapshot view = new CursorSnapshot(0.55, 0.25, 1.25, 0.15, 0, 6, 0, 8, false);
         OffscreenRenderer.Frame f = render(figure, null, ViewPose.initial(), view, OffscreenRenderer.Upload.VERTEX_BUFFERS);
         save(f, "haptic-cursor");
 
@@ -128,7 +128,7 @@ class SceneRenderTest {
         }
         assertTrue(redCount > 40, "force arrow pixels: " + redCount);
 
-        HapticView still = new HapticView(0.55, 0.25, 1.25, 0.15, 0, 0, 0, 8, false);
+        CursorSnapshot still = new CursorSnapshot(0.55, 0.25, 1.25, 0.15, 0, 0, 0, 8, false);
         OffscreenRenderer.Frame g = render(figure, null, ViewPose.initial(), still, OffscreenRenderer.Upload.VERTEX_BUFFERS);
         int stillRed = 0;
         for (int y = 0; y < H; y++) {

@@ -28,7 +28,7 @@ import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;
 import org.teddyx.render.Arcball;
-import org.teddyx.render.HapticView;
+import org.teddyx.render.CursorSnapshot;
 import org.teddyx.render.MeshRenderer;
 import org.teddyx.render.ViewPose;
 import org.teddyx.testing.Displays;
@@ -316,14 +316,14 @@ class TeddyWindowTest {
 
         assertEquals("no haptic cursor", window.forceText());
         assertEquals(0, bluePixels(driver.capture(viewer)), "no cursor without a haptic view");
-        window.setHapticView(new HapticView(0.4, 0.3, 1.2, 0.12, 0, 4, 0, 8, true));
+        window.setCursorSnapshot(new CursorSnapshot(0.4, 0.3, 1.2, 0.12, 0, 4, 0, 8, true));
         await("the gauge", () -> window.forceText().equals("force 4.00 N of 8.0 N"));
         for (int tries = 0; bluePixels(driver.capture(viewer)) + greenPixels(driver.capture(viewer)) < 200; tries++) {
             assertTrue(tries < 100, "the haptic cursor never appeared in the viewer");
             Thread.sleep(50);
         }
         screenshot("haptic-cursor");
-        window.setHapticView(null);
+        window.setCursorSnapshot(null);
         await("the gauge", () -> window.forceText().equals("no haptic cursor"));
     }
 

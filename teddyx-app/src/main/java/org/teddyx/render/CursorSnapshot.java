@@ -6,12 +6,12 @@ package org.teddyx.render;
  * newtons, and the device's rated maximum force, which scales the force arrow. The haptics loop
  * publishes these; the viewer draws whichever it was given last.
  */
-public record HapticView(double x, double y, double z, double radius, double fx, double fy, double fz,
+public record CursorSnapshot(double x, double y, double z, double radius, double fx, double fy, double fz,
                          double maxForce, boolean touching) {
-    public HapticView {
+    public CursorSnapshot {
         for (double d : new double[] {x, y, z, radius, fx, fy, fz, maxForce}) {
             if (!Double.isFinite(d)) {
-                throw new IllegalArgumentException("haptic view has a non-finite value: " + describe(x, y, z, fx, fy, fz));
+                throw new IllegalArgumentException("cursor snapshot has a non-finite value: " + describe(x, y, z, fx, fy, fz));
             }
         }
         if (radius <= 0 || maxForce <= 0) {

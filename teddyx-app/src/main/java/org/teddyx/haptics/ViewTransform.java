@@ -1,5 +1,7 @@
 package org.teddyx.haptics;
 
+import org.teddyx.falcon.DeviceCapabilities;
+
 /**
  * Where the mesh sits in the device's workspace: the viewer's rotation, a uniform scale and the
  * mesh point at the workspace centre. Immutable; the user interface publishes a new one whenever
@@ -11,7 +13,7 @@ package org.teddyx.haptics;
  * tool sphere into the mesh's frame instead is the same geometry (a sphere has no orientation),
  * and it keeps GIMPACT from re-transforming every vertex whenever the figure turns.
  */
-public final class HapticView {
+public final class ViewTransform {
     private final double r00, r01, r02, r10, r11, r12, r20, r21, r22;
     private final double scale;
     private final double cx, cy, cz;
@@ -21,7 +23,7 @@ public final class HapticView {
      * @param scale device metres per mesh unit
      * @param centre the mesh point that sits at the workspace centre
      */
-    public HapticView(double[] rotation3, double scale, double[] centre) {
+    public ViewTransform(double[] rotation3, double scale, double[] centre) {
         if (rotation3.length != 9 || centre.length != 3) {
             throw new IllegalArgumentException("rotation must have 9 entries and centre 3");
         }
@@ -50,20 +52,20 @@ public final class HapticView {
     }
 
     /** The mesh unscaled and unrotated, its origin at the workspace centre. */
-    public static HapticView identity() {
-        return new HapticView(new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 1, new double[3]);
+    public static ViewTransform identity() {
+        return new ViewTransform(new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 1, new double[3]);
     }
 
     /**
      * Fits a mesh's bounding sphere ({@code bounds}: min xyz, max xyz) into the sphere inscribed
      * in the workspace, shrunk by {@code margin} (0.8 leaves room around the figure to approach it).
      */
-    public static HapticView fit(double[] bounds, DeviceCapabilities device, double[] rotation3, double margin) {
+    public static ViewTransform fit(double[] bounds, DeviceCapabilities device, double[] rotation3, double margin) {
         double dx = bounds[3] - bounds[0], dy = bounds[4] - bounds[1], dz = bounds[5] - bounds[2];
         double radius = Math.sqrt(dx * dx + dy * dy + dz * dz) / 2;
         double scale = radius > 0 ? margin * device.workspaceHalfWidth() / radius : 1;
         double[] centre = {(bounds[0] + bounds[3]) / 2, (bounds[1] + bounds[4]) / 2, (bounds[2] + bounds[5]) / 2};
-        return new HapticView(rotation3, scale, centre);
+        return new ViewTransform(rotation3, scale, centre);
     }
 
     /** Metres per mesh unit. */
