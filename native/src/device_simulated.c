@@ -3,7 +3,9 @@
  * and an end effector that either moves under the commanded force (mass and damping) or replays
  * a recorded trajectory. hdlInitNamedDevice("simulated") opens it; options after a ':' are
  * comma-separated, e.g. "simulated:mass=0.2,damping=5" or "simulated:replay=track.txt" (replay
- * takes the rest of the name, so the path may hold commas).
+ * takes the rest of the name, so the path may hold commas). "homed=0" starts it un-homed, as a
+ * Falcon is after it is plugged in: the HDAL reports HDAL_NOT_CALIBRATED until the end effector
+ * has made the homing gesture (homing_step).
  */
 #include <stdatomic.h>
 #include <stdio.h>
@@ -31,6 +33,7 @@ typedef struct {
     double time;       /* seconds of simulated servo ticks */
     double force[3];
     atomic_int buttons;
+    homing_state homing;
 } simulated_device;
 
 static void simulated_read(device *d, double dt, device_reading *out) {
@@ -45,7 +48,7 @@ static void simulated_read(device *d, double dt, device_reading *out) {
         memcpy(out->position, s->effector.position, sizeof out->position);
         out->buttons = atomic_load(&s->buttons);
     }
-    out->homed = 1;
+    out->homed = homing_step(&s->homing, out->position, s->base.caps.workspace);
 }
 
 static void simulated_write(device *d, const double force[3]) {
@@ -108,6 +111,7 @@ static device *simulated_open(const char *options, int index, int *error, char *
     caps->max_damping = FALCON_MAX_DAMPING;
     s->effector.mass = DEFAULT_MASS;
     s->effector.damping = DEFAULT_DAMPING;
+    s->homing = HOMING_DONE;
     memcpy(s->effector.workspace, caps->workspace, sizeof caps->workspace);
 
     const char *cursor = options;
@@ -116,7 +120,7 @@ static device *simulated_open(const char *options, int index, int *error, char *
         const char *comma = strchr(cursor, ',');
         size_t item = comma != NULL ? (size_t)(comma - cursor) : strlen(cursor);
         if (eq == NULL || (size_t)(eq - cursor) > item) {
-            snprintf(message, message_size, "simulated device option '%.*s': expected key=value (mass, damping, replay)",
+            snprintf(message, message_size, "simulated device option '%.*s': expected key=value (mass, damping, homed, replay)",
                      (int)item, cursor);
             goto fail;
         }
@@ -132,8 +136,15 @@ static device *simulated_open(const char *options, int index, int *error, char *
         } else if (key_length == 7 && strncmp(cursor, "damping", 7) == 0) {
             if (positive_option("damping", value, value_length, &s->effector.damping, message, message_size) != 0)
                 goto fail;
+        } else if (key_length == 5 && strncmp(cursor, "homed", 5) == 0) {
+            if (value_length != 1 || (value[0] != '0' && value[0] != '1')) {
+                snprintf(message, message_size, "simulated device option homed=%.*s: expected 0 or 1", (int)value_length,
+                         value);
+                goto fail;
+            }
+            s->homing = value[0] == '1' ? HOMING_DONE : HOMING_NEEDED;
         } else {
-            snprintf(message, message_size, "simulated device option '%.*s': unknown (mass, damping, replay)",
+            snprintf(message, message_size, "simulated device option '%.*s': unknown (mass, damping, homed, replay)",
                      (int)key_length, cursor);
             goto fail;
         }

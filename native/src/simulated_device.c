@@ -146,3 +146,12 @@ void trajectory_free(trajectory *tr) {
     tr->points = NULL;
     tr->count = 0;
 }
+
+int homing_step(homing_state *state, const double position[3], const double workspace[6]) {
+    if (*state == HOMING_NEEDED && position[2] >= workspace[5] - HOMING_REACH) {
+        *state = HOMING_EXTENDED;
+    } else if (*state == HOMING_EXTENDED && position[2] <= (workspace[2] + workspace[5]) / 2) {
+        *state = HOMING_DONE;
+    }
+    return *state == HOMING_DONE;
+}

@@ -47,4 +47,17 @@ void trajectory_sample(const trajectory *tr, double t, double position[3], int *
 
 void trajectory_free(trajectory *tr);
 
+/*
+ * The Falcon's homing, as the thesis's appendix asks the user to do it: extend the arms all the
+ * way outward (the grip pulled toward the user, +z, to within HOMING_REACH of the workspace's
+ * face), then push them back in (past the workspace's centre). Until then the device is not homed
+ * and the HDAL reports HDAL_NOT_CALIBRATED. A device that starts homed stays homed.
+ */
+#define HOMING_REACH 0.002 /* m */
+
+typedef enum { HOMING_NEEDED, HOMING_EXTENDED, HOMING_DONE } homing_state;
+
+/* Advances the gesture by one reading of the end effector; returns whether the device is homed. */
+int homing_step(homing_state *state, const double position[3], const double workspace[6]);
+
 #endif

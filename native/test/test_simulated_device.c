@@ -171,7 +171,45 @@ static void the_driver_opens_with_falcon_capabilities_and_options(void) {
     CHECK(error == HDL_INIT_DEVICE_NOT_CONNECTED);
 }
 
+static void homing_needs_the_arms_out_then_back_in(void) {
+    double ws[6] = {-0.03, -0.03, -0.03, 0.03, 0.03, 0.03};
+    homing_state h = HOMING_NEEDED;
+    double centre[3] = {0, 0, 0}, almost_out[3] = {0.01, 0, 0.03 - HOMING_REACH - 1e-4}, out[3] = {0, 0.02, 0.029};
+    double half_back[3] = {0, 0, 0.001};
+    /* Moving about the middle, or nearly out, homes nothing. */
+    CHECK(!homing_step(&h, centre, ws) && !homing_step(&h, almost_out, ws) && h == HOMING_NEEDED);
+    /* Out, then part of the way back, is not enough either. */
+    CHECK(!homing_step(&h, out, ws) && h == HOMING_EXTENDED);
+    CHECK(!homing_step(&h, half_back, ws));
+    CHECK(homing_step(&h, centre, ws) && h == HOMING_DONE);
+    /* Once homed, it stays homed wherever the arms go. */
+    CHECK(homing_step(&h, out, ws) && homing_step(&h, centre, ws));
+
+    /* The driver: homed=0 starts un-homed; force the grip out against the wall and back in. */
+    int error = 0;
+    char message[256];
+    device *d = device_simulated_driver.open("homed=0", 0, &error, message, sizeof message);
+    CHECK(d != NULL);
+    device_reading r;
+    double pull[3] = {0, 0, 4}, push[3] = {0, 0, -4}, none[3] = {0, 0, 0};
+    d->ops->write(d, none);
+    d->ops->read(d, 1e-3, &r);
+    CHECK(r.homed == 0);
+    d->ops->write(d, pull);
+    for (int i = 0; i < 1000; i++) d->ops->read(d, 1e-3, &r);
+    CHECK(r.position[2] == 0.03 && r.homed == 0); /* at the wall: extended, not homed yet */
+    d->ops->write(d, push);
+    int ticks = 0;
+    while (!r.homed && ticks++ < 2000) d->ops->read(d, 1e-3, &r);
+    CHECK(r.homed == 1 && r.position[2] <= 0);
+    d->ops->close(d);
+
+    CHECK(device_simulated_driver.open("homed=yes", 0, &error, message, sizeof message) == NULL);
+    CHECK(strstr(message, "homed=yes: expected 0 or 1") != NULL);
+}
+
 int main(void) {
+    homing_needs_the_arms_out_then_back_in();
     constant_force_matches_the_damped_closed_form();
     without_force_damping_dissipates_the_kinetic_energy();
     the_workspace_is_a_wall();

@@ -149,27 +149,11 @@ public final class HDAL {
      */
     public static void hdluGenerateHapticToAppWorkspaceTransform(double[] hapticWorkspace, double[] appWorkspace,
                                                                  boolean uniformScale, double[] transform) {
-        double[] scale = new double[3];
-        for (int i = 0; i < 3; i++) {
-            double haptic = hapticWorkspace[i + 3] - hapticWorkspace[i];
-            if (!(haptic > 0)) {
-                throw new IllegalArgumentException("hdluGenerateHapticToAppWorkspaceTransform: haptic workspace axis "
-                        + i + " is empty: [" + hapticWorkspace[i] + ", " + hapticWorkspace[i + 3] + "]");
-            }
-            scale[i] = (appWorkspace[i + 3] - appWorkspace[i]) / haptic;
+        try {
+            Workspace.of(hapticWorkspace).transformTo(Workspace.of(appWorkspace), uniformScale, transform);
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException("hdluGenerateHapticToAppWorkspaceTransform: " + e.getMessage(), e);
         }
-        if (uniformScale) {
-            double s = Math.min(scale[0], Math.min(scale[1], scale[2]));
-            scale[0] = scale[1] = scale[2] = s;
-        }
-        java.util.Arrays.fill(transform, 0, 16, 0.0);
-        for (int i = 0; i < 3; i++) {
-            double hapticCentre = (hapticWorkspace[i] + hapticWorkspace[i + 3]) / 2;
-            double appCentre = (appWorkspace[i] + appWorkspace[i + 3]) / 2;
-            transform[i * 5] = scale[i];
-            transform[12 + i] = appCentre - scale[i] * hapticCentre;
-        }
-        transform[15] = 1;
     }
 
     /**

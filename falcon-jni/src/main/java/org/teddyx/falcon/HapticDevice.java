@@ -29,7 +29,7 @@ public final class HapticDevice implements ServoLoop, AutoCloseable {
 
     private final int handle;
     private final DeviceCapabilities capabilities;
-    private boolean closed;
+    private volatile boolean closed;
 
     private HapticDevice(int handle) {
         this.handle = handle;
@@ -82,12 +82,14 @@ public final class HapticDevice implements ServoLoop, AutoCloseable {
         HDAL.hdlStop();
     }
 
-    /** {@link HDAL#HDAL_ISREADY} or the {@code HDAL_*} state bits. */
+    /**
+     * {@link HDAL#HDAL_ISREADY} or the {@code HDAL_*} state bits. Takes no Java lock, so a servo
+     * op may call it while another thread closes the device (which waits for the servo thread).
+     */
+    @Override
     public int state() {
-        synchronized (this) {
-            if (closed) {
-                return HDAL.HDAL_UNINITIALIZED;
-            }
+        if (closed) {
+            return HDAL.HDAL_UNINITIALIZED;
         }
         HDAL.hdlMakeCurrent(handle);
         return HDAL.hdlGetState();
@@ -143,10 +145,8 @@ public final class HapticDevice implements ServoLoop, AutoCloseable {
     }
 
     private void current() throws HdalException {
-        synchronized (this) {
-            if (closed) {
-                throw new HdalException(HDAL.HDL_ERROR_INTERNAL, "device " + handle + " is closed");
-            }
+        if (closed) {
+            throw new HdalException(HDAL.HDL_ERROR_INTERNAL, "device " + handle + " is closed");
         }
         HDAL.hdlMakeCurrent(handle);
     }

@@ -35,6 +35,13 @@ public interface ServoLoop {
     /** The force in newtons to send at the end of this tick (clamped to the device's maximum). */
     void setToolForce(double[] force);
 
+    /**
+     * {@link HDAL#HDAL_ISREADY}, or the {@code HDAL_*} state bits that say why the device is not
+     * ready (not homed: {@link HDAL#HDAL_NOT_CALIBRATED}; servo loop stopped; closed). Any thread,
+     * the loop's own included: it takes no lock an application thread may hold.
+     */
+    int state();
+
     /** What the device can do. */
     DeviceCapabilities capabilities();
 }

@@ -31,6 +31,7 @@ public final class StubServoLoop implements ServoLoop {
     /** Read at the start of a tick by the ops: written by the test between ticks. */
     private final double[] toolPosition = new double[3];
     private int toolButtons;
+    private volatile int state = HDAL.HDAL_ISREADY;
     private final double[] force = new double[3];
     private final double[] lastForce = new double[3];
 
@@ -192,6 +193,17 @@ public final class StubServoLoop implements ServoLoop {
     @Override
     public DeviceCapabilities capabilities() {
         return capabilities;
+    }
+
+    /** {@link HDAL#HDAL_ISREADY} unless the test said otherwise with {@link #setState}. */
+    @Override
+    public int state() {
+        return state;
+    }
+
+    /** What {@link #state()} reports from now on, e.g. {@link HDAL#HDAL_NOT_CALIBRATED} for an un-homed device. */
+    public void setState(int hdalState) {
+        state = hdalState;
     }
 
     /** Puts the tool where the next ticks will read it. */

@@ -28,4 +28,35 @@ public record Workspace(double minX, double minY, double minZ, double maxX, doub
     public double halfWidth() {
         return Math.min(maxX - minX, Math.min(maxY - minY, maxZ - minZ)) / 2;
     }
+
+    /**
+     * The 4x4 column-major transform that maps this workspace onto {@code app}: each axis scaled
+     * and translated so that the boxes coincide, or, with {@code uniformScale}, scaled by the
+     * smallest of the three ratios with the centres matched, so that shapes keep their
+     * proportions. HDAL's {@code hdluGenerateHapticToAppWorkspaceTransform}, in pure Java.
+     */
+    public void transformTo(Workspace app, boolean uniformScale, double[] transform) {
+        double[] haptic = toArray(), target = app.toArray();
+        double[] scale = new double[3];
+        for (int i = 0; i < 3; i++) {
+            double extent = haptic[i + 3] - haptic[i];
+            if (!(extent > 0)) {
+                throw new IllegalArgumentException("haptic workspace axis " + i + " is empty: [" + haptic[i] + ", "
+                        + haptic[i + 3] + "]");
+            }
+            scale[i] = (target[i + 3] - target[i]) / extent;
+        }
+        if (uniformScale) {
+            double s = Math.min(scale[0], Math.min(scale[1], scale[2]));
+            scale[0] = scale[1] = scale[2] = s;
+        }
+        java.util.Arrays.fill(transform, 0, 16, 0.0);
+        for (int i = 0; i < 3; i++) {
+            double hapticCentre = (haptic[i] + haptic[i + 3]) / 2;
+            double appCentre = (target[i] + target[i + 3]) / 2;
+            transform[i * 5] = scale[i];
+            transform[12 + i] = appCentre - scale[i] * hapticCentre;
+        }
+        transform[15] = 1;
+    }
 }

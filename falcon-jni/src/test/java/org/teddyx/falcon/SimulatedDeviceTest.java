@@ -100,6 +100,33 @@ class SimulatedDeviceTest {
         }
     }
 
+    /**
+     * A simulated Falcon opened with {@code homed=0} reports {@code HDAL_NOT_CALIBRATED} until its
+     * grip has been pulled all the way out (+z) and pushed back in, as the thesis's appendix asks
+     * of a real one, and {@code HDAL_ISREADY} from then on.
+     */
+    @Test
+    void anUnhomedSimulatedFalconIsReadyOnlyAfterTheHomingGesture(@TempDir Path dir) throws Exception {
+        Path track = dir.resolve("homing.txt");
+        Files.writeString(track, "0 0 0 0\n0.5 0 0 0\n1.0 0 0 0.03\n1.5 0 0 0.03\n1.8 0 0 -0.005\n");
+        try (HapticDevice device = HapticDevice.open("simulated:homed=0,replay=" + track)) {
+            device.start();
+            Thread.sleep(200);
+            assertEquals(HDAL.HDAL_NOT_CALIBRATED, device.state(), "still in the middle, never extended");
+            Thread.sleep(1000);
+            assertEquals(HDAL.HDAL_NOT_CALIBRATED, device.state(), "extended but not back in");
+            Thread.sleep(1100);
+            assertEquals(HDAL.HDAL_ISREADY, device.state(), "out and back in: homed");
+        }
+        try (HapticDevice device = HapticDevice.open("simulated")) {
+            device.start();
+            Thread.sleep(20);
+            assertEquals(HDAL.HDAL_ISREADY, device.state(), "the default simulated Falcon starts homed");
+        }
+        HdalException bad = assertThrows(HdalException.class, () -> HapticDevice.open("simulated:homed=maybe"));
+        assertTrue(bad.getMessage().contains("homed=maybe: expected 0 or 1"), bad.getMessage());
+    }
+
     @Test
     void aBadTrajectoryLineIsReportedWithItsFileAndLine(@TempDir Path dir) throws Exception {
         Path track = dir.resolve("bad.txt");
