@@ -12,7 +12,7 @@ public final class Main {
 
     /** Every subcommand, in the order the usage lists them. */
     static List<Command> commands() {
-        return List.of(new GuiCommand(), new RefineCommand(), new BenchCommand());
+        return List.of(new GuiCommand(), new FeelCommand(), new RefineCommand(), new BenchCommand());
     }
 
     public static void main(String[] args) {

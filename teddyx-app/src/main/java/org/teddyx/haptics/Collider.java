@@ -36,6 +36,7 @@ public final class Collider {
     private volatile ViewTransform nextView = ViewTransform.identity();
 
     private CollisionModel model;
+    private ViewTransform view = ViewTransform.identity();
     private final Contacts contacts = new Contacts(256);
     private final FaceNormalFilter filter = new FaceNormalFilter(256, FaceNormalFilter.DEFAULT_PARALLEL_DEGREES);
     private final VirtualProxy proxy = new VirtualProxy(new Contacts(256));
@@ -122,6 +123,7 @@ public final class Collider {
             throw new IllegalStateException("servo time ran backward to " + timeNanos + " ns");
         }
         ViewTransform view = nextView;
+        this.view = view;
         double radius = settings.cursorRadius() / view.scale();
         CollisionModel next = nextModel.get();
         boolean swapped = next != model;
@@ -161,6 +163,16 @@ public final class Collider {
         view.vectorToDevice(spring[0], spring[1], spring[2], extension);
         SpringDamper.force(extension[0], extension[1], extension[2], velocity.vx(), velocity.vy(), velocity.vz(),
                 stiffness, damping, maxForce, out);
+    }
+
+    /** The workspace-to-scene mapping the last tick used: the one to draw that tick's cursor with. Servo thread. */
+    public ViewTransform view() {
+        return view;
+    }
+
+    /** Whether the last tick had a mesh to feel. Servo thread. */
+    public boolean hasModel() {
+        return model != null;
     }
 
     /** Whether forces are being sent. Servo thread. */

@@ -1,0 +1,256 @@
+package org.teddyx.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import org.teddyx.falcon.HdalException;
+import org.teddyx.falcon.HdalExtensions;
+import org.teddyx.falcon.ServoStats;
+import org.teddyx.feel.DeviceKind;
+import org.teddyx.feel.DeviceReadiness;
+import org.teddyx.feel.FeelSession;
+import org.teddyx.feel.FeelSnapshot;
+import org.teddyx.feel.SessionRecording;
+import org.teddyx.feel.TouchPath;
+import org.teddyx.haptics.ForceModel;
+import org.teddyx.haptics.ViewTransform;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.io.ObjFormatException;
+import org.teddyx.mesh.io.ObjReader;
+
+/**
+ * {@code ./teddyx feel MESH|STROKE --device simulated [--seconds N] [--record FILE.csv]}: the
+ * app's haptic loop without a window. The simulated Falcon replays a path that touches the figure
+ * (approach along -z, press in, slide across, retract); a real device is moved by the user's hand.
+ * Prints the achieved servo rate and the force statistics; {@code --record} keeps every tick.
+ */
+final class FeelCommand implements Command {
+    /** How deep the path presses the cursor in, as a fraction of its radius. */
+    static final double PRESS_FRACTION = 0.6;
+
+    @Override
+    public String name() {
+        return "feel";
+    }
+
+    @Override
+    public String synopsis() {
+        return "feel MESH.obj|STROKE [--device simulated|falcon|spacemouse] [--seconds N] [--record FILE.csv]"
+                + " [--model thesis|naive|proxy] [--unhomed]";
+    }
+
+    @Override
+    public String summary() {
+        return "feel a figure without a window: the servo loop drives the device along a path that touches it;"
+                + " prints the rate and the force statistics";
+    }
+
+    @Override
+    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
+        Path input = null, record = null;
+        DeviceKind kind = DeviceKind.SIMULATED;
+        double seconds = 5;
+        ForceModel model = ForceModel.THESIS;
+        boolean unhomed = false;
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            switch (a) {
+                case "--device" -> {
+                    try {
+                        kind = DeviceKind.parse(value(args, ++i, a));
+                    } catch (IllegalArgumentException e) {
+                        throw new UsageException(e.getMessage());
+                    }
+                }
+                case "--seconds" -> {
+                    String v = value(args, ++i, a);
+                    try {
+                        seconds = Double.parseDouble(v);
+                    } catch (NumberFormatException e) {
+                        throw new UsageException("--seconds wants a number, got '" + v + "'");
+                    }
+                    if (!(seconds >= 0.5 && seconds <= 3600)) {
+                        throw new UsageException("--seconds must be 0.5..3600, got " + v);
+                    }
+                }
+                case "--record" -> record = Path.of(value(args, ++i, a));
+                case "--model" -> {
+                    try {
+                        model = ForceModel.parse(value(args, ++i, a));
+                    } catch (IllegalArgumentException e) {
+                        throw new UsageException(e.getMessage());
+                    }
+                }
+                case "--unhomed" -> unhomed = true;
+                default -> {
+                    if (a.startsWith("-") || input != null) {
+                        throw new UsageException("unexpected argument '" + a + "'");
+                    }
+                    input = Path.of(a);
+                }
+            }
+        }
+        if (input == null) {
+            throw new UsageException("name the figure: an OBJ mesh or a stroke file");
+        }
+        if (kind == DeviceKind.MOUSE) {
+            throw new UsageException("the mouse moves the cursor in the window: ./teddyx gui --device mouse");
+        }
+        if (unhomed && kind != DeviceKind.SIMULATED) {
+            throw new UsageException("--unhomed is for the simulated Falcon (a real one says itself whether it is homed)");
+        }
+        if (!Files.isRegularFile(input)) {
+            err.println("teddyx feel: " + input + ": no such file");
+            return BAD_INPUT;
+        }
+        if (!input.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj")) {
+            err.println("teddyx feel: " + input + ": a stroke needs the 2D pipeline and the inflation, which this build"
+                    + " does not have yet; give an OBJ mesh");
+            return BAD_INPUT;
+        }
+        TriangleMesh mesh;
+        try {
+            mesh = ObjReader.read(input).mesh();
+        } catch (ObjFormatException e) {
+            err.println("teddyx feel: " + e.getMessage());
+            return BAD_INPUT;
+        } catch (NoSuchFileException e) {
+            err.println("teddyx feel: " + input + ": no such file");
+            return BAD_INPUT;
+        }
+        if (mesh.triangleCount() == 0) {
+            err.println("teddyx feel: " + input + ": the mesh has no triangles to feel");
+            return BAD_INPUT;
+        }
+        if (record != null) {
+            Path dir = record.toAbsolutePath().getParent();
+            if (dir == null || !Files.isDirectory(dir)) {
+                err.println("teddyx feel: --record " + record + ": no such folder " + dir);
+                return BAD_INPUT;
+            }
+        }
+        return new Run(mesh, input, kind, seconds, record, model, unhomed, out, err).go();
+    }
+
+    /** One headless session, start to end. */
+    private record Run(TriangleMesh mesh, Path input, DeviceKind kind, double seconds, Path record, ForceModel model,
+                       boolean unhomed, PrintStream out, PrintStream err) {
+        int go() throws Exception {
+            Path track = null;
+            try {
+                FeelSession session;
+                TouchPath path = null;
+                double total = seconds;
+                if (kind == DeviceKind.SIMULATED) {
+                    ViewTransform view = ViewTransform.fit(mesh.bounds(), org.teddyx.falcon.DeviceCapabilities.NOVINT_FALCON,
+                            new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, FeelSession.FIT_MARGIN);
+                    double radius = org.teddyx.haptics.HapticSettings.DEFAULT_CURSOR_RADIUS;
+                    try {
+                        path = TouchPath.plan(mesh, view, org.teddyx.falcon.DeviceCapabilities.NOVINT_FALCON.workspace(), radius,
+                                PRESS_FRACTION * radius, seconds, unhomed);
+                    } catch (IllegalArgumentException e) {
+                        err.println("teddyx feel: " + input + ": " + e.getMessage());
+                        return BAD_INPUT;
+                    }
+                    total = path.seconds();
+                    track = Files.createTempFile("teddyx-feel-path", ".txt");
+                    path.writeTrajectory(track);
+                }
+                SessionRecording recording = record == null ? null : new SessionRecording((int) Math.ceil((total + 2) * 1100));
+                session = open(track, recording);
+                if (session == null) {
+                    return FAILURE;
+                }
+                try {
+                    return feel(session, path, total, recording);
+                } finally {
+                    session.close();
+                }
+            } finally {
+                if (track != null) {
+                    Files.deleteIfExists(track);
+                }
+            }
+        }
+
+        private FeelSession open(Path track, SessionRecording recording) {
+            String options = track == null ? "" : (unhomed ? "homed=0," : "") + "replay=" + track;
+            try {
+                return FeelSession.open(kind, options, model, recording);
+            } catch (HdalException e) {
+                err.println("teddyx feel: no " + kind.title() + " (" + e.getMessage() + "); nothing to feel with."
+                        + " Try --device simulated.");
+                return null;
+            }
+        }
+
+        private int feel(FeelSession session, TouchPath path, double total, SessionRecording recording) throws Exception {
+            session.setFigure(mesh); // before the servo loop starts: the path's clock starts with its first tick
+            double[] b = mesh.bounds();
+            out.printf(Locale.ROOT, "feel: %s, %d triangles, on the %s (%s force model); 1 figure unit = %.2f mm of the device%n",
+                    input.getFileName(), mesh.triangleCount(), session.loop().capabilities().model(), model.word(),
+                    1000 * session.view().scale());
+            if (path != null) {
+                out.printf(Locale.ROOT, "path: %s down -z to touch the figure at (%.1f, %.1f, %.1f) mm, press %.1f mm, slide %.1f mm"
+                                + " either way across it, retract; %.1f s%n",
+                        unhomed ? "homing gesture, then" : "from the top,", 1000 * path.touch()[0], 1000 * path.touch()[1],
+                        1000 * path.touch()[2], 1000 * PRESS_FRACTION * org.teddyx.haptics.HapticSettings.DEFAULT_CURSOR_RADIUS,
+                        1000 * path.slideHalfWidth(), total);
+            } else {
+                out.printf(Locale.ROOT, "move the %s to touch the figure (bounds %.3g..%.3g); running %.1f s%n", kind.title(),
+                        b[0], b[3], total);
+            }
+            boolean nativeLoop = kind.isNative();
+            if (nativeLoop) {
+                HdalExtensions.resetServoStats();
+            }
+            session.start();
+            long t0 = System.nanoTime();
+            long end = t0 + (long) (total * 1e9) + 100_000_000L;
+            DeviceReadiness shown = null;
+            while (System.nanoTime() < end) {
+                FeelSnapshot tick = session.snapshot();
+                DeviceReadiness r = tick == null ? null : tick.readiness();
+                if (r != null && !r.equals(shown)) {
+                    out.printf(Locale.ROOT, r.ready() ? "device ready at %.2f s%n" : "device not ready at %.2f s: %s%n",
+                            tick.seconds(), r.prompt());
+                    shown = r;
+                }
+                Thread.sleep(5);
+            }
+            double wall = (System.nanoTime() - t0) * 1e-9;
+            FeelSnapshot s = session.snapshot();
+            ServoStats stats = nativeLoop ? HdalExtensions.servoStats() : null;
+            session.close();
+            long ticks = s == null ? 0 : s.ticks();
+            out.printf(Locale.ROOT, "ran %d servo ticks in %.2f s: %.1f Hz achieved", ticks, wall, ticks / wall);
+            if (stats != null) {
+                out.printf(Locale.ROOT, " (servo loop: %d missed ticks, period jitter p50 %.1f us, p99 %.1f us, max %.1f us)",
+                        stats.missedTicks(), stats.p50JitterNanos() / 1e3, stats.p99JitterNanos() / 1e3, stats.maxJitterNanos() / 1e3);
+            }
+            out.println();
+            if (s != null) {
+                out.printf(Locale.ROOT, "force: max %.3f N, mean %.3f N while in contact, in contact %.1f %% of %d ready ticks;"
+                                + " collider faults %d%n",
+                        s.peakForce(), s.meanContactForce(), 100 * s.contactFraction(), s.readyTicks(),
+                        session.collider().faultCount());
+            }
+            if (recording != null) {
+                recording.writeCsv(record);
+                out.printf(Locale.ROOT, "recorded %d ticks (t,x,y,z,fx,fy,fz) to %s%s%n", recording.size(), record,
+                        recording.dropped() > 0 ? " (" + recording.dropped() + " more did not fit)" : "");
+            }
+            return OK;
+        }
+    }
+
+    private static String value(List<String> args, int i, String option) throws UsageException {
+        if (i >= args.size()) {
+            throw new UsageException(option + " needs a value");
+        }
+        return args.get(i);
+    }
+}

@@ -1,0 +1,88 @@
+package org.teddyx.feel;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.Optional;
+import java.util.Properties;
+
+/**
+ * The device the user chose last, remembered in a small properties file in the user's
+ * configuration folder: {@code -Dteddyx.config=DIR}, else {@code $XDG_CONFIG_HOME/teddyx}, else
+ * {@code ~/.config/teddyx}; file {@code device.properties}. Written atomically; an unreadable or
+ * unknown entry is treated as no choice.
+ */
+public final class DevicePreference {
+    static final String KEY = "device";
+
+    private final Path file;
+
+    public DevicePreference(Path file) {
+        this.file = file;
+    }
+
+    /** The preference in the user's configuration folder. */
+    public static DevicePreference user() {
+        String dir = System.getProperty("teddyx.config");
+        Path base;
+        if (dir != null && !dir.isBlank()) {
+            base = Path.of(dir);
+        } else {
+            String xdg = System.getenv("XDG_CONFIG_HOME");
+            base = (xdg != null && !xdg.isBlank() ? Path.of(xdg) : Path.of(System.getProperty("user.home"), ".config"))
+                    .resolve("teddyx");
+        }
+        return new DevicePreference(base.resolve("device.properties"));
+    }
+
+    public Path file() {
+        return file;
+    }
+
+    /** The remembered device, if there is one and it names a device. */
+    public Optional<DeviceKind> load() {
+        Properties p = new Properties();
+        try (InputStream in = Files.newInputStream(file)) {
+            p.load(in);
+        } catch (NoSuchFileException e) {
+            return Optional.empty();
+        } catch (IOException | IllegalArgumentException e) {
+            return Optional.empty();
+        }
+        String word = p.getProperty(KEY);
+        if (word == null) {
+            return Optional.empty();
+        }
+        try {
+            return Optional.of(DeviceKind.parse(word.trim()));
+        } catch (IllegalArgumentException e) {
+            return Optional.empty();
+        }
+    }
+
+    /** Remembers {@code kind}: written beside the file, then renamed over it. */
+    public void save(DeviceKind kind) throws IOException {
+        Path dir = file.toAbsolutePath().getParent();
+        Files.createDirectories(dir);
+        Properties p = new Properties();
+        p.setProperty(KEY, kind.word());
+        Path tmp = Files.createTempFile(dir, "device", ".tmp");
+        try {
+            try (OutputStream out = Files.newOutputStream(tmp)) {
+                p.store(out, "TeddyX: the haptic device chosen last (falcon, simulated, spacemouse, mouse)");
+            }
+            try {
+                Files.move(tmp, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(tmp, file, StandardCopyOption.REPLACE_EXISTING);
+            }
+        } finally {
+            Files.deleteIfExists(tmp);
+        }
+    }
+}

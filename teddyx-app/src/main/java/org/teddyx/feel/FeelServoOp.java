@@ -1,0 +1,113 @@
+package org.teddyx.feel;
+
+import java.util.function.LongSupplier;
+import org.teddyx.falcon.HDAL;
+import org.teddyx.falcon.ServoLoop;
+import org.teddyx.falcon.ServoOp;
+import org.teddyx.haptics.Collider;
+import org.teddyx.haptics.ViewTransform;
+
+/**
+ * The servo op that lets the user feel the figure, CHAI3D's three steps on every tick: read the
+ * device (its position and HDAL state), compute the force (the {@link Collider}, through the
+ * workspace-to-scene mapping of that tick), send the force, but only to a device that is ready
+ * (homed); then publish the tick for the graphics thread. It allocates nothing, never blocks and
+ * takes no lock: the mesh and the viewer's rotation reach it as immutable values the Collider
+ * swaps in at the start of a tick, and its own results leave through a {@link SnapshotExchange}.
+ */
+final class FeelServoOp extends ServoOp {
+    /** The rate is measured over windows of this length. */
+    static final long RATE_WINDOW_NANOS = 200_000_000L;
+
+    private final ServoLoop loop;
+    private final Collider collider;
+    private final LongSupplier clock;
+    private final SnapshotExchange exchange;
+    private final SessionRecording recording;
+    private final double maxForce;
+    private volatile boolean stopping;
+    private volatile boolean exited;
+
+    private final double[] position = new double[3];
+    private final double[] force = new double[3];
+    private final double[] sent = new double[3];
+    private final double[] cursor = new double[3];
+    private final double[] meshForce = new double[3];
+    private long start = Long.MIN_VALUE;
+    private long ticks, readyTicks, contactTicks;
+    private double contactSum, peak;
+    private long windowStart, windowTicks;
+    private double rateHz;
+
+    FeelServoOp(ServoLoop loop, Collider collider, LongSupplier clock, SnapshotExchange exchange, SessionRecording recording) {
+        this.loop = loop;
+        this.collider = collider;
+        this.clock = clock;
+        this.exchange = exchange;
+        this.recording = recording;
+        this.maxForce = loop.capabilities().maxForce();
+    }
+
+    @Override
+    public int doIt() {
+        if (stopping) {
+            sent[0] = sent[1] = sent[2] = 0;
+            loop.setToolForce(sent); // every shutdown sends zero force
+            exited = true;
+            return HDAL.HDL_SERVOOP_EXIT;
+        }
+        // 1. Read the device.
+        loop.toolPosition(position);
+        int state = loop.state();
+        long now = clock.getAsLong();
+        if (start == Long.MIN_VALUE) {
+            start = now;
+            windowStart = now;
+        }
+        // 2. Compute the interaction force.
+        collider.tick(position, now, force);
+        boolean ready = state == HDAL.HDAL_ISREADY;
+        // 3. Send it, to a ready device only: an un-homed Falcon does not know where its arms are.
+        for (int i = 0; i < 3; i++) {
+            sent[i] = ready ? force[i] : 0;
+        }
+        loop.setToolForce(sent);
+
+        ticks++;
+        double magnitude = Math.sqrt(sent[0] * sent[0] + sent[1] * sent[1] + sent[2] * sent[2]);
+        if (ready) {
+            readyTicks++;
+            if (magnitude > 0) {
+                contactTicks++;
+                contactSum += magnitude;
+                peak = Math.max(peak, magnitude);
+            }
+        }
+        windowTicks++;
+        if (now - windowStart >= RATE_WINDOW_NANOS) {
+            rateHz = windowTicks * 1e9 / (now - windowStart);
+            windowStart = now;
+            windowTicks = 0;
+        }
+        ViewTransform view = collider.view();
+        view.toMesh(position[0], position[1], position[2], cursor);
+        view.directionToMesh(force[0], force[1], force[2], meshForce);
+        double seconds = (now - start) * 1e-9;
+        exchange.publish(ticks, seconds, position, cursor, collider.settings().cursorRadius() / view.scale(), force,
+                meshForce, maxForce, ready, state, rateHz, readyTicks, contactTicks, contactSum, peak);
+        if (recording != null) {
+            recording.add(seconds, position, sent);
+        }
+        return HDAL.HDL_SERVOOP_CONTINUE;
+    }
+
+    /** Asks the op to send zero force on its next tick and leave. Any thread. */
+    void stop() {
+        stopping = true;
+    }
+
+    /** Whether the op has sent its last (zero) force and left. */
+    boolean exited() {
+        return exited;
+    }
+}
