@@ -18,6 +18,10 @@ import org.teddyx.haptics.ViewTransform;
 final class FeelServoOp extends ServoOp {
     /** The rate is measured over windows of this length. */
     static final long RATE_WINDOW_NANOS = 200_000_000L;
+    /** Forces below this fraction of the maximum count as small when the device becomes ready. */
+    static final double SMALL_FORCE_FRACTION = 0.05;
+    /** Consecutive small ticks, once ready, before force is sent (CHAI3D's calm start). */
+    static final int TICKS_TO_ARM = 10;
 
     private final ServoLoop loop;
     private final Collider collider;
@@ -37,6 +41,8 @@ final class FeelServoOp extends ServoOp {
     private long ticks, readyTicks, contactTicks;
     private double contactSum, peak;
     private long windowStart, windowTicks;
+    private int smallTicks;
+    private boolean armed;
     private double rateHz;
 
     FeelServoOp(ServoLoop loop, Collider collider, LongSupplier clock, SnapshotExchange exchange, SessionRecording recording) {
@@ -68,13 +74,24 @@ final class FeelServoOp extends ServoOp {
         collider.tick(position, now, force);
         boolean ready = state == HDAL.HDAL_ISREADY;
         // 3. Send it, to a ready device only: an un-homed Falcon does not know where its arms are.
+        // A device that becomes ready with the cursor inside the figure gets force only once the
+        // force has been small for a few ticks, so it is not thrown out of the figure.
+        double computed = Math.sqrt(force[0] * force[0] + force[1] * force[1] + force[2] * force[2]);
+        if (!ready) {
+            armed = false;
+            smallTicks = 0;
+        } else if (!armed) {
+            smallTicks = computed < SMALL_FORCE_FRACTION * maxForce ? smallTicks + 1 : 0;
+            armed = smallTicks >= TICKS_TO_ARM;
+        }
+        boolean sending = ready && armed;
         for (int i = 0; i < 3; i++) {
-            sent[i] = ready ? force[i] : 0;
+            sent[i] = sending ? force[i] : 0;
         }
         loop.setToolForce(sent);
 
         ticks++;
-        double magnitude = Math.sqrt(sent[0] * sent[0] + sent[1] * sent[1] + sent[2] * sent[2]);
+        double magnitude = sending ? computed : 0;
         if (ready) {
             readyTicks++;
             if (magnitude > 0) {
@@ -94,7 +111,7 @@ final class FeelServoOp extends ServoOp {
         view.directionToMesh(force[0], force[1], force[2], meshForce);
         double seconds = (now - start) * 1e-9;
         exchange.publish(ticks, seconds, position, cursor, collider.settings().cursorRadius() / view.scale(), force,
-                meshForce, maxForce, ready, state, rateHz, readyTicks, contactTicks, contactSum, peak);
+                meshForce, maxForce, sending, state, rateHz, readyTicks, contactTicks, contactSum, peak);
         if (recording != null) {
             recording.add(seconds, position, sent);
         }

@@ -152,7 +152,7 @@ public final class FeelSession implements AutoCloseable {
     /**
      * Ends the session: the op sends zero force on its next tick and leaves (on an owned device's
      * loop, waited for up to 100 ms; a caller stepping its own loop ticks it), it is removed either
-     * way, and an owned device is closed (which sends zero again).
+     * way, zero force is commanded, and an owned device is closed (which sends zero again).
      */
     @Override
     public void close() {
@@ -170,6 +170,7 @@ public final class FeelSession implements AutoCloseable {
             }
         }
         loop.destroyServoOp(opHandle);
+        loop.setToolForce(new double[3]); // the last word, whether or not the op got to say it
         if (owned != null) {
             try {
                 owned.close();
