@@ -222,9 +222,9 @@ final class FeelCommand implements Command {
                 Thread.sleep(5);
             }
             double wall = (System.nanoTime() - t0) * 1e-9;
-            FeelSnapshot s = session.snapshot();
             ServoStats stats = nativeLoop ? HdalExtensions.servoStats() : null;
             session.close();
+            FeelSnapshot s = session.snapshot(); // after the last tick: the figures and the recording agree
             long ticks = s == null ? 0 : s.ticks();
             out.printf(Locale.ROOT, "ran %d servo ticks in %.2f s: %.1f Hz achieved", ticks, wall, ticks / wall);
             if (stats != null) {
