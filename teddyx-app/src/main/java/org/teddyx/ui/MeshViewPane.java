@@ -38,6 +38,8 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
     private transient volatile Shown shown;
     private transient volatile CursorSnapshot cursor;
+    private transient volatile PointerInput pointer;
+    private transient volatile java.util.function.Consumer<ViewPose> poseListener;
     private transient volatile ViewPose pose = ViewPose.initial();
     private transient volatile CameraMatrices lastCamera;
     private transient GpuMesh gpu;
@@ -80,7 +82,20 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
             }
 
             @Override
+            public void mouseMoved(MouseEvent e) {
+                PointerInput p = pointer;
+                if (p != null) {
+                    p.moved(e.getX(), e.getY(), getWidth(), getHeight());
+                }
+            }
+
+            @Override
             public void mouseWheelMoved(MouseWheelEvent e) {
+                PointerInput p = pointer;
+                if (p != null && !e.isControlDown()) {
+                    p.wheel(e.getPreciseWheelRotation());
+                    return;
+                }
                 // Wheel away from the user (negative rotation) brings the figure closer.
                 setPose(pose.zoomedBy(Math.pow(ZOOM_PER_NOTCH, -e.getPreciseWheelRotation())));
             }
@@ -122,7 +137,30 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
     public void setPose(ViewPose p) {
         this.pose = p;
+        java.util.function.Consumer<ViewPose> l = poseListener;
+        if (l != null) {
+            l.accept(p);
+        }
         repaint();
+    }
+
+    /** The pointer moving over the pane without a button, and the wheel, when the mouse is the haptic device. */
+    public interface PointerInput {
+        /** The pointer is at pane pixel (x, y) of a width x height pane. */
+        void moved(int x, int y, int width, int height);
+
+        /** The wheel turned by {@code notches} (negative: away from the user). */
+        void wheel(double notches);
+    }
+
+    /** Gives the pointer and the wheel (without Ctrl) to {@code input}; {@code null}: the wheel zooms again. */
+    public void setPointerInput(PointerInput input) {
+        this.pointer = input;
+    }
+
+    /** Told of every new pose (a turn, a zoom, a reset), on the thread that set it. */
+    public void setPoseListener(java.util.function.Consumer<ViewPose> listener) {
+        this.poseListener = listener;
     }
 
     /** View > Reset View: the figure unturned and fitted to the pane. */

@@ -73,6 +73,8 @@ public final class TeddyWindow extends JFrame {
     private final Timer previewDelay;
     private final transient Map<Stage, JCheckBoxMenuItem> overlayItems = new EnumMap<>(Stage.class);
     private transient ShownFigure shown;
+    private transient DeviceControl devices;
+    private final JPanel viewerFooter = new JPanel(new BorderLayout());
     private transient FigureBuilds.Built lastBuilt;
     private File lastDirectory;
 
@@ -92,8 +94,9 @@ public final class TeddyWindow extends JFrame {
         previewDelay.setRepeats(false);
         setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
 
+        viewerFooter.add(gauge, BorderLayout.NORTH);
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, titled("Sketchpad", sketchpad, null),
-                titled("Mesh Viewing Pane", viewer, gauge));
+                titled("Mesh Viewing Pane", viewer, viewerFooter));
         split.setResizeWeight(0.48);
         split.setContinuousLayout(true);
 
@@ -206,7 +209,9 @@ public final class TeddyWindow extends JFrame {
             "Mesh Viewing Pane: drag to rotate, mouse wheel to zoom, Ctrl+0 to reset the view.",
             "Ctrl+1 ... Ctrl+5: show or hide the stage overlays on the sketchpad.",
             "Ctrl+E: Triangulate > Export to OBJ.   Ctrl+O / Ctrl+S: open / save a mesh.",
-            "Ctrl+Shift+O / Ctrl+Shift+S: open / save a stroke.   Ctrl+P: save the sketchpad as PNG.");
+            "Ctrl+Shift+O / Ctrl+Shift+S: open / save a stroke.   Ctrl+P: save the sketchpad as PNG.",
+            "Device menu: feel the figure with a Falcon, the simulated Falcon, a 3D mouse or the mouse.",
+            "  With the mouse: move over the view to move the cursor, wheel to push it in depth, Ctrl+wheel to zoom.");
 
     /** A menu item; {@code modifiers} are added to Ctrl, or -1 for a bare key, and {@code key} 0 means none. */
     private static JMenuItem item(String text, int key, int modifiers, ActionListener action) {
@@ -487,6 +492,39 @@ public final class TeddyWindow extends JFrame {
         shown = f;
         viewer.showFigure(f.mesh(), buffers);
         showFigureInfo();
+        if (devices != null) {
+            devices.figureChanged(f.mesh());
+        }
+    }
+
+    /**
+     * Adds the Device menu and feels the figure with {@code initial} ({@code null}: no device
+     * until the user picks one); the user's choices are remembered in {@code preference}. The
+     * device is closed with the window.
+     */
+    public void enableDevices(org.teddyx.feel.DevicePreference preference, org.teddyx.feel.DeviceKind initial) {
+        if (devices != null) {
+            throw new IllegalStateException("the devices are enabled already");
+        }
+        devices = new DeviceControl(this, viewer, preference);
+        JMenuBar bar = getJMenuBar();
+        bar.add(devices.menu(), bar.getMenuCount() - 1);
+        viewerFooter.add(devices.statusLabel(), BorderLayout.SOUTH);
+        addWindowListener(new java.awt.event.WindowAdapter() {
+            @Override
+            public void windowClosed(java.awt.event.WindowEvent e) {
+                devices.close();
+            }
+        });
+        revalidate();
+        if (initial != null) {
+            devices.choose(initial, false);
+        }
+    }
+
+    /** The device control, or {@code null} before {@link #enableDevices}. */
+    DeviceControl devices() {
+        return devices;
     }
 
     private void showFigureInfo() {
