@@ -15,6 +15,9 @@ import org.teddyx.feel.FeelSession;
 import org.teddyx.feel.FeelSnapshot;
 import org.teddyx.feel.SessionRecording;
 import org.teddyx.feel.TouchPath;
+import org.teddyx.geometry.inflation.Inflation;
+import org.teddyx.geometry.inflation.InflationOptions;
+import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.ViewTransform;
 import org.teddyx.mesh.TriangleMesh;
@@ -23,7 +26,8 @@ import org.teddyx.mesh.io.ObjReader;
 
 /**
  * {@code ./teddyx feel MESH|STROKE --device simulated [--seconds N] [--record FILE.csv]}: the
- * app's haptic loop without a window. The simulated Falcon replays a path that touches the figure
+ * app's haptic loop without a window, on an OBJ mesh or a stroke's inflated figure. The simulated
+ * Falcon replays a path that touches the figure
  * (approach along -z, press in, slide across, retract); a real device is moved by the user's hand.
  * Prints the achieved servo rate and the force statistics; {@code --record} keeps every tick.
  */
@@ -106,14 +110,17 @@ final class FeelCommand implements Command {
             err.println("teddyx feel: " + input + ": no such file");
             return BAD_INPUT;
         }
-        if (!input.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj")) {
-            err.println("teddyx feel: " + input + ": a stroke needs the 2D pipeline and the inflation, which this build"
-                    + " does not have yet; give an OBJ mesh");
-            return BAD_INPUT;
-        }
         TriangleMesh mesh;
         try {
-            mesh = ObjReader.read(input).mesh();
+            if (input.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj")) {
+                mesh = ObjReader.read(input).mesh();
+            } else {
+                // A stroke: the 2D pipeline and the inflation make its figure, with the default parameters.
+                mesh = Inflation.inflate(new StrokeFigureSource().read(input), InflationOptions.DEFAULT).mesh();
+            }
+        } catch (InvalidStrokeException e) {
+            err.println("teddyx feel: " + e.getMessage());
+            return BAD_INPUT;
         } catch (ObjFormatException e) {
             err.println("teddyx feel: " + e.getMessage());
             return BAD_INPUT;

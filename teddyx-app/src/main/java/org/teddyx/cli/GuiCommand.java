@@ -22,32 +22,25 @@ final class GuiCommand implements Command {
 
     @Override
     public String synopsis() {
-        return "gui [--device falcon|simulated|spacemouse|mouse]";
+        return "gui [--device falcon|simulated|spacemouse|mouse] [--firmware FILE]";
     }
 
     @Override
     public String summary() {
-        return "open the TeddyX window on the built-in sample figure (the default); --device: feel it with that device"
-                + " (remembered; otherwise the last one chosen, or a Falcon when one is plugged in)";
+        return "open the TeddyX window (the default); --device: feel the figure with that device (remembered; otherwise"
+                + " the last one chosen, or a Falcon when one is plugged in); --firmware FILE for a Falcon";
     }
 
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        DeviceKind asked = null;
-        for (int i = 0; i < args.size(); i++) {
-            if (!args.get(i).equals("--device")) {
-                throw new UsageException("unexpected argument '" + args.get(i) + "'");
-            }
-            if (++i >= args.size()) {
-                throw new UsageException("--device needs a value");
-            }
-            try {
-                asked = DeviceKind.parse(args.get(i));
-            } catch (IllegalArgumentException e) {
-                throw new UsageException(e.getMessage());
-            }
+        String deviceName = deviceName(args);
+        DeviceKind asked;
+        try {
+            asked = deviceName == null ? null : DeviceKind.parse(deviceName);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException(e.getMessage());
         }
-        DeviceKind chosen = asked;
+        String options = deviceName != null && deviceName.contains(":") ? deviceName.substring(deviceName.indexOf(':') + 1) : "";
         if (GraphicsEnvironment.isHeadless()) {
             err.println("teddyx: no display: the TeddyX window needs an X display (set DISPLAY, or run under xvfb-run);"
                     + " the command-line tools below work without one.");
@@ -60,15 +53,16 @@ final class GuiCommand implements Command {
             SwingUtilities.invokeAndWait(() -> {
                 TeddyWindow window = new TeddyWindow(FigurePipeline.unavailable(), StrokeFiles.unavailable(), SampleFigure.mesh());
                 DevicePreference preference = DevicePreference.user();
-                if (chosen != null) {
+                if (asked != null) {
                     try {
-                        preference.save(chosen);
+                        preference.save(asked);
                     } catch (java.io.IOException e) {
                         err.println("teddyx: cannot remember the device in " + preference.file() + ": " + e.getMessage());
                     }
                 }
-                window.enableDevices(preference, chosen != null ? chosen : preference.load().orElse(
-                        HDAL.hdlCountDevices() > 0 ? DeviceKind.FALCON : null));
+                DeviceKind initial = asked != null ? asked
+                        : preference.load().orElse(HDAL.hdlCountDevices() > 0 ? DeviceKind.FALCON : null);
+                window.enableDevices(preference, initial, asked != null ? options : "");
                 window.addWindowListener(new java.awt.event.WindowAdapter() {
                     @Override
                     public void windowClosed(java.awt.event.WindowEvent e) {
@@ -89,5 +83,36 @@ final class GuiCommand implements Command {
         }
         closed.await();
         return OK;
+    }
+
+    /**
+     * The device to open: {@code --device NAME}, and {@code --firmware FILE} (which implies the
+     * Falcon) adds the firmware to load when the Falcon has none running.
+     */
+    static String deviceName(List<String> args) throws UsageException {
+        String device = null;
+        String firmware = null;
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            if ((a.equals("--device") || a.equals("--firmware")) && i + 1 >= args.size()) {
+                throw new UsageException(a + " needs a value");
+            }
+            switch (a) {
+                case "--device" -> device = args.get(++i);
+                case "--firmware" -> firmware = args.get(++i);
+                default -> throw new UsageException("unknown argument '" + a + "'");
+            }
+        }
+        if (firmware != null) {
+            if (device != null && !device.startsWith("falcon")) {
+                throw new UsageException("--firmware is for a Falcon, not for --device " + device);
+            }
+            if (!java.nio.file.Files.isReadable(java.nio.file.Path.of(firmware))) {
+                throw new UsageException("cannot read the firmware file " + firmware);
+            }
+            String base = device != null ? device : "falcon";
+            return base + (base.contains(":") ? "," : ":") + "firmware=" + java.nio.file.Path.of(firmware).toAbsolutePath();
+        }
+        return device;
     }
 }

@@ -12,7 +12,9 @@ public final class Main {
 
     /** Every subcommand, in the order the usage lists them. */
     static List<Command> commands() {
-        return List.of(new GuiCommand(), new FeelCommand(), new RefineCommand(), new BenchCommand());
+        return List.of(new GuiCommand(), new TriangulateCommand(), new FiguresCommand(),
+                new InflateCommand(new StrokeFigureSource()), new HumpsCommand(new StrokeFigureSource()),
+                new FeelCommand(), new RefineCommand(), new DevicesCommand(), new FalconCommand(), new BenchCommand());
     }
 
     public static void main(String[] args) {

@@ -15,6 +15,19 @@ public record DeviceReadiness(boolean ready, String prompt) {
 
     /** The readiness of a device in HDAL state {@code state}. */
     public static DeviceReadiness of(int state) {
+        return of(state, null);
+    }
+
+    /**
+     * The readiness of a device in HDAL state {@code state} that has failed for {@code failure}
+     * (unplugged, stalled, sending garbage; {@code null} while it works): a failure outranks every
+     * state, and the device gets zero force until it is opened again.
+     */
+    public static DeviceReadiness of(int state, String failure) {
+        if (failure != null) {
+            return new DeviceReadiness(false, "The haptic device failed: " + failure
+                    + ". No force is sent; choose it again in the Device menu to reconnect.");
+        }
         if (state == HDAL.HDAL_ISREADY) {
             return new DeviceReadiness(true, "");
         }

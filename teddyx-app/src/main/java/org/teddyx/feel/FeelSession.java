@@ -144,9 +144,9 @@ public final class FeelSession implements AutoCloseable {
         return exchange.read();
     }
 
-    /** What the device's state asks of the user now. */
+    /** What the device's state asks of the user now, a device failure first (native devices report one). */
     public DeviceReadiness readiness() {
-        return DeviceReadiness.of(loop.state());
+        return DeviceReadiness.of(loop.state(), loop instanceof HapticDevice ? org.teddyx.falcon.Devices.failure() : null);
     }
 
     /**

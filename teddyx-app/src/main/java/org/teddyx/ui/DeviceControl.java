@@ -13,6 +13,7 @@ import javax.swing.SwingWorker;
 import javax.swing.Timer;
 import org.teddyx.falcon.HdalException;
 import org.teddyx.feel.DeviceKind;
+import org.teddyx.feel.DeviceReadiness;
 import org.teddyx.feel.DevicePreference;
 import org.teddyx.feel.FeelSession;
 import org.teddyx.feel.FeelSnapshot;
@@ -43,6 +44,10 @@ final class DeviceControl {
     private final JRadioButtonMenuItem none = new JRadioButtonMenuItem("None");
     private final Timer poll = new Timer(33, e -> showSnapshot());
     private FeelSession session;
+    private String options = "";
+    private DeviceKind optionsFor;
+    private int polls;
+    private DeviceReadiness failure;
     private double mouseDepth;
     private int lastX = -1, lastY = -1;
 
@@ -91,6 +96,17 @@ final class DeviceControl {
      * falls back to the mouse. {@code remember}: the user chose it, so it is saved for next time.
      */
     void choose(DeviceKind kind, boolean remember) {
+        choose(kind, remember, "");
+    }
+
+    /** {@link #choose(DeviceKind, boolean)} with options for the device's driver (e.g. a Falcon's firmware). */
+    void choose(DeviceKind kind, boolean remember, String driverOptions) {
+        if (kind != null && !driverOptions.isEmpty()) {
+            optionsFor = kind;
+            options = driverOptions;
+        }
+        String opened = kind != null && kind == optionsFor ? options : "";
+        failure = null;
         FeelSession old = session;
         session = null;
         viewer.setPointerInput(null);
@@ -120,7 +136,7 @@ final class DeviceControl {
                 }
                 FeelSession s;
                 try {
-                    s = FeelSession.open(kind, "", ForceModel.THESIS, null);
+                    s = FeelSession.open(kind, opened, ForceModel.THESIS, null);
                 } catch (HdalException e) {
                     fallback = "No " + kind.title() + " (" + e.getMessage() + "): feeling with the mouse instead.";
                     s = FeelSession.open(DeviceKind.MOUSE, "", ForceModel.THESIS, null);
@@ -215,9 +231,14 @@ final class DeviceControl {
             return;
         }
         window.setCursorSnapshot(snap.cursor());
-        if (!snap.readiness().ready()) {
+        if (s.kind().isNative() && polls++ % 10 == 0) {
+            DeviceReadiness r = s.readiness(); // the driver's failure too, three times a second
+            failure = r.ready() || r.equals(snap.readiness()) ? null : r;
+        }
+        DeviceReadiness readiness = failure != null ? failure : snap.readiness();
+        if (!readiness.ready()) {
             status.setForeground(PROMPT_COLOUR);
-            status.setText(snap.readiness().prompt());
+            status.setText(readiness.prompt());
         } else {
             status.setForeground(null);
             status.setText(String.format(java.util.Locale.ROOT, "%s: servo loop %.0f Hz%s", s.kind().title(), snap.rateHz(),

@@ -33,6 +33,7 @@ import javax.swing.Timer;
 import javax.swing.WindowConstants;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import org.teddyx.Version;
+import org.teddyx.io.AtomicFile;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;
@@ -503,6 +504,11 @@ public final class TeddyWindow extends JFrame {
      * device is closed with the window.
      */
     public void enableDevices(org.teddyx.feel.DevicePreference preference, org.teddyx.feel.DeviceKind initial) {
+        enableDevices(preference, initial, "");
+    }
+
+    /** {@link #enableDevices(org.teddyx.feel.DevicePreference, org.teddyx.feel.DeviceKind)}, the initial device opened with driver options. */
+    public void enableDevices(org.teddyx.feel.DevicePreference preference, org.teddyx.feel.DeviceKind initial, String options) {
         if (devices != null) {
             throw new IllegalStateException("the devices are enabled already");
         }
@@ -518,7 +524,7 @@ public final class TeddyWindow extends JFrame {
         });
         revalidate();
         if (initial != null) {
-            devices.choose(initial, false);
+            devices.choose(initial, false, options);
         }
     }
 

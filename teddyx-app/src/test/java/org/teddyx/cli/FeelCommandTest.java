@@ -57,13 +57,31 @@ class FeelCommandTest {
         }
     }
 
+    /** A stroke goes through the 2D pipeline and the inflation, and its figure is felt like a mesh. */
+    @Test
+    void aStrokesInflatedFigureIsFelt(@TempDir Path dir) throws Exception {
+        StringBuilder circle = new StringBuilder();
+        for (int i = 0; i < 48; i++) {
+            double a = 2 * Math.PI * i / 48;
+            circle.append(String.format(java.util.Locale.ROOT, "%.4f %.4f%n", 100 * Math.cos(a), 100 * Math.sin(a)));
+        }
+        Path stroke = dir.resolve("circle.dat");
+        Files.writeString(stroke, circle);
+        String[] r = run("feel", stroke.toString(), "--seconds", "1");
+        assertEquals("0", r[0], r[2]);
+        Matcher force = Pattern.compile("force: max ([0-9.]+) N, mean ([0-9.]+) N while in contact, in contact ([0-9.]+) %").matcher(r[1]);
+        assertTrue(force.find(), r[1]);
+        assertTrue(Double.parseDouble(force.group(2)) > 0.5 && Double.parseDouble(force.group(3)) > 10,
+                "the inflated figure pushed back for a good part of the path: " + r[1]);
+    }
+
     @Test
     void badInputIsAOneLineErrorWithStatusTwo(@TempDir Path dir) throws Exception {
-        Path stroke = dir.resolve("bird.stroke");
-        Files.writeString(stroke, "0 0\n1 0\n0 1\n");
+        Path stroke = dir.resolve("bow.dat");
+        Files.writeString(stroke, "0 0\n1 1\n1 0\n0 1\n");
         String[] r = run("feel", stroke.toString());
-        assertEquals("2", r[0]);
-        assertTrue(r[2].contains("a stroke needs the 2D pipeline and the inflation"), r[2]);
+        assertEquals("2", r[0], r[1]);
+        assertTrue(r[2].startsWith("teddyx feel: ") && r[2].lines().count() == 1, r[2]);
 
         Path bad = dir.resolve("bad.obj");
         Files.writeString(bad, "v 0 0 0\nv 1 0 0\nf 1 2 7\n");

@@ -152,6 +152,17 @@ class FeelPiecesTest {
     }
 
     @Test
+    void thePromptsFollowTheHdalState_andAFailureOutranksThemAll() {
+        assertTrue(DeviceReadiness.of(HDAL.HDAL_ISREADY).ready());
+        DeviceReadiness homing = DeviceReadiness.of(HDAL.HDAL_NOT_CALIBRATED);
+        assertTrue(!homing.ready() && homing.prompt().contains("extend its arms all the way outward") && homing.prompt().contains("blue"));
+        assertTrue(DeviceReadiness.of(HDAL.HDAL_SERVO_NOT_STARTED | HDAL.HDAL_NOT_CALIBRATED).prompt().contains("HDAL_SERVO_NOT_STARTED"));
+        assertTrue(DeviceReadiness.of(HDAL.HDAL_UNINITIALIZED).prompt().contains("closed"));
+        DeviceReadiness failed = DeviceReadiness.of(HDAL.HDAL_ISREADY, "the Falcon (USB bus 1 device 2) was unplugged");
+        assertTrue(!failed.ready() && failed.prompt().contains("unplugged") && failed.prompt().contains("reconnect"));
+    }
+
+    @Test
     void theMouseLoop_runsItsServoOpsOnItsOwnThreadAndKeepsTheToolInTheWorkspace() throws Exception {
         try (MouseServoLoop mouse = new MouseServoLoop()) {
             mouse.moveTool(0.5, -0.01, -0.5);
