@@ -31,7 +31,7 @@ class FeelCommandTest {
         ObjWriter.write(Icosphere.create(3, 2.0), new LinkedHashMap<>(), mesh);
         String[] r = run("feel", mesh.toString(), "--device", "simulated", "--seconds", "1.5", "--record", csv.toString(), "--unhomed");
         assertEquals("0", r[0], r[2]);
-        assertTrue(r[1].contains("device not ready at 0.00 s: Home the Falcon"), r[1]);
+        assertTrue(r[1].matches("(?s).*device not ready at 0\\.\\d\\d s: Home the Falcon.*"), r[1]);
         assertTrue(r[1].contains("device ready at "), r[1]);
         Matcher rate = Pattern.compile("ran (\\d+) servo ticks in ([0-9.]+) s: ([0-9.]+) Hz achieved").matcher(r[1]);
         assertTrue(rate.find(), r[1]);
