@@ -2,14 +2,12 @@ package org.teddyx.feel;
 
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.OutputStream;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.Optional;
 import java.util.Properties;
+import org.teddyx.io.AtomicFile;
 
 /**
  * The device the user chose last, remembered in a small properties file in the user's
@@ -67,22 +65,8 @@ public final class DevicePreference {
 
     /** Remembers {@code kind}: written beside the file, then renamed over it. */
     public void save(DeviceKind kind) throws IOException {
-        Path dir = file.toAbsolutePath().getParent();
-        Files.createDirectories(dir);
         Properties p = new Properties();
         p.setProperty(KEY, kind.word());
-        Path tmp = Files.createTempFile(dir, "device", ".tmp");
-        try {
-            try (OutputStream out = Files.newOutputStream(tmp)) {
-                p.store(out, "TeddyX: the haptic device chosen last (falcon, simulated, spacemouse, mouse)");
-            }
-            try {
-                Files.move(tmp, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, file, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        AtomicFile.write(file, out -> p.store(out, "TeddyX: the haptic device chosen last (falcon, simulated, spacemouse, mouse)"));
     }
 }

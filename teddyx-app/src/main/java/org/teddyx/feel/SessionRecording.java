@@ -4,11 +4,9 @@ import java.io.BufferedWriter;
 import java.io.IOException;
 import java.io.OutputStreamWriter;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.Locale;
+import org.teddyx.io.AtomicFile;
 
 /**
  * Time, device position and force of every servo tick, for replaying and studying a session: the
@@ -71,25 +69,16 @@ public final class SessionRecording {
      * tick to {@code target}, through a temporary file beside it renamed into place.
      */
     public void writeCsv(Path target) throws IOException {
-        Path dir = target.toAbsolutePath().getParent();
-        Path tmp = Files.createTempFile(dir, target.getFileName().toString(), ".tmp");
-        try {
-            try (BufferedWriter w = new BufferedWriter(new OutputStreamWriter(Files.newOutputStream(tmp), StandardCharsets.UTF_8))) {
-                w.write("t,x,y,z,fx,fy,fz\n");
-                int n = count;
-                for (int i = 0; i < n; i++) {
-                    int o = 7 * i;
-                    w.write(String.format(Locale.ROOT, "%.6f,%.7f,%.7f,%.7f,%.6f,%.6f,%.6f%n", rows[o], rows[o + 1], rows[o + 2],
-                            rows[o + 3], rows[o + 4], rows[o + 5], rows[o + 6]));
-                }
+        AtomicFile.write(target, out -> {
+            BufferedWriter w = new BufferedWriter(new OutputStreamWriter(out, StandardCharsets.UTF_8));
+            w.write("t,x,y,z,fx,fy,fz\n");
+            int n = count;
+            for (int i = 0; i < n; i++) {
+                int o = 7 * i;
+                w.write(String.format(Locale.ROOT, "%.6f,%.7f,%.7f,%.7f,%.6f,%.6f,%.6f%n", rows[o], rows[o + 1], rows[o + 2],
+                        rows[o + 3], rows[o + 4], rows[o + 5], rows[o + 6]));
             }
-            try {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+            w.flush();
+        });
     }
 }

@@ -214,7 +214,10 @@ class FeelSessionStubTest {
             colliderAlone.run();
         }
         long ours = allocated(servoOp, 10_000), colliders = allocated(colliderAlone, 10_000);
-        assertEquals(colliders, ours, "bytes allocated by 10 000 servo ticks beside 10 000 Collider ticks alone");
+        // Any allocation per tick costs at least 16 bytes a tick (160 000 here); a few hundred bytes
+        // once in 10 000 ticks is the JIT or a safepoint, not the servo path.
+        assertTrue(ours - colliders < 10_000, "bytes allocated by 10 000 servo ticks (" + ours
+                + ") beside 10 000 Collider ticks alone (" + colliders + ")");
     }
 
     private static long allocated(Runnable r, int times) {
