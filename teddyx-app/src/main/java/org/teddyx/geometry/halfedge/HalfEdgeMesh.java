@@ -15,6 +15,8 @@ import org.teddyx.mesh.TriangleMesh;
  * {@link #collapse}) keep the mesh closed and manifold when their preconditions
  * ({@link #isFlipOk}, {@link #isCollapseOk}) hold; a collapse leaves deleted slots behind until
  * {@link #compact}. {@link #validate} checks every invariant; tests call it after each operation.
+ * Between {@link #beginJournal} and {@link #endJournal} every change is recorded in an
+ * {@link EditJournal}, which {@link #undo} and {@link #redo} apply exactly (sculpting's history).
  *
  * <p>This is a mutable structure for the algorithms that edit a figure (refinement, sculpting);
  * {@link #toTriangleMesh} gives the immutable value that crosses package boundaries.
@@ -38,6 +40,11 @@ public final class HalfEdgeMesh {
     private int deletedVertices;
     private int deletedFaces;
     private int deletedEdges;
+
+    /** Changes with every mutation; a journal names the versions it leads from and to. */
+    private long version;
+    private long lastVersion;
+    private EditJournal journal;
 
     HalfEdgeMesh(double[] position, int[] vertexHalfEdge, int[] faceHalfEdge, int[] target, int[] next, int[] face) {
         this.position = position;
@@ -201,9 +208,10 @@ public final class HalfEdgeMesh {
     }
 
     public void setPosition(int v, double x, double y, double z) {
-        position[3 * v] = x;
-        position[3 * v + 1] = y;
-        position[3 * v + 2] = z;
+        touch();
+        putPosition(3 * v, x);
+        putPosition(3 * v + 1, y);
+        putPosition(3 * v + 2, z);
     }
 
     /**
@@ -225,7 +233,14 @@ public final class HalfEdgeMesh {
         if (xyz.length < 3 * vertexSlots) {
             throw new IllegalArgumentException("need " + 3 * vertexSlots + " coordinates, got " + xyz.length);
         }
-        System.arraycopy(xyz, 0, position, 0, 3 * vertexSlots);
+        touch();
+        if (journal == null) {
+            System.arraycopy(xyz, 0, position, 0, 3 * vertexSlots);
+        } else {
+            for (int i = 0; i < 3 * vertexSlots; i++) {
+                putPosition(i, xyz[i]);
+            }
+        }
     }
 
     /**
@@ -280,12 +295,13 @@ public final class HalfEdgeMesh {
         int a = target[t], b = target[h], c = target[h1], d = target[t1];
         int f0 = face[h], f1 = face[t];
 
-        target[h] = c;
-        target[t] = d;
+        touch();
+        putTarget(h, c);
+        putTarget(t, d);
         link(t1, h, h2, f0);
         link(h1, t, t2, f1);
-        vertexHalfEdge[a] = t1;
-        vertexHalfEdge[b] = h1;
+        putVertexHalfEdge(a, t1);
+        putVertexHalfEdge(b, h1);
     }
 
     /**
@@ -304,25 +320,26 @@ public final class HalfEdgeMesh {
         int b = target[h];
         int f0 = face[h], f1 = face[t];
 
+        touch();
         int m = newVertex(x, y, z);
         int f2 = newFace(), f3 = newFace();
         int n0 = newEdge(), n1 = newEdge(), n2 = newEdge();
 
-        target[h] = m;
-        target[n0] = b;
-        target[n0 ^ 1] = m;
-        target[n1] = target[h1];
-        target[n1 ^ 1] = m;
-        target[n2] = target[t1];
-        target[n2 ^ 1] = m;
+        putTarget(h, m);
+        putTarget(n0, b);
+        putTarget(n0 ^ 1, m);
+        putTarget(n1, target[h1]);
+        putTarget(n1 ^ 1, m);
+        putTarget(n2, target[t1]);
+        putTarget(n2 ^ 1, m);
 
         link(h, n1, h2, f0);
         link(n0, h1, n1 ^ 1, f2);
         link(t, t1, n2 ^ 1, f1);
         link(n2, t2, n0 ^ 1, f3);
 
-        vertexHalfEdge[m] = n0;
-        vertexHalfEdge[b] = h1;
+        putVertexHalfEdge(m, n0);
+        putVertexHalfEdge(b, h1);
         return m;
     }
 
@@ -374,10 +391,11 @@ public final class HalfEdgeMesh {
         int f0 = face[h], f1 = face[t];
         int o2 = h2 ^ 1, p1 = t1 ^ 1;
 
+        touch();
         // Every half-edge that came into a now comes into b.
         int g0 = vertexHalfEdge[a], g = g0;
         do {
-            target[g ^ 1] = b;
+            putTarget(g ^ 1, b);
             g = rotate(g);
         } while (g != g0);
 
@@ -388,12 +406,12 @@ public final class HalfEdgeMesh {
         replace(o2, h1);
         replace(p1, t2);
 
-        vertexHalfEdge[b] = h1;
+        putVertexHalfEdge(b, h1);
         if (vertexHalfEdge[c] == h2) {
-            vertexHalfEdge[c] = h1 ^ 1;
+            putVertexHalfEdge(c, h1 ^ 1);
         }
         if (vertexHalfEdge[d] == p1) {
-            vertexHalfEdge[d] = t2;
+            putVertexHalfEdge(d, t2);
         }
 
         deleteVertex(a);
@@ -412,6 +430,10 @@ public final class HalfEdgeMesh {
      * @return for each old vertex handle its new one, or -1 when it was deleted
      */
     public int[] compact() {
+        if (journal != null) {
+            throw new IllegalStateException("compact renumbers every handle: not while an edit is being journaled");
+        }
+        touch();
         int[] vmap = renumber(vertexDeleted, vertexSlots);
         int[] fmap = renumber(faceDeleted, faceSlots);
         int[] emap = renumber(edgeDeleted, edgeSlots);
@@ -476,6 +498,221 @@ public final class HalfEdgeMesh {
             }
         }
         return new TriangleMesh(p, tri);
+    }
+
+    // ---------------------------------------------------------------- journal: undo and redo
+
+    /**
+     * Starts recording every change into a new {@link EditJournal} (one edit: a sculpting
+     * stroke), until {@link #endJournal}.
+     *
+     * @throws IllegalStateException when a journal is already being recorded
+     */
+    public void beginJournal() {
+        if (journal != null) {
+            throw new IllegalStateException("an edit is already being journaled");
+        }
+        journal = new EditJournal(version);
+    }
+
+    /** Whether changes are being recorded. */
+    public boolean isJournaling() {
+        return journal != null;
+    }
+
+    /** Stops recording and returns what the edit changed. */
+    public EditJournal endJournal() {
+        if (journal == null) {
+            throw new IllegalStateException("no edit is being journaled");
+        }
+        EditJournal j = journal;
+        journal = null;
+        j.seal(version);
+        return j;
+    }
+
+    /**
+     * A number that changes with every mutation (and goes back with {@link #undo}): two equal
+     * versions of one mesh mean the same state.
+     */
+    public long version() {
+        return version;
+    }
+
+    /**
+     * Takes the mesh back to where it was before the journaled edit.
+     *
+     * @throws IllegalStateException unless the mesh is exactly as the edit left it
+     */
+    public void undo(EditJournal j) {
+        if (journal != null || version != j.versionAfter) {
+            throw new IllegalStateException("this edit can only be undone on the state it left (version "
+                    + j.versionAfter + "), the mesh is at version " + version);
+        }
+        apply(j, false);
+        version = j.versionBefore;
+    }
+
+    /**
+     * Makes the journaled edit again.
+     *
+     * @throws IllegalStateException unless the mesh is exactly as it was before the edit
+     */
+    public void redo(EditJournal j) {
+        if (journal != null || version != j.versionBefore) {
+            throw new IllegalStateException("this edit can only be redone on the state it started from (version "
+                    + j.versionBefore + "), the mesh is at version " + version);
+        }
+        apply(j, true);
+        version = j.versionAfter;
+    }
+
+    private void apply(EditJournal j, boolean forward) {
+        // Counters first, so that a redo that brings slots back has room for them.
+        for (int i = 0; i < j.size(); i++) {
+            if (j.kind(i) == EditJournal.COUNTER) {
+                setCounter(j.index(i), (int) (forward ? j.after(i) : j.before(i)));
+            }
+        }
+        ensureCapacity(vertexSlots, faceSlots, edgeSlots);
+        for (int i = 0; i < j.size(); i++) {
+            long value = forward ? j.after(i) : j.before(i);
+            int at = j.index(i);
+            switch (j.kind(i)) {
+                case EditJournal.POSITION -> position[at] = Double.longBitsToDouble(value);
+                case EditJournal.VERTEX_HALF_EDGE -> vertexHalfEdge[at] = (int) value;
+                case EditJournal.VERTEX_DELETED -> vertexDeleted[at] = value != 0;
+                case EditJournal.FACE_HALF_EDGE -> faceHalfEdge[at] = (int) value;
+                case EditJournal.FACE_DELETED -> faceDeleted[at] = value != 0;
+                case EditJournal.TARGET -> target[at] = (int) value;
+                case EditJournal.NEXT -> next[at] = (int) value;
+                case EditJournal.FACE -> face[at] = (int) value;
+                case EditJournal.EDGE_DELETED -> edgeDeleted[at] = value != 0;
+                case EditJournal.COUNTER -> { }
+                default -> throw new IllegalStateException("journal cell of kind " + j.kind(i));
+            }
+        }
+    }
+
+    private void setCounter(int which, int value) {
+        switch (which) {
+            case 0 -> vertexSlots = value;
+            case 1 -> faceSlots = value;
+            case 2 -> edgeSlots = value;
+            case 3 -> deletedVertices = value;
+            case 4 -> deletedFaces = value;
+            case 5 -> deletedEdges = value;
+            default -> throw new IllegalStateException("journal counter " + which);
+        }
+    }
+
+    private int counter(int which) {
+        return switch (which) {
+            case 0 -> vertexSlots;
+            case 1 -> faceSlots;
+            case 2 -> edgeSlots;
+            case 3 -> deletedVertices;
+            case 4 -> deletedFaces;
+            case 5 -> deletedEdges;
+            default -> throw new IllegalStateException("journal counter " + which);
+        };
+    }
+
+    private void ensureCapacity(int vertices, int faces, int edges) {
+        if (vertexHalfEdge.length < vertices) {
+            vertexHalfEdge = Arrays.copyOf(vertexHalfEdge, vertices);
+            vertexDeleted = Arrays.copyOf(vertexDeleted, vertices);
+        }
+        if (position.length < 3 * vertices) {
+            position = Arrays.copyOf(position, 3 * vertices);
+        }
+        if (faceHalfEdge.length < faces) {
+            faceHalfEdge = Arrays.copyOf(faceHalfEdge, faces);
+            faceDeleted = Arrays.copyOf(faceDeleted, faces);
+        }
+        if (target.length < 2 * edges) {
+            target = Arrays.copyOf(target, 2 * edges);
+            next = Arrays.copyOf(next, 2 * edges);
+            face = Arrays.copyOf(face, 2 * edges);
+            edgeDeleted = Arrays.copyOf(edgeDeleted, edges);
+        }
+    }
+
+    /** A mutation begins: a new version, never one seen before (undo may have gone back). */
+    private void touch() {
+        version = ++lastVersion;
+    }
+
+    // Every write to the structure goes through these, so a journal sees it.
+
+    private void putPosition(int i, double value) {
+        if (journal != null) {
+            journal.record(EditJournal.POSITION, i, Double.doubleToRawLongBits(position[i]), Double.doubleToRawLongBits(value));
+        }
+        position[i] = value;
+    }
+
+    private void putTarget(int h, int v) {
+        if (journal != null) {
+            journal.record(EditJournal.TARGET, h, target[h], v);
+        }
+        target[h] = v;
+    }
+
+    private void putNext(int h, int n) {
+        if (journal != null) {
+            journal.record(EditJournal.NEXT, h, next[h], n);
+        }
+        next[h] = n;
+    }
+
+    private void putFace(int h, int f) {
+        if (journal != null) {
+            journal.record(EditJournal.FACE, h, face[h], f);
+        }
+        face[h] = f;
+    }
+
+    private void putVertexHalfEdge(int v, int h) {
+        if (journal != null) {
+            journal.record(EditJournal.VERTEX_HALF_EDGE, v, vertexHalfEdge[v], h);
+        }
+        vertexHalfEdge[v] = h;
+    }
+
+    private void putFaceHalfEdge(int f, int h) {
+        if (journal != null) {
+            journal.record(EditJournal.FACE_HALF_EDGE, f, faceHalfEdge[f], h);
+        }
+        faceHalfEdge[f] = h;
+    }
+
+    private void putVertexDeleted(int v, boolean deleted) {
+        if (journal != null) {
+            journal.record(EditJournal.VERTEX_DELETED, v, vertexDeleted[v] ? 1 : 0, deleted ? 1 : 0);
+        }
+        vertexDeleted[v] = deleted;
+    }
+
+    private void putFaceDeleted(int f, boolean deleted) {
+        if (journal != null) {
+            journal.record(EditJournal.FACE_DELETED, f, faceDeleted[f] ? 1 : 0, deleted ? 1 : 0);
+        }
+        faceDeleted[f] = deleted;
+    }
+
+    private void putEdgeDeleted(int e, boolean deleted) {
+        if (journal != null) {
+            journal.record(EditJournal.EDGE_DELETED, e, edgeDeleted[e] ? 1 : 0, deleted ? 1 : 0);
+        }
+        edgeDeleted[e] = deleted;
+    }
+
+    private void putCounter(int which, int value) {
+        if (journal != null) {
+            journal.record(EditJournal.COUNTER, which, counter(which), value);
+        }
+        setCounter(which, value);
     }
 
     // ---------------------------------------------------------------- validation
@@ -572,20 +809,22 @@ public final class HalfEdgeMesh {
     }
 
     private void link(int h0, int h1, int h2, int f) {
-        next[h0] = h1;
-        next[h1] = h2;
-        next[h2] = h0;
-        face[h0] = face[h1] = face[h2] = f;
-        faceHalfEdge[f] = h0;
+        putNext(h0, h1);
+        putNext(h1, h2);
+        putNext(h2, h0);
+        putFace(h0, f);
+        putFace(h1, f);
+        putFace(h2, f);
+        putFaceHalfEdge(f, h0);
     }
 
     /** Puts {@code by} where {@code old} stands in old's triangle. */
     private void replace(int old, int by) {
         int n = next[old], p = next[n], f = face[old];
-        next[p] = by;
-        next[by] = n;
-        face[by] = f;
-        faceHalfEdge[f] = by;
+        putNext(p, by);
+        putNext(by, n);
+        putFace(by, f);
+        putFaceHalfEdge(f, by);
     }
 
     private int newVertex(double x, double y, double z) {
@@ -597,8 +836,12 @@ public final class HalfEdgeMesh {
         if (position.length < 3 * (vertexSlots + 1)) {
             position = Arrays.copyOf(position, 3 * vertexHalfEdge.length);
         }
-        int v = vertexSlots++;
-        setPosition(v, x, y, z);
+        int v = vertexSlots;
+        putCounter(0, vertexSlots + 1);
+        putVertexDeleted(v, false);
+        putPosition(3 * v, x);
+        putPosition(3 * v + 1, y);
+        putPosition(3 * v + 2, z);
         return v;
     }
 
@@ -608,7 +851,10 @@ public final class HalfEdgeMesh {
             faceHalfEdge = Arrays.copyOf(faceHalfEdge, cap);
             faceDeleted = Arrays.copyOf(faceDeleted, cap);
         }
-        return faceSlots++;
+        int f = faceSlots;
+        putCounter(1, faceSlots + 1);
+        putFaceDeleted(f, false);
+        return f;
     }
 
     /** A new edge; returns its first half-edge (the second is its twin). */
@@ -620,22 +866,25 @@ public final class HalfEdgeMesh {
             face = Arrays.copyOf(face, cap);
             edgeDeleted = Arrays.copyOf(edgeDeleted, cap / 2);
         }
-        return 2 * edgeSlots++;
+        int e = edgeSlots;
+        putCounter(2, edgeSlots + 1);
+        putEdgeDeleted(e, false);
+        return 2 * e;
     }
 
     private void deleteVertex(int v) {
-        vertexDeleted[v] = true;
-        deletedVertices++;
+        putVertexDeleted(v, true);
+        putCounter(3, deletedVertices + 1);
     }
 
     private void deleteFace(int f) {
-        faceDeleted[f] = true;
-        deletedFaces++;
+        putFaceDeleted(f, true);
+        putCounter(4, deletedFaces + 1);
     }
 
     private void deleteEdge(int e) {
-        edgeDeleted[e] = true;
-        deletedEdges++;
+        putEdgeDeleted(e, true);
+        putCounter(5, deletedEdges + 1);
     }
 
     private static int[] renumber(boolean[] deleted, int slots) {

@@ -1,0 +1,291 @@
+package org.teddyx.sculpt;
+
+import java.util.Arrays;
+import org.teddyx.geometry.halfedge.HalfEdgeMesh;
+import org.teddyx.geometry.refine.SharpEdges;
+
+/**
+ * Dynamic topology in the edited region (after Botsch and Kobbelt's incremental remeshing, 2004,
+ * restricted to the edges a stroke step reached): split the edges that grew longer than 4/3 of
+ * the target length at their midpoints, collapse those shorter than half of it, then flip edges
+ * towards Delaunay triangles. A stroke that stretches the surface thus gains vertices where it
+ * stretches, so detail appears where the user carves, and the triangles stay well shaped for the
+ * local quadric refinement that follows.
+ *
+ * <p>Only the half-edge mesh's own mutators change the connectivity, each behind its
+ * precondition ({@link HalfEdgeMesh#isCollapseOk}, {@link HalfEdgeMesh#isFlipOk}), so the mesh
+ * stays closed and manifold; the geometric checks here keep triangles from folding over. Sharp
+ * edges are split like any other (their halves stay sharp) but never collapsed or flipped, so a
+ * crease keeps its line.
+ *
+ * <p>A reusable workspace for one thread.
+ */
+final class DynamicTopology {
+    /** Passes of splits and of flips per step; a step stretches edges by a fraction of their length. */
+    private static final int PASSES = 4;
+    /** Operations of each kind per step, so one step never runs away on a huge region. */
+    private static final int MAX_OPERATIONS = 4096;
+    /** A flip may not turn the surface: only edges whose faces are nearly coplanar are flipped. */
+    private static final double FLIP_MAX_TURN_COS = Math.cos(Math.toRadians(25));
+    /** A collapse may turn no surviving triangle by more than this. */
+    private static final double COLLAPSE_MAX_TURN_COS = Math.cos(Math.toRadians(45));
+
+    private final double[] a = new double[3];
+    private final double[] b = new double[3];
+    private long[] candidates = new long[256];
+
+    /**
+     * Remeshes the edges at the vertices of {@code region}, which grows by the vertices splits
+     * create; every vertex whose triangles changed goes into {@code touched}, every triangle slot
+     * a collapse deleted into {@code removedFaces}.
+     */
+    void remesh(HalfEdgeMesh mesh, SharpEdges sharp, SlotSet region, double target, SlotSet touched, SlotSet removedFaces) {
+        double splitAbove = 4.0 / 3.0 * target, collapseBelow = 0.5 * target;
+        splitLongEdges(mesh, region, splitAbove, touched);
+        collapseShortEdges(mesh, sharp, region, collapseBelow, splitAbove, touched, removedFaces);
+        flipTowardsDelaunay(mesh, sharp, region, touched);
+    }
+
+    private void splitLongEdges(HalfEdgeMesh mesh, SlotSet region, double splitAbove, SlotSet touched) {
+        double limit2 = splitAbove * splitAbove;
+        int done = 0;
+        for (int pass = 0; pass < PASSES && done < MAX_OPERATIONS; pass++) {
+            int n = gatherEdges(mesh, region, limit2, true);
+            if (n == 0) {
+                return;
+            }
+            // Longest first: splitting it first shortens its neighbours' diagonals and keeps the
+            // new triangles from slivers.
+            for (int i = n - 1; i >= 0 && done < MAX_OPERATIONS; i--) {
+                int h = (int) candidates[i];
+                if (mesh.isHalfEdgeDeleted(h) || length2(mesh, h) <= limit2) {
+                    continue;
+                }
+                int u = mesh.origin(h), w = mesh.target(h);
+                int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(HalfEdgeMesh.twin(h)));
+                int m = mesh.split(h, (mesh.x(u) + mesh.x(w)) / 2, (mesh.y(u) + mesh.y(w)) / 2, (mesh.z(u) + mesh.z(w)) / 2);
+                region.add(m);
+                touched.add(m);
+                touched.add(u);
+                touched.add(w);
+                touched.add(c);
+                touched.add(d);
+                done++;
+            }
+        }
+    }
+
+    private void collapseShortEdges(HalfEdgeMesh mesh, SharpEdges sharp, SlotSet region, double collapseBelow,
+            double splitAbove, SlotSet touched, SlotSet removedFaces) {
+        double limit2 = collapseBelow * collapseBelow;
+        int n = gatherEdges(mesh, region, limit2, false);
+        int done = 0;
+        for (int i = 0; i < n && done < MAX_OPERATIONS; i++) {
+            int h = (int) candidates[i];
+            if (mesh.isHalfEdgeDeleted(h) || sharp.isSharp(h) || length2(mesh, h) >= limit2) {
+                continue;
+            }
+            // Merge the end that lies on no crease into the one that does, where it stands;
+            // between two smooth ends, meet at the midpoint.
+            int u = mesh.origin(h), w = mesh.target(h);
+            boolean uSharp = sharp.countAt(mesh, u) > 0, wSharp = sharp.countAt(mesh, w) > 0;
+            if (uSharp && wSharp) {
+                continue;
+            }
+            int g = uSharp ? HalfEdgeMesh.twin(h) : h; // collapse g: its origin merges into its target
+            if (!mesh.isCollapseOk(g)) {
+                continue;
+            }
+            int from = mesh.origin(g), to = mesh.target(g);
+            double px, py, pz;
+            if (uSharp || wSharp) {
+                px = mesh.x(to);
+                py = mesh.y(to);
+                pz = mesh.z(to);
+            } else {
+                px = (mesh.x(u) + mesh.x(w)) / 2;
+                py = (mesh.y(u) + mesh.y(w)) / 2;
+                pz = (mesh.z(u) + mesh.z(w)) / 2;
+            }
+            if (!collapseKeepsShape(mesh, g, from, px, py, pz, splitAbove)
+                    || !collapseKeepsShape(mesh, HalfEdgeMesh.twin(g), to, px, py, pz, splitAbove)) {
+                continue;
+            }
+            removedFaces.add(mesh.face(g));
+            removedFaces.add(mesh.face(HalfEdgeMesh.twin(g)));
+            mesh.setPosition(to, px, py, pz);
+            int survivor = mesh.collapse(g);
+            region.add(survivor);
+            touched.add(survivor);
+            int h0 = mesh.halfEdge(survivor), k = h0;
+            do {
+                touched.add(mesh.target(k));
+                k = mesh.rotate(k);
+            } while (k != h0);
+            done++;
+        }
+    }
+
+    /**
+     * Whether moving vertex {@code v} (an end of edge {@code g}) to p keeps every triangle around
+     * it that survives the collapse from turning by more than 45 degrees or losing its area, and
+     * makes no edge at p longer than the split limit (which the next step would split again).
+     */
+    private boolean collapseKeepsShape(HalfEdgeMesh mesh, int g, int v, double px, double py, double pz, double splitAbove) {
+        int skip1 = mesh.face(g), skip2 = mesh.face(HalfEdgeMesh.twin(g));
+        double limit2 = splitAbove * splitAbove;
+        int h0 = mesh.halfEdge(v), h = h0;
+        do {
+            int f = mesh.face(h);
+            int w = mesh.target(h);
+            double ex = mesh.x(w) - px, ey = mesh.y(w) - py, ez = mesh.z(w) - pz;
+            if (w != mesh.target(g) && w != mesh.origin(g) && ex * ex + ey * ey + ez * ez > limit2) {
+                return false;
+            }
+            if (f != skip1 && f != skip2) {
+                // Triangle (v, w, o) in order: h runs v -> w, its next w -> o.
+                int o = mesh.target(mesh.next(h));
+                cross(mesh, v, w, o, mesh.x(v), mesh.y(v), mesh.z(v), a);
+                cross(mesh, v, w, o, px, py, pz, b);
+                double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+                double la = Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+                double lb = Math.sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+                if (!(lb > 1e-6 * la) || !(dot > COLLAPSE_MAX_TURN_COS * la * lb)) {
+                    return false;
+                }
+            }
+            h = mesh.rotate(h);
+        } while (h != h0);
+        return true;
+    }
+
+    private void flipTowardsDelaunay(HalfEdgeMesh mesh, SharpEdges sharp, SlotSet region, SlotSet touched) {
+        int done = 0;
+        for (int pass = 0; pass < PASSES && done < MAX_OPERATIONS; pass++) {
+            int n = gatherEdges(mesh, region, Double.POSITIVE_INFINITY, false);
+            int flipped = 0;
+            for (int i = 0; i < n && done < MAX_OPERATIONS; i++) {
+                int h = (int) candidates[i];
+                if (mesh.isHalfEdgeDeleted(h) || sharp.isSharp(h) || !flipImproves(mesh, h) || !mesh.isFlipOk(h)) {
+                    continue;
+                }
+                int u = mesh.origin(h), w = mesh.target(h);
+                int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(HalfEdgeMesh.twin(h)));
+                mesh.flip(h);
+                touched.add(u);
+                touched.add(w);
+                touched.add(c);
+                touched.add(d);
+                flipped++;
+                done++;
+            }
+            if (flipped == 0) {
+                return;
+            }
+        }
+    }
+
+    /**
+     * The Delaunay test on the two triangles (u, w, c) and (w, u, d) of edge h: flip when the
+     * angles opposite the edge add up to more than pi, i.e. when d lies inside the circle through
+     * u, w and c, and the flipped pair has a larger smallest angle. Only for nearly flat pairs
+     * (a flip across a ridge would change the shape) whose flipped triangles face the same way.
+     */
+    private boolean flipImproves(HalfEdgeMesh mesh, int h) {
+        int t = HalfEdgeMesh.twin(h);
+        int u = mesh.origin(h), w = mesh.target(h);
+        int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(t));
+        double angleC = angle(mesh, c, u, w), angleD = angle(mesh, d, w, u);
+        if (!(angleC + angleD > Math.PI + 1e-9)) {
+            return false;
+        }
+        mesh.faceCross(mesh.face(h), a);
+        mesh.faceCross(mesh.face(t), b);
+        double turn = dot(a, b) / (norm(a) * norm(b));
+        if (!(turn > FLIP_MAX_TURN_COS)) {
+            return false;
+        }
+        double sx = a[0] + b[0], sy = a[1] + b[1], sz = a[2] + b[2];
+        // After the flip: triangles (u, d, c) and (w, c, d).
+        cross(mesh, u, d, c, mesh.x(u), mesh.y(u), mesh.z(u), a);
+        cross(mesh, w, c, d, mesh.x(w), mesh.y(w), mesh.z(w), b);
+        if (!(a[0] * sx + a[1] * sy + a[2] * sz > 0) || !(b[0] * sx + b[1] * sy + b[2] * sz > 0)) {
+            return false;
+        }
+        double before = Math.min(minAngle(mesh, u, w, c), minAngle(mesh, w, u, d));
+        double after = Math.min(minAngle(mesh, u, d, c), minAngle(mesh, w, c, d));
+        return after > before;
+    }
+
+    /**
+     * Collects the edges with an end in the region whose squared length is above (or, with
+     * {@code above} false, below) {@code limit2}, as even half-edges sorted by length, shortest
+     * first, into {@link #candidates}; returns their number.
+     */
+    private int gatherEdges(HalfEdgeMesh mesh, SlotSet region, double limit2, boolean above) {
+        int n = 0;
+        for (int i = 0; i < region.size(); i++) {
+            int v = region.get(i);
+            if (!SurfaceChanges.isLive(mesh, v)) {
+                continue;
+            }
+            int h0 = mesh.halfEdge(v), h = h0;
+            do {
+                int w = mesh.target(h);
+                // Each edge once: from its smaller end, or from the only end in the region.
+                if (v < w || !region.contains(w)) {
+                    double l2 = length2(mesh, h);
+                    if (above ? l2 > limit2 : l2 < limit2) {
+                        if (n == candidates.length) {
+                            candidates = Arrays.copyOf(candidates, 2 * n);
+                        }
+                        // Length in the high bits (non-negative floats sort as their bits), edge in the low.
+                        long bits = Float.floatToRawIntBits((float) Math.min(l2, Float.MAX_VALUE));
+                        candidates[n++] = (bits << 32) | (h & ~1);
+                    }
+                }
+                h = mesh.rotate(h);
+            } while (h != h0);
+        }
+        Arrays.sort(candidates, 0, n);
+        for (int i = 0; i < n; i++) {
+            candidates[i] &= 0xffffffffL;
+        }
+        return n;
+    }
+
+    static double length2(HalfEdgeMesh mesh, int h) {
+        int u = mesh.origin(h), w = mesh.target(h);
+        double dx = mesh.x(w) - mesh.x(u), dy = mesh.y(w) - mesh.y(u), dz = mesh.z(w) - mesh.z(u);
+        return dx * dx + dy * dy + dz * dz;
+    }
+
+    /** The cross product of triangle (v, w, o) with v placed at p instead. */
+    private static void cross(HalfEdgeMesh mesh, int v, int w, int o, double px, double py, double pz, double[] out) {
+        double ux = mesh.x(w) - px, uy = mesh.y(w) - py, uz = mesh.z(w) - pz;
+        double vx = mesh.x(o) - px, vy = mesh.y(o) - py, vz = mesh.z(o) - pz;
+        out[0] = uy * vz - uz * vy;
+        out[1] = uz * vx - ux * vz;
+        out[2] = ux * vy - uy * vx;
+    }
+
+    /** The angle at vertex p of triangle (p, q, r). */
+    private static double angle(HalfEdgeMesh mesh, int p, int q, int r) {
+        double ux = mesh.x(q) - mesh.x(p), uy = mesh.y(q) - mesh.y(p), uz = mesh.z(q) - mesh.z(p);
+        double vx = mesh.x(r) - mesh.x(p), vy = mesh.y(r) - mesh.y(p), vz = mesh.z(r) - mesh.z(p);
+        double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+        return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ux * vx + uy * vy + uz * vz);
+    }
+
+    private static double minAngle(HalfEdgeMesh mesh, int p, int q, int r) {
+        return Math.min(angle(mesh, p, q, r), Math.min(angle(mesh, q, r, p), angle(mesh, r, p, q)));
+    }
+
+    private static double dot(double[] u, double[] v) {
+        return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    }
+
+    private static double norm(double[] u) {
+        return Math.sqrt(dot(u, u));
+    }
+}

@@ -1,0 +1,51 @@
+package org.teddyx.sculpt;
+
+import org.teddyx.geometry.refine.RefineOptions;
+
+/**
+ * How a {@link Sculpture} keeps its surface in shape while it is edited.
+ *
+ * @param detail the edge length dynamic topology aims for in the edited region, as a fraction of
+ *        the tool's radius: edges longer than 4/3 of it are split, shorter than half of it
+ *        collapsed, so a small tool leaves fine detail and a large one does not waste triangles
+ * @param refine the local quadric refinement run on the edited region after every step (the
+ *        thesis's Section III, "after every edit"); 0 iterations turns it off
+ * @param historySteps how many strokes can be undone (at least 50)
+ */
+public record SculptOptions(double detail, RefineOptions refine, int historySteps) {
+    /** The fewest strokes the undo history keeps. */
+    public static final int MIN_HISTORY = 50;
+
+    public SculptOptions {
+        if (!(detail >= 0.05 && detail <= 2)) {
+            throw new IllegalArgumentException("detail must be in [0.05, 2] tool radii, got " + detail);
+        }
+        if (refine == null) {
+            throw new IllegalArgumentException("refine options are required");
+        }
+        if (historySteps < MIN_HISTORY) {
+            throw new IllegalArgumentException("the history must keep at least " + MIN_HISTORY + " strokes, got "
+                    + historySteps);
+        }
+    }
+
+    /**
+     * Edges of a quarter of the tool's radius; two local refinement passes per step (a stroke
+     * runs many steps over the same vertices, so few passes each add up); 100 strokes of undo.
+     */
+    public static SculptOptions defaults() {
+        return new SculptOptions(0.25, RefineOptions.defaults().withIterations(2), 100);
+    }
+
+    public SculptOptions withDetail(double d) {
+        return new SculptOptions(d, refine, historySteps);
+    }
+
+    public SculptOptions withRefine(RefineOptions r) {
+        return new SculptOptions(detail, r, historySteps);
+    }
+
+    public SculptOptions withHistorySteps(int n) {
+        return new SculptOptions(detail, refine, n);
+    }
+}
