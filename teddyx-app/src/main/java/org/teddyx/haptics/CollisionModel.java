@@ -27,18 +27,34 @@ public abstract class CollisionModel {
     final DContactGeomBuffer buffer = new DContactGeomBuffer(CONTACTS_PER_COLLIDE);
 
     CollisionModel(TriangleMesh mesh) {
+        this(mesh, Sidedness.of(mesh), odeFrame(mesh));
+    }
+
+    /**
+     * A model in a given ode4j frame ({@link #odeFrame}), so that one whose geometry is partly
+     * reused from an earlier model of an edited mesh ({@link ModelRefitter}) agrees with it.
+     */
+    CollisionModel(TriangleMesh mesh, Sidedness sidedness, double[] frame) {
         OdeRuntime.ensureStarted();
         if (mesh.triangleCount() == 0) {
             throw new IllegalArgumentException("a mesh with no triangles cannot be felt");
         }
         this.mesh = mesh;
-        this.sidedness = Sidedness.of(mesh);
-        double[] b = mesh.bounds();
-        ox = (b[0] + b[3]) / 2;
-        oy = (b[1] + b[4]) / 2;
-        oz = (b[2] + b[5]) / 2;
-        odeScale = 1 / medianEdge(mesh);
+        this.sidedness = sidedness;
+        ox = frame[0];
+        oy = frame[1];
+        oz = frame[2];
+        odeScale = frame[3];
         this.sphere = OdeHelper.createSphere(null, 1);
+    }
+
+    /** ode4j's frame for a mesh: the centre of its bounds and the scale that makes its median edge one unit. */
+    static double[] odeFrame(TriangleMesh mesh) {
+        if (mesh.triangleCount() == 0) {
+            throw new IllegalArgumentException("a mesh with no triangles cannot be felt");
+        }
+        double[] b = mesh.bounds();
+        return new double[] {(b[0] + b[3]) / 2, (b[1] + b[4]) / 2, (b[2] + b[5]) / 2, 1 / medianEdge(mesh)};
     }
 
     /**
@@ -68,12 +84,18 @@ public abstract class CollisionModel {
 
     /** The mesh's vertex positions in ode4j's frame, as the floats ode4j stores. */
     final float[] odePositions(int[] vertices, int count) {
+        return odePositions(mesh, new double[] {ox, oy, oz, odeScale}, vertices, count);
+    }
+
+    /** The positions of {@code vertices} (null: the first {@code count}) of {@code mesh} in ode4j frame {@code frame}. */
+    static float[] odePositions(TriangleMesh mesh, double[] frame, int[] vertices, int count) {
+        double fx = frame[0], fy = frame[1], fz = frame[2], scale = frame[3];
         float[] f = new float[3 * count];
         for (int i = 0; i < count; i++) {
             int v = vertices == null ? i : vertices[i];
-            f[3 * i] = (float) ((mesh.x(v) - ox) * odeScale);
-            f[3 * i + 1] = (float) ((mesh.y(v) - oy) * odeScale);
-            f[3 * i + 2] = (float) ((mesh.z(v) - oz) * odeScale);
+            f[3 * i] = (float) ((mesh.x(v) - fx) * scale);
+            f[3 * i + 1] = (float) ((mesh.y(v) - fy) * scale);
+            f[3 * i + 2] = (float) ((mesh.z(v) - fz) * scale);
         }
         return f;
     }
@@ -129,6 +151,14 @@ public abstract class CollisionModel {
      * mapping the geom's face index through {@code faceMap} (null when it is the mesh's own).
      */
     final void collideGeom(DGeom trimesh, int[] faceMap, Contacts out) {
+        collideGeom(trimesh, faceMap, null, out);
+    }
+
+    /**
+     * As {@link #collideGeom(DGeom, int[], Contacts)}, the face index then mapped once more
+     * through {@code keyMap} (null: not), for geometry whose faces are named by stable keys.
+     */
+    final void collideGeom(DGeom trimesh, int[] faceMap, int[] keyMap, Contacts out) {
         int n = OdeHelper.collide(trimesh, sphere, CONTACTS_PER_COLLIDE, buffer);
         double toMesh = 1 / odeScale;
         for (int i = 0; i < n; i++) {
@@ -138,6 +168,9 @@ public abstract class CollisionModel {
                 continue; // a triangle GIMPACT found degenerate: no normal, and a made-up depth
             }
             int face = faceMap == null ? c.side1 : faceMap[c.side1];
+            if (keyMap != null) {
+                face = keyMap[face];
+            }
             out.add(face, nx, ny, nz, c.depth * toMesh);
         }
     }

@@ -1,0 +1,126 @@
+package org.teddyx.haptics;
+
+/**
+ * A bounding volume hierarchy over a set of boxes (the chunks of a {@link RefitMeshModel}):
+ * median splits of the box centres along the longest axis, one box per leaf. Built whole in a
+ * fraction of a millisecond for a few thousand boxes, so an edited model gets a new one rather
+ * than patching an old one the servo thread may still be reading. Flat arrays; the query walks
+ * it with a caller's stack and allocates nothing.
+ */
+final class BoxTree {
+    /** Per node: min x, y, z, max x, y, z. */
+    private final double[] box;
+    /** Per node: the left child, or {@code -1 - item} for a leaf. */
+    private final int[] left;
+    private final int[] right;
+    private final int[] order;
+    private final double[] centre;
+    private int nodes;
+
+    /** @param boxes six values (min xyz, max xyz) per item; at least one item */
+    BoxTree(double[] boxes, int count) {
+        box = new double[6 * Math.max(1, 2 * count - 1)];
+        left = new int[Math.max(1, 2 * count - 1)];
+        right = new int[left.length];
+        order = new int[count];
+        centre = new double[3 * count];
+        for (int i = 0; i < count; i++) {
+            order[i] = i;
+            for (int k = 0; k < 3; k++) {
+                centre[3 * i + k] = (boxes[6 * i + k] + boxes[6 * i + 3 + k]) / 2;
+            }
+        }
+        if (count > 0) {
+            split(boxes, 0, count);
+        }
+    }
+
+    private int split(double[] boxes, int lo, int hi) {
+        int node = nodes++;
+        if (hi - lo == 1) {
+            left[node] = -1 - order[lo];
+            System.arraycopy(boxes, 6 * order[lo], box, 6 * node, 6);
+            return node;
+        }
+        double[] min = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
+        double[] max = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
+        for (int i = lo; i < hi; i++) {
+            for (int k = 0; k < 3; k++) {
+                min[k] = Math.min(min[k], centre[3 * order[i] + k]);
+                max[k] = Math.max(max[k], centre[3 * order[i] + k]);
+            }
+        }
+        int axis = 0;
+        for (int k = 1; k < 3; k++) {
+            if (max[k] - min[k] > max[axis] - min[axis]) {
+                axis = k;
+            }
+        }
+        int mid = (lo + hi) >>> 1;
+        select(axis, lo, hi - 1, mid);
+        int a = split(boxes, lo, mid);
+        int b = split(boxes, mid, hi);
+        left[node] = a;
+        right[node] = b;
+        for (int k = 0; k < 3; k++) {
+            box[6 * node + k] = Math.min(box[6 * a + k], box[6 * b + k]);
+            box[6 * node + 3 + k] = Math.max(box[6 * a + 3 + k], box[6 * b + 3 + k]);
+        }
+        return node;
+    }
+
+    /** Hoare's selection on the centres along {@code axis}: {@code order[k]} ends up in its sorted place. */
+    private void select(int axis, int lo, int hi, int k) {
+        while (lo < hi) {
+            double pivot = centre[3 * order[(lo + hi) >>> 1] + axis];
+            int i = lo, j = hi;
+            while (i <= j) {
+                while (centre[3 * order[i] + axis] < pivot) {
+                    i++;
+                }
+                while (centre[3 * order[j] + axis] > pivot) {
+                    j--;
+                }
+                if (i <= j) {
+                    int t = order[i];
+                    order[i++] = order[j];
+                    order[j--] = t;
+                }
+            }
+            if (k <= j) {
+                hi = j;
+            } else if (k >= i) {
+                lo = i;
+            } else {
+                return;
+            }
+        }
+    }
+
+    /**
+     * Writes into {@code out} the items whose boxes overlap the box (min xyz, max xyz) and returns
+     * their number. {@code stack} must hold the tree's depth (64 is ample).
+     */
+    int query(double x0, double y0, double z0, double x1, double y1, double z1, int[] stack, int[] out) {
+        if (nodes == 0) {
+            return 0;
+        }
+        int found = 0, top = 0;
+        stack[top++] = 0;
+        while (top > 0) {
+            int node = stack[--top];
+            int b = 6 * node;
+            if (box[b] > x1 || box[b + 1] > y1 || box[b + 2] > z1 || box[b + 3] < x0 || box[b + 4] < y0 || box[b + 5] < z0) {
+                continue;
+            }
+            int l = left[node];
+            if (l < 0) {
+                out[found++] = -1 - l;
+            } else {
+                stack[top++] = l;
+                stack[top++] = right[node];
+            }
+        }
+        return found;
+    }
+}
