@@ -17,8 +17,10 @@ import java.util.concurrent.atomic.AtomicReference;
  * <p>Safety: the force is zero until the computed force has been small for a few ticks, and
  * zero (with the gate closed again) on any fault: a non-finite position or force, time running
  * backward, or an exception anywhere in the tick. A new mesh that changes the force by more than a
- * small force at once (a figure loaded around the cursor) closes the gate too; a sculpting edit
- * that moves the surface a little under the cursor does not.
+ * small force at once (a figure loaded around the cursor) closes the gate too. A sculpting edit's
+ * model (the same figure, refitted by a {@link ModelRefitter}) does not: for a few ticks after it
+ * is swapped in, the force changes by at most half a small force per tick, so remeshing under the
+ * cursor is felt as the clay giving way, not as a click.
  */
 public final class Collider {
     /** Forces below this fraction of the maximum count as small for the gate. */
@@ -27,6 +29,13 @@ public final class Collider {
     static final int TICKS_TO_ARM = 10;
     /** Velocity filter cutoff: well above hand motion, well below the servo rate. */
     static final double VELOCITY_CUTOFF_HZ = 100;
+    /**
+     * Ticks after an edit's model is swapped in during which the force may change by at most
+     * half the small force per tick. Remeshing under the cursor (a collapse, a flip, a new group
+     * of face normals) can move the force by more than the small force at once; spread over a few
+     * milliseconds that is a soft give of the clay rather than a click, and the gate stays open.
+     */
+    static final int EDIT_SLEW_TICKS = 8;
 
     private final HapticSettings settings;
     private final double stiffness;
@@ -45,6 +54,8 @@ public final class Collider {
     private double lastFx, lastFy, lastFz;
     private final double gateThreshold;
     private boolean swappedThisTick;
+    private boolean editedThisTick;
+    private int slewTicks;
     private int lastContacts;
     private long faults;
     private volatile Throwable lastFault;
@@ -89,18 +100,32 @@ public final class Collider {
                 throw new ArithmeticException("non-finite force (" + forceOut[0] + ", " + forceOut[1] + ", " + forceOut[2] + ")");
             }
             double jx = forceOut[0] - lastFx, jy = forceOut[1] - lastFy, jz = forceOut[2] - lastFz;
+            double jump = Math.sqrt(jx * jx + jy * jy + jz * jz);
+            if (editedThisTick) {
+                slewTicks = EDIT_SLEW_TICKS;
+            }
+            if (slewTicks > 0) {
+                slewTicks--;
+                double limit = 0.5 * gateThreshold;
+                if (jump > limit) {
+                    double k = limit / jump;
+                    forceOut[0] = lastFx + k * jx;
+                    forceOut[1] = lastFy + k * jy;
+                    forceOut[2] = lastFz + k * jz;
+                }
+            } else if (swappedThisTick && jump >= gateThreshold) {
+                gate.close(); // the new mesh would jerk the handle (it engulfs the cursor): re-arm once the force is small
+            }
             lastFx = forceOut[0];
             lastFy = forceOut[1];
             lastFz = forceOut[2];
-            if (swappedThisTick && Math.sqrt(jx * jx + jy * jy + jz * jz) >= gateThreshold) {
-                gate.close(); // the new mesh would jerk the handle (it engulfs the cursor): re-arm once the force is small
-            }
             gate.apply(forceOut);
             return gate.open();
         } catch (Throwable fault) {
             // Whatever went wrong, the device must not keep pushing: zero now, re-arm from small forces.
             forceOut[0] = forceOut[1] = forceOut[2] = 0;
             lastFx = lastFy = lastFz = 0;
+            slewTicks = 0;
             gate.close();
             velocity.reset();
             faults++;
@@ -122,6 +147,9 @@ public final class Collider {
         CollisionModel next = nextModel.get();
         boolean swapped = next != model;
         swappedThisTick = swapped;
+        // The same figure after a sculpting edit, not a new figure: its force is slewed, not gated.
+        editedThisTick = swapped && model != null && next != null && next.lineage() != null
+                && next.lineage() == model.lineage();
         if (swapped) {
             model = next;
             if (model != null) {

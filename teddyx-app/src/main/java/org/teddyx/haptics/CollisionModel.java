@@ -189,6 +189,15 @@ public abstract class CollisionModel {
 
     abstract int odeCollide(double x, double y, double z, double radius);
 
+    /**
+     * What the model is a state of: models of one figure being edited (made by one
+     * {@link ModelRefitter}) share it, so the Collider can tell an edit from a new figure; null
+     * for a model of its own.
+     */
+    Object lineage() {
+        return null;
+    }
+
     /** Number of ode4j trimesh geoms the mesh is held in. */
     public abstract int geomCount();
 }

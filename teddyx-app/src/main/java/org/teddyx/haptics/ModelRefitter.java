@@ -183,7 +183,7 @@ public final class ModelRefitter {
             keys[i] = c.geomKeys;
             System.arraycopy(c.box, 0, boxes, 6 * i, 6);
         }
-        return new RefitMeshModel(mesh, sidedness, frame, geoms, keys, boxes, triangleOfKey);
+        return new RefitMeshModel(mesh, sidedness, frame, geoms, keys, boxes, triangleOfKey, this);
     }
 
     /** The chunk whose box is nearest the triangle's centroid (0 inside it); the smaller one on a tie. */

@@ -18,6 +18,7 @@ final class RefitMeshModel extends CollisionModel {
     private final BoxTree tree;
     private final int[] stack = new int[64];
     private final int[] hits;
+    private final Object lineage;
 
     /**
      * @param chunkKeys per chunk, the key of each of its ode4j triangles
@@ -25,8 +26,9 @@ final class RefitMeshModel extends CollisionModel {
      * @param triangleOfKey per key, its triangle in {@code mesh}; kept, not copied
      */
     RefitMeshModel(TriangleMesh mesh, Sidedness sidedness, double[] frame, DTriMesh[] chunks, int[][] chunkKeys,
-            double[] boxes, int[] triangleOfKey) {
+            double[] boxes, int[] triangleOfKey, Object lineage) {
         super(mesh, sidedness, frame);
+        this.lineage = lineage;
         this.chunks = chunks;
         this.chunkKeys = chunkKeys;
         this.triangleOfKey = triangleOfKey;
@@ -49,6 +51,11 @@ final class RefitMeshModel extends CollisionModel {
             contacts += org.ode4j.ode.OdeHelper.collide(chunks[hits[i]], sphere, CONTACTS_PER_COLLIDE, buffer);
         }
         return contacts;
+    }
+
+    @Override
+    Object lineage() {
+        return lineage;
     }
 
     @Override

@@ -1,0 +1,174 @@
+package org.teddyx.sculpt;
+
+import java.util.function.Consumer;
+import org.teddyx.haptics.CollisionModel;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.render.LiveMeshBuffers;
+
+/**
+ * Sculpting with both models kept in step (the thesis's future work: "a reliable method of
+ * altering mesh vertex data in both the buffers for the graphic and haptic models"): each
+ * {@link #step} reads the tool from the {@link ToolInput}, stamps the {@link Sculpture} while the
+ * tool is engaged (one stroke from engaging to letting go), rewrites the touched triangles of the
+ * graphic buffers and asks for a repaint, then refits the haptic model and hands it to the
+ * Collider, which swaps it in at the start of its next tick. Graphics first: an edit is drawn in
+ * the next frame, and felt a millisecond or two later.
+ *
+ * <p>Single-threaded and deterministic: a test steps it after servo ticks of a stub loop; the
+ * app runs it on a {@link SculptWorker}.
+ */
+public final class SculptSession {
+    /** The first step of a stroke has no previous one to time from: it lasts this long. */
+    static final double FIRST_STEP_SECONDS = 0.005;
+
+    private final Sculpture sculpture;
+    private final ToolInput input;
+    private final GraphicModelSync graphics;
+    private final HapticModelSync haptics;
+    private final Consumer<CollisionModel> hapticModel;
+    private final Runnable graphicChanged;
+    private final double[] tool = new double[6];
+    private SphereTool sphereTool;
+    private long lastStepNanos = -1;
+    private boolean touching;
+    private long steps, graphicNanos, hapticNanos, stampNanos, swaps;
+
+    /**
+     * @param hapticModel receives each new haptic model (e.g. {@code collider::setModel}), first
+     *        the one of the figure as it is now
+     * @param graphicChanged called after the graphic buffers changed (e.g. a repaint)
+     */
+    public SculptSession(TriangleMesh figure, SculptOptions options, SphereTool sphereTool, ToolInput input,
+            Consumer<CollisionModel> hapticModel, Runnable graphicChanged) {
+        this.sculpture = new Sculpture(figure, options);
+        this.sphereTool = sphereTool;
+        this.input = input;
+        this.graphics = new GraphicModelSync(sculpture);
+        this.haptics = new HapticModelSync(sculpture);
+        this.hapticModel = hapticModel;
+        this.graphicChanged = graphicChanged;
+        hapticModel.accept(haptics.model());
+    }
+
+    public void setTool(SphereTool t) {
+        sphereTool = t;
+    }
+
+    public SphereTool tool() {
+        return sphereTool;
+    }
+
+    /**
+     * One sculpting step at time {@code nowNanos}: stamp if the tool is engaged and on the
+     * surface, end the stroke if it was let go of.
+     *
+     * @return whether the surface changed
+     */
+    public boolean step(long nowNanos) {
+        ToolInput.Kind kind = input.read(tool);
+        if (kind == ToolInput.Kind.NONE) {
+            if (sculpture.inStroke()) {
+                sculpture.endStroke();
+            }
+            lastStepNanos = -1;
+            touching = false;
+            return false;
+        }
+        double x = tool[0], y = tool[1], z = tool[2];
+        if (kind == ToolInput.Kind.RAY) {
+            double t = SurfacePick.cast(sculpture.mesh(), x, y, z, tool[3], tool[4], tool[5]);
+            if (Double.isNaN(t)) {
+                lastStepNanos = nowNanos;
+                touching = false;
+                return false;
+            }
+            x += t * tool[3];
+            y += t * tool[4];
+            z += t * tool[5];
+        }
+        double seconds = lastStepNanos < 0 ? FIRST_STEP_SECONDS : (nowNanos - lastStepNanos) * 1e-9;
+        lastStepNanos = nowNanos;
+        sculpture.beginStroke();
+        long t0 = System.nanoTime();
+        touching = sculpture.stamp(sphereTool, x, y, z, seconds);
+        stampNanos += System.nanoTime() - t0;
+        if (touching) {
+            publish();
+            steps++;
+        }
+        return touching;
+    }
+
+    /** Undoes the newest stroke; false when there is none. */
+    public boolean undo() {
+        boolean done = sculpture.undo();
+        if (done) {
+            publish();
+        }
+        return done;
+    }
+
+    /** Redoes the newest undone stroke; false when there is none. */
+    public boolean redo() {
+        boolean done = sculpture.redo();
+        if (done) {
+            publish();
+        }
+        return done;
+    }
+
+    private void publish() {
+        long t0 = System.nanoTime();
+        graphics.update();
+        graphicChanged.run();
+        long t1 = System.nanoTime();
+        CollisionModel m = haptics.update();
+        if (m != null) {
+            hapticModel.accept(m);
+            swaps++;
+        }
+        long t2 = System.nanoTime();
+        graphicNanos += t1 - t0;
+        hapticNanos += t2 - t1;
+    }
+
+    /** Whether the last step's tool touched the surface. */
+    public boolean touching() {
+        return touching;
+    }
+
+    public Sculpture sculpture() {
+        return sculpture;
+    }
+
+    /** The graphic model, laid out by triangle slot, for the viewer. */
+    public LiveMeshBuffers buffers() {
+        return graphics.buffers();
+    }
+
+    /** The newest haptic model. */
+    public CollisionModel hapticModel() {
+        return haptics.model();
+    }
+
+    /** The figure as it is now. */
+    public TriangleMesh figure() {
+        return sculpture.toTriangleMesh();
+    }
+
+    /** How the time of the steps so far was spent. */
+    public Stats stats() {
+        return new Stats(steps, swaps, stampNanos, graphicNanos, hapticNanos);
+    }
+
+    /**
+     * Totals over the steps so far.
+     *
+     * @param steps steps that changed the surface
+     * @param hapticSwaps haptic models handed to the Collider
+     * @param stampNanos time spent in the sculpture's steps (displacement, topology, refinement)
+     * @param graphicNanos time spent rewriting the graphic buffers
+     * @param hapticNanos time spent refitting the haptic model
+     */
+    public record Stats(long steps, long hapticSwaps, long stampNanos, long graphicNanos, long hapticNanos) { }
+}
