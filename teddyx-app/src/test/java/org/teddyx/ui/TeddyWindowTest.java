@@ -23,7 +23,6 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInfo;
-import org.teddyx.mesh.SampleFigure;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;
@@ -31,6 +30,8 @@ import org.teddyx.render.Arcball;
 import org.teddyx.render.HapticView;
 import org.teddyx.render.MeshRenderer;
 import org.teddyx.render.ViewPose;
+import org.teddyx.samples.SampleFigure;
+import org.teddyx.testing.Cursors;
 import org.teddyx.testing.Displays;
 import org.teddyx.testing.Silhouettes;
 
@@ -46,7 +47,7 @@ class TeddyWindowTest {
             "f 3//4 7//4 8//4 4//4", "f 1//5 3//5 4//5 2//5", "f 5//6 6//6 8//6 7//6", "");
 
     private WindowDriver driver;
-    private EllipsoidTestPipeline pipeline;
+    private RecordingPipeline pipeline;
     private TeddyWindow window;
     private Path out;
 
@@ -64,9 +65,9 @@ class TeddyWindowTest {
         }
         Files.createDirectories(out);
         driver = new WindowDriver();
-        pipeline = new EllipsoidTestPipeline();
+        pipeline = new RecordingPipeline(new StrokeToFigure());
         window = onEdt(() -> {
-            TeddyWindow w = new TeddyWindow(pipeline, new TextStrokeFiles(), SampleFigure.mesh());
+            TeddyWindow w = new TeddyWindow(pipeline, new JsonStrokeFiles(), SampleFigure.mesh());
             w.setLocation(0, 0);
             w.setVisible(true);
             return w;
@@ -182,7 +183,7 @@ class TeddyWindowTest {
             }
             assertTrue(best <= 1, "recorded point " + i + " (" + s.x(i) + ", " + s.y(i) + ") is not where the mouse went");
         }
-        assertEquals(4, window.sketchpad().overlays().size(), "the pipeline's stage overlays are on the pad");
+        assertEquals(StageOverlay.Stage.values().length, window.sketchpad().overlays().size(), "every stage of the pipeline is an overlay on the pad");
         double iou = viewerIou(window.viewer().mesh());
         assertTrue(iou > 0.95, "the viewer shows the stroke's figure: IoU " + iou);
 
@@ -316,7 +317,7 @@ class TeddyWindowTest {
 
         assertEquals("no haptic cursor", window.forceText());
         assertEquals(0, bluePixels(driver.capture(viewer)), "no cursor without a haptic view");
-        window.setHapticView(new HapticView(0.4, 0.3, 1.2, 0.12, 0, 4, 0, 8, true));
+        window.setHapticView(Cursors.near(viewer.mesh(), 0.4, 0.3, 1.2, 0.12, 0, 4, 0, 8, true));
         await("the gauge", () -> window.forceText().equals("force 4.00 N of 8.0 N"));
         for (int tries = 0; bluePixels(driver.capture(viewer)) + greenPixels(driver.capture(viewer)) < 200; tries++) {
             assertTrue(tries < 100, "the haptic cursor never appeared in the viewer");
