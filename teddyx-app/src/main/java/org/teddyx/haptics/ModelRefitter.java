@@ -19,7 +19,7 @@ import org.teddyx.mesh.TriangleMesh;
  * <p>Triangles are named by keys that stay put while the mesh is edited (the sculpture's triangle
  * slots); each refit says, per key, where that triangle sits in the new mesh, and which keys
  * changed (moved corners, new, or gone). New triangles join the nearest chunk; a chunk that grows
- * past twice the usual size is split in two along its longest axis.
+ * past the contacts ode4j returns per call is split in two along its longest axis.
  *
  * <p>Used from one thread at a time (the sculpting worker's).
  */
@@ -218,7 +218,9 @@ public final class ModelRefitter {
     private void splitOversized(TriangleMesh mesh, int[] triangleOfKey) {
         for (int i = 0; i < chunks.size(); i++) {
             Chunk c = chunks.get(i);
-            if (c.size <= 2 * CHUNK_TRIANGLES) {
+            // ode4j returns at most CONTACTS_PER_COLLIDE contacts per trimesh: a chunk must not
+            // hold more triangles than that, or a deep press would lose contacts.
+            if (c.size <= CollisionModel.CONTACTS_PER_COLLIDE) {
                 continue;
             }
             double[] centroid = new double[3 * c.size];

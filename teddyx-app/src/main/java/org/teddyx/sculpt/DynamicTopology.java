@@ -7,7 +7,7 @@ import org.teddyx.geometry.refine.SharpEdges;
 /**
  * Dynamic topology in the edited region (after Botsch and Kobbelt's incremental remeshing, 2004,
  * restricted to the edges a stroke step reached): split the edges that grew longer than 4/3 of
- * the target length at their midpoints, collapse those shorter than half of it, then flip edges
+ * the target length at their midpoints, collapse those shorter than 0.4 of it, then flip edges
  * towards Delaunay triangles. A stroke that stretches the surface thus gains vertices where it
  * stretches, so detail appears where the user carves, and the triangles stay well shaped for the
  * local quadric refinement that follows.
@@ -21,6 +21,12 @@ import org.teddyx.geometry.refine.SharpEdges;
  * <p>A reusable workspace for one thread.
  */
 final class DynamicTopology {
+    /**
+     * Edges shorter than this fraction of the target are collapsed: below Botsch and Kobbelt's
+     * 4/5, so that a figure finer than the tool's detail is not coarsened where it is touched,
+     * and far enough below the halves of a split edge (2/3) that a split is never undone.
+     */
+    static final double COLLAPSE_FRACTION = 0.4;
     /** Passes of splits and of flips per step; a step stretches edges by a fraction of their length. */
     private static final int PASSES = 4;
     /** Operations of each kind per step, so one step never runs away on a huge region. */
@@ -40,7 +46,7 @@ final class DynamicTopology {
      * a collapse deleted into {@code removedFaces}.
      */
     void remesh(HalfEdgeMesh mesh, SharpEdges sharp, SlotSet region, double target, SlotSet touched, SlotSet removedFaces) {
-        double splitAbove = 4.0 / 3.0 * target, collapseBelow = 0.5 * target;
+        double splitAbove = 4.0 / 3.0 * target, collapseBelow = COLLAPSE_FRACTION * target;
         splitLongEdges(mesh, region, splitAbove, touched);
         collapseShortEdges(mesh, sharp, region, collapseBelow, splitAbove, touched, removedFaces);
         flipTowardsDelaunay(mesh, sharp, region, touched);

@@ -6,7 +6,7 @@ import org.teddyx.geometry.refine.RefineOptions;
  * How a {@link Sculpture} keeps its surface in shape while it is edited.
  *
  * @param detail the edge length dynamic topology aims for in the edited region, as a fraction of
- *        the tool's radius: edges longer than 4/3 of it are split, shorter than half of it
+ *        the tool's radius: edges longer than 4/3 of it are split, shorter than 0.4 of it
  *        collapsed, so a small tool leaves fine detail and a large one does not waste triangles
  * @param refine the local quadric refinement run on the edited region after every step (the
  *        thesis's Section III, "after every edit"); 0 iterations turns it off
@@ -30,11 +30,12 @@ public record SculptOptions(double detail, RefineOptions refine, int historyStep
     }
 
     /**
-     * Edges of a quarter of the tool's radius; two local refinement passes per step (a stroke
+     * Edges of 0.15 of the tool's radius (a 5 mm cursor on a figure filling the Falcon's
+     * workspace leaves edges under a millimetre, about what a 100k-triangle figure has); two local refinement passes per step (a stroke
      * runs many steps over the same vertices, so few passes each add up); 100 strokes of undo.
      */
     public static SculptOptions defaults() {
-        return new SculptOptions(0.25, RefineOptions.defaults().withIterations(2), 100);
+        return new SculptOptions(0.15, RefineOptions.defaults().withIterations(2), 100);
     }
 
     public SculptOptions withDetail(double d) {

@@ -10,9 +10,9 @@ import org.teddyx.render.LiveMeshBuffers;
  * altering mesh vertex data in both the buffers for the graphic and haptic models"): each
  * {@link #step} reads the tool from the {@link ToolInput}, stamps the {@link Sculpture} while the
  * tool is engaged (one stroke from engaging to letting go), rewrites the touched triangles of the
- * graphic buffers and asks for a repaint, then refits the haptic model and hands it to the
- * Collider, which swaps it in at the start of its next tick. Graphics first: an edit is drawn in
- * the next frame, and felt a millisecond or two later.
+ * graphic buffers and asks for a repaint, then (at most every {@link #HAPTIC_INTERVAL_NANOS})
+ * refits the haptic model and hands it to the Collider, which swaps it in at the start of its
+ * next tick. Graphics first: an edit is drawn in the next frame, and felt within a frame.
  *
  * <p>Single-threaded and deterministic: a test steps it after servo ticks of a stub loop; the
  * app runs it on a {@link SculptWorker}.
@@ -20,6 +20,13 @@ import org.teddyx.render.LiveMeshBuffers;
 public final class SculptSession {
     /** The first step of a stroke has no previous one to time from: it lasts this long. */
     static final double FIRST_STEP_SECONDS = 0.005;
+    /**
+     * The haptic model is refitted at most this often during a stroke (and once more when the
+     * tool is let go). A refit needs a snapshot of the whole figure (megabytes at 100k triangles);
+     * taking one every step would keep the collector busy on the cores the servo thread needs,
+     * while 60 refits a second keep the felt surface within a frame of the seen one.
+     */
+    public static final long HAPTIC_INTERVAL_NANOS = 16_000_000;
 
     private final Sculpture sculpture;
     private final ToolInput input;
@@ -30,12 +37,15 @@ public final class SculptSession {
     private final double[] tool = new double[6];
     private SphereTool sphereTool;
     private long lastStepNanos = -1;
+    private long lastHapticNanos = Long.MIN_VALUE / 2;
+    private boolean hapticPending;
     private boolean touching;
     private long steps, graphicNanos, hapticNanos, stampNanos, swaps;
 
     /**
      * @param hapticModel receives each new haptic model (e.g. {@code collider::setModel}), first
-     *        the one of the figure as it is now
+     *        the one of the figure as it is now; null with no haptic device (the mouse sculpts),
+     *        and then no haptic model is kept at all
      * @param graphicChanged called after the graphic buffers changed (e.g. a repaint)
      */
     public SculptSession(TriangleMesh figure, SculptOptions options, SphereTool sphereTool, ToolInput input,
@@ -44,10 +54,12 @@ public final class SculptSession {
         this.sphereTool = sphereTool;
         this.input = input;
         this.graphics = new GraphicModelSync(sculpture);
-        this.haptics = new HapticModelSync(sculpture);
+        this.haptics = hapticModel == null ? null : new HapticModelSync(sculpture);
         this.hapticModel = hapticModel;
         this.graphicChanged = graphicChanged;
-        hapticModel.accept(haptics.model());
+        if (haptics != null) {
+            hapticModel.accept(haptics.model());
+        }
     }
 
     public void setTool(SphereTool t) {
@@ -69,6 +81,9 @@ public final class SculptSession {
         if (kind == ToolInput.Kind.NONE) {
             if (sculpture.inStroke()) {
                 sculpture.endStroke();
+            }
+            if (hapticPending) {
+                publishHaptics(nowNanos);
             }
             lastStepNanos = -1;
             touching = false;
@@ -93,7 +108,12 @@ public final class SculptSession {
         touching = sculpture.stamp(sphereTool, x, y, z, seconds);
         stampNanos += System.nanoTime() - t0;
         if (touching) {
-            publish();
+            publishGraphics();
+            if (nowNanos - lastHapticNanos >= HAPTIC_INTERVAL_NANOS) {
+                publishHaptics(nowNanos);
+            } else {
+                hapticPending = true;
+            }
             steps++;
         }
         return touching;
@@ -117,19 +137,32 @@ public final class SculptSession {
         return done;
     }
 
+    /** Both models at once (undo, redo). */
     private void publish() {
+        publishGraphics();
+        publishHaptics(lastHapticNanos);
+    }
+
+    private void publishGraphics() {
         long t0 = System.nanoTime();
         graphics.update();
         graphicChanged.run();
-        long t1 = System.nanoTime();
+        graphicNanos += System.nanoTime() - t0;
+    }
+
+    private void publishHaptics(long nowNanos) {
+        if (haptics == null) {
+            return;
+        }
+        long t0 = System.nanoTime();
         CollisionModel m = haptics.update();
         if (m != null) {
             hapticModel.accept(m);
             swaps++;
         }
-        long t2 = System.nanoTime();
-        graphicNanos += t1 - t0;
-        hapticNanos += t2 - t1;
+        hapticPending = false;
+        lastHapticNanos = nowNanos;
+        hapticNanos += System.nanoTime() - t0;
     }
 
     /** Whether the last step's tool touched the surface. */
@@ -146,9 +179,9 @@ public final class SculptSession {
         return graphics.buffers();
     }
 
-    /** The newest haptic model. */
+    /** The newest haptic model, or null without a haptic device. */
     public CollisionModel hapticModel() {
-        return haptics.model();
+        return haptics == null ? null : haptics.model();
     }
 
     /** The figure as it is now. */

@@ -17,15 +17,22 @@ import org.teddyx.render.Arcball;
 import org.teddyx.render.CameraMatrices;
 import org.teddyx.render.GpuMesh;
 import org.teddyx.render.HapticView;
+import org.teddyx.render.LiveGpuMesh;
+import org.teddyx.render.LiveMeshBuffers;
 import org.teddyx.render.MeshBuffers;
 import org.teddyx.render.MeshRenderer;
 import org.teddyx.render.ViewPose;
+import org.teddyx.sculpt.ToolInput;
 
 /**
  * The Mesh Viewing Pane: the figure drawn with JOGL from vertex and normal buffers, one
  * {@code glDrawArrays} per frame out of vertex buffer objects filled once per figure. Drag to
  * turn it (arcball), wheel to zoom; the haptic cursor and its force are drawn from the last
  * {@link HapticView} given, and not at all without one.
+ *
+ * <p>While a figure is sculpted, the pane draws its {@link LiveMeshBuffers} instead, sending only
+ * the triangles each edit touched to the graphics card; in mouse mode the left button engages
+ * the tool where the pointer's ray meets the surface, and the right button turns the figure.
  */
 public final class MeshViewPane extends GLJPanel implements GLEventListener {
     private static final long serialVersionUID = 1L;
@@ -42,6 +49,9 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     private transient volatile CameraMatrices lastCamera;
     private transient GpuMesh gpu;
     private transient Shown uploaded;
+    private transient volatile LiveMeshBuffers live;
+    private transient LiveGpuMesh liveGpu;
+    private transient volatile ToolInput sculptInput;
     private final transient AtomicLong frames = new AtomicLong();
     private int width = 1;
     private int height = 1;
@@ -58,7 +68,11 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
             @Override
             public void mousePressed(MouseEvent e) {
-                if (SwingUtilities.isLeftMouseButton(e)) {
+                if (sculptInput != null && SwingUtilities.isLeftMouseButton(e)) {
+                    aimTool(e, true);
+                    return;
+                }
+                if (sculptInput != null ? SwingUtilities.isRightMouseButton(e) : SwingUtilities.isLeftMouseButton(e)) {
                     grabbed = Arcball.pointOnBall(e.getX(), e.getY(), getWidth(), getHeight());
                     grabbedPose = pose;
                 }
@@ -66,6 +80,10 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
             @Override
             public void mouseDragged(MouseEvent e) {
+                if (sculptInput != null && SwingUtilities.isLeftMouseButton(e)) {
+                    aimTool(e, true);
+                    return;
+                }
                 if (grabbed != null) {
                     double[] now = Arcball.pointOnBall(e.getX(), e.getY(), getWidth(), getHeight());
                     double[] turn = Arcball.dragRotation(grabbed, now);
@@ -76,6 +94,11 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
             @Override
             public void mouseReleased(MouseEvent e) {
+                ToolInput tool = sculptInput;
+                if (tool != null && SwingUtilities.isLeftMouseButton(e)) {
+                    tool.release();
+                    return;
+                }
                 grabbed = null;
             }
 
@@ -98,7 +121,43 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     /** Shows another figure with prepared buffers (made off the Event Dispatch Thread for big meshes). */
     public void showFigure(TriangleMesh m, MeshBuffers buffers) {
         this.shown = new Shown(m, buffers);
+        this.live = null;
         repaint();
+    }
+
+    /**
+     * Draws a figure being sculpted from its live buffers until {@link #showFigure} is called
+     * again; {@code mouseTool}, when not null, receives the left button's ray (mouse mode).
+     */
+    public void showLive(LiveMeshBuffers buffers, ToolInput mouseTool) {
+        this.live = buffers;
+        this.sculptInput = mouseTool;
+        repaint();
+    }
+
+    /** Back from sculpting: shows {@code m} and gives the left button back to turning. */
+    public void endLive(TriangleMesh m) {
+        ToolInput tool = sculptInput;
+        sculptInput = null;
+        if (tool != null) {
+            tool.release();
+        }
+        showFigure(m);
+    }
+
+    /** Whether a sculpted figure is drawn from live buffers. */
+    public boolean isLive() {
+        return live != null;
+    }
+
+    private void aimTool(MouseEvent e, boolean engaged) {
+        ToolInput tool = sculptInput;
+        CameraMatrices camera = lastCamera;
+        if (tool == null || camera == null) {
+            return;
+        }
+        double[] ray = camera.ray(e.getX() + 0.5, getHeight() - e.getY() - 0.5, Math.max(1, getWidth()), Math.max(1, getHeight()));
+        tool.publishRay(ray[0], ray[1], ray[2], ray[3], ray[4], ray[5], engaged);
     }
 
     /** The figure on screen. */
@@ -146,6 +205,7 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
         // A new context (the pane was re-parented or resized past its surface) has no buffers yet.
         gpu = null;
         uploaded = null;
+        liveGpu = null;
     }
 
     @Override
@@ -157,6 +217,22 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     @Override
     public void display(GLAutoDrawable drawable) {
         GL2 gl = drawable.getGL().getGL2();
+        LiveMeshBuffers sculpted = live;
+        if (sculpted != null) {
+            if (liveGpu == null) {
+                liveGpu = new LiveGpuMesh(gl);
+            }
+            liveGpu.sync(gl, sculpted);
+            CameraMatrices camera = CameraMatrices.fit(sculpted.bounds(), pose, width, height);
+            MeshRenderer.drawScene(gl, camera, liveGpu::draw, cursor);
+            lastCamera = camera;
+            frames.incrementAndGet();
+            return;
+        }
+        if (liveGpu != null) {
+            liveGpu.dispose(gl);
+            liveGpu = null;
+        }
         Shown s = shown;
         if (s != uploaded) {
             if (gpu != null) {
@@ -174,6 +250,10 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
     @Override
     public void dispose(GLAutoDrawable drawable) {
+        if (liveGpu != null) {
+            liveGpu.dispose(drawable.getGL().getGL2());
+            liveGpu = null;
+        }
         if (gpu != null) {
             gpu.dispose(drawable.getGL().getGL2());
             gpu = null;

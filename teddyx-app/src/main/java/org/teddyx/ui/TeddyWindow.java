@@ -25,6 +25,7 @@ import javax.swing.JMenuBar;
 import javax.swing.JMenuItem;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
+import javax.swing.JRadioButtonMenuItem;
 import javax.swing.JSplitPane;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
@@ -33,6 +34,7 @@ import javax.swing.Timer;
 import javax.swing.WindowConstants;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import org.teddyx.Version;
+import org.teddyx.geometry.halfedge.NonManifoldMeshException;
 import org.teddyx.io.AtomicFile;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
@@ -40,6 +42,7 @@ import org.teddyx.mesh.io.ObjReader;
 import org.teddyx.mesh.io.ObjWriter;
 import org.teddyx.render.HapticView;
 import org.teddyx.render.MeshBuffers;
+import org.teddyx.sculpt.ToolMode;
 import org.teddyx.ui.StageOverlay.Stage;
 
 /**
@@ -74,6 +77,8 @@ public final class TeddyWindow extends JFrame {
     private final Timer previewDelay;
     private final transient Map<Stage, JCheckBoxMenuItem> overlayItems = new EnumMap<>(Stage.class);
     private transient ShownFigure shown;
+    private final transient SculptController sculpting;
+    private final JCheckBoxMenuItem sculptItem = new JCheckBoxMenuItem("Sculpt with the Mouse");
     private transient FigureBuilds.Built lastBuilt;
     private File lastDirectory;
 
@@ -87,6 +92,7 @@ public final class TeddyWindow extends JFrame {
         this.pipeline = pipeline;
         this.strokeFiles = strokeFiles;
         this.viewer = new MeshViewPane(openingFigure);
+        this.sculpting = new SculptController(viewer, this::setStatus, e -> setError("Sculpting failed: " + e));
         this.shown = new ShownFigure(openingFigure, null, "the sample figure");
         this.builds = new FigureBuilds(pipeline, this::buildFinished);
         this.previewDelay = new Timer(PREVIEW_DELAY_MS, e -> preview());
@@ -188,6 +194,7 @@ public final class TeddyWindow extends JFrame {
             setStatus("View reset.");
         }));
         bar.add(view);
+        bar.add(sculptMenu());
 
         JMenu help = new JMenu("Help");
         help.setMnemonic(KeyEvent.VK_H);
@@ -201,12 +208,90 @@ public final class TeddyWindow extends JFrame {
         return bar;
     }
 
+    /** Sculpt: carve and extrude the figure on screen with the mouse; undo and redo strokes. */
+    private JMenu sculptMenu() {
+        JMenu sculpt = new JMenu("Sculpt");
+        sculptItem.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_M, InputEvent.CTRL_DOWN_MASK));
+        sculptItem.addActionListener(e -> setSculpting(sculptItem.isSelected()));
+        sculpt.add(sculptItem);
+        sculpt.addSeparator();
+        javax.swing.ButtonGroup modes = new javax.swing.ButtonGroup();
+        for (ToolMode m : ToolMode.values()) {
+            JRadioButtonMenuItem r = new JRadioButtonMenuItem(m == ToolMode.CARVE ? "Carve" : "Extrude", m == sculpting.mode());
+            r.setAccelerator(KeyStroke.getKeyStroke(m == ToolMode.CARVE ? KeyEvent.VK_C : KeyEvent.VK_X,
+                    InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK));
+            r.addActionListener(e -> sculpting.setMode(m));
+            modes.add(r);
+            sculpt.add(r);
+        }
+        sculpt.add(item("Larger Tool", KeyEvent.VK_CLOSE_BRACKET, 0, e -> sculpting.larger(true)));
+        sculpt.add(item("Smaller Tool", KeyEvent.VK_OPEN_BRACKET, 0, e -> sculpting.larger(false)));
+        sculpt.add(item("Stronger", KeyEvent.VK_CLOSE_BRACKET, InputEvent.SHIFT_DOWN_MASK, e -> sculpting.stronger(true)));
+        sculpt.add(item("Weaker", KeyEvent.VK_OPEN_BRACKET, InputEvent.SHIFT_DOWN_MASK, e -> sculpting.stronger(false)));
+        sculpt.addSeparator();
+        sculpt.add(item("Undo Stroke", KeyEvent.VK_Z, 0, e -> sculpting.undo()));
+        sculpt.add(item("Redo Stroke", KeyEvent.VK_Z, InputEvent.SHIFT_DOWN_MASK, e -> sculpting.redo()));
+        sculpt.addSeparator();
+        sculpt.add(item("Save Sculpted Figure...", KeyEvent.VK_E, InputEvent.SHIFT_DOWN_MASK, e -> saveSculpted()));
+        return sculpt;
+    }
+
+    private void setSculpting(boolean on) {
+        if (on == sculpting.active()) {
+            return;
+        }
+        if (on) {
+            try {
+                sculpting.start(shown.mesh());
+            } catch (NonManifoldMeshException e) {
+                sculptItem.setSelected(false);
+                setError("Only a closed figure can be sculpted: " + e.getMessage());
+            }
+        } else {
+            sculpting.stop(m -> {
+                show(new ShownFigure(m, null, "the sculpted figure"), MeshBuffers.of(m));
+                setStatus("Sculpting ended; File > Save Mesh (Ctrl+S) saves the sculpted figure.");
+            });
+        }
+    }
+
+    private void saveSculpted() {
+        if (!sculpting.active()) {
+            setStatus("Not sculpting: Sculpt > Sculpt with the Mouse (Ctrl+M) first; File > Save Mesh saves the figure on screen.");
+            return;
+        }
+        Path target = choose("Save Sculpted Figure", "obj", "Wavefront OBJ meshes", true);
+        if (target == null) {
+            return;
+        }
+        setStatus("Saving " + target.getFileName() + "...");
+        sculpting.figure().whenComplete((m, e) -> SwingUtilities.invokeLater(() -> {
+            if (e != null) {
+                setError("Could not take the sculpted figure: " + e);
+                return;
+            }
+            Map<String, String> header = new LinkedHashMap<>();
+            header.put("source", "sculpted from " + shown.source());
+            runFileTask("Could not save the sculpted figure to " + target, () -> ObjWriter.write(m, header, target),
+                    () -> setStatus("Saved " + m.triangleCount() + " triangles to " + target + "."));
+        }));
+    }
+
+    @Override
+    public void dispose() {
+        sculpting.close();
+        super.dispose();
+    }
+
     private static final String CONTROLS = String.join("\n",
             "Sketchpad: press, drag and release to draw one closed stroke.",
             "  File > Clear Sketchpad (Ctrl+N) before drawing another.",
             "Mesh Viewing Pane: drag to rotate, mouse wheel to zoom, Ctrl+0 to reset the view.",
             "Ctrl+1 ... Ctrl+5: show or hide the stage overlays on the sketchpad.",
             "Ctrl+E: Triangulate > Export to OBJ.   Ctrl+O / Ctrl+S: open / save a mesh.",
+            "Sculpt: Ctrl+M sculpts with the mouse (left-drag carves or extrudes, right-drag turns);",
+            "  Ctrl+Shift+C / Ctrl+Shift+X carve / extrude, Ctrl+] / Ctrl+[ larger / smaller tool,",
+            "  Ctrl+Z / Ctrl+Shift+Z undo / redo a stroke, Ctrl+Shift+E saves the sculpted figure.",
             "Ctrl+Shift+O / Ctrl+Shift+S: open / save a stroke.   Ctrl+P: save the sketchpad as PNG.");
 
     /** A menu item; {@code modifiers} are added to Ctrl, or -1 for a bare key, and {@code key} 0 means none. */
@@ -492,6 +577,12 @@ public final class TeddyWindow extends JFrame {
     // ---- what is on screen --------------------------------------------------------------------
 
     private void show(ShownFigure f, MeshBuffers buffers) {
+        if (sculpting.active()) {
+            // A new figure replaces the one being sculpted: sculpting ends without keeping it.
+            sculpting.close();
+            sculptItem.setSelected(false);
+            viewer.endLive(f.mesh());
+        }
         shown = f;
         viewer.showFigure(f.mesh(), buffers);
         showFigureInfo();

@@ -11,7 +11,7 @@ import org.teddyx.mesh.Icosphere;
 import org.teddyx.mesh.TriangleMesh;
 
 class ModelSyncTest {
-    private static final SphereTool CARVE = new SphereTool(ToolMode.CARVE, 0.3, 1);
+    private static final SphereTool CARVE = new SphereTool(ToolMode.CARVE, 0.15, 2);
 
     @Test
     void theRefittedHapticModelFeelsWhatAFreshModelOfTheSculptedFigureFeels() {
@@ -21,7 +21,7 @@ class ModelSyncTest {
         sameContacts(haptic.model(), s.toTriangleMesh(), random, "before sculpting");
         s.beginStroke();
         for (int step = 0; step < 12; step++) {
-            s.stamp(step < 6 ? CARVE : CARVE.withMode(ToolMode.EXTRUDE), 0.05 * step, 0, 1, 0.02);
+            s.stamp(step < 6 ? CARVE : CARVE.withMode(ToolMode.EXTRUDE), 0.025 * step, 0, 1, 0.02);
             CollisionModel refitted = haptic.update();
 
             assertTrue(refitted != null, "a step that moved the surface gives a new model");
@@ -38,64 +38,109 @@ class ModelSyncTest {
     }
 
     /**
-     * The oracle: a model built from scratch from the figure (the Collider's ordinary set-up).
-     * Spheres around the edited pole, partly inside the figure, must find the same contacts: the
-     * same depths along the same normals (ode4j works in floats, in frames scaled differently:
-     * hence the tolerance). Where triangles meet at the contact point, GIMPACT merges their
-     * contacts within one trimesh and names one of them, so which face is named, and whether two
-     * near-equal contacts from neighbouring chunks come as one or two, depends on how the
-     * triangles are chunked: faces and counts are not compared, contacts as depth and normal are.
+     * Two oracles. Brute force: every contact the refitted model reports names a triangle of the
+     * sculpted figure whose true distance from the sphere's centre gives the reported depth, so
+     * no chunk holds stale geometry or misnames its triangles. And a model built from scratch
+     * from the figure (the Collider's ordinary set-up) finds the same deepest contact. (Contact
+     * for contact the two differ a little: GIMPACT merges contacts that meet at a point within
+     * one trimesh, so the chunking decides which survive.)
      */
     private static void sameContacts(CollisionModel refitted, TriangleMesh figure, Random random, String when) {
         CollisionModel fresh = CollisionModel.prepare(figure);
         assertEquals(figure, refitted.mesh(), when + ": the model holds the sculpted figure");
         Contacts a = new Contacts(256), b = new Contacts(256);
-        int compared = 0;
-        for (int i = 0; i < 60; i++) {
-            double theta = 0.4 * random.nextDouble(), phi = 2 * Math.PI * random.nextDouble();
-            double r = 0.8 + 0.3 * random.nextDouble();
+        double radius = 0.05;
+        int checked = 0;
+        for (int i = 0; i < 150; i++) {
+            double theta = 0.3 * random.nextDouble(), phi = 2 * Math.PI * random.nextDouble();
+            double r = 0.85 + 0.25 * random.nextDouble();
             double x = r * Math.sin(theta) * Math.cos(phi), y = r * Math.sin(theta) * Math.sin(phi), z = r * Math.cos(theta);
-            refitted.collide(x, y, z, 0.1, a);
-            fresh.collide(x, y, z, 0.1, b);
-            compared += a.count();
-            contained(a, b, when + " refitted at (" + x + ", " + y + ", " + z + ")");
-            contained(b, a, when + " fresh at (" + x + ", " + y + ", " + z + ")");
+            String where = when + " at (" + x + ", " + y + ", " + z + ")";
+            refitted.collide(x, y, z, radius, a);
+            fresh.collide(x, y, z, radius, b);
+            assertEquals(deepest(b), deepest(a), 1e-4, where + ": deepest contact");
+            for (int k = 0; k < a.count(); k++) {
+                double[] d = distance(figure, a.face(k), x, y, z);
+                if (d[1] > 0 && a.depth(k) > 1e-4) { // centre in front of the triangle: depth = radius - distance
+                    assertEquals(radius - d[0], a.depth(k), 1e-4, where + ": triangle " + a.face(k));
+                    checked++;
+                }
+            }
         }
-        assertTrue(compared > 100, when + ": only " + compared + " contacts compared");
+        assertTrue(checked > 100, when + ": only " + checked + " contacts checked");
     }
 
-    private static void contained(Contacts from, Contacts in, String where) {
-        for (int i = 0; i < from.count(); i++) {
-            if (from.depth(i) < 1e-4) {
-                continue; // a graze: float rounding may keep or drop it
-            }
-            boolean found = false;
-            for (int j = 0; j < in.count() && !found; j++) {
-                found = Math.abs(in.depth(j) - from.depth(i)) < 1e-4 && Math.abs(in.nx(j) - from.nx(i)) < 0.02
-                        && Math.abs(in.ny(j) - from.ny(i)) < 0.02 && Math.abs(in.nz(j) - from.nz(i)) < 0.02;
-            }
-            assertTrue(found, where + ": triangle " + from.face(i) + " at depth " + from.depth(i) + " not matched " + dump(from) + " / " + dump(in));
+    private static double deepest(Contacts c) {
+        double d = 0;
+        for (int i = 0; i < c.count(); i++) {
+            d = Math.max(d, c.depth(i));
         }
+        return d;
     }
 
-    static String dump(Contacts c) {
-        StringBuilder sb = new StringBuilder();
-        for (int k = 0; k < c.count(); k++) {
-            sb.append(String.format(" %d:%.5f(%.3f,%.3f,%.3f)", c.face(k), c.depth(k), c.nx(k), c.ny(k), c.nz(k)));
+    /**
+     * The distance from p to triangle t, and the signed distance of p from its plane (positive
+     * in front): the closest point by Ericson's region tests (Real-Time Collision Detection, 5.1.5).
+     */
+    static double[] distance(TriangleMesh m, int t, double px, double py, double pz) {
+        double[] a = corner(m, t, 0), b = corner(m, t, 1), c = corner(m, t, 2), p = {px, py, pz};
+        double[] ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+        double[] q;
+        double d1 = dot(ab, ap), d2 = dot(ac, ap);
+        double[] bp = sub(p, b);
+        double d3 = dot(ab, bp), d4 = dot(ac, bp);
+        double[] cp = sub(p, c);
+        double d5 = dot(ab, cp), d6 = dot(ac, cp);
+        double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+        if (d1 <= 0 && d2 <= 0) {
+            q = a;
+        } else if (d3 >= 0 && d4 <= d3) {
+            q = b;
+        } else if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+            q = add(a, ab, d1 / (d1 - d3));
+        } else if (d6 >= 0 && d5 <= d6) {
+            q = c;
+        } else if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+            q = add(a, ac, d2 / (d2 - d6));
+        } else if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+            q = add(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)));
+        } else {
+            double denom = 1 / (va + vb + vc);
+            q = add(add(a, ab, vb * denom), ac, vc * denom);
         }
-        return sb.toString();
+        double[] n = {ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
+        double len = Math.sqrt(dot(n, n));
+        return new double[] {Math.sqrt(dot(sub(p, q), sub(p, q))), dot(ap, n) / len};
+    }
+
+    private static double[] corner(TriangleMesh m, int t, int c) {
+        int v = m.corner(t, c);
+        return new double[] {m.x(v), m.y(v), m.z(v)};
+    }
+
+    private static double[] sub(double[] u, double[] v) {
+        return new double[] {u[0] - v[0], u[1] - v[1], u[2] - v[2]};
+    }
+
+    private static double[] add(double[] u, double[] v, double k) {
+        return new double[] {u[0] + k * v[0], u[1] + k * v[1], u[2] + k * v[2]};
+    }
+
+    private static double dot(double[] u, double[] v) {
+        return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
     }
 
     @Test
     void theGraphicBuffersHoldTheSculptedFigureAfterEveryStepUndoAndRedo() {
-        Sculpture s = new Sculpture(Icosphere.create(3, 1), SculptOptions.defaults());
+        Sculpture s = new Sculpture(Icosphere.create(4, 1), SculptOptions.defaults());
         GraphicModelSync graphic = new GraphicModelSync(s);
         sameBuffers(s, graphic, "at the start");
         s.beginStroke();
         for (int step = 0; step < 10; step++) {
-            s.stamp(CARVE, 0, 0.03 * step, 1, 0.02);
+            s.stamp(CARVE, 0, 0.015 * step, 1, 0.02);
             int written = graphic.update();
-            assertTrue(written > 0 && written < s.mesh().faceSlots() / 3,
+            // The first step splits the coarse sphere down to the tool's detail; later ones touch a patch.
+            assertTrue(written > 0 && written < (step == 0 ? s.mesh().faceSlots() : s.mesh().faceSlots() / 3),
                     "step " + step + " rewrote " + written + " of " + s.mesh().faceSlots() + " slots");
             sameBuffers(s, graphic, "step " + step);
         }

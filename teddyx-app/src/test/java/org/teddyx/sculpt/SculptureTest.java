@@ -92,7 +92,8 @@ class SculptureTest {
         assertTrue(s.mesh().faceCount() > sphere.triangleCount() + 20,
                 "splits added triangles: " + s.mesh().faceCount() + " vs " + sphere.triangleCount());
         s.mesh().validate();
-        // Edges inside the region end up near the target length (0.075): none longer than the split limit.
+        // Edges inside the region end up near the target length: none longer than the split limit.
+        double target = SculptOptions.defaults().detail() * 0.3;
         HalfEdgeMesh m = s.mesh();
         for (int h = 0; h < m.halfEdgeSlots(); h += 2) {
             if (m.isHalfEdgeDeleted(h)) {
@@ -101,7 +102,7 @@ class SculptureTest {
             int a = m.origin(h), b = m.target(h);
             double mz = (m.z(a) + m.z(b)) / 2, mr = Math.hypot((m.x(a) + m.x(b)) / 2, (m.y(a) + m.y(b)) / 2);
             if (mz > 0.9 && mr < 0.1) {
-                assertTrue(Math.sqrt(DynamicTopology.length2(m, h)) <= 4.0 / 3 * 0.075 + 1e-9, "edge " + m.describe(h));
+                assertTrue(Math.sqrt(DynamicTopology.length2(m, h)) <= 4.0 / 3 * target + 1e-9, "edge " + m.describe(h));
             }
         }
     }

@@ -103,7 +103,7 @@ class SimulatedDeviceSculptingTest {
         double carved = SculptureTest.volume(s.toTriangleMesh());
         // The tool sat 0.4 radii deep: a quarter of the clay it displaced is a lower bound for what went.
         assertTrue(v0 - carved > 0.25 * cap(toolRadius, 0.4 * toolRadius), "volume " + v0 + " -> " + carved);
-        assertTrue(models.get() > 50, models.get() + " haptic models swapped in");
+        assertTrue(models.get() > 20, models.get() + " haptic models swapped in");
         assertEquals(s.toTriangleMesh(), newest.get().mesh(), "the Collider feels the figure as sculpted");
         double pole = 2;
         for (int v = 0; v < s.mesh().vertexSlots(); v++) {

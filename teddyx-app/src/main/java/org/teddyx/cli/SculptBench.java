@@ -1,0 +1,305 @@
+package org.teddyx.cli;
+
+import java.io.PrintStream;
+import java.lang.management.GarbageCollectorMXBean;
+import java.lang.management.ManagementFactory;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicReference;
+import java.util.concurrent.locks.LockSupport;
+import org.teddyx.falcon.DeviceCapabilities;
+import org.teddyx.falcon.HDAL;
+import org.teddyx.falcon.ServoLoop;
+import org.teddyx.falcon.ServoOp;
+import org.teddyx.haptics.Collider;
+import org.teddyx.haptics.ForceModel;
+import org.teddyx.haptics.HapticSettings;
+import org.teddyx.haptics.HapticView;
+import org.teddyx.haptics.SlidePath;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.sculpt.SculptOptions;
+import org.teddyx.sculpt.SculptServoOp;
+import org.teddyx.sculpt.SculptSession;
+import org.teddyx.sculpt.SculptWorker;
+import org.teddyx.sculpt.SphereTool;
+import org.teddyx.sculpt.ToolInput;
+import org.teddyx.sculpt.ToolMode;
+
+/**
+ * {@code ./teddyx bench sculpt}: the servo tick (read the device, the Collider's force, hand the
+ * tool to sculpting) at 1 kHz on a thread of its own, sliding around a figure of about 100k
+ * triangles, first with no edits, then while the sculpting worker carves along the same path and
+ * swaps a refitted haptic model in every few milliseconds, then with no edits on the carved
+ * figure: p50 / p99 / p99.9 / max per tick of each, with the ratio of the p99s, and what the edits
+ * cost on the worker (steps, swaps, milliseconds per step).
+ */
+final class SculptBench implements BenchCommand.Bench {
+    private static final double DEPTH = 0.001;
+    private static final int LAP_TICKS = 2500;
+
+    @Override
+    public String name() {
+        return "sculpt";
+    }
+
+    @Override
+    public String summary() {
+        return "servo-tick time while sculpting edits run on a 100k-triangle figure, beside ticks without edits";
+    }
+
+    @Override
+    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
+        int seconds = 5;
+        int n = 92;
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            if (i + 1 >= args.size()) {
+                throw new UsageException("option " + a + " needs a value");
+            }
+            String value = args.get(++i);
+            switch (a) {
+                case "--seconds" -> seconds = positive(a, value);
+                case "--grid" -> n = positive(a, value);
+                default -> throw new UsageException("unknown option " + a + " (expected --seconds N, --grid N)");
+            }
+        }
+        TriangleMesh figure = cubeSphere(n);
+        HapticSettings settings = HapticSettings.defaults(ForceModel.THESIS);
+        HapticView view = HapticView.fit(figure.bounds(), settings.device(), new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
+        double[] path = SlidePath.lap(figure, view, settings.cursorRadius(), DEPTH, LAP_TICKS);
+        double toolRadius = settings.cursorRadius() / view.scale();
+
+        Collider collider = new Collider(settings);
+        ToolInput input = new ToolInput();
+        long t0 = System.nanoTime();
+        SculptSession session = new SculptSession(figure, SculptOptions.defaults(), new SphereTool(ToolMode.CARVE, toolRadius, 1),
+                input, collider::setModel, () -> { });
+        long t1 = System.nanoTime();
+        BenchLoop loop = new BenchLoop();
+        SculptServoOp op = new SculptServoOp(loop, collider, input);
+        op.setView(view);
+
+        out.printf(Locale.ROOT, "sculpt bench: cube sphere of %d triangles fitted to the Falcon's workspace; %d s per phase, "
+                + "1 kHz servo thread sliding %.1f mm deep with a %.1f mm cursor (the carving tool); thesis force model%n",
+                figure.triangleCount(), seconds, 1000 * DEPTH, 1000 * settings.cursorRadius());
+        out.printf(Locale.ROOT, "set-up: sculpture, graphic buffers and haptic model in %.0f ms; %s %s, GC %s, %d cores%n",
+                (t1 - t0) / 1e6, System.getProperty("java.vm.name"), System.getProperty("java.version"), collectors(),
+                Runtime.getRuntime().availableProcessors());
+        out.printf(Locale.ROOT, "%-32s %8s %8s %8s %8s %8s %8s%n", "phase", "ticks", "p50 us", "p99 us", "p99.9 us", "max us",
+                "late");
+        AtomicReference<Throwable> failure = new AtomicReference<>();
+        long[] idle;
+        long[] editing;
+        long[] after;
+        SculptSession.Stats stats;
+        int triangles;
+        try (SculptWorker worker = new SculptWorker(session, failure::set)) {
+            // Warm-up (compiled code for the tick, the steps and the refit), then undone: the
+            // phases start from the figure as built.
+            servo(loop, op, path, 2, false, null, out);
+            servo(loop, op, path, 1, true, null, out);
+            while (worker.undo().get(10, TimeUnit.SECONDS)) {
+                // every warm-up stroke
+            }
+            idle = servo(loop, op, path, seconds, false, "no edits", out);
+            SculptSession.Stats before = worker.call(SculptSession::stats).get(10, TimeUnit.SECONDS);
+            editing = servo(loop, op, path, seconds, true, "carving (worker stamping)", out);
+            SculptSession.Stats done = worker.call(SculptSession::stats).get(10, TimeUnit.SECONDS);
+            stats = new SculptSession.Stats(done.steps() - before.steps(), done.hapticSwaps() - before.hapticSwaps(),
+                    done.stampNanos() - before.stampNanos(), done.graphicNanos() - before.graphicNanos(),
+                    done.hapticNanos() - before.hapticNanos());
+            after = servo(loop, op, path, seconds, false, "no edits, carved figure", out);
+            triangles = worker.call(s -> s.sculpture().mesh().faceCount()).get(10, TimeUnit.SECONDS);
+        }
+        if (failure.get() != null) {
+            err.println("sculpting failed: " + failure.get());
+            return 1;
+        }
+        out.printf(Locale.ROOT, "p99 while carving / p99 without edits: %.2f (before carving), %.2f (after, same figure as carved)%n",
+                p(editing, 0.99) / (double) p(idle, 0.99), p(editing, 0.99) / (double) p(after, 0.99));
+        double steps = Math.max(1, stats.steps());
+        out.printf(Locale.ROOT, "carving: %d steps (%.0f/s), %d haptic models swapped in; per step %.2f ms sculpting, "
+                + "%.2f ms graphic buffers, %.2f ms haptic refit; %d triangles after%n", stats.steps(), stats.steps() / (double) seconds,
+                stats.hapticSwaps(), stats.stampNanos() / steps / 1e6, stats.graphicNanos() / steps / 1e6,
+                stats.hapticNanos() / steps / 1e6, triangles);
+        if (collider.faultCount() > 0) {
+            out.println("collider faults: " + collider.faultCount() + ", last: " + collider.lastFault());
+        }
+        return Command.OK;
+    }
+
+    /**
+     * Runs the servo op at 1 kHz on a thread of its own for {@code seconds}; prints a row for
+     * {@code phase} (none when null) and returns each tick's time, ns, sorted.
+     */
+    private static long[] servo(BenchLoop loop, ServoOp op, double[] path, int seconds, boolean engaged, String phase,
+            PrintStream out) throws InterruptedException {
+        int ticks = 1000 * seconds;
+        long[] times = new long[ticks];
+        int[] late = new int[1];
+        Thread t = new Thread(() -> {
+            int samples = path.length / 3;
+            long next = System.nanoTime();
+            for (int i = 0; i < ticks; i++) {
+                next += 1_000_000;
+                long wait = next - System.nanoTime();
+                if (wait > 0) {
+                    LockSupport.parkNanos(wait);
+                } else {
+                    late[0]++;
+                }
+                int k = 3 * (i % samples);
+                loop.set(path[k], path[k + 1], path[k + 2], engaged ? HDAL.HDL_BUTTON_1 : 0);
+                long a = System.nanoTime();
+                op.doIt();
+                times[i] = System.nanoTime() - a;
+            }
+        }, "bench-servo");
+        t.setPriority(Thread.MAX_PRIORITY);
+        t.start();
+        t.join();
+        loop.set(0, 0, 0, 0);
+        op.doIt(); // let go of the tool between phases
+        Thread.sleep(50);
+        long[] sorted = times.clone();
+        Arrays.sort(sorted);
+        if (phase == null) {
+            return sorted;
+        }
+        out.printf(Locale.ROOT, "%-32s %8d %8.1f %8.1f %8.1f %8.1f %8d%n", phase, ticks, p(sorted, 0.5) / 1e3, p(sorted, 0.99) / 1e3,
+                p(sorted, 0.999) / 1e3, sorted[ticks - 1] / 1e3, late[0]);
+        return sorted;
+    }
+
+    private static long p(long[] sorted, double q) {
+        return sorted[Math.min(sorted.length - 1, (int) (q * sorted.length))];
+    }
+
+    private static String collectors() {
+        List<String> names = new ArrayList<>();
+        for (GarbageCollectorMXBean gc : ManagementFactory.getGarbageCollectorMXBeans()) {
+            names.add(gc.getName());
+        }
+        return String.join("/", names);
+    }
+
+    /**
+     * A cube's six faces, each an n x n grid of squares cut in two, pushed out onto the unit
+     * sphere: 12 n^2 triangles of nearly even size (n = 92: 101,568).
+     */
+    static TriangleMesh cubeSphere(int n) {
+        int perFace = (n + 1) * (n + 1);
+        double[] p = new double[3 * 6 * perFace];
+        int[] tri = new int[6 * 6 * n * n];
+        int[][] axes = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}};
+        int v = 0, t = 0;
+        for (int face = 0; face < 6; face++) {
+            int[] ax = axes[face % 3];
+            double sign = face < 3 ? 1 : -1;
+            int base = v;
+            for (int i = 0; i <= n; i++) {
+                for (int j = 0; j <= n; j++) {
+                    double[] c = new double[3];
+                    c[ax[0]] = sign;
+                    c[ax[1]] = -1 + 2.0 * i / n;
+                    c[ax[2]] = -1 + 2.0 * j / n;
+                    double len = Math.sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+                    p[3 * v] = c[0] / len;
+                    p[3 * v + 1] = c[1] / len;
+                    p[3 * v + 2] = c[2] / len;
+                    v++;
+                }
+            }
+            for (int i = 0; i < n; i++) {
+                for (int j = 0; j < n; j++) {
+                    int a = base + i * (n + 1) + j, b = a + n + 1, c = b + 1, d = a + 1;
+                    // Counter-clockwise seen from outside on the +axis faces; reversed on the others.
+                    int[] q = sign > 0 ? new int[] {a, b, c, a, c, d} : new int[] {a, c, b, a, d, c};
+                    System.arraycopy(q, 0, tri, t, 6);
+                    t += 6;
+                }
+            }
+        }
+        return weld(p, tri);
+    }
+
+    /** Merges the cube faces' coincident border vertices so the sphere is closed. */
+    private static TriangleMesh weld(double[] p, int[] tri) {
+        java.util.Map<String, Integer> seen = new java.util.HashMap<>();
+        int[] map = new int[p.length / 3];
+        double[] out = new double[p.length];
+        int n = 0;
+        for (int v = 0; v < map.length; v++) {
+            String key = Math.round(p[3 * v] * 1e9) + "," + Math.round(p[3 * v + 1] * 1e9) + "," + Math.round(p[3 * v + 2] * 1e9);
+            Integer known = seen.get(key);
+            if (known == null) {
+                known = n++;
+                seen.put(key, known);
+                System.arraycopy(p, 3 * v, out, 3 * known, 3);
+            }
+            map[v] = known;
+        }
+        int[] t = new int[tri.length];
+        for (int i = 0; i < tri.length; i++) {
+            t[i] = map[tri[i]];
+        }
+        return new TriangleMesh(Arrays.copyOf(out, 3 * n), t);
+    }
+
+    private static int positive(String option, String value) throws UsageException {
+        try {
+            int v = Integer.parseInt(value);
+            if (v > 0) {
+                return v;
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw new UsageException(option + " needs a positive integer, got '" + value + "'");
+    }
+
+    /** The device as the bench plays it: a position and buttons set before each tick. */
+    private static final class BenchLoop implements ServoLoop {
+        private final DeviceCapabilities capabilities = DeviceCapabilities.falcon("sculpt bench");
+        private volatile double x, y, z;
+        private volatile int buttons;
+
+        void set(double px, double py, double pz, int b) {
+            x = px;
+            y = py;
+            z = pz;
+            buttons = b;
+        }
+
+        @Override
+        public int createServoOp(ServoOp op, boolean blocking) {
+            throw new UnsupportedOperationException("the bench runs its op itself");
+        }
+
+        @Override
+        public void destroyServoOp(int handle) { }
+
+        @Override
+        public void toolPosition(double[] out) {
+            out[0] = x;
+            out[1] = y;
+            out[2] = z;
+        }
+
+        @Override
+        public int toolButtons() {
+            return buttons;
+        }
+
+        @Override
+        public void setToolForce(double[] force) { }
+
+        @Override
+        public DeviceCapabilities capabilities() {
+            return capabilities;
+        }
+    }
+}
