@@ -5,12 +5,12 @@ import java.io.PrintStream;
 import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
-import org.teddyx.falcon.HdalException;
+import org.teddyx.falcon.HDAL;
+import org.teddyx.feel.DeviceKind;
+import org.teddyx.feel.DevicePreference;
 import org.teddyx.geometry.stroke.Stroke;
-import org.teddyx.haptics.DeviceSession;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.samples.SampleFigure;
-import org.teddyx.ui.DevicePrompts;
 import org.teddyx.ui.JsonStrokeFiles;
 import org.teddyx.ui.SketchedStroke;
 import org.teddyx.ui.StrokeToFigure;
@@ -25,17 +25,25 @@ final class GuiCommand implements Command {
 
     @Override
     public String synopsis() {
-        return "gui [--device NAME] [--firmware FILE]";
+        return "gui [--device falcon|simulated|spacemouse|mouse] [--firmware FILE]";
     }
 
     @Override
     public String summary() {
-        return "open the TeddyX window (the default); --device falcon|spacemouse|simulated, --firmware FILE for a Falcon";
+        return "open the TeddyX window (the default); --device: feel the figure with that device (remembered; otherwise"
+                + " the last one chosen, or a Falcon when one is plugged in); --firmware FILE for a Falcon";
     }
 
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
         String deviceName = deviceName(args);
+        DeviceKind asked;
+        try {
+            asked = deviceName == null ? null : DeviceKind.parse(deviceName);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException(e.getMessage());
+        }
+        String options = deviceName != null && deviceName.contains(":") ? deviceName.substring(deviceName.indexOf(':') + 1) : "";
         if (GraphicsEnvironment.isHeadless()) {
             err.println("teddyx: no display: the TeddyX window needs an X display (set DISPLAY, or run under xvfb-run);"
                     + " the command-line tools below work without one.");
@@ -43,24 +51,22 @@ final class GuiCommand implements Command {
             Main.printUsage(err);
             return FAILURE;
         }
-        DeviceSession session = null;
-        if (deviceName != null) {
-            try {
-                session = DeviceSession.open(deviceName);
-            } catch (HdalException e) {
-                err.println("teddyx: " + e.getMessage() + " (the window opens without the device)");
-            }
-        }
-        DeviceSession device = session;
         CountDownLatch closed = new CountDownLatch(1);
         TriangleMesh opening = SampleFigure.mesh(); // off the Event Dispatch Thread
         try {
             SwingUtilities.invokeAndWait(() -> {
                 TeddyWindow window = new TeddyWindow(new StrokeToFigure(), new JsonStrokeFiles(), opening);
-                if (device != null) {
-                    DevicePrompts prompts = new DevicePrompts(device, window, window::setStatus);
-                    prompts.start();
+                DevicePreference preference = DevicePreference.user();
+                if (asked != null) {
+                    try {
+                        preference.save(asked);
+                    } catch (java.io.IOException e) {
+                        err.println("teddyx: cannot remember the device in " + preference.file() + ": " + e.getMessage());
+                    }
                 }
+                DeviceKind initial = asked != null ? asked
+                        : preference.load().orElse(HDAL.hdlCountDevices() > 0 ? DeviceKind.FALCON : null);
+                window.enableDevices(preference, initial, asked != null ? options : "");
                 window.addWindowListener(new java.awt.event.WindowAdapter() {
                     @Override
                     public void windowClosed(java.awt.event.WindowEvent e) {
@@ -87,9 +93,6 @@ final class GuiCommand implements Command {
             throw e;
         }
         closed.await();
-        if (device != null) {
-            device.close();
-        }
         return OK;
     }
 

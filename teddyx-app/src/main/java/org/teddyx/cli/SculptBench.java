@@ -17,7 +17,7 @@ import org.teddyx.falcon.ServoOp;
 import org.teddyx.haptics.Collider;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.HapticSettings;
-import org.teddyx.haptics.HapticView;
+import org.teddyx.haptics.ViewTransform;
 import org.teddyx.haptics.SlidePath;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.sculpt.SculptOptions;
@@ -68,7 +68,7 @@ final class SculptBench implements BenchCommand.Bench {
         }
         TriangleMesh figure = cubeSphere(n);
         HapticSettings settings = HapticSettings.defaults(ForceModel.THESIS);
-        HapticView view = HapticView.fit(figure.bounds(), settings.device(), new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
+        ViewTransform view = ViewTransform.fit(figure.bounds(), settings.device(), new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
         double[] path = SlidePath.lap(figure, view, settings.cursorRadius(), DEPTH, LAP_TICKS);
         double toolRadius = settings.cursorRadius() / view.scale();
 
@@ -296,6 +296,11 @@ final class SculptBench implements BenchCommand.Bench {
 
         @Override
         public void setToolForce(double[] force) { }
+
+        @Override
+        public int state() {
+            return HDAL.HDAL_ISREADY;
+        }
 
         @Override
         public DeviceCapabilities capabilities() {

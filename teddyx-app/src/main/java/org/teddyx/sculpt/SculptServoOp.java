@@ -5,7 +5,7 @@ import org.teddyx.falcon.HDAL;
 import org.teddyx.falcon.ServoLoop;
 import org.teddyx.falcon.ServoOp;
 import org.teddyx.haptics.Collider;
-import org.teddyx.haptics.HapticView;
+import org.teddyx.haptics.ViewTransform;
 
 /**
  * The servo op of sculpting with the haptic device, in CHAI3D's three steps: read the device
@@ -24,7 +24,7 @@ public final class SculptServoOp extends ServoOp {
     private final double[] position = new double[3];
     private final double[] force = new double[3];
     private final double[] inFigure = new double[3];
-    private volatile HapticView view = HapticView.identity();
+    private volatile ViewTransform view = ViewTransform.identity();
     private volatile boolean enabled = true;
 
     /**
@@ -45,7 +45,7 @@ public final class SculptServoOp extends ServoOp {
     }
 
     /** Where the figure sits in the workspace; any thread. The Collider gets it too. */
-    public void setView(HapticView v) {
+    public void setView(ViewTransform v) {
         view = v;
         collider.setView(v);
     }

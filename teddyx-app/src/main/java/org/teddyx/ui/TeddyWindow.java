@@ -40,7 +40,7 @@ import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;
 import org.teddyx.mesh.io.ObjWriter;
-import org.teddyx.render.HapticView;
+import org.teddyx.render.CursorSnapshot;
 import org.teddyx.render.MeshBuffers;
 import org.teddyx.sculpt.ToolMode;
 import org.teddyx.ui.StageOverlay.Stage;
@@ -79,6 +79,8 @@ public final class TeddyWindow extends JFrame {
     private transient ShownFigure shown;
     private final transient SculptController sculpting;
     private final JCheckBoxMenuItem sculptItem = new JCheckBoxMenuItem("Sculpt with the Mouse");
+    private transient DeviceControl devices;
+    private final JPanel viewerFooter = new JPanel(new BorderLayout());
     private transient FigureBuilds.Built lastBuilt;
     private File lastDirectory;
 
@@ -99,8 +101,9 @@ public final class TeddyWindow extends JFrame {
         previewDelay.setRepeats(false);
         setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
 
+        viewerFooter.add(gauge, BorderLayout.NORTH);
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, titled("Sketchpad", sketchpad, null),
-                titled("Mesh Viewing Pane", viewer, gauge));
+                titled("Mesh Viewing Pane", viewer, viewerFooter));
         split.setResizeWeight(0.48);
         split.setContinuousLayout(true);
 
@@ -242,7 +245,7 @@ public final class TeddyWindow extends JFrame {
         }
         if (on) {
             try {
-                sculpting.start(shown.mesh());
+                sculpting.start(shown.mesh(), devices == null ? null : devices.session());
             } catch (NonManifoldMeshException e) {
                 sculptItem.setSelected(false);
                 setError("Only a closed figure can be sculpted: " + e.getMessage());
@@ -289,10 +292,12 @@ public final class TeddyWindow extends JFrame {
             "Mesh Viewing Pane: drag to rotate, mouse wheel to zoom, Ctrl+0 to reset the view.",
             "Ctrl+1 ... Ctrl+5: show or hide the stage overlays on the sketchpad.",
             "Ctrl+E: Triangulate > Export to OBJ.   Ctrl+O / Ctrl+S: open / save a mesh.",
+            "Ctrl+Shift+O / Ctrl+Shift+S: open / save a stroke.   Ctrl+P: save the sketchpad as PNG.",
+            "Device menu: feel the figure with a Falcon, the simulated Falcon, a 3D mouse or the mouse.",
+            "  With the mouse: move over the view to move the cursor, wheel to push it in depth, Ctrl+wheel to zoom.",
             "Sculpt: Ctrl+M sculpts with the mouse (left-drag carves or extrudes, right-drag turns);",
             "  Ctrl+Shift+C / Ctrl+Shift+X carve / extrude, Ctrl+] / Ctrl+[ larger / smaller tool,",
-            "  Ctrl+Z / Ctrl+Shift+Z undo / redo a stroke, Ctrl+Shift+E saves the sculpted figure.",
-            "Ctrl+Shift+O / Ctrl+Shift+S: open / save a stroke.   Ctrl+P: save the sketchpad as PNG.");
+            "  Ctrl+Z / Ctrl+Shift+Z undo / redo a stroke, Ctrl+Shift+E saves the sculpted figure.");
 
     /** A menu item; {@code modifiers} are added to Ctrl, or -1 for a bare key, and {@code key} 0 means none. */
     private static JMenuItem item(String text, int key, int modifiers, ActionListener action) {
@@ -586,6 +591,44 @@ public final class TeddyWindow extends JFrame {
         shown = f;
         viewer.showFigure(f.mesh(), buffers);
         showFigureInfo();
+        if (devices != null) {
+            devices.figureChanged(f.mesh());
+        }
+    }
+
+    /**
+     * Adds the Device menu and feels the figure with {@code initial} ({@code null}: no device
+     * until the user picks one); the user's choices are remembered in {@code preference}. The
+     * device is closed with the window.
+     */
+    public void enableDevices(org.teddyx.feel.DevicePreference preference, org.teddyx.feel.DeviceKind initial) {
+        enableDevices(preference, initial, "");
+    }
+
+    /** {@link #enableDevices(org.teddyx.feel.DevicePreference, org.teddyx.feel.DeviceKind)}, the initial device opened with driver options. */
+    public void enableDevices(org.teddyx.feel.DevicePreference preference, org.teddyx.feel.DeviceKind initial, String options) {
+        if (devices != null) {
+            throw new IllegalStateException("the devices are enabled already");
+        }
+        devices = new DeviceControl(this, viewer, preference);
+        JMenuBar bar = getJMenuBar();
+        bar.add(devices.menu(), bar.getMenuCount() - 1);
+        viewerFooter.add(devices.statusLabel(), BorderLayout.SOUTH);
+        addWindowListener(new java.awt.event.WindowAdapter() {
+            @Override
+            public void windowClosed(java.awt.event.WindowEvent e) {
+                devices.close();
+            }
+        });
+        revalidate();
+        if (initial != null) {
+            devices.choose(initial, false, options);
+        }
+    }
+
+    /** The device control, or {@code null} before {@link #enableDevices}. */
+    DeviceControl devices() {
+        return devices;
     }
 
     private void showFigureInfo() {
@@ -614,8 +657,8 @@ public final class TeddyWindow extends JFrame {
      * Draws the haptic cursor and its force from {@code view} ({@code null} hides it). Safe from
      * any thread: the haptics loop publishes here.
      */
-    public void setHapticView(HapticView view) {
-        viewer.setHapticView(view);
+    public void setCursorSnapshot(CursorSnapshot view) {
+        viewer.setCursorSnapshot(view);
         SwingUtilities.invokeLater(() -> gauge.setView(view));
     }
 

@@ -20,7 +20,7 @@ import org.teddyx.haptics.Collider;
 import org.teddyx.haptics.CollisionModel;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.HapticSettings;
-import org.teddyx.haptics.HapticView;
+import org.teddyx.haptics.ViewTransform;
 import org.teddyx.mesh.Icosphere;
 import org.teddyx.mesh.TriangleMesh;
 
@@ -37,7 +37,7 @@ class SimulatedDeviceSculptingTest {
     void theStubLoopCarvesTheSphereWhereTheToolPressesAndTheClayResistsAndGivesWay() throws Exception {
         TriangleMesh sphere = Icosphere.create(4, 1);
         HapticSettings settings = HapticSettings.defaults(ForceModel.THESIS);
-        HapticView view = HapticView.fit(sphere.bounds(), settings.device(), IDENTITY, 0.8);
+        ViewTransform view = ViewTransform.fit(sphere.bounds(), settings.device(), IDENTITY, 0.8);
         double toolRadius = settings.cursorRadius() / view.scale();
         StubServoLoop loop = new StubServoLoop();
         Collider collider = new Collider(settings);
@@ -148,7 +148,7 @@ class SimulatedDeviceSculptingTest {
     void theNativeServoLoopOfTheSimulatedFalconCarvesTheSphere(@TempDir Path dir) throws Exception {
         TriangleMesh sphere = Icosphere.create(4, 1);
         HapticSettings settings = HapticSettings.defaults(ForceModel.THESIS);
-        HapticView view = HapticView.fit(sphere.bounds(), settings.device(), IDENTITY, 0.8);
+        ViewTransform view = ViewTransform.fit(sphere.bounds(), settings.device(), IDENTITY, 0.8);
         double toolRadius = settings.cursorRadius() / view.scale();
         // A recorded stroke: hover above the pole, press in with button 1 for 0.6 s, let go, lift.
         double[] above = new double[3], in = new double[3];
