@@ -24,7 +24,9 @@ public final class SculptSession {
      * The haptic model is refitted at most this often during a stroke (and once more when the
      * tool is let go). A refit needs a snapshot of the whole figure (megabytes at 100k triangles);
      * taking one every step would keep the collector busy on the cores the servo thread needs,
-     * while 60 refits a second keep the felt surface within a frame of the seen one.
+     * while 60 refits a second keep the felt surface within a frame of the seen one. When refits
+     * take longer (a loaded machine, a huge figure), the interval stretches to four times the last
+     * refit, so refitting never takes more than a quarter of a core from the servo thread.
      */
     public static final long HAPTIC_INTERVAL_NANOS = 16_000_000;
 
@@ -38,6 +40,7 @@ public final class SculptSession {
     private SphereTool sphereTool;
     private long lastStepNanos = -1;
     private long lastHapticNanos = Long.MIN_VALUE / 2;
+    private long hapticInterval = HAPTIC_INTERVAL_NANOS;
     private boolean hapticPending;
     private boolean touching;
     private long steps, graphicNanos, hapticNanos, stampNanos, swaps;
@@ -109,7 +112,7 @@ public final class SculptSession {
         stampNanos += System.nanoTime() - t0;
         if (touching) {
             publishGraphics();
-            if (nowNanos - lastHapticNanos >= HAPTIC_INTERVAL_NANOS) {
+            if (nowNanos - lastHapticNanos >= hapticInterval) {
                 publishHaptics(nowNanos);
             } else {
                 hapticPending = true;
@@ -162,7 +165,9 @@ public final class SculptSession {
         }
         hapticPending = false;
         lastHapticNanos = nowNanos;
-        hapticNanos += System.nanoTime() - t0;
+        long took = System.nanoTime() - t0;
+        hapticInterval = Math.max(HAPTIC_INTERVAL_NANOS, 4 * took);
+        hapticNanos += took;
     }
 
     /** Whether the last step's tool touched the surface. */

@@ -13,8 +13,9 @@ import java.util.function.Function;
  * {@link ToolInput} and picks up new haptic models at tick boundaries; the user interface asks
  * for undo, redo, the figure or a new tool through {@link #call}, answered by a future.
  *
- * <p>Steps run at most every {@link #STEP_NANOS} while the tool is engaged; while it is not, the
- * worker looks at the input every {@link #IDLE_POLL_NANOS}.
+ * <p>Steps run at most every {@link #STEP_NANOS} while the tool is engaged, and never busy the
+ * worker more than half the time (a step that took 8 ms waits 8 ms before the next); while the
+ * tool is not engaged, the worker looks at the input every {@link #IDLE_POLL_NANOS}.
  */
 public final class SculptWorker implements AutoCloseable {
     /** 200 steps a second at most: smooth strokes, and a core left for everything else on two. */
@@ -77,7 +78,9 @@ public final class SculptWorker implements AutoCloseable {
                 boolean worked = false;
                 if (now - next >= 0) {
                     worked = session.step(now);
-                    next = now + (worked ? STEP_NANOS : IDLE_POLL_NANOS);
+                    // At most half a core: on two cores the other half is the servo thread's.
+                    long took = System.nanoTime() - now;
+                    next = now + (worked ? Math.max(STEP_NANOS, 2 * took) : IDLE_POLL_NANOS);
                 }
                 Runnable task = tasks.poll(Math.max(0, next - System.nanoTime()), TimeUnit.NANOSECONDS);
                 while (task != null) {
