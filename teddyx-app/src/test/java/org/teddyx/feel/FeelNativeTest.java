@@ -83,7 +83,11 @@ class FeelNativeTest {
                 if (f > 0.2) {
                     contact++;
                     double cos = (fx * x + fy * y + fz * z) / (f * norm(x, y, z));
-                    assertTrue(cos > Math.cos(Math.toRadians(10)), model + ": tick " + i + " force " + Math.toDegrees(Math.acos(cos))
+                    // The proxy trails the device along the slide by however far the device moved since the
+                    // proxy last settled; a servo thread kept waiting for a core makes that step longer, so its
+                    // spring leans further along the slide than the penalty force does.
+                    double limit = model == ForceModel.PROXY ? 15 : 10;
+                    assertTrue(cos > Math.cos(Math.toRadians(limit)), model + ": tick " + i + " force " + Math.toDegrees(Math.acos(cos))
                             + " degrees off the normal");
                 }
                 boolean descending = i + 1 < r.size() && r.value(i + 1, 3) <= z && Math.abs(x) < 1e-9 && Math.abs(y) < 1e-9;
