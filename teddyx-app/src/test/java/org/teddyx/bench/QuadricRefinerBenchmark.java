@@ -10,11 +10,13 @@ import org.openjdk.jmh.annotations.Level;
 import org.openjdk.jmh.annotations.Measurement;
 import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
+import org.teddyx.geometry.refine.QuadricFit;
 import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.refine.SharpEdges;
@@ -25,6 +27,8 @@ import org.teddyx.testing.TestFigures;
  * (Jacobi, on as many threads): one global pass over a 99,372-triangle figure (a box of 91 x 91
  * squares a side blown onto a sphere), and one local pass over a 200-vertex patch of it, what one
  * sculpting step touches. Positions are reset before each call, so every call does the same work.
+ * The quadric benchmarks run once per fit solver: the normal equations (what refinement uses)
+ * and the Householder QR they fall back to, which was the only solver before them.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)
@@ -38,7 +42,21 @@ public class QuadricRefinerBenchmark {
     SharpEdges sharp;
     double[] start;
     int[] patch;
-    QuadricRefiner local;
+
+    /** The quadric benchmarks' solver, a state of its own so that the Laplacian peers run once. */
+    @State(Scope.Benchmark)
+    public static class Fit {
+        @Param({"NORMAL_EQUATIONS", "QR"})
+        QuadricFit.Solver solver;
+        RefineOptions options;
+        QuadricRefiner local;
+
+        @Setup
+        public void setup() {
+            options = ONE_PASS.withFitSolver(solver);
+            local = new QuadricRefiner(options);
+        }
+    }
 
     @Setup
     public void setup() {
@@ -46,7 +64,6 @@ public class QuadricRefinerBenchmark {
         sharp = SharpEdges.detect(mesh, ONE_PASS.sharpAngle());
         start = mesh.copyPositions();
         patch = patch(mesh, mesh.vertexSlots() / 3, 200);
-        local = new QuadricRefiner(ONE_PASS);
     }
 
     @Setup(Level.Invocation)
@@ -56,8 +73,8 @@ public class QuadricRefinerBenchmark {
 
     @Benchmark
     @OutputTimeUnit(TimeUnit.MILLISECONDS)
-    public HalfEdgeMesh globalQuadricPass() {
-        QuadricRefiner.refine(mesh, sharp, ONE_PASS, k -> { });
+    public HalfEdgeMesh globalQuadricPass(Fit fit) {
+        QuadricRefiner.refine(mesh, sharp, fit.options, k -> { });
         return mesh;
     }
 
@@ -72,8 +89,8 @@ public class QuadricRefinerBenchmark {
 
     @Benchmark
     @OutputTimeUnit(TimeUnit.MICROSECONDS)
-    public HalfEdgeMesh localQuadric200() {
-        local.refineLocal(mesh, patch, sharp);
+    public HalfEdgeMesh localQuadric200(Fit fit) {
+        fit.local.refineLocal(mesh, patch, sharp);
         return mesh;
     }
 

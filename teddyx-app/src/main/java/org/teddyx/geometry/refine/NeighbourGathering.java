@@ -52,11 +52,11 @@ public final class NeighbourGathering {
      * Gathers around {@code v} over its whole fan.
      *
      * @param xyz positions, three per vertex slot
-     * @param faceNormals unit normals, three per triangle slot, or null to compute them from {@code xyz}
+     * @param surface the normals at {@code xyz}, or null to compute each as needed
      */
-    public void gather(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v) {
+    public void gather(HalfEdgeMesh mesh, double[] xyz, SurfaceNormals surface, SharpEdges sharp, int v) {
         int h = mesh.halfEdge(v);
-        gather(mesh, xyz, faceNormals, sharp, v, h, h);
+        gather(mesh, xyz, surface, sharp, v, h, h);
     }
 
     /**
@@ -64,7 +64,7 @@ public final class NeighbourGathering {
      * (leaving v) and turns counter-clockwise up to {@code last}; {@code first == last} means the
      * whole fan.
      */
-    public void gather(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, int first,
+    public void gather(HalfEdgeMesh mesh, double[] xyz, SurfaceNormals surface, SharpEdges sharp, int v, int first,
             int last) {
         begin(mesh);
         count = 0;
@@ -80,13 +80,13 @@ public final class NeighbourGathering {
         int frontierSize = 0;
         h = first;
         do {
-            add(mesh, xyz, faceNormals, sharp, mesh.target(h), mesh.face(h));
+            add(mesh, xyz, surface, sharp, mesh.target(h), mesh.face(h));
             frontier = grow(frontier, frontierSize + 1);
             frontier[frontierSize++] = mesh.next(h);
             h = mesh.rotate(h);
         } while (h != last);
         if (first != last) {
-            add(mesh, xyz, faceNormals, sharp, mesh.target(last), mesh.face(last ^ 1));
+            add(mesh, xyz, surface, sharp, mesh.target(last), mesh.face(last ^ 1));
         }
 
         // Steps 3 to 5, one ring at a time, so the points stay balanced around v.
@@ -104,7 +104,7 @@ public final class NeighbourGathering {
                 }
                 faceMark[f] = mark;
                 int n = mesh.next(t);
-                add(mesh, xyz, faceNormals, sharp, mesh.target(n), f);
+                add(mesh, xyz, surface, sharp, mesh.target(n), f);
                 nextFrontier = grow(nextFrontier, nextSize + 2);
                 nextFrontier[nextSize++] = n;
                 nextFrontier[nextSize++] = mesh.next(n);
@@ -141,7 +141,7 @@ public final class NeighbourGathering {
         return Arrays.copyOf(points, count);
     }
 
-    private void add(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int p, int throughFace) {
+    private void add(HalfEdgeMesh mesh, double[] xyz, SurfaceNormals surface, SharpEdges sharp, int p, int throughFace) {
         if (vertexMark[p] == mark) {
             return;
         }
@@ -153,16 +153,20 @@ public final class NeighbourGathering {
         }
         points[count] = p;
         via[count] = throughFace;
-        sideNormal(mesh, xyz, faceNormals, sharp, p, throughFace, normals, 3 * count);
+        sideNormal(mesh, xyz, surface, sharp, p, throughFace, normals, 3 * count);
         count++;
     }
 
     /**
      * The sum of the unit normals of the triangles around {@code p}, starting from triangle
-     * {@code f} and turning both ways until a sharp edge (or all the way round).
+     * {@code f} and turning both ways until a sharp edge (or all the way round), made unit. For a
+     * vertex with no sharp edge that is all its triangles, whichever f, and {@code surface} has it.
      */
-    void sideNormal(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int p, int f,
+    void sideNormal(HalfEdgeMesh mesh, double[] xyz, SurfaceNormals surface, SharpEdges sharp, int p, int f,
             double[] out, int at) {
+        if (surface != null && surface.vertex(p, out, at)) {
+            return;
+        }
         int start = mesh.faceHalfEdge(f);
         while (mesh.origin(start) != p) {
             start = mesh.next(start);
@@ -171,7 +175,7 @@ public final class NeighbourGathering {
         int h = start;
         boolean blocked = false;
         do {
-            unitNormal(mesh, xyz, faceNormals, mesh.face(h));
+            unitNormal(mesh, xyz, surface, mesh.face(h));
             sx += scratch[0];
             sy += scratch[1];
             sz += scratch[2];
@@ -187,7 +191,7 @@ public final class NeighbourGathering {
             h = start;
             while (!sharp.isSharp(h)) {
                 h = mesh.next(h ^ 1);
-                unitNormal(mesh, xyz, faceNormals, mesh.face(h));
+                unitNormal(mesh, xyz, surface, mesh.face(h));
                 sx += scratch[0];
                 sy += scratch[1];
                 sz += scratch[2];
@@ -204,11 +208,9 @@ public final class NeighbourGathering {
         out[at + 2] = sz;
     }
 
-    private void unitNormal(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, int f) {
-        if (faceNormals != null) {
-            scratch[0] = faceNormals[3 * f];
-            scratch[1] = faceNormals[3 * f + 1];
-            scratch[2] = faceNormals[3 * f + 2];
+    private void unitNormal(HalfEdgeMesh mesh, double[] xyz, SurfaceNormals surface, int f) {
+        if (surface != null) {
+            surface.face(f, scratch, 0);
             return;
         }
         mesh.faceCross(f, xyz, scratch);

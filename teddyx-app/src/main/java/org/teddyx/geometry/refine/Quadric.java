@@ -7,15 +7,23 @@ import java.util.Arrays;
  * Section III), held in a local frame: the ten coefficients apply to (p - centre) / scale, so
  * that a fit around any vertex of any figure is equally well conditioned. The surface is the
  * same as in world coordinates; only the coefficients differ.
+ *
+ * <p>A value to code outside this package. Refinement refits its quadrics into the same
+ * instances every time it runs (see {@link #set}), so that a sculpting step allocates nothing.
  */
 public final class Quadric {
-    private final double cx, cy, cz, scale;
-    private final double[] c;
+    private double cx, cy, cz, scale;
+    private final double[] c = new double[10];
 
     /**
      * @param coefficients A, B, C, D, E, F, G, H, I, J of the local frame
      */
     public Quadric(double cx, double cy, double cz, double scale, double[] coefficients) {
+        set(cx, cy, cz, scale, coefficients);
+    }
+
+    /** Makes this the quadric of the given frame and coefficients (which are copied). */
+    void set(double cx, double cy, double cz, double scale, double[] coefficients) {
         if (coefficients.length != 10) {
             throw new IllegalArgumentException("a quadric has 10 coefficients, got " + coefficients.length);
         }
@@ -26,7 +34,7 @@ public final class Quadric {
         this.cy = cy;
         this.cz = cz;
         this.scale = scale;
-        this.c = coefficients.clone();
+        System.arraycopy(coefficients, 0, c, 0, 10);
     }
 
     /** A, B, C, D, E, F, G, H, I, J in the local frame. */
@@ -56,9 +64,11 @@ public final class Quadric {
      * a plane and first-order accurate near any surface.
      */
     public double distance(double x, double y, double z) {
-        double[] g = new double[3];
-        gradient(x, y, z, g);
-        double len = Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        double u = (x - cx) / scale, v = (y - cy) / scale, w = (z - cz) / scale;
+        double gx = (2 * c[0] * u + c[3] * v + c[5] * w + c[6]) / scale;
+        double gy = (2 * c[1] * v + c[3] * u + c[4] * w + c[7]) / scale;
+        double gz = (2 * c[2] * w + c[4] * v + c[5] * u + c[8]) / scale;
+        double len = Math.sqrt(gx * gx + gy * gy + gz * gz);
         return len == 0 ? Double.POSITIVE_INFINITY : Math.abs(value(x, y, z)) / len;
     }
 

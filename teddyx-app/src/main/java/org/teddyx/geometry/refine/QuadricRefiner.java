@@ -19,11 +19,14 @@ import org.teddyx.mesh.TriangleMesh;
  *
  * <p>Use the static {@link #refine(TriangleMesh, RefineOptions)} for a whole figure; keep an
  * instance to refine small vertex sets again and again (what one sculpting step touches), so its
- * workspace is reused.
+ * workspace is reused: the normals, computed only where the vertices ask for them and each once
+ * per pass, and the quadrics, refitted in place. Once that workspace has grown to the mesh and
+ * the vertex set, a local refinement allocates nothing.
  */
 public final class QuadricRefiner {
     private final RefineOptions options;
     private final VertexUpdate update;
+    private final SurfaceNormals normals = SurfaceNormals.lazy();
     private double[] buffer = new double[3 * 256];
     private Quadric[] quadrics = new Quadric[2 * 256];
 
@@ -58,7 +61,7 @@ public final class QuadricRefiner {
         int slots = mesh.vertexSlots();
         ThreadLocal<VertexUpdate> workspace = ThreadLocal.withInitial(() -> new VertexUpdate(options));
         double[] start = mesh.copyPositions();
-        double[] startNormals = unitFaceNormals(mesh, start);
+        SurfaceNormals startNormals = SurfaceNormals.of(mesh, start, sharp);
         Quadric[] quadrics = new Quadric[2 * slots];
         IntStream.range(0, slots).parallel().forEach(v -> {
             if (!mesh.isVertexDeleted(v)) {
@@ -67,11 +70,11 @@ public final class QuadricRefiner {
         });
         for (int k = 0; k < options.iterations(); k++) {
             double[] xyz = k == 0 ? start : mesh.copyPositions();
-            double[] faceNormals = k == 0 ? startNormals : unitFaceNormals(mesh, xyz);
+            SurfaceNormals passNormals = k == 0 ? startNormals : SurfaceNormals.of(mesh, xyz, sharp);
             double[] out = xyz.clone();
             IntStream.range(0, slots).parallel().forEach(v -> {
                 if (!mesh.isVertexDeleted(v)) {
-                    workspace.get().move(mesh, xyz, faceNormals, sharp, v, quadrics[2 * v], quadrics[2 * v + 1], out, v);
+                    workspace.get().move(mesh, xyz, passNormals, sharp, v, quadrics[2 * v], quadrics[2 * v + 1], out, v);
                 }
             });
             mesh.setPositions(out);
@@ -91,36 +94,20 @@ public final class QuadricRefiner {
             quadrics = new Quadric[2 * vertices.length];
         }
         double[] xyz = mesh.positionArray();
+        normals.reset(mesh, xyz, sharp);
         for (int i = 0; i < vertices.length; i++) {
-            update.fit(mesh, xyz, null, sharp, vertices[i], quadrics, i);
+            update.fit(mesh, xyz, normals, sharp, vertices[i], quadrics, i);
         }
         for (int k = 0; k < options.iterations(); k++) {
             for (int i = 0; i < vertices.length; i++) {
                 int v = vertices[i];
                 System.arraycopy(xyz, 3 * v, buffer, 3 * i, 3);
-                update.move(mesh, xyz, null, sharp, v, quadrics[2 * i], quadrics[2 * i + 1], buffer, i);
+                update.move(mesh, xyz, normals, sharp, v, quadrics[2 * i], quadrics[2 * i + 1], buffer, i);
             }
             for (int i = 0; i < vertices.length; i++) {
                 mesh.setPosition(vertices[i], buffer[3 * i], buffer[3 * i + 1], buffer[3 * i + 2]);
             }
+            normals.reset(mesh, xyz, sharp);
         }
-    }
-
-    private static double[] unitFaceNormals(HalfEdgeMesh mesh, double[] xyz) {
-        double[] normals = new double[3 * mesh.faceSlots()];
-        IntStream.range(0, mesh.faceSlots()).parallel().forEach(f -> {
-            if (mesh.isFaceDeleted(f)) {
-                return;
-            }
-            double[] c = new double[3];
-            mesh.faceCross(f, xyz, c);
-            double len = Math.sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-            if (len > 0) {
-                normals[3 * f] = c[0] / len;
-                normals[3 * f + 1] = c[1] / len;
-                normals[3 * f + 2] = c[2] / len;
-            }
-        });
-        return normals;
     }
 }

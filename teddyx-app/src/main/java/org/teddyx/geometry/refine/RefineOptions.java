@@ -11,9 +11,11 @@ package org.teddyx.geometry.refine;
  * @param minimumNeighbours the points a quadric needs around its vertex (the thesis: 10)
  * @param offset how far off the surface the oriented points lie, in units of the patch size (the thesis: 0.05)
  * @param offsetWeight their weight against 1 for the points on the surface (the thesis: 0.01)
+ * @param fitSolver how the quadric fits are solved: the normal equations with QR as their
+ *        fall-back (the default), or always QR (the slower reference)
  */
 public record RefineOptions(int iterations, double relaxation, double sharpAngle, int minimumNeighbours,
-        double offset, double offsetWeight) {
+        double offset, double offsetWeight, QuadricFit.Solver fitSolver) {
 
     public RefineOptions {
         if (iterations < 0) {
@@ -32,22 +34,29 @@ public record RefineOptions(int iterations, double relaxation, double sharpAngle
         if (!(offset > 0) || !(offsetWeight > 0)) {
             throw new IllegalArgumentException("offset and its weight must be positive, got " + offset + ", " + offsetWeight);
         }
+        if (fitSolver == null) {
+            throw new IllegalArgumentException("a fit solver is needed");
+        }
     }
 
     /** The thesis's parameters, with 5 iterations of half-way relaxation. */
     public static RefineOptions defaults() {
-        return new RefineOptions(5, 0.5, SharpEdges.THESIS_ANGLE, 10, 0.05, 0.01);
+        return new RefineOptions(5, 0.5, SharpEdges.THESIS_ANGLE, 10, 0.05, 0.01, QuadricFit.Solver.NORMAL_EQUATIONS);
     }
 
     public RefineOptions withIterations(int k) {
-        return new RefineOptions(k, relaxation, sharpAngle, minimumNeighbours, offset, offsetWeight);
+        return new RefineOptions(k, relaxation, sharpAngle, minimumNeighbours, offset, offsetWeight, fitSolver);
     }
 
     public RefineOptions withSharpAngle(double radians) {
-        return new RefineOptions(iterations, relaxation, radians, minimumNeighbours, offset, offsetWeight);
+        return new RefineOptions(iterations, relaxation, radians, minimumNeighbours, offset, offsetWeight, fitSolver);
     }
 
     public RefineOptions withRelaxation(double fraction) {
-        return new RefineOptions(iterations, fraction, sharpAngle, minimumNeighbours, offset, offsetWeight);
+        return new RefineOptions(iterations, fraction, sharpAngle, minimumNeighbours, offset, offsetWeight, fitSolver);
+    }
+
+    public RefineOptions withFitSolver(QuadricFit.Solver solver) {
+        return new RefineOptions(iterations, relaxation, sharpAngle, minimumNeighbours, offset, offsetWeight, solver);
     }
 }

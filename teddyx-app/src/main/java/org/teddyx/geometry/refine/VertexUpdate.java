@@ -52,34 +52,36 @@ final class VertexUpdate {
     VertexUpdate(RefineOptions options) {
         this.relaxation = options.relaxation();
         this.gathering = new NeighbourGathering(options.minimumNeighbours());
-        this.fit = new QuadricFit(options.offset(), options.offsetWeight());
+        this.fit = new QuadricFit(options.offset(), options.offsetWeight(), options.fitSolver());
     }
 
     /**
      * Fits the quadrics of {@code v} to its neighbourhood in {@code xyz}: one for a smooth
      * vertex, one per side for a crease vertex, none for a vertex that stays put.
      *
-     * @param faceNormals unit normals per triangle slot, or null to compute them on the way
-     * @param out receives the quadrics at {@code 2 * at} and {@code 2 * at + 1} (null where none)
+     * @param surface the normals at {@code xyz}, or null to compute them on the way
+     * @param out receives the quadrics at {@code 2 * at} and {@code 2 * at + 1} (null where none);
+     *        the quadrics already there are refitted in place, not replaced, so a refit allocates nothing
      */
-    void fit(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, Quadric[] out, int at) {
+    void fit(HalfEdgeMesh mesh, double[] xyz, SurfaceNormals surface, SharpEdges sharp, int v, Quadric[] out, int at) {
+        Quadric first = out[2 * at], second = out[2 * at + 1];
         out[2 * at] = null;
         out[2 * at + 1] = null;
         int sharpCount = sharpEdgesAt(mesh, sharp, v);
         if (sharpCount == 0) {
             int h0 = mesh.halfEdge(v);
-            gathering.gather(mesh, xyz, faceNormals, sharp, v, h0, h0);
-            gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(h0), n, 0);
-            out[2 * at] = fitGathered(xyz, v, n, 0);
+            gathering.gather(mesh, xyz, surface, sharp, v, h0, h0);
+            gathering.sideNormal(mesh, xyz, surface, sharp, v, mesh.face(h0), n, 0);
+            out[2 * at] = fitGathered(xyz, v, n, 0, first);
         } else if (sharpCount == 2) {
             // The two sides of the crease, each a sector of v's fan from one sharp edge to the other.
             int s1 = sharpOut[0], s2 = sharpOut[1];
-            gathering.gather(mesh, xyz, faceNormals, sharp, v, s1, s2);
-            gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(s1), side, 0);
-            Quadric qa = fitGathered(xyz, v, side, 0);
-            gathering.gather(mesh, xyz, faceNormals, sharp, v, s2, s1);
-            gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(s2), side, 3);
-            Quadric qb = fitGathered(xyz, v, side, 3);
+            gathering.gather(mesh, xyz, surface, sharp, v, s1, s2);
+            gathering.sideNormal(mesh, xyz, surface, sharp, v, mesh.face(s1), side, 0);
+            Quadric qa = fitGathered(xyz, v, side, 0, first);
+            gathering.gather(mesh, xyz, surface, sharp, v, s2, s1);
+            gathering.sideNormal(mesh, xyz, surface, sharp, v, mesh.face(s2), side, 3);
+            Quadric qb = fitGathered(xyz, v, side, 3, second);
             if (qa != null && qb != null) {
                 out[2 * at] = qa;
                 out[2 * at + 1] = qb;
@@ -93,16 +95,16 @@ final class VertexUpdate {
      *
      * @return whether the vertex moves (when not, {@code dst} is left alone)
      */
-    boolean move(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, Quadric first,
+    boolean move(HalfEdgeMesh mesh, double[] xyz, SurfaceNormals surface, SharpEdges sharp, int v, Quadric first,
             Quadric second, double[] dst, int at) {
         if (first == null) {
             return false;
         }
         if (second == null) {
-            return smooth(mesh, xyz, faceNormals, sharp, v, first, dst, at);
+            return smooth(mesh, xyz, surface, sharp, v, first, dst, at);
         }
         return sharpEdgesAt(mesh, sharp, v) == 2
-                && crease(mesh, xyz, faceNormals, sharp, v, sharpOut[0], sharpOut[1], first, second, dst, at);
+                && crease(mesh, xyz, surface, sharp, v, sharpOut[0], sharpOut[1], first, second, dst, at);
     }
 
     /** Counts the sharp edges at v, keeping the first three (counter-clockwise) in {@code sharpOut}. */
@@ -121,10 +123,10 @@ final class VertexUpdate {
         return sharpCount;
     }
 
-    private boolean smooth(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, Quadric q,
+    private boolean smooth(HalfEdgeMesh mesh, double[] xyz, SurfaceNormals surface, SharpEdges sharp, int v, Quadric q,
             double[] dst, int at) {
         int h0 = mesh.halfEdge(v);
-        gathering.sideNormal(mesh, xyz, faceNormals, sharp, v, mesh.face(h0), n, 0);
+        gathering.sideNormal(mesh, xyz, surface, sharp, v, mesh.face(h0), n, 0);
         double px = xyz[3 * v], py = xyz[3 * v + 1], pz = xyz[3 * v + 2];
         // The uniform centroid of the one-ring: where the vertex would be were its edges even.
         double cx = 0, cy = 0, cz = 0, length = 0;
@@ -152,10 +154,10 @@ final class VertexUpdate {
         if (Double.isNaN(t)) {
             return false;
         }
-        return accept(mesh, xyz, faceNormals, sharp, v, rx + t * n[0], ry + t * n[1], rz + t * n[2], dst, at);
+        return accept(mesh, xyz, surface, sharp, v, rx + t * n[0], ry + t * n[1], rz + t * n[2], dst, at);
     }
 
-    private boolean crease(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, int s1,
+    private boolean crease(HalfEdgeMesh mesh, double[] xyz, SurfaceNormals surface, SharpEdges sharp, int v, int s1,
             int s2, Quadric qa, Quadric qb, double[] dst, int at) {
         double px = xyz[3 * v], py = xyz[3 * v + 1], pz = xyz[3 * v + 2];
         int a = 3 * mesh.target(s1), b = 3 * mesh.target(s2);
@@ -194,11 +196,14 @@ final class VertexUpdate {
                 || sq(x - rx) + sq(y - ry) + sq(z - rz) > limit * limit) {
             return false;
         }
-        return accept(mesh, xyz, faceNormals, sharp, v, x, y, z, dst, at);
+        return accept(mesh, xyz, surface, sharp, v, x, y, z, dst, at);
     }
 
-    /** Fits the quadric to v (with normal {@code vn} at {@code k}) and the points just gathered. */
-    private Quadric fitGathered(double[] xyz, int v, double[] vn, int k) {
+    /**
+     * Fits the quadric to v (with normal {@code vn} at {@code k}) and the points just gathered,
+     * into {@code into} unless that is null.
+     */
+    private Quadric fitGathered(double[] xyz, int v, double[] vn, int k, Quadric into) {
         int count = gathering.count();
         if (count < FEWEST_POINTS) {
             return null;
@@ -214,14 +219,14 @@ final class VertexUpdate {
             System.arraycopy(xyz, 3 * gathering.point(i), points, 3 * (i + 1), 3);
             System.arraycopy(gathered, 3 * i, normals, 3 * (i + 1), 3);
         }
-        return fit.fit(points, normals, count + 1);
+        return fit.fit(points, normals, count + 1, into);
     }
 
     /**
      * Takes the new position unless it folds one of v's triangles over or turns one of their
      * sharp edges by more than the tolerance.
      */
-    private boolean accept(HalfEdgeMesh mesh, double[] xyz, double[] faceNormals, SharpEdges sharp, int v, double x,
+    private boolean accept(HalfEdgeMesh mesh, double[] xyz, SurfaceNormals surface, SharpEdges sharp, int v, double x,
             double y, double z, double[] dst, int at) {
         if (!Double.isFinite(x) || !Double.isFinite(y) || !Double.isFinite(z)) {
             return false;
@@ -231,10 +236,8 @@ final class VertexUpdate {
         do {
             int f = mesh.face(h);
             crossWith(mesh, xyz, f, v, x, y, z, moved);
-            if (faceNormals != null) {
-                cross[0] = faceNormals[3 * f];
-                cross[1] = faceNormals[3 * f + 1];
-                cross[2] = faceNormals[3 * f + 2];
+            if (surface != null) {
+                surface.face(f, cross, 0);
             } else {
                 mesh.faceCross(f, xyz, cross);
             }
@@ -246,15 +249,9 @@ final class VertexUpdate {
         } while (h != h0);
         if (nearSharp) {
             do {
-                for (int e : new int[] {h, mesh.next(h)}) {
-                    if (sharp.isSharp(e)) {
-                        crossWith(mesh, xyz, mesh.face(e), v, x, y, z, moved);
-                        crossWith(mesh, xyz, mesh.face(e ^ 1), v, x, y, z, cross);
-                        double turn = Math.atan2(length(crossOf(moved, cross)), dot(moved, cross));
-                        if (Math.abs(turn - sharp.detectedTurn(e)) > CREASE_TURN_TOLERANCE) {
-                            return false;
-                        }
-                    }
+                if (turnsTooFar(mesh, xyz, sharp, h, v, x, y, z)
+                        || turnsTooFar(mesh, xyz, sharp, mesh.next(h), v, x, y, z)) {
+                    return false;
                 }
                 h = mesh.rotate(h);
             } while (h != h0);
@@ -263,6 +260,18 @@ final class VertexUpdate {
         dst[3 * at + 1] = y;
         dst[3 * at + 2] = z;
         return true;
+    }
+
+    /** Whether e is sharp and v at (x, y, z) would turn it by more than the tolerance. */
+    private boolean turnsTooFar(HalfEdgeMesh mesh, double[] xyz, SharpEdges sharp, int e, int v, double x, double y,
+            double z) {
+        if (!sharp.isSharp(e)) {
+            return false;
+        }
+        crossWith(mesh, xyz, mesh.face(e), v, x, y, z, moved);
+        crossWith(mesh, xyz, mesh.face(e ^ 1), v, x, y, z, cross);
+        double turn = Math.atan2(length(crossOf(moved, cross)), dot(moved, cross));
+        return Math.abs(turn - sharp.detectedTurn(e)) > CREASE_TURN_TOLERANCE;
     }
 
     /** The cross product of triangle f's edges with vertex v at (x, y, z) and the others at {@code xyz}. */
