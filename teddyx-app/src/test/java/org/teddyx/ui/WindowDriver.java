@@ -176,8 +176,20 @@ final class WindowDriver {
     void chooseFile(java.nio.file.Path path) throws Exception {
         Dialog d = awaitDialogWith(JFileChooser.class);
         JTextField name = onEdt(() -> find(d, JTextField.class).get(0));
-        click(name);
-        await("the file name field to have the keyboard focus", name::isFocusOwner);
+        // A click that lands while the window manager is still placing the dialog is lost; click
+        // again, as a person would, until the field has the keyboard focus.
+        long end = System.currentTimeMillis() + TIMEOUT_MS;
+        while (!WindowDriver.<Boolean>onEdt(name::isFocusOwner)) {
+            if (System.currentTimeMillis() > end) {
+                throw new AssertionError("timed out waiting for the file name field to have the keyboard focus");
+            }
+            if (WindowDriver.<Boolean>onEdt(name::isShowing)) {
+                click(name);
+            }
+            for (int i = 0; i < 40 && !WindowDriver.<Boolean>onEdt(name::isFocusOwner); i++) {
+                Thread.sleep(25);
+            }
+        }
         ctrl(KeyEvent.VK_A, false);
         type(path.toAbsolutePath().toString());
         key(KeyEvent.VK_ENTER);
@@ -188,7 +200,19 @@ final class WindowDriver {
     String dismissMessage() throws Exception {
         Dialog d = awaitDialogWith(JOptionPane.class);
         String text = onEdt(() -> String.valueOf(find(d, JOptionPane.class).get(0).getMessage()));
-        await("the dialog to take the keyboard focus", d::isFocused);
+        // As with the file dialog: if the dialog has not taken the focus, click on it.
+        long end = System.currentTimeMillis() + TIMEOUT_MS;
+        while (!WindowDriver.<Boolean>onEdt(d::isFocused)) {
+            if (System.currentTimeMillis() > end) {
+                throw new AssertionError("timed out waiting for the dialog to take the keyboard focus");
+            }
+            for (int i = 0; i < 40 && !WindowDriver.<Boolean>onEdt(d::isFocused); i++) {
+                Thread.sleep(25);
+            }
+            if (!WindowDriver.<Boolean>onEdt(d::isFocused) && WindowDriver.<Boolean>onEdt(d::isShowing)) {
+                click(onEdt(() -> find(d, JOptionPane.class).get(0)));
+            }
+        }
         key(KeyEvent.VK_ENTER);
         await("the message dialog to close", () -> !d.isShowing());
         return text;
