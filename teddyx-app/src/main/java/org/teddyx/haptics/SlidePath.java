@@ -1,6 +1,7 @@
 package org.teddyx.haptics;
 
 import java.util.Arrays;
+import org.teddyx.mesh.RayCrossing;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -48,26 +49,7 @@ public final class SlidePath {
         double best = -1;
         int bestFace = -1;
         for (int t = 0; t < mesh.triangleCount(); t++) {
-            int a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
-            double e1x = mesh.x(b) - mesh.x(a), e1y = mesh.y(b) - mesh.y(a), e1z = mesh.z(b) - mesh.z(a);
-            double e2x = mesh.x(c) - mesh.x(a), e2y = mesh.y(c) - mesh.y(a), e2z = mesh.z(c) - mesh.z(a);
-            double px = d[1] * e2z - d[2] * e2y, py = d[2] * e2x - d[0] * e2z, pz = d[0] * e2y - d[1] * e2x;
-            double det = e1x * px + e1y * py + e1z * pz;
-            if (det == 0) {
-                continue;
-            }
-            double inv = 1 / det;
-            double sx = ox - mesh.x(a), sy = oy - mesh.y(a), sz = oz - mesh.z(a);
-            double bu = (sx * px + sy * py + sz * pz) * inv;
-            if (bu < 0 || bu > 1) {
-                continue;
-            }
-            double qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
-            double bv = (d[0] * qx + d[1] * qy + d[2] * qz) * inv;
-            if (bv < 0 || bu + bv > 1) {
-                continue;
-            }
-            double dist = (e2x * qx + e2y * qy + e2z * qz) * inv;
+            double dist = RayCrossing.along(mesh, t, ox, oy, oz, d);
             if (dist > best) {
                 best = dist;
                 bestFace = t;
