@@ -42,22 +42,9 @@ final class BoxTree {
             System.arraycopy(boxes, 6 * order[lo], box, 6 * node, 6);
             return node;
         }
-        double[] min = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
-        double[] max = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
-        for (int i = lo; i < hi; i++) {
-            for (int k = 0; k < 3; k++) {
-                min[k] = Math.min(min[k], centre[3 * order[i] + k]);
-                max[k] = Math.max(max[k], centre[3 * order[i] + k]);
-            }
-        }
-        int axis = 0;
-        for (int k = 1; k < 3; k++) {
-            if (max[k] - min[k] > max[axis] - min[axis]) {
-                axis = k;
-            }
-        }
+        int axis = MedianSplit.longestAxis(centre, order, lo, hi);
         int mid = (lo + hi) >>> 1;
-        select(axis, lo, hi - 1, mid);
+        MedianSplit.select(centre, order, axis, lo, hi - 1, mid);
         int a = split(boxes, lo, mid);
         int b = split(boxes, mid, hi);
         left[node] = a;
@@ -67,34 +54,6 @@ final class BoxTree {
             box[6 * node + 3 + k] = Math.max(box[6 * a + 3 + k], box[6 * b + 3 + k]);
         }
         return node;
-    }
-
-    /** Hoare's selection on the centres along {@code axis}: {@code order[k]} ends up in its sorted place. */
-    private void select(int axis, int lo, int hi, int k) {
-        while (lo < hi) {
-            double pivot = centre[3 * order[(lo + hi) >>> 1] + axis];
-            int i = lo, j = hi;
-            while (i <= j) {
-                while (centre[3 * order[i] + axis] < pivot) {
-                    i++;
-                }
-                while (centre[3 * order[j] + axis] > pivot) {
-                    j--;
-                }
-                if (i <= j) {
-                    int t = order[i];
-                    order[i++] = order[j];
-                    order[j--] = t;
-                }
-            }
-            if (k <= j) {
-                hi = j;
-            } else if (k >= i) {
-                lo = i;
-            } else {
-                return;
-            }
-        }
     }
 
     /**

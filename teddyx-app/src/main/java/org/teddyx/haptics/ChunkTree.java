@@ -60,23 +60,9 @@ final class ChunkTree {
             setBoxFromTriangles(node, mesh, lo, hi);
             return node;
         }
-        double[] lo3 = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
-        double[] hi3 = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
-        for (int i = lo; i < hi; i++) {
-            for (int k = 0; k < 3; k++) {
-                double c = centroid[3 * order[i] + k];
-                lo3[k] = Math.min(lo3[k], c);
-                hi3[k] = Math.max(hi3[k], c);
-            }
-        }
-        int axis = 0;
-        for (int k = 1; k < 3; k++) {
-            if (hi3[k] - lo3[k] > hi3[axis] - lo3[axis]) {
-                axis = k;
-            }
-        }
+        int axis = MedianSplit.longestAxis(centroid, order, lo, hi);
         int mid = (lo + hi) >>> 1;
-        select(centroid, axis, lo, hi - 1, mid);
+        MedianSplit.select(centroid, order, axis, lo, hi - 1, mid);
         int a = split(mesh, centroid, lo, mid, chunk);
         int b = split(mesh, centroid, mid, hi, chunk);
         left[node] = a;
@@ -102,34 +88,6 @@ final class ChunkTree {
             }
         }
         System.arraycopy(b, 0, box, 6 * node, 6);
-    }
-
-    /** Hoare's selection: afterwards {@code order[k]} has the k-th centroid along {@code axis}, smaller ones before it. */
-    private void select(double[] centroid, int axis, int lo, int hi, int k) {
-        while (lo < hi) {
-            double pivot = centroid[3 * order[(lo + hi) >>> 1] + axis];
-            int i = lo, j = hi;
-            while (i <= j) {
-                while (centroid[3 * order[i] + axis] < pivot) {
-                    i++;
-                }
-                while (centroid[3 * order[j] + axis] > pivot) {
-                    j--;
-                }
-                if (i <= j) {
-                    int t = order[i];
-                    order[i++] = order[j];
-                    order[j--] = t;
-                }
-            }
-            if (k <= j) {
-                hi = j;
-            } else if (k >= i) {
-                lo = i;
-            } else {
-                return;
-            }
-        }
     }
 
     /**
