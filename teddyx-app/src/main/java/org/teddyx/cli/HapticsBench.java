@@ -135,9 +135,13 @@ final class HapticsBench implements BenchCommand.Bench {
             view.toMesh(p[3 * i], p[3 * i + 1], p[3 * i + 2], q);
             return chunked.odeCollideOnly(q[0], q[1], q[2], rMesh);
         }, out);
-        tickRow(label, "tick thesis, whole (thesis)", whole, view, ForceModel.THESIS, wholeTicks, path, out);
+        tickRow(label, "tick thesis, whole (thesis)", Collider.everyContact(HapticSettings.defaults(ForceModel.THESIS)), whole, view,
+                wholeTicks, path, out);
+        tickRow(label, "tick thesis, chunked, every", Collider.everyContact(HapticSettings.defaults(ForceModel.THESIS)), chunked, view,
+                ticks, path, out);
         for (ForceModel model : ForceModel.values()) {
-            tickRow(label, "tick " + model.word() + ", chunked", chunked, view, model, ticks, path, out);
+            tickRow(label, "tick " + model.word() + ", chunked", new Collider(HapticSettings.defaults(model)), chunked, view, ticks, path,
+                    out);
         }
     }
 
@@ -145,9 +149,8 @@ final class HapticsBench implements BenchCommand.Bench {
         int run(double[] path, int i);
     }
 
-    private static void tickRow(String label, String measure, CollisionModel model, ViewTransform view, ForceModel mode, int ticks,
+    private static void tickRow(String label, String measure, Collider collider, CollisionModel model, ViewTransform view, int ticks,
             double[] path, PrintStream out) {
-        Collider collider = new Collider(HapticSettings.defaults(mode));
         collider.setModel(model);
         collider.setView(view);
         double[] position = new double[3], force = new double[3];

@@ -57,29 +57,10 @@ final class BoxTree {
     }
 
     /**
-     * Writes into {@code out} the items whose boxes overlap the box (min xyz, max xyz) and returns
-     * their number. {@code stack} must hold the tree's depth (64 is ample).
+     * Writes into {@code out} the leaves whose boxes meet the sphere of radius {@code r} at
+     * (x, y, z) and returns their number. {@code stack} must hold the tree's depth (64 is ample).
      */
-    int query(double x0, double y0, double z0, double x1, double y1, double z1, int[] stack, int[] out) {
-        if (nodes == 0) {
-            return 0;
-        }
-        int found = 0, top = 0;
-        stack[top++] = 0;
-        while (top > 0) {
-            int node = stack[--top];
-            int b = 6 * node;
-            if (box[b] > x1 || box[b + 1] > y1 || box[b + 2] > z1 || box[b + 3] < x0 || box[b + 4] < y0 || box[b + 5] < z0) {
-                continue;
-            }
-            int l = left[node];
-            if (l < 0) {
-                out[found++] = -1 - l;
-            } else {
-                stack[top++] = l;
-                stack[top++] = right[node];
-            }
-        }
-        return found;
+    int query(double x, double y, double z, double r, int[] stack, int[] out) {
+        return BoxHierarchy.sphere(box, left, right, nodes, x, y, z, r, stack, out);
     }
 }

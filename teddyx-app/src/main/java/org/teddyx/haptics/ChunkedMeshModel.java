@@ -1,8 +1,6 @@
 package org.teddyx.haptics;
 
 import java.util.Arrays;
-import org.ode4j.ode.DTriMesh;
-import org.ode4j.ode.DTriMeshData;
 import org.ode4j.ode.OdeHelper;
 import org.teddyx.mesh.TriangleMesh;
 
@@ -17,8 +15,7 @@ final class ChunkedMeshModel extends CollisionModel {
     static final int DEFAULT_CHUNK_TRIANGLES = 64;
 
     private final ChunkTree tree;
-    private final DTriMesh[] chunks;
-    private final int[][] faceMaps;
+    private final OdeChunk[] chunks;
     private final int[] stack = new int[64];
     private final int[] hits;
 
@@ -26,51 +23,45 @@ final class ChunkedMeshModel extends CollisionModel {
         super(mesh);
         tree = ChunkTree.build(mesh, chunkTriangles);
         int leaves = tree.leafCount();
-        chunks = new DTriMesh[leaves];
-        faceMaps = new int[leaves][];
+        chunks = new OdeChunk[leaves];
         hits = new int[leaves];
-        int[] local = new int[mesh.vertexCount()];
-        Arrays.fill(local, -1);
+        OdeChunk.Builder builder = new OdeChunk.Builder();
+        double[] frame = frame();
         for (int k = 0; k < leaves; k++) {
             int lo = tree.leafStart[k], hi = tree.leafStart[k + 1];
-            int[] faces = Arrays.copyOfRange(tree.order, lo, hi);
-            int[] indices = new int[3 * faces.length];
-            int[] used = new int[3 * faces.length];
-            int vertices = 0;
-            for (int i = 0; i < faces.length; i++) {
-                for (int c = 0; c < 3; c++) {
-                    int v = mesh.corner(faces[i], c);
-                    if (local[v] < 0) {
-                        local[v] = vertices;
-                        used[vertices++] = v;
-                    }
-                    indices[3 * i + c] = local[v];
-                }
-            }
-            float[] positions = odePositions(used, vertices);
-            for (int i = 0; i < vertices; i++) {
-                local[used[i]] = -1;
-            }
-            DTriMeshData data = OdeHelper.createTriMeshData();
-            data.build(positions, indices);
-            chunks[k] = OdeHelper.createTriMesh(null, data, null, null, null);
-            faceMaps[k] = faces;
+            chunks[k] = builder.build(mesh, frame, Arrays.copyOfRange(tree.order, lo, hi), hi - lo, null);
         }
     }
 
     @Override
     void collideSphere(double x, double y, double z, double r, Contacts out) {
-        int n = tree.query(x - r, y - r, z - r, x + r, y + r, z + r, stack, hits);
+        int n = tree.query(x, y, z, r, stack, hits);
         for (int i = 0; i < n; i++) {
-            collideGeom(chunks[hits[i]], faceMaps[hits[i]], out);
+            OdeChunk c = chunks[hits[i]];
+            collideGeom(c.geom(), c.triangles(), out);
         }
     }
 
     @Override
+    boolean hasChunks() {
+        return true;
+    }
+
+    @Override
+    int chunksNear(double x, double y, double z, double r) {
+        return tree.query(x, y, z, r, stack, hits);
+    }
+
+    @Override
+    OdeChunk hitChunk(int i) {
+        return chunks[hits[i]];
+    }
+
+    @Override
     int odeCollide(double x, double y, double z, double r) {
-        int n = tree.query(x - r, y - r, z - r, x + r, y + r, z + r, stack, hits), contacts = 0;
+        int n = tree.query(x, y, z, r, stack, hits), contacts = 0;
         for (int i = 0; i < n; i++) {
-            contacts += OdeHelper.collide(chunks[hits[i]], sphere, CONTACTS_PER_COLLIDE, buffer);
+            contacts += OdeHelper.collide(chunks[hits[i]].geom(), sphere, CONTACTS_PER_COLLIDE, buffer);
         }
         return contacts;
     }

@@ -48,6 +48,8 @@ public final class Collider {
     private ViewTransform view = ViewTransform.identity();
     private final Contacts contacts = new Contacts(256);
     private final FaceNormalFilter filter = new FaceNormalFilter(256, FaceNormalFilter.DEFAULT_PARALLEL_DEGREES);
+    /** The thesis model's triangles picked before ode4j runs; null: ode4j collides every nearby triangle. */
+    private final ForceShapingFaces shaping;
     private final VirtualProxy proxy = new VirtualProxy(new Contacts(256));
     private final ForceGate gate;
     private final VelocityEstimator velocity = new VelocityEstimator(VELOCITY_CUTOFF_HZ);
@@ -63,7 +65,25 @@ public final class Collider {
     private long faults;
     private volatile Throwable lastFault;
 
+    /**
+     * A Collider whose thesis model hands ode4j only the triangles that can shape its force
+     * ({@link ForceShapingFaces}): the same force as from every contact, at a small fraction of
+     * GIMPACT's cost on finely tessellated figures.
+     */
     public Collider(HapticSettings settings) {
+        this(settings, true);
+    }
+
+    /**
+     * A Collider whose thesis model lets ode4j collide every triangle near the cursor, as the
+     * thesis does, and filters all the contacts: the peer to compare {@link #Collider(HapticSettings)} with.
+     */
+    public static Collider everyContact(HapticSettings settings) {
+        return new Collider(settings, false);
+    }
+
+    private Collider(HapticSettings settings, boolean selectShapingFaces) {
+        this.shaping = selectShapingFaces ? new ForceShapingFaces(FaceNormalFilter.DEFAULT_PARALLEL_DEGREES) : null;
         this.settings = settings;
         this.stiffness = settings.stiffness();
         this.damping = settings.damping();
@@ -170,7 +190,8 @@ public final class Collider {
         view.toMesh(x, y, z, goal);
         switch (settings.model()) {
             case THESIS -> {
-                lastContacts = model.collide(goal[0], goal[1], goal[2], radius, contacts);
+                lastContacts = shaping != null ? shaping.collide(model, goal[0], goal[1], goal[2], radius, contacts)
+                        : model.collide(goal[0], goal[1], goal[2], radius, contacts);
                 filter.springVector(model.mesh(), model.sidedness(), contacts, radius, spring);
             }
             case NAIVE -> {

@@ -4,6 +4,8 @@ import org.ode4j.ode.DContactGeom;
 import org.ode4j.ode.DContactGeomBuffer;
 import org.ode4j.ode.DGeom;
 import org.ode4j.ode.DSphere;
+import org.ode4j.ode.DTriMesh;
+import org.ode4j.ode.DTriMeshData;
 import org.ode4j.ode.OdeHelper;
 import org.teddyx.mesh.TriangleMesh;
 
@@ -25,6 +27,10 @@ public abstract class CollisionModel {
     final double odeScale;
     final DSphere sphere;
     final DContactGeomBuffer buffer = new DContactGeomBuffer(CONTACTS_PER_COLLIDE);
+    /** One triangle in ode4j's frame, and its face, for {@link #collideTriangle}. */
+    private final float[] oneTriangle = new float[9];
+    private final int[] oneFace = new int[1];
+    private static final int[] ONE_TRIANGLE_INDICES = {0, 1, 2};
 
     CollisionModel(TriangleMesh mesh) {
         this(mesh, Sidedness.of(mesh), odeFrame(mesh));
@@ -84,7 +90,7 @@ public abstract class CollisionModel {
 
     /** The mesh's vertex positions in ode4j's frame, as the floats ode4j stores. */
     final float[] odePositions(int[] vertices, int count) {
-        return odePositions(mesh, new double[] {ox, oy, oz, odeScale}, vertices, count);
+        return odePositions(mesh, frame(), vertices, count);
     }
 
     /** The positions of {@code vertices} (null: the first {@code count}) of {@code mesh} in ode4j frame {@code frame}. */
@@ -132,12 +138,75 @@ public abstract class CollisionModel {
      */
     public final int collide(double x, double y, double z, double radius, Contacts out) {
         out.clear();
-        double s = odeScale, r = radius * s;
-        double sx = (x - ox) * s, sy = (y - oy) * s, sz = (z - oz) * s;
-        sphere.setRadius(r);
-        sphere.setPosition(sx, sy, sz);
+        placeSphere(x, y, z, radius);
         collideSphere(x, y, z, radius, out);
         return out.count();
+    }
+
+    /** Places {@link #sphere} in ode4j's frame: centre (x, y, z) and {@code radius} in the mesh's. */
+    final void placeSphere(double x, double y, double z, double radius) {
+        double s = odeScale;
+        sphere.setRadius(radius * s);
+        sphere.setPosition((x - ox) * s, (y - oy) * s, (z - oz) * s);
+    }
+
+    /**
+     * Runs ode4j's {@code collide} for the placed sphere against triangle {@code i} of
+     * {@code chunk} alone, on a trimesh of that one triangle (the chunk's own floats, so the
+     * contact the chunk would give), and adds its contact, as face {@code face}, to {@code out}.
+     * See {@link ForceShapingFaces}.
+     */
+    final void collideTriangle(OdeChunk chunk, int i, int face, Contacts out) {
+        float[] v = chunk.vertices();
+        int[] corners = chunk.corners();
+        for (int c = 0; c < 3; c++) {
+            System.arraycopy(v, 3 * corners[3 * i + c], oneTriangle, 3 * c, 3);
+        }
+        DTriMeshData data = OdeHelper.createTriMeshData();
+        data.build(oneTriangle, ONE_TRIANGLE_INDICES);
+        DTriMesh geom = OdeHelper.createTriMesh(null, data, null, null, null);
+        try {
+            oneFace[0] = face;
+            collideGeom(geom, oneFace, out);
+        } finally {
+            geom.destroy();
+            data.destroy();
+        }
+    }
+
+    /** ode4j's frame of this model: origin x, y, z and scale. */
+    final double[] frame() {
+        return new double[] {ox, oy, oz, odeScale};
+    }
+
+    /** Writes (x, y, z) of the mesh's frame in ode4j's frame into {@code out}. */
+    final void toOde(double x, double y, double z, double[] out) {
+        out[0] = (x - ox) * odeScale;
+        out[1] = (y - oy) * odeScale;
+        out[2] = (z - oz) * odeScale;
+    }
+
+    /** Whether the mesh is held in chunks behind a tree of boxes ({@link ForceShapingFaces} needs them). */
+    boolean hasChunks() {
+        return false;
+    }
+
+    /**
+     * Finds the chunks whose boxes meet the sphere of radius {@code r} at (x, y, z), mesh frame,
+     * and returns their number; {@link #hitChunk} then gives each one. Servo thread only.
+     */
+    int chunksNear(double x, double y, double z, double r) {
+        throw new UnsupportedOperationException("the mesh is one trimesh");
+    }
+
+    /** The {@code i}th chunk the last {@link #chunksNear} found. */
+    OdeChunk hitChunk(int i) {
+        throw new UnsupportedOperationException("the mesh is one trimesh");
+    }
+
+    /** Per key of {@link OdeChunk#triangles()}, its face of {@link #mesh()}; null when the keys are the faces. */
+    int[] faceOfKey() {
+        return null;
     }
 
     /**
@@ -180,10 +249,7 @@ public abstract class CollisionModel {
      * of the collision engine, for benchmarks. Returns the number of contacts ode4j reported.
      */
     public final int odeCollideOnly(double x, double y, double z, double radius) {
-        double s = odeScale, r = radius * s;
-        double sx = (x - ox) * s, sy = (y - oy) * s, sz = (z - oz) * s;
-        sphere.setRadius(r);
-        sphere.setPosition(sx, sy, sz);
+        placeSphere(x, y, z, radius);
         return odeCollide(x, y, z, radius);
     }
 

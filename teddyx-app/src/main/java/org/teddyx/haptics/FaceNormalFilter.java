@@ -43,10 +43,11 @@ final class FaceNormalFilter {
      */
     int springVector(TriangleMesh mesh, Sidedness sidedness, Contacts contacts, double radius, double[] out) {
         int count = contacts.count();
-        // Deepest first, so that each group of parallel normals is led by its deepest contact.
+        // Deepest first, so that each group of parallel normals is led by its deepest contact;
+        // equal depths by face index, so the leaders do not hang on the order ode4j reports in.
         for (int i = 0; i < count; i++) {
             int j = i;
-            while (j > 0 && contacts.depth(byDepth[j - 1]) < contacts.depth(i)) {
+            while (j > 0 && deeper(contacts, i, byDepth[j - 1])) {
                 byDepth[j] = byDepth[j - 1];
                 j--;
             }
@@ -100,5 +101,11 @@ final class FaceNormalFilter {
         out[1] = sy;
         out[2] = sz;
         return groups;
+    }
+
+    /** Whether contact {@code i} comes before contact {@code j}: deeper, or as deep on a lower face. */
+    private static boolean deeper(Contacts contacts, int i, int j) {
+        double di = contacts.depth(i), dj = contacts.depth(j);
+        return di > dj || (di == dj && contacts.face(i) < contacts.face(j));
     }
 }

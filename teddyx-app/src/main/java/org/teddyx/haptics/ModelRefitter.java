@@ -3,9 +3,6 @@ package org.teddyx.haptics;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
-import org.ode4j.ode.DTriMesh;
-import org.ode4j.ode.DTriMeshData;
-import org.ode4j.ode.OdeHelper;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -39,8 +36,7 @@ public final class ModelRefitter {
     private static final class Chunk {
         int[] keys = new int[CHUNK_TRIANGLES];
         int size;
-        DTriMesh geom;
-        int[] geomKeys;
+        OdeChunk built;
         final double[] box = new double[6];
         boolean dirty = true;
 
@@ -65,8 +61,7 @@ public final class ModelRefitter {
     private double[] frame;
     private final List<Chunk> chunks = new ArrayList<>();
     private int[] chunkOfKey = new int[0];
-    private int[] local = new int[0];
-    private int[] used = new int[3 * 2 * CHUNK_TRIANGLES];
+    private final OdeChunk.Builder builder = new OdeChunk.Builder();
     private CollisionModel current;
     private int lastRebuilt;
     private double edgeSum;
@@ -174,16 +169,14 @@ public final class ModelRefitter {
 
     private CollisionModel publish(TriangleMesh mesh, int[] triangleOfKey) {
         int n = chunks.size();
-        DTriMesh[] geoms = new DTriMesh[n];
-        int[][] keys = new int[n][];
+        OdeChunk[] built = new OdeChunk[n];
         double[] boxes = new double[6 * n];
         for (int i = 0; i < n; i++) {
             Chunk c = chunks.get(i);
-            geoms[i] = c.geom;
-            keys[i] = c.geomKeys;
+            built[i] = c.built;
             System.arraycopy(c.box, 0, boxes, 6 * i, 6);
         }
-        return new RefitMeshModel(mesh, sidedness, frame, geoms, keys, boxes, triangleOfKey, this);
+        return new RefitMeshModel(mesh, sidedness, frame, built, boxes, triangleOfKey, this);
     }
 
     /** The chunk whose box is nearest the triangle's centroid (0 inside it); the smaller one on a tie. */
@@ -286,10 +279,6 @@ public final class ModelRefitter {
     }
 
     private int buildDirty(TriangleMesh mesh, int[] triangleOfKey) {
-        if (local.length < mesh.vertexCount()) {
-            local = new int[Math.max(mesh.vertexCount(), 2 * local.length)];
-            Arrays.fill(local, -1);
-        }
         int rebuilt = 0;
         for (Chunk c : chunks) {
             if (c.dirty) {
@@ -302,23 +291,13 @@ public final class ModelRefitter {
     }
 
     private void build(Chunk c, TriangleMesh mesh, int[] triangleOfKey) {
-        int[] indices = new int[3 * c.size];
-        if (used.length < 3 * c.size) {
-            used = new int[3 * c.size];
-        }
         double[] b = c.box;
         b[0] = b[1] = b[2] = Double.POSITIVE_INFINITY;
         b[3] = b[4] = b[5] = Double.NEGATIVE_INFINITY;
-        int vertices = 0;
         for (int i = 0; i < c.size; i++) {
             int t = triangleOfKey[c.keys[i]];
             for (int corner = 0; corner < 3; corner++) {
                 int v = mesh.corner(t, corner);
-                if (local[v] < 0) {
-                    local[v] = vertices;
-                    used[vertices++] = v;
-                }
-                indices[3 * i + corner] = local[v];
                 b[0] = Math.min(b[0], mesh.x(v));
                 b[1] = Math.min(b[1], mesh.y(v));
                 b[2] = Math.min(b[2], mesh.z(v));
@@ -331,13 +310,6 @@ public final class ModelRefitter {
                 edgeCount++;
             }
         }
-        float[] positions = CollisionModel.odePositions(mesh, frame, used, vertices);
-        for (int i = 0; i < vertices; i++) {
-            local[used[i]] = -1;
-        }
-        DTriMeshData data = OdeHelper.createTriMeshData();
-        data.build(positions, indices);
-        c.geom = OdeHelper.createTriMesh(null, data, null, null, null);
-        c.geomKeys = Arrays.copyOf(c.keys, c.size);
+        c.built = builder.build(mesh, frame, c.keys, c.size, triangleOfKey);
     }
 }

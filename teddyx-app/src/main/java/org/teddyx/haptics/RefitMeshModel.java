@@ -1,6 +1,5 @@
 package org.teddyx.haptics;
 
-import org.ode4j.ode.DTriMesh;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -12,8 +11,7 @@ import org.teddyx.mesh.TriangleMesh;
  * thread and never changed afterwards.
  */
 final class RefitMeshModel extends CollisionModel {
-    private final DTriMesh[] chunks;
-    private final int[][] chunkKeys;
+    private final OdeChunk[] chunks;
     private final int[] triangleOfKey;
     private final BoxTree tree;
     private final int[] stack = new int[64];
@@ -21,16 +19,15 @@ final class RefitMeshModel extends CollisionModel {
     private final Object lineage;
 
     /**
-     * @param chunkKeys per chunk, the key of each of its ode4j triangles
+     * @param chunks the chunks, their triangles named by keys
      * @param boxes per chunk, its box in the mesh's frame (min xyz, max xyz)
      * @param triangleOfKey per key, its triangle in {@code mesh}; kept, not copied
      */
-    RefitMeshModel(TriangleMesh mesh, Sidedness sidedness, double[] frame, DTriMesh[] chunks, int[][] chunkKeys,
+    RefitMeshModel(TriangleMesh mesh, Sidedness sidedness, double[] frame, OdeChunk[] chunks,
             double[] boxes, int[] triangleOfKey, Object lineage) {
         super(mesh, sidedness, frame);
         this.lineage = lineage;
         this.chunks = chunks;
-        this.chunkKeys = chunkKeys;
         this.triangleOfKey = triangleOfKey;
         this.tree = new BoxTree(boxes, chunks.length);
         this.hits = new int[chunks.length];
@@ -38,17 +35,38 @@ final class RefitMeshModel extends CollisionModel {
 
     @Override
     void collideSphere(double x, double y, double z, double r, Contacts out) {
-        int n = tree.query(x - r, y - r, z - r, x + r, y + r, z + r, stack, hits);
+        int n = tree.query(x, y, z, r, stack, hits);
         for (int i = 0; i < n; i++) {
-            collideGeom(chunks[hits[i]], chunkKeys[hits[i]], triangleOfKey, out);
+            OdeChunk c = chunks[hits[i]];
+            collideGeom(c.geom(), c.triangles(), triangleOfKey, out);
         }
     }
 
     @Override
+    boolean hasChunks() {
+        return true;
+    }
+
+    @Override
+    int chunksNear(double x, double y, double z, double r) {
+        return tree.query(x, y, z, r, stack, hits);
+    }
+
+    @Override
+    OdeChunk hitChunk(int i) {
+        return chunks[hits[i]];
+    }
+
+    @Override
+    int[] faceOfKey() {
+        return triangleOfKey;
+    }
+
+    @Override
     int odeCollide(double x, double y, double z, double r) {
-        int n = tree.query(x - r, y - r, z - r, x + r, y + r, z + r, stack, hits), contacts = 0;
+        int n = tree.query(x, y, z, r, stack, hits), contacts = 0;
         for (int i = 0; i < n; i++) {
-            contacts += org.ode4j.ode.OdeHelper.collide(chunks[hits[i]], sphere, CONTACTS_PER_COLLIDE, buffer);
+            contacts += org.ode4j.ode.OdeHelper.collide(chunks[hits[i]].geom(), sphere, CONTACTS_PER_COLLIDE, buffer);
         }
         return contacts;
     }

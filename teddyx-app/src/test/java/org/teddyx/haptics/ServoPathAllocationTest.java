@@ -44,7 +44,7 @@ class ServoPathAllocationTest {
                 + ") beyond the measurement's own (" + idle + ")");
     }
 
-    private static long allocatedAround(Runnable r) {
+    static long allocatedAround(Runnable r) {
         long id = Thread.currentThread().getId();
         long before = THREADS.getThreadAllocatedBytes(id);
         r.run();

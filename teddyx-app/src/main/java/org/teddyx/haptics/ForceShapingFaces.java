@@ -1,0 +1,264 @@
+package org.teddyx.haptics;
+
+import java.util.Arrays;
+
+/**
+ * The thesis's filter run ahead of ode4j's narrow phase: it picks the triangles under the tool
+ * sphere that lead the groups of parallel face normals, and ode4j collides the sphere with those
+ * alone.
+ *
+ * <p>The filter ({@link FaceNormalFilter}) keeps of each group of parallel face normals only the
+ * deepest contact: every other contact ode4j reports is computed and then dropped. Under a 5 mm
+ * cursor pressed 1 mm into a figure of 100k triangles that is some 300 contacts a tick, at about
+ * a microsecond and a kilobyte of garbage each inside GIMPACT: most of the servo tick's
+ * millisecond. So this class measures each nearby triangle's depth as GIMPACT does
+ * ({@link #gimpactDepth}: its steps, on its very floats, in double), orders the triangles deepest
+ * first (equal depths by face index, as the filter does), and groups them as the filter does:
+ * each triangle joins the first group whose leader's face normal is within the parallel angle,
+ * or leads a new one. ode4j then collides the sphere with each leader, and its contacts give the
+ * depths the force is made of; the filter, run on them, finds each in a group of its own.
+ *
+ * <p>So the force is the filter's over ode4j's contacts of every triangle, but for one thing:
+ * where two triangles are within GIMPACT's float rounding (some 1e-5 ode4j units) as deep, this
+ * measure and GIMPACT may order them differently, and the filter's greedy grouping can then come
+ * out differently. The filter is discontinuous there in any case (a move of the cursor by that
+ * rounding flips it); the force is the filter's for the order this measure sees.
+ *
+ * <p>Each leader is collided on a trimesh of its own ({@link CollisionModel#collideTriangle}):
+ * GIMPACT merges the contacts of one call that meet at one point (two triangles along a shared
+ * edge, keeping the shallower), which on a crease would drop a group; leader by leader every
+ * group's contact is reported.
+ *
+ * <p>One-sided meshes only: on a two-sided mesh the filter takes each group's largest true overlap,
+ * which members other than the leader can hold, so there every contact is collided
+ * ({@link #collide} falls back to {@link CollisionModel#collide}). Servo thread only; allocates
+ * nothing once its buffers have grown to the largest neighbourhood met.
+ */
+final class ForceShapingFaces {
+    /** Groups kept at most: the contacts a Collider holds per tick. */
+    static final int MAX_KEPT = 256;
+
+    /** An {@link #order} not measured yet, and one out of the running (grouped, or not touching). */
+    private static final long UNMEASURED = Long.MAX_VALUE - 1, OUT = Long.MAX_VALUE;
+
+    private final double cosParallel;
+    /**
+     * Per candidate (a triangle whose bounding sphere and plane the cursor reaches): its chunk,
+     * index there, face and face normal.
+     */
+    private OdeChunk[] chunkOf = new OdeChunk[1024];
+    private int[] indexOf = new int[1024];
+    private int[] faceOf = new int[1024];
+    private double[] nx = new double[1024], ny = new double[1024], nz = new double[1024];
+    /**
+     * Per candidate, its place in the filter's order, smaller first: the depth's float bits
+     * (GIMPACT's precision) inverted, then the face. {@code bound} is that of an upper bound of its
+     * depth, cheap to have; {@code order} that of the depth itself once measured ({@link #UNMEASURED}
+     * before, {@link #OUT} once grouped or found not to touch).
+     */
+    private long[] bound = new long[1024];
+    private long[] order = new long[1024];
+    private final int[] kept = new int[MAX_KEPT];
+    private final double[] centre = new double[3];
+    private final double[] normal = new double[3];
+    private int keptCount;
+    private int candidates;
+
+    ForceShapingFaces(double parallelDegrees) {
+        cosParallel = Math.cos(Math.toRadians(parallelDegrees));
+    }
+
+    /**
+     * Collides the sphere of {@code radius} centred at mesh point (x, y, z) with the triangles that
+     * can shape the thesis's force, writing their contacts into {@code out}; returns their number.
+     * On a model it cannot select for (two-sided, or one trimesh) every contact is collided.
+     */
+    int collide(CollisionModel model, double x, double y, double z, double radius, Contacts out) {
+        if (model.sidedness() != Sidedness.ONE_SIDED || !model.hasChunks()) {
+            candidates = -1;
+            return model.collide(x, y, z, radius, out);
+        }
+        int k = select(model, x, y, z, radius);
+        out.clear();
+        model.placeSphere(x, y, z, radius);
+        for (int i = 0; i < k; i++) {
+            int c = kept[i];
+            model.collideTriangle(chunkOf[c], indexOf[c], faceOf[c], out);
+        }
+        return out.count();
+    }
+
+    /** Triangles the sphere touched in the last {@link #collide} (-1: it collided every contact). */
+    int lastCandidates() {
+        return candidates;
+    }
+
+    /** The face of the {@code i}th triangle the last {@link #select} kept (the groups' leaders, deepest first). */
+    int keptFace(int i) {
+        return faceOf[kept[i]];
+    }
+
+    /**
+     * Keeps the triangles that lead the groups of parallel normals under the sphere; returns how
+     * many ({@link #keptFace}).
+     */
+    int select(CollisionModel model, double x, double y, double z, double radius) {
+        model.toOde(x, y, z, centre);
+        double px = centre[0], py = centre[1], pz = centre[2], r = radius * model.odeScale;
+        // Rounding room for the bounds: they must not fall below the depth as measured.
+        double slack = 1e-9 * r;
+        int chunks = model.chunksNear(x, y, z, radius);
+        int[] faceOfKey = model.faceOfKey();
+        int count = 0;
+        for (int c = 0; c < chunks; c++) {
+            OdeChunk chunk = model.hitChunk(c);
+            float[] sp = chunk.spheres(), pl = chunk.planes(), v = chunk.vertices();
+            int[] corners = chunk.corners(), triangles = chunk.triangles();
+            for (int i = 0; i < triangles.length; i++) {
+                double dx = sp[4 * i] - px, dy = sp[4 * i + 1] - py, dz = sp[4 * i + 2] - pz, reach = r + sp[4 * i + 3];
+                double d2 = dx * dx + dy * dy + dz * dz;
+                if (d2 > reach * reach) {
+                    continue;
+                }
+                int a = 3 * corners[3 * i], k = 12 * i;
+                double fx = pl[k], fy = pl[k + 1], fz = pl[k + 2];
+                double plane = fx * (px - v[a]) + fy * (py - v[a + 1]) + fz * (pz - v[a + 2]);
+                if (plane > r || plane < -r || (fx == 0 && fy == 0 && fz == 0)) {
+                    continue; // GIMPACT's first test: the face plane out of reach
+                }
+                // No deeper than over the triangle (r - plane); in front of it, nor than the
+                // bounding sphere allows (behind it, GIMPACT reports r plus the distance behind).
+                double upper = (plane >= 0 ? Math.min(r - plane, r - Math.sqrt(d2) + sp[4 * i + 3]) : r - plane) + slack;
+                if (!(upper > 0)) {
+                    continue;
+                }
+                if (count == order.length) {
+                    grow();
+                }
+                int face = faceOfKey == null ? triangles[i] : faceOfKey[triangles[i]];
+                chunkOf[count] = chunk;
+                indexOf[count] = i;
+                faceOf[count] = face;
+                nx[count] = fx;
+                ny[count] = fy;
+                nz[count] = fz;
+                bound[count] = key(upper, face);
+                order[count] = UNMEASURED;
+                count++;
+            }
+        }
+        candidates = count;
+        // The filter's greedy grouping without sorting: the first in its order among those not yet
+        // grouped leads a new group, which then takes every ungrouped triangle within the parallel
+        // angle of it (none of them is within it of an earlier leader, or it would be grouped).
+        // Only triangles whose bound could beat the best so far are measured.
+        keptCount = 0;
+        while (keptCount < MAX_KEPT) {
+            int lead = -1;
+            long best = OUT;
+            int hint = -1;
+            for (int c = 0; c < count; c++) {
+                if (order[c] != OUT && (hint < 0 || bound[c] < bound[hint])) {
+                    hint = c;
+                }
+            }
+            for (int pass = 0; pass < 2 && hint >= 0; pass++) {
+                for (int c = pass == 0 ? hint : 0; c < (pass == 0 ? hint + 1 : count); c++) {
+                    if (order[c] == OUT || bound[c] >= best) {
+                        continue;
+                    }
+                    if (order[c] == UNMEASURED) {
+                        double depth = gimpactDepth(chunkOf[c], indexOf[c], px, py, pz, r, normal);
+                        order[c] = depth > 0 ? key(depth, faceOf[c]) : OUT;
+                    }
+                    if (order[c] < best) {
+                        best = order[c];
+                        lead = c;
+                    }
+                }
+            }
+            if (lead < 0) {
+                break;
+            }
+            kept[keptCount++] = lead;
+            double lx = nx[lead], ly = ny[lead], lz = nz[lead];
+            for (int c = 0; c < count; c++) {
+                if (order[c] != OUT && lx * nx[c] + ly * ny[c] + lz * nz[c] >= cosParallel) {
+                    order[c] = OUT;
+                }
+            }
+            order[lead] = OUT;
+        }
+        return keptCount;
+    }
+
+    /** The filter's order as one number: deeper first (as floats, GIMPACT's precision), then the lower face. */
+    private static long key(double depth, int face) {
+        return ((long) (Integer.MAX_VALUE - Float.floatToIntBits((float) depth)) << 32) | face;
+    }
+
+    private void grow() {
+        int n = 2 * order.length;
+        order = Arrays.copyOf(order, n);
+        bound = Arrays.copyOf(bound, n);
+        chunkOf = Arrays.copyOf(chunkOf, n);
+        indexOf = Arrays.copyOf(indexOf, n);
+        faceOf = Arrays.copyOf(faceOf, n);
+        nx = Arrays.copyOf(nx, n);
+        ny = Arrays.copyOf(ny, n);
+        nz = Arrays.copyOf(nz, n);
+    }
+
+    /**
+     * The depth ode4j's GIMPACT reports for the sphere of radius {@code r} at (px, py, pz) against
+     * triangle {@code i} of {@code chunk} (ode4j's frame), or NaN when it
+     * reports no contact; its steps, in double: the face plane's signed distance (no contact beyond
+     * the radius on either side); the edge planes, the one the centre lies farthest outside of
+     * giving the closest point on that edge; depth {@code r - plane distance} when the centre is
+     * over the triangle (so {@code r} plus the distance behind, once behind it), {@code r - distance
+     * to that edge} otherwise. Writes the face normal into {@code normalOut} when there is a contact.
+     */
+    static double gimpactDepth(OdeChunk chunk, int i, double px, double py, double pz, double r, double[] normalOut) {
+        float[] v = chunk.vertices(), pl = chunk.planes();
+        int[] corners = chunk.corners();
+        int a = 3 * corners[3 * i], b = 3 * corners[3 * i + 1], c = 3 * corners[3 * i + 2], k = 12 * i;
+        double ax = v[a], ay = v[a + 1], az = v[a + 2];
+        double nx = pl[k], ny = pl[k + 1], nz = pl[k + 2];
+        if (nx == 0 && ny == 0 && nz == 0) {
+            return Double.NaN; // degenerate: GIMPACT finds no normal either
+        }
+        double plane = nx * (px - ax) + ny * (py - ay) + nz * (pz - az);
+        if (plane > r || plane < -r) {
+            return Double.NaN;
+        }
+        double bx = v[b], by = v[b + 1], bz = v[b + 2];
+        double cx = v[c], cy = v[c + 1], cz = v[c + 2];
+        // The edge planes (outward: edge direction cross face normal), each through its first corner.
+        double out0 = pl[k + 3] * (px - ax) + pl[k + 4] * (py - ay) + pl[k + 5] * (pz - az);
+        double out1 = pl[k + 6] * (px - bx) + pl[k + 7] * (py - by) + pl[k + 8] * (pz - bz);
+        double out2 = pl[k + 9] * (px - cx) + pl[k + 10] * (py - cy) + pl[k + 11] * (pz - cz);
+        if (out0 > r || out1 > r || out2 > r) {
+            return Double.NaN;
+        }
+        normalOut[0] = nx;
+        normalOut[1] = ny;
+        normalOut[2] = nz;
+        // GIMPACT's "most edge": the edge plane the centre lies farthest outside of, if any.
+        double e1x, e1y, e1z, e2x, e2y, e2z;
+        if (out0 > 0 && out0 >= out1 && out0 >= out2) {
+            e1x = ax; e1y = ay; e1z = az; e2x = bx; e2y = by; e2z = bz;
+        } else if (out1 > 0 && out1 > out0 && out1 >= out2) {
+            e1x = bx; e1y = by; e1z = bz; e2x = cx; e2y = cy; e2z = cz;
+        } else if (out2 > 0 && out2 > out0 && out2 > out1) {
+            e1x = cx; e1y = cy; e1z = cz; e2x = ax; e2y = ay; e2z = az;
+        } else {
+            return r - plane; // over the triangle
+        }
+        double dx = e2x - e1x, dy = e2y - e1y, dz = e2z - e1z;
+        double along = ((px - e1x) * dx + (py - e1y) * dy + (pz - e1z) * dz) / (dx * dx + dy * dy + dz * dz);
+        along = Math.max(0, Math.min(1, along));
+        double qx = px - (e1x + along * dx), qy = py - (e1y + along * dy), qz = pz - (e1z + along * dz);
+        double distance = Math.sqrt(qx * qx + qy * qy + qz * qz);
+        return distance > r ? Double.NaN : r - distance;
+    }
+}
