@@ -34,7 +34,9 @@ import org.teddyx.sculpt.ToolMode;
  * triangles, first with no edits, then while the sculpting worker carves along the same path and
  * swaps a refitted haptic model in every few milliseconds, then with no edits on the carved
  * figure: p50 / p99 / p99.9 / max per tick of each, with the ratio of the p99s, and what the edits
- * cost on the worker (steps, swaps, milliseconds per step).
+ * cost on the worker (steps, swaps, milliseconds per step). The first two run beside a peer, the
+ * thesis's set-up of ode4j colliding every triangle near the cursor ({@link Collider#everyContact}),
+ * on the same figure and path.
  */
 final class SculptBench implements BenchCommand.Bench {
     private static final double DEPTH = 0.001;
@@ -72,15 +74,23 @@ final class SculptBench implements BenchCommand.Bench {
         double[] path = SlidePath.lap(figure, view, settings.cursorRadius(), DEPTH, LAP_TICKS);
         double toolRadius = settings.cursorRadius() / view.scale();
 
+        // The Collider the app uses, and its peer: the thesis's set-up, ode4j colliding every
+        // triangle near the cursor. Both are handed every model; one ticks at a time.
         Collider collider = new Collider(settings);
+        Collider everyContact = Collider.everyContact(settings);
         ToolInput input = new ToolInput();
         long t0 = System.nanoTime();
         SculptSession session = new SculptSession(figure, SculptOptions.defaults(), new SphereTool(ToolMode.CARVE, toolRadius, 1),
-                input, collider::setModel, () -> { });
+                input, m -> {
+                    collider.setModel(m);
+                    everyContact.setModel(m);
+                }, () -> { });
         long t1 = System.nanoTime();
         BenchLoop loop = new BenchLoop();
         SculptServoOp op = new SculptServoOp(loop, collider, input);
         op.setView(view);
+        SculptServoOp peer = new SculptServoOp(loop, everyContact, input);
+        peer.setView(view);
 
         out.printf(Locale.ROOT, "sculpt bench: cube sphere of %d triangles fitted to the Falcon's workspace; %d s per phase, "
                 + "1 kHz servo thread sliding %.1f mm deep with a %.1f mm cursor (the carving tool); thesis force model%n",
@@ -92,19 +102,23 @@ final class SculptBench implements BenchCommand.Bench {
                 "late");
         AtomicReference<Throwable> failure = new AtomicReference<>();
         long[] idle;
+        long[] idlePeer;
         long[] editing;
+        long[] editingPeer;
         long[] after;
         SculptSession.Stats stats;
         int triangles;
         try (SculptWorker worker = new SculptWorker(session, failure::set)) {
             // Warm-up (compiled code for the tick, the steps and the refit), then undone: the
             // phases start from the figure as built.
+            servo(loop, peer, path, 1, false, null, out);
             servo(loop, op, path, 2, false, null, out);
             servo(loop, op, path, 1, true, null, out);
-            while (worker.undo().get(10, TimeUnit.SECONDS)) {
-                // every warm-up stroke
-            }
+            undoAll(worker);
+            idlePeer = servo(loop, peer, path, seconds, false, "no edits, every contact (peer)", out);
             idle = servo(loop, op, path, seconds, false, "no edits", out);
+            editingPeer = servo(loop, peer, path, seconds, true, "carving, every contact (peer)", out);
+            undoAll(worker);
             SculptSession.Stats before = worker.call(SculptSession::stats).get(10, TimeUnit.SECONDS);
             editing = servo(loop, op, path, seconds, true, "carving (worker stamping)", out);
             SculptSession.Stats done = worker.call(SculptSession::stats).get(10, TimeUnit.SECONDS);
@@ -118,6 +132,8 @@ final class SculptBench implements BenchCommand.Bench {
             err.println("sculpting failed: " + failure.get());
             return 1;
         }
+        out.printf(Locale.ROOT, "p99 against the peer (every contact): %.2f without edits, %.2f while carving%n",
+                p(idle, 0.99) / (double) p(idlePeer, 0.99), p(editing, 0.99) / (double) p(editingPeer, 0.99));
         out.printf(Locale.ROOT, "p99 while carving / p99 without edits: %.2f (before carving), %.2f (after, same figure as carved)%n",
                 p(editing, 0.99) / (double) p(idle, 0.99), p(editing, 0.99) / (double) p(after, 0.99));
         double steps = Math.max(1, stats.steps());
@@ -131,6 +147,13 @@ final class SculptBench implements BenchCommand.Bench {
         return Command.OK;
     }
 
+    /** Undoes every stroke, so a phase starts from the figure as built. */
+    private static void undoAll(SculptWorker worker) throws Exception {
+        while (worker.undo().get(10, TimeUnit.SECONDS)) {
+            // one stroke a call
+        }
+    }
+
     /**
      * Runs the servo op at 1 kHz on a thread of its own for {@code seconds}; prints a row for
      * {@code phase} (none when null) and returns each tick's time, ns, sorted.
@@ -139,6 +162,10 @@ final class SculptBench implements BenchCommand.Bench {
             PrintStream out) throws InterruptedException {
         int ticks = 1000 * seconds;
         long[] times = new long[ticks];
+        // Each phase starts with the heap collected, so one phase's garbage (the peer makes a great
+        // deal) is not collected during the next.
+        System.gc();
+        Thread.sleep(200);
         int[] late = new int[1];
         Thread t = new Thread(() -> {
             int samples = path.length / 3;

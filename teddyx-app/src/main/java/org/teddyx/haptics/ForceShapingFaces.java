@@ -9,14 +9,17 @@ import java.util.Arrays;
  *
  * <p>The filter ({@link FaceNormalFilter}) keeps of each group of parallel face normals only the
  * deepest contact: every other contact ode4j reports is computed and then dropped. Under a 5 mm
- * cursor pressed 1 mm into a figure of 100k triangles that is some 300 contacts a tick, at about
- * a microsecond and a kilobyte of garbage each inside GIMPACT: most of the servo tick's
- * millisecond. So this class measures each nearby triangle's depth as GIMPACT does
- * ({@link #gimpactDepth}: its steps, on its very floats, in double), orders the triangles deepest
- * first (equal depths by face index, as the filter does), and groups them as the filter does:
- * each triangle joins the first group whose leader's face normal is within the parallel angle,
- * or leads a new one. ode4j then collides the sphere with each leader, and its contacts give the
- * depths the force is made of; the filter, run on them, finds each in a group of its own.
+ * cursor pressed 1 mm into a figure of 100k triangles that is some 500 to 1000 contacts a tick,
+ * at about a microsecond and a kilobyte of garbage each inside GIMPACT. So this class finds the
+ * leaders itself. It measures a triangle's depth as GIMPACT does ({@link #gimpactDepth}: its
+ * steps, on its very floats, in double) and orders triangles as the filter does (deeper first,
+ * equal depths by face index). The greedy grouping follows: the first in that order among the
+ * triangles not yet grouped leads a new group, which takes every ungrouped triangle within the
+ * parallel angle of it. Cheap upper bounds of the depth (the face plane's distance, the bounding
+ * sphere) spare measuring the triangles that cannot come first, and a cone around each chunk's
+ * normals lets a whole chunk be grouped, or passed over, at once. ode4j then collides the sphere
+ * with the leaders, and its contacts give the depths the force is made of; the filter, run on
+ * them, finds each in a group of its own.
  *
  * <p>So the force is the filter's over ode4j's contacts of every triangle, but for one thing:
  * where two triangles are within GIMPACT's float rounding (some 1e-5 ode4j units) as deep, this
@@ -24,29 +27,29 @@ import java.util.Arrays;
  * out differently. The filter is discontinuous there in any case (a move of the cursor by that
  * rounding flips it); the force is the filter's for the order this measure sees.
  *
- * <p>Each leader is collided on a trimesh of its own ({@link CollisionModel#collideTriangle}):
- * GIMPACT merges the contacts of one call that meet at one point (two triangles along a shared
- * edge, keeping the shallower), which on a crease would drop a group; leader by leader every
- * group's contact is reported.
+ * <p>The leaders are collided on one trimesh of just them. GIMPACT merges the contacts of one
+ * call that meet at one point (two leaders along a shared crease, keeping the shallower); a leader
+ * missing from its answer is collided again on a trimesh of its own, so every group's contact is
+ * reported.
  *
  * <p>One-sided meshes only: on a two-sided mesh the filter takes each group's largest true overlap,
  * which members other than the leader can hold, so there every contact is collided
  * ({@link #collide} falls back to {@link CollisionModel#collide}). Servo thread only; allocates
- * nothing once its buffers have grown to the largest neighbourhood met.
+ * nothing once its buffers have grown to the largest neighbourhood met (ode4j allocates inside
+ * its calls).
  */
 final class ForceShapingFaces {
     /** Groups kept at most: the contacts a Collider holds per tick. */
     static final int MAX_KEPT = 256;
 
-    /** An {@link #order} not measured yet, and one out of the running (grouped, or not touching). */
+    /** An {@link #order} not measured yet, and one out of the running (it does not touch). */
     private static final long UNMEASURED = Long.MAX_VALUE - 1, OUT = Long.MAX_VALUE;
 
-    private final double cosParallel;
+    private final double cosParallel, sinParallel;
     /**
-     * Per candidate (a triangle whose bounding sphere and plane the cursor reaches): its chunk,
-     * index there, face and face normal.
+     * The candidates (triangles whose bounding sphere and plane the cursor reaches), stored chunk
+     * by chunk: per candidate its index in its chunk, its face and face normal.
      */
-    private OdeChunk[] chunkOf = new OdeChunk[1024];
     private int[] indexOf = new int[1024];
     private int[] faceOf = new int[1024];
     private double[] nx = new double[1024], ny = new double[1024], nz = new double[1024];
@@ -58,7 +61,25 @@ final class ForceShapingFaces {
      */
     private long[] bound = new long[1024];
     private long[] order = new long[1024];
-    private final int[] kept = new int[MAX_KEPT];
+    /** Per candidate, whether its bound has been tightened (see {@link #measure}). */
+    private boolean[] tightened = new boolean[1024];
+    /**
+     * Per chunk met, its candidates: those in the running are {@code [segStart, segLive)} (grouped
+     * or untouching ones are marked {@link #OUT}; none is left once {@code segLive} is
+     * {@code segStart}); the smallest bound or order among those left.
+     */
+    private OdeChunk[] segChunk = new OdeChunk[64];
+    private int[] segStart = new int[64], segLive = new int[64];
+    private long[] segBound = new long[64];
+    private int segments;
+    /** The leaders: chunk, index there and face (copied out: candidates move as they drop out). */
+    private final OdeChunk[] keptChunk = new OdeChunk[MAX_KEPT];
+    private final int[] keptIndex = new int[MAX_KEPT], keptFaces = new int[MAX_KEPT];
+    /** The leaders' faces, and per leader count their floats and corners for one ode4j trimesh. */
+    private final int[] leaderFaces = new int[MAX_KEPT];
+    private final float[][] batchVertices = new float[CollisionModel.CONTACTS_PER_COLLIDE + 1][];
+    private final int[][] batchCorners = new int[CollisionModel.CONTACTS_PER_COLLIDE + 1][];
+    private final boolean[] reported = new boolean[MAX_KEPT];
     private final double[] centre = new double[3];
     private final double[] normal = new double[3];
     private int keptCount;
@@ -66,6 +87,7 @@ final class ForceShapingFaces {
 
     ForceShapingFaces(double parallelDegrees) {
         cosParallel = Math.cos(Math.toRadians(parallelDegrees));
+        sinParallel = Math.sin(Math.toRadians(parallelDegrees));
     }
 
     /**
@@ -81,21 +103,62 @@ final class ForceShapingFaces {
         int k = select(model, x, y, z, radius);
         out.clear();
         model.placeSphere(x, y, z, radius);
-        for (int i = 0; i < k; i++) {
-            int c = kept[i];
-            model.collideTriangle(chunkOf[c], indexOf[c], faceOf[c], out);
+        for (int from = 0; from < k; from += CollisionModel.CONTACTS_PER_COLLIDE) {
+            collideLeaders(model, from, Math.min(k, from + CollisionModel.CONTACTS_PER_COLLIDE), out);
         }
         return out.count();
     }
 
-    /** Triangles the sphere touched in the last {@link #collide} (-1: it collided every contact). */
+    /**
+     * Collides leaders {@code [from, to)} on one ode4j trimesh of just them. GIMPACT merges the
+     * contacts of one call that meet at one point (two leaders along a shared crease, keeping the
+     * shallower), so a leader missing from the answer is collided again alone.
+     */
+    private void collideLeaders(CollisionModel model, int from, int to, Contacts out) {
+        int n = to - from;
+        if (batchVertices[n] == null) {
+            batchVertices[n] = new float[9 * n];
+            int[] corners = new int[3 * n];
+            for (int i = 0; i < corners.length; i++) {
+                corners[i] = i;
+            }
+            batchCorners[n] = corners;
+        }
+        float[] v = batchVertices[n];
+        for (int i = 0; i < n; i++) {
+            OdeChunk chunk = keptChunk[from + i];
+            float[] cv = chunk.vertices();
+            int[] corners = chunk.corners();
+            for (int corner = 0; corner < 3; corner++) {
+                System.arraycopy(cv, 3 * corners[3 * keptIndex[from + i] + corner], v, 9 * i + 3 * corner, 3);
+            }
+            leaderFaces[i] = keptFaces[from + i];
+            reported[i] = false;
+        }
+        int before = out.count();
+        model.collideBatch(v, batchCorners[n], leaderFaces, out);
+        for (int j = before; j < out.count(); j++) {
+            for (int i = 0; i < n; i++) {
+                if (leaderFaces[i] == out.face(j)) {
+                    reported[i] = true;
+                }
+            }
+        }
+        for (int i = 0; i < n; i++) {
+            if (!reported[i]) {
+                model.collideTriangle(keptChunk[from + i], keptIndex[from + i], keptFaces[from + i], out);
+            }
+        }
+    }
+
+    /** Triangles the sphere's bounds reached in the last {@link #collide} (-1: it collided every contact). */
     int lastCandidates() {
         return candidates;
     }
 
     /** The face of the {@code i}th triangle the last {@link #select} kept (the groups' leaders, deepest first). */
     int keptFace(int i) {
-        return faceOf[kept[i]];
+        return keptFaces[i];
     }
 
     /**
@@ -105,15 +168,120 @@ final class ForceShapingFaces {
     int select(CollisionModel model, double x, double y, double z, double radius) {
         model.toOde(x, y, z, centre);
         double px = centre[0], py = centre[1], pz = centre[2], r = radius * model.odeScale;
+        collect(model, model.chunksNear(x, y, z, radius), px, py, pz, r);
+        // The filter's greedy grouping without sorting: the first in its order among those not yet
+        // grouped leads a new group, which then takes every ungrouped triangle within the parallel
+        // angle of it (none of them is within it of an earlier leader, or it would be grouped).
+        // Only triangles whose bound could beat the best so far are measured; whole chunks whose
+        // normals all lie within (or all beyond) the angle are grouped (or passed) at once.
+        keptCount = 0;
+        int hintSeg = -1, hint = -1;
+        long hintKey = OUT;
+        for (int s = 0; s < segments; s++) {
+            if (segBound[s] < hintKey) {
+                hintKey = segBound[s];
+                hintSeg = s;
+            }
+        }
+        for (int c = hintSeg < 0 ? 0 : segStart[hintSeg]; hintSeg >= 0 && c < segLive[hintSeg]; c++) {
+            if (bound[c] == hintKey) {
+                hint = c;
+            }
+        }
+        while (hint >= 0 && keptCount < MAX_KEPT) {
+            long best = measure(segChunk[hintSeg], hint, px, py, pz, r, OUT);
+            int lead = best == OUT ? -1 : hint, leadSeg = hintSeg;
+            for (int s = 0; s < segments; s++) {
+                if (segBound[s] >= best || segLive[s] == segStart[s]) {
+                    continue; // nothing here can come before the best so far
+                }
+                OdeChunk chunk = segChunk[s];
+                for (int c = segStart[s]; c < segLive[s]; c++) {
+                    if (order[c] == UNMEASURED && bound[c] < best) {
+                        measure(chunk, c, px, py, pz, r, best);
+                    }
+                    if (order[c] < best) {
+                        best = order[c];
+                        lead = c;
+                        leadSeg = s;
+                    }
+                }
+            }
+            if (lead < 0) {
+                break;
+            }
+            keptChunk[keptCount] = segChunk[leadSeg];
+            keptIndex[keptCount] = indexOf[lead];
+            keptFaces[keptCount++] = faceOf[lead];
+            double lx = nx[lead], ly = ny[lead], lz = nz[lead];
+            hint = -1;
+            hintKey = OUT;
+            for (int s = 0; s < segments; s++) {
+                int end = segLive[s];
+                if (end == segStart[s]) {
+                    continue; // every candidate here is grouped or does not touch
+                }
+                double[] cone = segChunk[s].cone();
+                double cosAxis = lx * cone[0] + ly * cone[1] + lz * cone[2];
+                // The whole cone within the angle of the leader: cos(axis angle) >= cos(angle - half);
+                // the whole cone beyond it: cos(axis angle) < cos(angle + half). Margins for rounding.
+                double cosHalf = cone[3], sinHalf = cone[4];
+                if (cosHalf > cosParallel && cosAxis >= cosParallel * cosHalf + sinParallel * sinHalf + 1e-9) {
+                    segLive[s] = segStart[s];
+                    continue;
+                }
+                boolean beyond = cosHalf > 0 && cosAxis < cosParallel * cosHalf - sinParallel * sinHalf - 1e-9;
+                int alive = 0;
+                long least = OUT;
+                for (int c = segStart[s]; c < end; c++) {
+                    if (order[c] == OUT) {
+                        continue;
+                    }
+                    if (!beyond && lx * nx[c] + ly * ny[c] + lz * nz[c] >= cosParallel) {
+                        order[c] = OUT; // in the new group (the leader too)
+                        continue;
+                    }
+                    alive++;
+                    long guess = order[c] != UNMEASURED ? order[c] : bound[c];
+                    least = Math.min(least, guess);
+                    if (guess < hintKey) {
+                        hintKey = guess;
+                        hint = c;
+                        hintSeg = s;
+                    }
+                }
+                segBound[s] = least;
+                if (alive == 0) {
+                    segLive[s] = segStart[s];
+                }
+            }
+        }
+        return keptCount;
+    }
+
+    /**
+     * Stores, chunk by chunk, the triangles the sphere's bounds reach: bounding sphere against the
+     * cursor, then GIMPACT's first test (the face plane within the radius), with an upper bound of
+     * the depth.
+     */
+    private void collect(CollisionModel model, int chunks, double px, double py, double pz, double r) {
         // Rounding room for the bounds: they must not fall below the depth as measured.
         double slack = 1e-9 * r;
-        int chunks = model.chunksNear(x, y, z, radius);
         int[] faceOfKey = model.faceOfKey();
         int count = 0;
-        for (int c = 0; c < chunks; c++) {
-            OdeChunk chunk = model.hitChunk(c);
+        if (segChunk.length < chunks) {
+            segChunk = new OdeChunk[2 * chunks];
+            segStart = new int[2 * chunks];
+            segLive = new int[2 * chunks];
+            segBound = new long[2 * chunks];
+        }
+        segments = 0;
+        for (int h = 0; h < chunks; h++) {
+            OdeChunk chunk = model.hitChunk(h);
             float[] sp = chunk.spheres(), pl = chunk.planes(), v = chunk.vertices();
             int[] corners = chunk.corners(), triangles = chunk.triangles();
+            int start = count;
+            long least = OUT;
             for (int i = 0; i < triangles.length; i++) {
                 double dx = sp[4 * i] - px, dy = sp[4 * i + 1] - py, dz = sp[4 * i + 2] - pz, reach = r + sp[4 * i + 3];
                 double d2 = dx * dx + dy * dy + dz * dz;
@@ -128,6 +296,7 @@ final class ForceShapingFaces {
                 }
                 // No deeper than over the triangle (r - plane); in front of it, nor than the
                 // bounding sphere allows (behind it, GIMPACT reports r plus the distance behind).
+                // measure() tightens the second before it measures.
                 double upper = (plane >= 0 ? Math.min(r - plane, r - Math.sqrt(d2) + sp[4 * i + 3]) : r - plane) + slack;
                 if (!(upper > 0)) {
                     continue;
@@ -136,60 +305,60 @@ final class ForceShapingFaces {
                     grow();
                 }
                 int face = faceOfKey == null ? triangles[i] : faceOfKey[triangles[i]];
-                chunkOf[count] = chunk;
                 indexOf[count] = i;
                 faceOf[count] = face;
                 nx[count] = fx;
                 ny[count] = fy;
                 nz[count] = fz;
                 bound[count] = key(upper, face);
+                least = Math.min(least, bound[count]);
                 order[count] = UNMEASURED;
+                tightened[count] = false;
                 count++;
+            }
+            if (count > start) {
+                segChunk[segments] = chunk;
+                segStart[segments] = start;
+                segLive[segments] = count;
+                segBound[segments] = least;
+                segments++;
             }
         }
         candidates = count;
-        // The filter's greedy grouping without sorting: the first in its order among those not yet
-        // grouped leads a new group, which then takes every ungrouped triangle within the parallel
-        // angle of it (none of them is within it of an earlier leader, or it would be grouped).
-        // Only triangles whose bound could beat the best so far are measured.
-        keptCount = 0;
-        while (keptCount < MAX_KEPT) {
-            int lead = -1;
-            long best = OUT;
-            int hint = -1;
-            for (int c = 0; c < count; c++) {
-                if (order[c] != OUT && (hint < 0 || bound[c] < bound[hint])) {
-                    hint = c;
-                }
-            }
-            for (int pass = 0; pass < 2 && hint >= 0; pass++) {
-                for (int c = pass == 0 ? hint : 0; c < (pass == 0 ? hint + 1 : count); c++) {
-                    if (order[c] == OUT || bound[c] >= best) {
-                        continue;
-                    }
-                    if (order[c] == UNMEASURED) {
-                        double depth = gimpactDepth(chunkOf[c], indexOf[c], px, py, pz, r, normal);
-                        order[c] = depth > 0 ? key(depth, faceOf[c]) : OUT;
-                    }
-                    if (order[c] < best) {
-                        best = order[c];
-                        lead = c;
-                    }
-                }
-            }
-            if (lead < 0) {
-                break;
-            }
-            kept[keptCount++] = lead;
-            double lx = nx[lead], ly = ny[lead], lz = nz[lead];
-            for (int c = 0; c < count; c++) {
-                if (order[c] != OUT && lx * nx[c] + ly * ny[c] + lz * nz[c] >= cosParallel) {
+    }
+
+    /**
+     * Measures candidate {@code c} of {@code chunk} if it is not yet, unless a tighter bound than
+     * the one it was collected with shows it cannot come before {@code best}; returns its order
+     * ({@link #OUT}: it does not touch), or {@link #UNMEASURED} with the tighter bound kept.
+     */
+    private long measure(OdeChunk chunk, int c, double px, double py, double pz, double r, long best) {
+        if (order[c] == UNMEASURED && !tightened[c]) {
+            // In front of the plane the centre projects sqrt(d2 - plane^2) from the centroid, so
+            // at least that less the bounding radius from the triangle, at the plane's distance.
+            tightened[c] = true;
+            float[] sp = chunk.spheres(), pl = chunk.planes(), v = chunk.vertices();
+            int i = indexOf[c], a = 3 * chunk.corners()[3 * i], k = 12 * i;
+            double plane = pl[k] * (px - v[a]) + pl[k + 1] * (py - v[a + 1]) + pl[k + 2] * (pz - v[a + 2]);
+            if (plane >= 0) {
+                double dx = sp[4 * i] - px, dy = sp[4 * i + 1] - py, dz = sp[4 * i + 2] - pz;
+                double across = Math.max(0, Math.sqrt(Math.max(0, dx * dx + dy * dy + dz * dz - plane * plane)) - sp[4 * i + 3]);
+                double upper = r - Math.sqrt(plane * plane + across * across) + 1e-9 * r;
+                if (!(upper > 0)) {
                     order[c] = OUT;
+                    return OUT;
+                }
+                bound[c] = Math.max(bound[c], key(upper, faceOf[c]));
+                if (bound[c] >= best) {
+                    return UNMEASURED;
                 }
             }
-            order[lead] = OUT;
         }
-        return keptCount;
+        if (order[c] == UNMEASURED) {
+            double depth = gimpactDepth(chunk, indexOf[c], px, py, pz, r, normal);
+            order[c] = depth > 0 ? key(depth, faceOf[c]) : OUT;
+        }
+        return order[c];
     }
 
     /** The filter's order as one number: deeper first (as floats, GIMPACT's precision), then the lower face. */
@@ -201,7 +370,7 @@ final class ForceShapingFaces {
         int n = 2 * order.length;
         order = Arrays.copyOf(order, n);
         bound = Arrays.copyOf(bound, n);
-        chunkOf = Arrays.copyOf(chunkOf, n);
+        tightened = Arrays.copyOf(tightened, n);
         indexOf = Arrays.copyOf(indexOf, n);
         faceOf = Arrays.copyOf(faceOf, n);
         nx = Arrays.copyOf(nx, n);

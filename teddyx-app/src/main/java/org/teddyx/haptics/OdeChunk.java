@@ -21,8 +21,40 @@ import org.teddyx.mesh.TriangleMesh;
  * @param planes per triangle, twelve floats: its unit face normal, then the unit outward normals
  *     of its edge planes (edge direction cross face normal) for the edges from corner 0, 1 and 2,
  *     as GIMPACT builds them; all zero for a degenerate triangle
+ * @param cone the cone of the triangles' face normals: unit axis x y z, then the cosine and sine
+ *     of its half-angle (rounded up), so a whole chunk can be found within or beyond an angle of a
+ *     direction at once
  */
-record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] triangles, float[] spheres, float[] planes) {
+record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] triangles, float[] spheres, float[] planes, double[] cone) {
+
+    /** The cone around the normals of {@code planes}; a half-angle of pi when they have no clear axis. */
+    private static double[] cone(float[] planes) {
+        int n = planes.length / 12;
+        double ax = 0, ay = 0, az = 0;
+        for (int i = 0; i < n; i++) {
+            ax += planes[12 * i];
+            ay += planes[12 * i + 1];
+            az += planes[12 * i + 2];
+        }
+        double len = Math.sqrt(ax * ax + ay * ay + az * az);
+        if (!(len > 1e-9 * n)) {
+            return new double[] {1, 0, 0, -1, 0};
+        }
+        ax /= len;
+        ay /= len;
+        az /= len;
+        double half = 0;
+        for (int i = 0; i < n; i++) {
+            double nx = planes[12 * i], ny = planes[12 * i + 1], nz = planes[12 * i + 2];
+            if (nx == 0 && ny == 0 && nz == 0) {
+                continue;
+            }
+            double dot = (ax * nx + ay * ny + az * nz) / Math.sqrt(nx * nx + ny * ny + nz * nz);
+            half = Math.max(half, Math.acos(Math.max(-1, Math.min(1, dot))));
+        }
+        half = Math.min(Math.PI, half + 1e-6);
+        return new double[] {ax, ay, az, Math.cos(half), Math.sin(half)};
+    }
 
     /** Whether triangle {@code i}'s bounding sphere meets the sphere of radius {@code r} at (x, y, z), ode4j's frame. */
     boolean mayTouch(int i, double x, double y, double z, double r) {
@@ -136,8 +168,9 @@ record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] triangles,
             DTriMeshData data = OdeHelper.createTriMeshData();
             data.build(positions, corners);
             DTriMesh geom = OdeHelper.createTriMesh(null, data, null, null, null);
-            return new OdeChunk(geom, positions, corners, Arrays.copyOf(triangles, count), spheres(positions, corners),
-                    planes(positions, corners));
+            float[] planes = planes(positions, corners);
+            return new OdeChunk(geom, positions, corners, Arrays.copyOf(triangles, count), spheres(positions, corners), planes,
+                    cone(planes));
         }
     }
 }
