@@ -41,6 +41,11 @@ import java.util.Arrays;
 final class ForceShapingFaces {
     /** Groups kept at most: the contacts a Collider holds per tick. */
     static final int MAX_KEPT = 256;
+    /**
+     * Groups found pass by pass before the rest is sorted: each pass reads every candidate left,
+     * so on a rough surface with many directions one sort is cheaper than more passes.
+     */
+    static final int PASSES_BEFORE_SORTING = 8;
 
     /** An {@link #order} not measured yet, and one out of the running (it does not touch). */
     private static final long UNMEASURED = Long.MAX_VALUE - 1, OUT = Long.MAX_VALUE;
@@ -48,14 +53,16 @@ final class ForceShapingFaces {
     private final double cosParallel, sinParallel;
     /**
      * The candidates (triangles whose bounding sphere and plane the cursor reaches), stored chunk
-     * by chunk: per candidate its index in its chunk, its face and face normal.
+     * by chunk: per candidate its index in its chunk, its key there ({@link OdeChunk#triangles()}:
+     * its face is looked up only for ties and leaders, the look-up being a miss in a large table)
+     * and its face normal.
      */
     private int[] indexOf = new int[1024];
-    private int[] faceOf = new int[1024];
+    private int[] keyOf = new int[1024];
     private double[] nx = new double[1024], ny = new double[1024], nz = new double[1024];
     /**
      * Per candidate, its place in the filter's order, smaller first: the depth's float bits
-     * (GIMPACT's precision) inverted, then the face. {@code bound} is that of an upper bound of its
+     * (GIMPACT's precision) inverted; equal ones by face. {@code bound} is that of an upper bound of its
      * depth, cheap to have; {@code order} that of the depth itself once measured ({@link #UNMEASURED}
      * before, {@link #OUT} once grouped or found not to touch).
      */
@@ -75,6 +82,10 @@ final class ForceShapingFaces {
     /** The leaders: chunk, index there and face (copied out: candidates move as they drop out). */
     private final OdeChunk[] keptChunk = new OdeChunk[MAX_KEPT];
     private final int[] keptIndex = new int[MAX_KEPT], keptFaces = new int[MAX_KEPT];
+    private final double[] keptNx = new double[MAX_KEPT], keptNy = new double[MAX_KEPT], keptNz = new double[MAX_KEPT];
+    /** For {@link #finishBySorting}: each candidate's chunk, and the candidates in order. */
+    private int[] segOf = new int[1024];
+    private long[] sorted = new long[1024];
     /** The leaders' faces, and per leader count their floats and corners for one ode4j trimesh. */
     private final int[] leaderFaces = new int[MAX_KEPT];
     private final float[][] batchVertices = new float[CollisionModel.CONTACTS_PER_COLLIDE + 1][];
@@ -189,18 +200,23 @@ final class ForceShapingFaces {
             }
         }
         while (hint >= 0 && keptCount < MAX_KEPT) {
+            if (keptCount == PASSES_BEFORE_SORTING) {
+                // A rough surface with many directions: each pass would cost as much as sorting.
+                finishBySorting(model, px, py, pz, r);
+                break;
+            }
             long best = measure(segChunk[hintSeg], hint, px, py, pz, r, OUT);
             int lead = best == OUT ? -1 : hint, leadSeg = hintSeg;
             for (int s = 0; s < segments; s++) {
-                if (segBound[s] >= best || segLive[s] == segStart[s]) {
+                if (segBound[s] > best || segLive[s] == segStart[s]) {
                     continue; // nothing here can come before the best so far
                 }
                 OdeChunk chunk = segChunk[s];
                 for (int c = segStart[s]; c < segLive[s]; c++) {
-                    if (order[c] == UNMEASURED && bound[c] < best) {
+                    if (order[c] == UNMEASURED && bound[c] <= best) {
                         measure(chunk, c, px, py, pz, r, best);
                     }
-                    if (order[c] < best) {
+                    if (order[c] < best || (order[c] == best && best != OUT && face(model, c) < face(model, lead))) {
                         best = order[c];
                         lead = c;
                         leadSeg = s;
@@ -210,9 +226,12 @@ final class ForceShapingFaces {
             if (lead < 0) {
                 break;
             }
+            keptNx[keptCount] = nx[lead];
+            keptNy[keptCount] = ny[lead];
+            keptNz[keptCount] = nz[lead];
             keptChunk[keptCount] = segChunk[leadSeg];
             keptIndex[keptCount] = indexOf[lead];
-            keptFaces[keptCount++] = faceOf[lead];
+            keptFaces[keptCount++] = face(model, lead);
             double lx = nx[lead], ly = ny[lead], lz = nz[lead];
             hint = -1;
             hintKey = OUT;
@@ -260,6 +279,50 @@ final class ForceShapingFaces {
     }
 
     /**
+     * The rest of the greedy grouping in one pass: every candidate still in the running measured,
+     * sorted in the filter's order (equal depths by face), each then leading a group unless it is
+     * within the parallel angle of a leader found in this pass (none found before is: those
+     * within their angle are out already).
+     */
+    private void finishBySorting(CollisionModel model, double px, double py, double pz, double r) {
+        int n = 0;
+        for (int s = 0; s < segments; s++) {
+            for (int c = segStart[s]; c < segLive[s]; c++) {
+                if (order[c] != OUT && measure(segChunk[s], c, px, py, pz, r, OUT) != OUT) {
+                    segOf[c] = s;
+                    sorted[n++] = order[c] | c;
+                }
+            }
+        }
+        Arrays.sort(sorted, 0, n);
+        for (int k = 1; k < n; k++) {
+            long key = sorted[k];
+            int j = k;
+            while (j > 0 && (sorted[j - 1] >>> 32) == (key >>> 32) && face(model, (int) sorted[j - 1]) > face(model, (int) key)) {
+                sorted[j] = sorted[j - 1];
+                j--;
+            }
+            sorted[j] = key;
+        }
+        int first = keptCount;
+        for (int k = 0; k < n && keptCount < MAX_KEPT; k++) {
+            int c = (int) sorted[k];
+            boolean grouped = false;
+            for (int g = first; g < keptCount && !grouped; g++) {
+                grouped = keptNx[g] * nx[c] + keptNy[g] * ny[c] + keptNz[g] * nz[c] >= cosParallel;
+            }
+            if (!grouped) {
+                keptNx[keptCount] = nx[c];
+                keptNy[keptCount] = ny[c];
+                keptNz[keptCount] = nz[c];
+                keptChunk[keptCount] = segChunk[segOf[c]];
+                keptIndex[keptCount] = indexOf[c];
+                keptFaces[keptCount++] = face(model, c);
+            }
+        }
+    }
+
+    /**
      * Stores, chunk by chunk, the triangles the sphere's bounds reach: bounding sphere against the
      * cursor, then GIMPACT's first test (the face plane within the radius), with an upper bound of
      * the depth.
@@ -267,7 +330,6 @@ final class ForceShapingFaces {
     private void collect(CollisionModel model, int chunks, double px, double py, double pz, double r) {
         // Rounding room for the bounds: they must not fall below the depth as measured.
         double slack = 1e-9 * r;
-        int[] faceOfKey = model.faceOfKey();
         int count = 0;
         if (segChunk.length < chunks) {
             segChunk = new OdeChunk[2 * chunks];
@@ -304,13 +366,12 @@ final class ForceShapingFaces {
                 if (count == order.length) {
                     grow();
                 }
-                int face = faceOfKey == null ? triangles[i] : faceOfKey[triangles[i]];
                 indexOf[count] = i;
-                faceOf[count] = face;
+                keyOf[count] = triangles[i];
                 nx[count] = fx;
                 ny[count] = fy;
                 nz[count] = fz;
-                bound[count] = key(upper, face);
+                bound[count] = key(upper);
                 least = Math.min(least, bound[count]);
                 order[count] = UNMEASURED;
                 tightened[count] = false;
@@ -348,22 +409,28 @@ final class ForceShapingFaces {
                     order[c] = OUT;
                     return OUT;
                 }
-                bound[c] = Math.max(bound[c], key(upper, faceOf[c]));
-                if (bound[c] >= best) {
+                bound[c] = Math.max(bound[c], key(upper));
+                if (bound[c] > best) {
                     return UNMEASURED;
                 }
             }
         }
         if (order[c] == UNMEASURED) {
             double depth = gimpactDepth(chunk, indexOf[c], px, py, pz, r, normal);
-            order[c] = depth > 0 ? key(depth, faceOf[c]) : OUT;
+            order[c] = depth > 0 ? key(depth) : OUT;
         }
         return order[c];
     }
 
-    /** The filter's order as one number: deeper first (as floats, GIMPACT's precision), then the lower face. */
-    private static long key(double depth, int face) {
-        return ((long) (Integer.MAX_VALUE - Float.floatToIntBits((float) depth)) << 32) | face;
+    /** The filter's order as one number, smaller first: deeper first, as floats (GIMPACT's precision). */
+    private static long key(double depth) {
+        return (long) (Integer.MAX_VALUE - Float.floatToIntBits((float) depth)) << 32;
+    }
+
+    /** Candidate {@code c}'s face of the mesh. */
+    private int face(CollisionModel model, int c) {
+        int[] faceOfKey = model.faceOfKey();
+        return faceOfKey == null ? keyOf[c] : faceOfKey[keyOf[c]];
     }
 
     private void grow() {
@@ -372,7 +439,9 @@ final class ForceShapingFaces {
         bound = Arrays.copyOf(bound, n);
         tightened = Arrays.copyOf(tightened, n);
         indexOf = Arrays.copyOf(indexOf, n);
-        faceOf = Arrays.copyOf(faceOf, n);
+        keyOf = Arrays.copyOf(keyOf, n);
+        segOf = Arrays.copyOf(segOf, n);
+        sorted = Arrays.copyOf(sorted, n);
         nx = Arrays.copyOf(nx, n);
         ny = Arrays.copyOf(ny, n);
         nz = Arrays.copyOf(nz, n);
