@@ -49,14 +49,29 @@ final class ForceShapingFaces {
 
     /** An {@link #order} not measured yet, and one out of the running (it does not touch). */
     private static final long UNMEASURED = Long.MAX_VALUE - 1, OUT = Long.MAX_VALUE;
+    /** A run's {@code runFrom} before it is expanded, and once nothing in it is left. */
+    private static final int UNEXPANDED = -1, DEAD = -2;
 
     private final double cosParallel, sinParallel;
     /**
-     * The candidates (triangles whose bounding sphere and plane the cursor reaches), stored chunk
-     * by chunk: per candidate its index in its chunk, its key there ({@link OdeChunk#triangles()}:
-     * its face is looked up only for ties and leaders, the look-up being a miss in a large table)
-     * and its face normal.
+     * The runs of triangles ({@link OdeChunk#subStart()}) whose bounding sphere the cursor
+     * reaches: chunk, run there, and the order of an upper bound of their triangles' depths
+     * ({@link #key}); {@code sortedRuns} lists them by that bound. A run is expanded into
+     * candidates only when its bound could beat the best depth so far: {@code runFrom} is then
+     * its first candidate, {@code runTo} past its last; {@link #UNEXPANDED} before, {@link #DEAD}
+     * once all of it is grouped or out of reach.
      */
+    private OdeChunk[] runChunk = new OdeChunk[128];
+    private int[] runIndex = new int[128], runFrom = new int[128], runTo = new int[128], sortedRuns = new int[128];
+    private long[] runBound = new long[128];
+    private int runs;
+    /**
+     * The candidates (triangles of expanded runs whose bounding sphere and plane the cursor
+     * reaches, not within the angle of a leader): per candidate its run, index in its chunk, key
+     * there ({@link OdeChunk#triangles()}: its face is looked up only for ties and leaders, the
+     * look-up being a miss in a large table) and face normal.
+     */
+    private int[] runOf = new int[1024];
     private int[] indexOf = new int[1024];
     private int[] keyOf = new int[1024];
     private double[] nx = new double[1024], ny = new double[1024], nz = new double[1024];
@@ -70,21 +85,12 @@ final class ForceShapingFaces {
     private long[] order = new long[1024];
     /** Per candidate, whether its bound has been tightened (see {@link #measure}). */
     private boolean[] tightened = new boolean[1024];
-    /**
-     * Per chunk met, its candidates: those in the running are {@code [segStart, segLive)} (grouped
-     * or untouching ones are marked {@link #OUT}; none is left once {@code segLive} is
-     * {@code segStart}); the smallest bound or order among those left.
-     */
-    private OdeChunk[] segChunk = new OdeChunk[64];
-    private int[] segStart = new int[64], segLive = new int[64];
-    private long[] segBound = new long[64];
-    private int segments;
-    /** The leaders: chunk, index there and face (copied out: candidates move as they drop out). */
+    private int count;
+    /** The leaders: chunk, index there, face and normal (copied out of the candidates). */
     private final OdeChunk[] keptChunk = new OdeChunk[MAX_KEPT];
     private final int[] keptIndex = new int[MAX_KEPT], keptFaces = new int[MAX_KEPT];
     private final double[] keptNx = new double[MAX_KEPT], keptNy = new double[MAX_KEPT], keptNz = new double[MAX_KEPT];
-    /** For {@link #finishBySorting}: each candidate's chunk, and the candidates in order. */
-    private int[] segOf = new int[1024];
+    /** For {@link #finishBySorting}: the candidates in order. */
     private long[] sorted = new long[1024];
     /** The leaders' faces, and per leader count their floats and corners for one ode4j trimesh. */
     private final int[] leaderFaces = new int[MAX_KEPT];
@@ -179,117 +185,124 @@ final class ForceShapingFaces {
     int select(CollisionModel model, double x, double y, double z, double radius) {
         model.toOde(x, y, z, centre);
         double px = centre[0], py = centre[1], pz = centre[2], r = radius * model.odeScale;
-        collect(model, model.chunksNear(x, y, z, radius), px, py, pz, r);
-        // The filter's greedy grouping without sorting: the first in its order among those not yet
-        // grouped leads a new group, which then takes every ungrouped triangle within the parallel
-        // angle of it (none of them is within it of an earlier leader, or it would be grouped).
-        // Only triangles whose bound could beat the best so far are measured; whole chunks whose
-        // normals all lie within (or all beyond) the angle are grouped (or passed) at once.
+        findRuns(model, model.chunksNear(x, y, z, radius), px, py, pz, r);
+        count = 0;
         keptCount = 0;
-        int hintSeg = -1, hint = -1;
-        long hintKey = OUT;
-        for (int s = 0; s < segments; s++) {
-            if (segBound[s] < hintKey) {
-                hintKey = segBound[s];
-                hintSeg = s;
-            }
-        }
-        for (int c = hintSeg < 0 ? 0 : segStart[hintSeg]; hintSeg >= 0 && c < segLive[hintSeg]; c++) {
-            if (bound[c] == hintKey) {
-                hint = c;
-            }
-        }
-        while (hint >= 0 && keptCount < MAX_KEPT) {
+        // The filter's greedy grouping without sorting the triangles: the first in its order
+        // among those not yet grouped leads a new group, which takes every ungrouped triangle
+        // within the parallel angle of it (none of them is within it of an earlier leader, or it
+        // would be grouped). The runs are taken in the order of their bounds, and expanded and
+        // measured only while they could beat the best so far; a run whose normals all lie
+        // within the angle of a leader is grouped whole, expanded or not.
+        while (keptCount < MAX_KEPT) {
             if (keptCount == PASSES_BEFORE_SORTING) {
                 // A rough surface with many directions: each pass would cost as much as sorting.
                 finishBySorting(model, px, py, pz, r);
                 break;
             }
-            long best = measure(segChunk[hintSeg], hint, px, py, pz, r, OUT);
-            int lead = best == OUT ? -1 : hint, leadSeg = hintSeg;
-            for (int s = 0; s < segments; s++) {
-                if (segBound[s] > best || segLive[s] == segStart[s]) {
-                    continue; // nothing here can come before the best so far
+            long best = OUT;
+            int lead = -1;
+            for (int q = 0; q < runs; q++) {
+                int run = sortedRuns[q];
+                if (runBound[run] > best) {
+                    break; // in bound order: nothing from here on can come before the best
                 }
-                OdeChunk chunk = segChunk[s];
-                for (int c = segStart[s]; c < segLive[s]; c++) {
+                if (runFrom[run] == UNEXPANDED) {
+                    expand(model, run, px, py, pz, r);
+                }
+                if (runFrom[run] == DEAD) {
+                    continue;
+                }
+                OdeChunk chunk = runChunk[run];
+                for (int c = runFrom[run]; c < runTo[run]; c++) {
                     if (order[c] == UNMEASURED && bound[c] <= best) {
                         measure(chunk, c, px, py, pz, r, best);
                     }
                     if (order[c] < best || (order[c] == best && best != OUT && face(model, c) < face(model, lead))) {
                         best = order[c];
                         lead = c;
-                        leadSeg = s;
                     }
                 }
             }
             if (lead < 0) {
                 break;
             }
-            keptNx[keptCount] = nx[lead];
-            keptNy[keptCount] = ny[lead];
-            keptNz[keptCount] = nz[lead];
-            keptChunk[keptCount] = segChunk[leadSeg];
-            keptIndex[keptCount] = indexOf[lead];
-            keptFaces[keptCount++] = face(model, lead);
-            double lx = nx[lead], ly = ny[lead], lz = nz[lead];
-            hint = -1;
-            hintKey = OUT;
-            for (int s = 0; s < segments; s++) {
-                int end = segLive[s];
-                if (end == segStart[s]) {
-                    continue; // every candidate here is grouped or does not touch
-                }
-                double[] cone = segChunk[s].cone();
-                double cosAxis = lx * cone[0] + ly * cone[1] + lz * cone[2];
-                // The whole cone within the angle of the leader: cos(axis angle) >= cos(angle - half);
-                // the whole cone beyond it: cos(axis angle) < cos(angle + half). Margins for rounding.
-                double cosHalf = cone[3], sinHalf = cone[4];
-                if (cosHalf > cosParallel && cosAxis >= cosParallel * cosHalf + sinParallel * sinHalf + 1e-9) {
-                    segLive[s] = segStart[s];
-                    continue;
-                }
-                boolean beyond = cosHalf > 0 && cosAxis < cosParallel * cosHalf - sinParallel * sinHalf - 1e-9;
-                int alive = 0;
-                long least = OUT;
-                for (int c = segStart[s]; c < end; c++) {
-                    if (order[c] == OUT) {
-                        continue;
-                    }
-                    if (!beyond && lx * nx[c] + ly * ny[c] + lz * nz[c] >= cosParallel) {
-                        order[c] = OUT; // in the new group (the leader too)
-                        continue;
-                    }
-                    alive++;
-                    long guess = order[c] != UNMEASURED ? order[c] : bound[c];
-                    least = Math.min(least, guess);
-                    if (guess < hintKey) {
-                        hintKey = guess;
-                        hint = c;
-                        hintSeg = s;
-                    }
-                }
-                segBound[s] = least;
-                if (alive == 0) {
-                    segLive[s] = segStart[s];
-                }
-            }
+            keep(model, lead);
+            group(keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1]);
         }
+        candidates = count;
         return keptCount;
     }
 
+    /** Makes candidate {@code c} the next leader. */
+    private void keep(CollisionModel model, int c) {
+        keptNx[keptCount] = nx[c];
+        keptNy[keptCount] = ny[c];
+        keptNz[keptCount] = nz[c];
+        keptChunk[keptCount] = runChunk[runOf[c]];
+        keptIndex[keptCount] = indexOf[c];
+        keptFaces[keptCount++] = face(model, c);
+    }
+
     /**
-     * The rest of the greedy grouping in one pass: every candidate still in the running measured,
-     * sorted in the filter's order (equal depths by face), each then leading a group unless it is
-     * within the parallel angle of a leader found in this pass (none found before is: those
-     * within their angle are out already).
+     * Groups with the new leader of normal (lx, ly, lz) every candidate within the parallel angle
+     * of it (the leader too): whole runs by their normal cones where they lie wholly within it,
+     * candidate by candidate where the cone straddles it. Runs not yet expanded and straddling are
+     * left so: {@link #expand} tests each triangle against every leader.
+     */
+    private void group(double lx, double ly, double lz) {
+        for (int q = 0; q < runs; q++) {
+            int run = sortedRuns[q];
+            if (runFrom[run] == DEAD) {
+                continue;
+            }
+            double[] cones = runChunk[run].subCones();
+            int k = 5 * runIndex[run];
+            double cosAxis = lx * cones[k] + ly * cones[k + 1] + lz * cones[k + 2];
+            double cosHalf = cones[k + 3], sinHalf = cones[k + 4];
+            // Wholly within: cos(axis angle) >= cos(angle - half); wholly beyond: cos(axis angle)
+            // < cos(angle + half). Margins for rounding.
+            if (cosHalf > cosParallel && cosAxis >= cosParallel * cosHalf + sinParallel * sinHalf + 1e-9) {
+                runFrom[run] = DEAD;
+                continue;
+            }
+            if (runFrom[run] == UNEXPANDED || (cosHalf > 0 && cosAxis < cosParallel * cosHalf - sinParallel * sinHalf - 1e-9)) {
+                continue;
+            }
+            boolean alive = false;
+            for (int c = runFrom[run]; c < runTo[run]; c++) {
+                if (order[c] != OUT && lx * nx[c] + ly * ny[c] + lz * nz[c] >= cosParallel) {
+                    order[c] = OUT;
+                }
+                alive |= order[c] != OUT;
+            }
+            if (!alive) {
+                runFrom[run] = DEAD;
+            }
+        }
+    }
+
+    /**
+     * The rest of the greedy grouping in one pass: every run left expanded, every candidate left
+     * measured, sorted in the filter's order (equal depths by face), each then leading a group
+     * unless it is within the parallel angle of a leader found in this pass (none found before
+     * is: those within their angle are out already).
      */
     private void finishBySorting(CollisionModel model, double px, double py, double pz, double r) {
         int n = 0;
-        for (int s = 0; s < segments; s++) {
-            for (int c = segStart[s]; c < segLive[s]; c++) {
-                if (order[c] != OUT && measure(segChunk[s], c, px, py, pz, r, OUT) != OUT) {
-                    segOf[c] = s;
+        for (int q = 0; q < runs; q++) {
+            int run = sortedRuns[q];
+            if (runFrom[run] == UNEXPANDED) {
+                expand(model, run, px, py, pz, r);
+            }
+            if (runFrom[run] == DEAD) {
+                continue;
+            }
+            for (int c = runFrom[run]; c < runTo[run]; c++) {
+                if (order[c] != OUT && measure(runChunk[run], c, px, py, pz, r, OUT) != OUT) {
+                    if (n == sorted.length) {
+                        sorted = Arrays.copyOf(sorted, 2 * n);
+                    }
                     sorted[n++] = order[c] | c;
                 }
             }
@@ -312,80 +325,126 @@ final class ForceShapingFaces {
                 grouped = keptNx[g] * nx[c] + keptNy[g] * ny[c] + keptNz[g] * nz[c] >= cosParallel;
             }
             if (!grouped) {
-                keptNx[keptCount] = nx[c];
-                keptNy[keptCount] = ny[c];
-                keptNz[keptCount] = nz[c];
-                keptChunk[keptCount] = segChunk[segOf[c]];
-                keptIndex[keptCount] = indexOf[c];
-                keptFaces[keptCount++] = face(model, c);
+                keep(model, c);
             }
         }
     }
 
     /**
-     * Stores, chunk by chunk, the triangles the sphere's bounds reach: bounding sphere against the
-     * cursor, then GIMPACT's first test (the face plane within the radius), with an upper bound of
-     * the depth.
+     * Finds the runs whose bounding sphere the cursor reaches, with an upper bound of their
+     * triangles' depths, and sorts them by it. In front of every triangle of a run (its normal
+     * cone and sphere show it), no triangle is deeper than {@code r} less the distance to the
+     * run's sphere; otherwise GIMPACT may report {@code r} plus the distance behind, so the bound
+     * is {@code r} plus the farthest the run reaches.
      */
-    private void collect(CollisionModel model, int chunks, double px, double py, double pz, double r) {
-        // Rounding room for the bounds: they must not fall below the depth as measured.
-        double slack = 1e-9 * r;
-        int count = 0;
-        if (segChunk.length < chunks) {
-            segChunk = new OdeChunk[2 * chunks];
-            segStart = new int[2 * chunks];
-            segLive = new int[2 * chunks];
-            segBound = new long[2 * chunks];
-        }
-        segments = 0;
+    private void findRuns(CollisionModel model, int chunks, double px, double py, double pz, double r) {
+        runs = 0;
         for (int h = 0; h < chunks; h++) {
             OdeChunk chunk = model.hitChunk(h);
-            float[] sp = chunk.spheres(), pl = chunk.planes(), v = chunk.vertices();
-            int[] corners = chunk.corners(), triangles = chunk.triangles();
-            int start = count;
-            long least = OUT;
-            for (int i = 0; i < triangles.length; i++) {
-                double dx = sp[4 * i] - px, dy = sp[4 * i + 1] - py, dz = sp[4 * i + 2] - pz, reach = r + sp[4 * i + 3];
-                double d2 = dx * dx + dy * dy + dz * dz;
-                if (d2 > reach * reach) {
+            float[] sp = chunk.subSpheres(), slabs = chunk.subSlabs();
+            double[] cones = chunk.subCones();
+            for (int k = 0; k < chunk.runs(); k++) {
+                double dx = px - sp[4 * k], dy = py - sp[4 * k + 1], dz = pz - sp[4 * k + 2], rad = sp[4 * k + 3];
+                double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+                if (d > r + rad) {
                     continue;
                 }
-                int a = 3 * corners[3 * i], k = 12 * i;
-                double fx = pl[k], fy = pl[k + 1], fz = pl[k + 2];
-                double plane = fx * (px - v[a]) + fy * (py - v[a + 1]) + fz * (pz - v[a + 2]);
-                if (plane > r || plane < -r || (fx == 0 && fy == 0 && fz == 0)) {
-                    continue; // GIMPACT's first test: the face plane out of reach
+                // In front of every triangle: (p - c) within 90 degrees less the half-angle of
+                // the axis, by a margin that covers the triangles' offsets from the centre.
+                double cosAxis = d > 0 ? (cones[5 * k] * dx + cones[5 * k + 1] * dy + cones[5 * k + 2] * dz) / d : -1;
+                double sinAxis = Math.sqrt(Math.max(0, 1 - cosAxis * cosAxis));
+                double cosTotal = cosAxis * cones[5 * k + 3] - sinAxis * cones[5 * k + 4];
+                boolean inFront = cosAxis > 0 && cones[5 * k + 3] > 0 && d * cosTotal > rad + 1e-9 * r;
+                double upper;
+                if (inFront) {
+                    // The run lies in a slab across its axis and within its sphere: the centre is
+                    // at least (h - slab) from it along the axis and (q - rad) across.
+                    double height = d * cosAxis, q = d * sinAxis;
+                    double along = Math.max(0, height - slabs[k]), across = Math.max(0, q - rad);
+                    upper = r - Math.max(Math.max(0, d - rad), Math.sqrt(along * along + across * across));
+                } else {
+                    upper = r + d + rad;
                 }
-                // No deeper than over the triangle (r - plane); in front of it, nor than the
-                // bounding sphere allows (behind it, GIMPACT reports r plus the distance behind).
-                // measure() tightens the second before it measures.
-                double upper = (plane >= 0 ? Math.min(r - plane, r - Math.sqrt(d2) + sp[4 * i + 3]) : r - plane) + slack;
-                if (!(upper > 0)) {
-                    continue;
+                upper += 1e-9 * r;
+                if (runs == runChunk.length) {
+                    int n = 2 * runs;
+                    runChunk = Arrays.copyOf(runChunk, n);
+                    runIndex = Arrays.copyOf(runIndex, n);
+                    runFrom = Arrays.copyOf(runFrom, n);
+                    runTo = Arrays.copyOf(runTo, n);
+                    runBound = Arrays.copyOf(runBound, n);
+                    sortedRuns = Arrays.copyOf(sortedRuns, n);
                 }
-                if (count == order.length) {
-                    grow();
+                runChunk[runs] = chunk;
+                runIndex[runs] = k;
+                runFrom[runs] = UNEXPANDED;
+                runBound[runs] = key(upper);
+                // Insertion into the bound order: a few dozen runs, mostly arriving near it.
+                int j = runs;
+                while (j > 0 && runBound[sortedRuns[j - 1]] > runBound[runs]) {
+                    sortedRuns[j] = sortedRuns[j - 1];
+                    j--;
                 }
-                indexOf[count] = i;
-                keyOf[count] = triangles[i];
-                nx[count] = fx;
-                ny[count] = fy;
-                nz[count] = fz;
-                bound[count] = key(upper);
-                least = Math.min(least, bound[count]);
-                order[count] = UNMEASURED;
-                tightened[count] = false;
-                count++;
-            }
-            if (count > start) {
-                segChunk[segments] = chunk;
-                segStart[segments] = start;
-                segLive[segments] = count;
-                segBound[segments] = least;
-                segments++;
+                sortedRuns[j] = runs;
+                runs++;
             }
         }
-        candidates = count;
+    }
+
+    /**
+     * Stores the triangles of run {@code run} that the cursor can touch and that no leader found
+     * so far groups: bounding sphere against the cursor, then GIMPACT's first test (the face plane
+     * within the radius), with an upper bound of the depth.
+     */
+    private void expand(CollisionModel model, int run, double px, double py, double pz, double r) {
+        OdeChunk chunk = runChunk[run];
+        float[] sp = chunk.spheres(), pl = chunk.planes(), v = chunk.vertices();
+        int[] corners = chunk.corners(), triangles = chunk.triangles(), subStart = chunk.subStart();
+        // Rounding room for the bounds: they must not fall below the depth as measured.
+        double slack = 1e-9 * r;
+        int from = count;
+        for (int i = subStart[runIndex[run]]; i < subStart[runIndex[run] + 1]; i++) {
+            double dx = sp[4 * i] - px, dy = sp[4 * i + 1] - py, dz = sp[4 * i + 2] - pz, reach = r + sp[4 * i + 3];
+            double d2 = dx * dx + dy * dy + dz * dz;
+            if (d2 > reach * reach) {
+                continue;
+            }
+            int a = 3 * corners[3 * i], k = 12 * i;
+            double fx = pl[k], fy = pl[k + 1], fz = pl[k + 2];
+            double plane = fx * (px - v[a]) + fy * (py - v[a + 1]) + fz * (pz - v[a + 2]);
+            if (plane > r || plane < -r || (fx == 0 && fy == 0 && fz == 0)) {
+                continue; // GIMPACT's first test: the face plane out of reach
+            }
+            boolean grouped = false;
+            for (int g = 0; g < keptCount && !grouped; g++) {
+                grouped = keptNx[g] * fx + keptNy[g] * fy + keptNz[g] * fz >= cosParallel;
+            }
+            if (grouped) {
+                continue;
+            }
+            // No deeper than over the triangle (r - plane); in front of it, nor than the
+            // bounding sphere allows (behind it, GIMPACT reports r plus the distance behind).
+            // measure() tightens the second before it measures.
+            double upper = (plane >= 0 ? Math.min(r - plane, r - Math.sqrt(d2) + sp[4 * i + 3]) : r - plane) + slack;
+            if (!(upper > 0)) {
+                continue;
+            }
+            if (count == order.length) {
+                grow();
+            }
+            runOf[count] = run;
+            indexOf[count] = i;
+            keyOf[count] = triangles[i];
+            nx[count] = fx;
+            ny[count] = fy;
+            nz[count] = fz;
+            bound[count] = key(upper);
+            order[count] = UNMEASURED;
+            tightened[count] = false;
+            count++;
+        }
+        runFrom[run] = count > from ? from : DEAD;
+        runTo[run] = count;
     }
 
     /**
@@ -438,10 +497,9 @@ final class ForceShapingFaces {
         order = Arrays.copyOf(order, n);
         bound = Arrays.copyOf(bound, n);
         tightened = Arrays.copyOf(tightened, n);
+        runOf = Arrays.copyOf(runOf, n);
         indexOf = Arrays.copyOf(indexOf, n);
         keyOf = Arrays.copyOf(keyOf, n);
-        segOf = Arrays.copyOf(segOf, n);
-        sorted = Arrays.copyOf(sorted, n);
         nx = Arrays.copyOf(nx, n);
         ny = Arrays.copyOf(ny, n);
         nz = Arrays.copyOf(nz, n);

@@ -21,30 +21,49 @@ import org.teddyx.mesh.TriangleMesh;
  * @param planes per triangle, twelve floats: its unit face normal, then the unit outward normals
  *     of its edge planes (edge direction cross face normal) for the edges from corner 0, 1 and 2,
  *     as GIMPACT builds them; all zero for a degenerate triangle
- * @param cone the cone of the triangles' face normals: unit axis x y z, then the cosine and sine
- *     of its half-angle (rounded up), so a whole chunk can be found within or beyond an angle of a
- *     direction at once
+ * @param subStart the chunk's triangles in runs of at most {@link #RUN} spatially close ones (the
+ *     order above is theirs): run {@code k} is {@code [subStart[k], subStart[k + 1])}
+ * @param subSpheres per run, a bounding sphere in ode4j's frame (centre x y z, radius)
+ * @param subCones per run, the cone of its face normals: unit axis x y z, then the cosine and
+ *     sine of its half-angle (rounded up), so that a whole run can be found within or beyond an
+ *     angle of a direction at once
+ * @param subSlabs per run, how far its corners lie at most from the plane through its sphere's
+ *     centre across its cone's axis (rounded up): a nearly flat patch is a thin slab, which bounds
+ *     how near the cursor's centre can come to it far better than its sphere does
  */
-record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] triangles, float[] spheres, float[] planes, double[] cone) {
+record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] triangles, float[] spheres, float[] planes, int[] subStart,
+        float[] subSpheres, double[] subCones, float[] subSlabs) {
+    /** Triangles per run at most: a patch small enough that its normals span a few degrees. */
+    static final int RUN = 16;
 
-    /** The cone around the normals of {@code planes}; a half-angle of pi when they have no clear axis. */
-    private static double[] cone(float[] planes) {
-        int n = planes.length / 12;
+    /** Runs in the chunk. */
+    int runs() {
+        return subStart.length - 1;
+    }
+
+    /**
+     * The cone around the normals of triangles {@code [lo, hi)} of {@code planes}, written at
+     * {@code out[at..at + 5)}; a half-angle of pi when they have no clear axis.
+     */
+    private static void cone(float[] planes, int lo, int hi, double[] out, int at) {
         double ax = 0, ay = 0, az = 0;
-        for (int i = 0; i < n; i++) {
+        for (int i = lo; i < hi; i++) {
             ax += planes[12 * i];
             ay += planes[12 * i + 1];
             az += planes[12 * i + 2];
         }
         double len = Math.sqrt(ax * ax + ay * ay + az * az);
-        if (!(len > 1e-9 * n)) {
-            return new double[] {1, 0, 0, -1, 0};
+        if (!(len > 1e-9 * (hi - lo))) {
+            out[at] = 1;
+            out[at + 1] = out[at + 2] = out[at + 4] = 0;
+            out[at + 3] = -1;
+            return;
         }
         ax /= len;
         ay /= len;
         az /= len;
         double half = 0;
-        for (int i = 0; i < n; i++) {
+        for (int i = lo; i < hi; i++) {
             double nx = planes[12 * i], ny = planes[12 * i + 1], nz = planes[12 * i + 2];
             if (nx == 0 && ny == 0 && nz == 0) {
                 continue;
@@ -53,13 +72,32 @@ record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] triangles,
             half = Math.max(half, Math.acos(Math.max(-1, Math.min(1, dot))));
         }
         half = Math.min(Math.PI, half + 1e-6);
-        return new double[] {ax, ay, az, Math.cos(half), Math.sin(half)};
+        out[at] = ax;
+        out[at + 1] = ay;
+        out[at + 2] = az;
+        out[at + 3] = Math.cos(half);
+        out[at + 4] = Math.sin(half);
     }
 
-    /** Whether triangle {@code i}'s bounding sphere meets the sphere of radius {@code r} at (x, y, z), ode4j's frame. */
-    boolean mayTouch(int i, double x, double y, double z, double r) {
-        double dx = spheres[4 * i] - x, dy = spheres[4 * i + 1] - y, dz = spheres[4 * i + 2] - z, reach = r + spheres[4 * i + 3];
-        return dx * dx + dy * dy + dz * dz <= reach * reach;
+    /** A bounding sphere of the triangle spheres {@code [lo, hi)}, written at {@code out[4 * run..]}, rounded up. */
+    private static void runSphere(float[] spheres, int lo, int hi, float[] out, int run) {
+        double cx = 0, cy = 0, cz = 0;
+        for (int i = lo; i < hi; i++) {
+            cx += spheres[4 * i];
+            cy += spheres[4 * i + 1];
+            cz += spheres[4 * i + 2];
+        }
+        int n = hi - lo;
+        float fx = (float) (cx / n), fy = (float) (cy / n), fz = (float) (cz / n);
+        double radius = 0;
+        for (int i = lo; i < hi; i++) {
+            double dx = spheres[4 * i] - fx, dy = spheres[4 * i + 1] - fy, dz = spheres[4 * i + 2] - fz;
+            radius = Math.max(radius, Math.sqrt(dx * dx + dy * dy + dz * dz) + spheres[4 * i + 3]);
+        }
+        out[4 * run] = fx;
+        out[4 * run + 1] = fy;
+        out[4 * run + 2] = fz;
+        out[4 * run + 3] = Math.nextUp((float) (radius + Math.ulp((float) radius)));
     }
 
     /** The face and edge plane normals of the triangles (see {@link #planes()}). */
@@ -140,10 +178,31 @@ record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] triangles,
          * (origin xyz, scale: see {@link CollisionModel#odeFrame}); {@code faceOfKey} null: the
          * triangles are faces, otherwise keys whose faces are {@code faceOfKey[key]}.
          */
-        OdeChunk build(TriangleMesh mesh, double[] frame, int[] triangles, int count, int[] faceOfKey) {
+        OdeChunk build(TriangleMesh mesh, double[] frame, int[] given, int count, int[] faceOfKey) {
             if (local.length < mesh.vertexCount()) {
                 local = new int[Math.max(mesh.vertexCount(), 2 * local.length)];
                 Arrays.fill(local, -1);
+            }
+            // Runs of spatially close triangles: median splits of the centroids, as the chunks are.
+            double[] centroid = new double[3 * count];
+            int[] order = new int[count];
+            for (int i = 0; i < count; i++) {
+                order[i] = i;
+                int t = faceOfKey == null ? given[i] : faceOfKey[given[i]];
+                for (int c = 0; c < 3; c++) {
+                    int v = mesh.corner(t, c);
+                    centroid[3 * i] += mesh.x(v) / 3;
+                    centroid[3 * i + 1] += mesh.y(v) / 3;
+                    centroid[3 * i + 2] += mesh.z(v) / 3;
+                }
+            }
+            int[] subStart = new int[count / RUN * 2 + 3];
+            int runs = split(centroid, order, 0, count, subStart, 0);
+            subStart = Arrays.copyOf(subStart, runs + 1);
+            subStart[runs] = count;
+            int[] triangles = new int[count];
+            for (int i = 0; i < count; i++) {
+                triangles[i] = given[order[i]];
             }
             int[] corners = new int[3 * count];
             if (used.length < 3 * count) {
@@ -169,8 +228,35 @@ record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] triangles,
             data.build(positions, corners);
             DTriMesh geom = OdeHelper.createTriMesh(null, data, null, null, null);
             float[] planes = planes(positions, corners);
-            return new OdeChunk(geom, positions, corners, Arrays.copyOf(triangles, count), spheres(positions, corners), planes,
-                    cone(planes));
+            float[] spheres = spheres(positions, corners);
+            float[] subSpheres = new float[4 * runs];
+            double[] subCones = new double[5 * runs];
+            float[] subSlabs = new float[runs];
+            for (int k = 0; k < runs; k++) {
+                runSphere(spheres, subStart[k], subStart[k + 1], subSpheres, k);
+                cone(planes, subStart[k], subStart[k + 1], subCones, 5 * k);
+                double slab = 0;
+                for (int i = 3 * subStart[k]; i < 3 * subStart[k + 1]; i++) {
+                    int w = 3 * corners[i];
+                    slab = Math.max(slab, Math.abs(subCones[5 * k] * (positions[w] - subSpheres[4 * k])
+                            + subCones[5 * k + 1] * (positions[w + 1] - subSpheres[4 * k + 1])
+                            + subCones[5 * k + 2] * (positions[w + 2] - subSpheres[4 * k + 2])));
+                }
+                subSlabs[k] = Math.nextUp((float) (slab * (1 + 1e-6) + 1e-6 * subSpheres[4 * k + 3]));
+            }
+            return new OdeChunk(geom, positions, corners, triangles, spheres, planes, subStart, subSpheres, subCones, subSlabs);
+        }
+
+        /** Splits {@code order[lo, hi)} into runs of at most {@link #RUN}, writing their starts from {@code runs}; returns the runs so far. */
+        private static int split(double[] centroid, int[] order, int lo, int hi, int[] starts, int runs) {
+            if (hi - lo <= RUN) {
+                starts[runs] = lo;
+                return runs + 1;
+            }
+            int axis = MedianSplit.longestAxis(centroid, order, lo, hi);
+            int mid = (lo + hi) >>> 1;
+            MedianSplit.select(centroid, order, axis, lo, hi - 1, mid);
+            return split(centroid, order, mid, hi, starts, split(centroid, order, lo, mid, starts, runs));
         }
     }
 }

@@ -80,7 +80,7 @@ class ForceShapingFacesTest {
         model.collide(0, 0, 1.16, 0.2, every);
         int kept = shaping.collide(model, 0, 0, 1.16, 0.2, shaped);
         assertTrue(every.count() > 150, "contacts of every triangle: " + every.count());
-        assertTrue(shaping.lastCandidates() >= every.count(), "measured " + shaping.lastCandidates());
+        assertTrue(shaping.lastCandidates() > 0 && shaping.lastCandidates() < every.count(), "triangles examined: " + shaping.lastCandidates());
         assertTrue(kept >= 1 && kept <= 3, "triangles ode4j collided: " + kept);
     }
 
