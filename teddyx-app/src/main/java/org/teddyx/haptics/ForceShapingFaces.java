@@ -46,6 +46,8 @@ final class ForceShapingFaces {
      * so on a rough surface with many directions one sort is cheaper than more passes.
      */
     static final int PASSES_BEFORE_SORTING = 8;
+    /** The last tick's leaders kept to start the next tick's search from. */
+    static final int MAX_SEEDS = PASSES_BEFORE_SORTING;
 
     /** An {@link #order} not measured yet, and one out of the running (it does not touch). */
     private static final long UNMEASURED = Long.MAX_VALUE - 1, OUT = Long.MAX_VALUE;
@@ -83,13 +85,18 @@ final class ForceShapingFaces {
      */
     private long[] bound = new long[1024];
     private long[] order = new long[1024];
-    /** Per candidate, whether its bound has been tightened (see {@link #measure}). */
-    private boolean[] tightened = new boolean[1024];
     private int count;
     /** The leaders: chunk, index there, face and normal (copied out of the candidates). */
     private final OdeChunk[] keptChunk = new OdeChunk[MAX_KEPT];
     private final int[] keptIndex = new int[MAX_KEPT], keptFaces = new int[MAX_KEPT];
     private final double[] keptNx = new double[MAX_KEPT], keptNy = new double[MAX_KEPT], keptNz = new double[MAX_KEPT];
+    /** The last tick's leaders, on model {@code seedModel}, with this tick's order of each once measured. */
+    private final OdeChunk[] seedChunk = new OdeChunk[MAX_SEEDS];
+    private final int[] seedIndex = new int[MAX_SEEDS], seedFace = new int[MAX_SEEDS];
+    private final double[] seedNx = new double[MAX_SEEDS], seedNy = new double[MAX_SEEDS], seedNz = new double[MAX_SEEDS];
+    private final long[] seedOrder = new long[MAX_SEEDS];
+    private int seedCount;
+    private CollisionModel seedModel;
     /** For {@link #finishBySorting}: the candidates in order. */
     private long[] sorted = new long[1024];
     /** The leaders' faces, and per leader count their floats and corners for one ode4j trimesh. */
@@ -188,6 +195,12 @@ final class ForceShapingFaces {
         findRuns(model, model.chunksNear(x, y, z, radius), px, py, pz, r);
         count = 0;
         keptCount = 0;
+        if (model != seedModel) {
+            seedCount = 0; // the last tick's leaders are triangles of another model
+        }
+        for (int k = 0; k < seedCount; k++) {
+            seedOrder[k] = UNMEASURED;
+        }
         // The filter's greedy grouping without sorting the triangles: the first in its order
         // among those not yet grouped leads a new group, which takes every ungrouped triangle
         // within the parallel angle of it (none of them is within it of an earlier leader, or it
@@ -200,8 +213,25 @@ final class ForceShapingFaces {
                 finishBySorting(model, px, py, pz, r);
                 break;
             }
+            // The last tick's leaders still ungrouped, measured again, start the search: the
+            // cursor has barely moved, so one of them is usually first or nearly, and few runs
+            // can then beat it.
             long best = OUT;
-            int lead = -1;
+            int bestFace = Integer.MAX_VALUE, lead = -1, seed = -1;
+            for (int k = 0; k < seedCount; k++) {
+                if (seedOrder[k] == OUT || groupedByLeaders(seedNx[k], seedNy[k], seedNz[k])) {
+                    continue;
+                }
+                if (seedOrder[k] == UNMEASURED) {
+                    double depth = gimpactDepth(seedChunk[k], seedIndex[k], px, py, pz, r, normal);
+                    seedOrder[k] = depth > 0 ? key(depth) : OUT;
+                }
+                if (seedOrder[k] < best || (seedOrder[k] == best && seedFace[k] < bestFace)) {
+                    best = seedOrder[k];
+                    bestFace = seedFace[k];
+                    seed = k;
+                }
+            }
             for (int q = 0; q < runs; q++) {
                 int run = sortedRuns[q];
                 if (runBound[run] > best) {
@@ -216,22 +246,58 @@ final class ForceShapingFaces {
                 OdeChunk chunk = runChunk[run];
                 for (int c = runFrom[run]; c < runTo[run]; c++) {
                     if (order[c] == UNMEASURED && bound[c] <= best) {
-                        measure(chunk, c, px, py, pz, r, best);
+                        measure(chunk, c, px, py, pz, r);
                     }
-                    if (order[c] < best || (order[c] == best && best != OUT && face(model, c) < face(model, lead))) {
+                    if (order[c] < best || (order[c] == best && best != OUT && face(model, c) < bestFace)) {
                         best = order[c];
+                        bestFace = face(model, c);
                         lead = c;
+                        seed = -1;
                     }
                 }
             }
-            if (lead < 0) {
+            if (lead >= 0) {
+                keep(model, lead);
+            } else if (seed >= 0) {
+                keepSeed(seed);
+            } else {
                 break;
             }
-            keep(model, lead);
             group(keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1]);
+        }
+        // This tick's leaders seed the next one's search.
+        seedModel = model;
+        seedCount = Math.min(keptCount, MAX_SEEDS);
+        for (int k = 0; k < seedCount; k++) {
+            seedChunk[k] = keptChunk[k];
+            seedIndex[k] = keptIndex[k];
+            seedFace[k] = keptFaces[k];
+            seedNx[k] = keptNx[k];
+            seedNy[k] = keptNy[k];
+            seedNz[k] = keptNz[k];
         }
         candidates = count;
         return keptCount;
+    }
+
+    /** Whether a triangle of normal (x, y, z) is within the parallel angle of a leader found so far. */
+    private boolean groupedByLeaders(double x, double y, double z) {
+        for (int g = 0; g < keptCount; g++) {
+            if (keptNx[g] * x + keptNy[g] * y + keptNz[g] * z >= cosParallel) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** Makes the last tick's leader {@code k} the next leader. */
+    private void keepSeed(int k) {
+        keptNx[keptCount] = seedNx[k];
+        keptNy[keptCount] = seedNy[k];
+        keptNz[keptCount] = seedNz[k];
+        keptChunk[keptCount] = seedChunk[k];
+        keptIndex[keptCount] = seedIndex[k];
+        keptFaces[keptCount++] = seedFace[k];
     }
 
     /** Makes candidate {@code c} the next leader. */
@@ -299,7 +365,7 @@ final class ForceShapingFaces {
                 continue;
             }
             for (int c = runFrom[run]; c < runTo[run]; c++) {
-                if (order[c] != OUT && measure(runChunk[run], c, px, py, pz, r, OUT) != OUT) {
+                if (order[c] != OUT && measure(runChunk[run], c, px, py, pz, r) != OUT) {
                     if (n == sorted.length) {
                         sorted = Arrays.copyOf(sorted, 2 * n);
                     }
@@ -366,6 +432,9 @@ final class ForceShapingFaces {
                     upper = r + d + rad;
                 }
                 upper += 1e-9 * r;
+                if (!(upper > 0)) {
+                    continue; // nothing in it can touch (and a negative depth has no place in the order)
+                }
                 if (runs == runChunk.length) {
                     int n = 2 * runs;
                     runChunk = Arrays.copyOf(runChunk, n);
@@ -422,10 +491,16 @@ final class ForceShapingFaces {
             if (grouped) {
                 continue;
             }
-            // No deeper than over the triangle (r - plane); in front of it, nor than the
-            // bounding sphere allows (behind it, GIMPACT reports r plus the distance behind).
-            // measure() tightens the second before it measures.
-            double upper = (plane >= 0 ? Math.min(r - plane, r - Math.sqrt(d2) + sp[4 * i + 3]) : r - plane) + slack;
+            // No deeper than over the triangle (r - plane). In front of it, no nearer than the
+            // plane's distance and the bounding circle in the plane allow: the centre projects
+            // sqrt(d2 - plane^2) from the centroid, so at least that less the radius from the
+            // triangle. (Behind it, GIMPACT reports r plus the distance behind.)
+            double upper = r - plane;
+            if (plane >= 0) {
+                double across = Math.max(0, Math.sqrt(Math.max(0, d2 - plane * plane)) - sp[4 * i + 3]);
+                upper = Math.min(upper, r - Math.sqrt(plane * plane + across * across));
+            }
+            upper += slack;
             if (!(upper > 0)) {
                 continue;
             }
@@ -440,40 +515,14 @@ final class ForceShapingFaces {
             nz[count] = fz;
             bound[count] = key(upper);
             order[count] = UNMEASURED;
-            tightened[count] = false;
             count++;
         }
         runFrom[run] = count > from ? from : DEAD;
         runTo[run] = count;
     }
 
-    /**
-     * Measures candidate {@code c} of {@code chunk} if it is not yet, unless a tighter bound than
-     * the one it was collected with shows it cannot come before {@code best}; returns its order
-     * ({@link #OUT}: it does not touch), or {@link #UNMEASURED} with the tighter bound kept.
-     */
-    private long measure(OdeChunk chunk, int c, double px, double py, double pz, double r, long best) {
-        if (order[c] == UNMEASURED && !tightened[c]) {
-            // In front of the plane the centre projects sqrt(d2 - plane^2) from the centroid, so
-            // at least that less the bounding radius from the triangle, at the plane's distance.
-            tightened[c] = true;
-            float[] sp = chunk.spheres(), pl = chunk.planes(), v = chunk.vertices();
-            int i = indexOf[c], a = 3 * chunk.corners()[3 * i], k = 12 * i;
-            double plane = pl[k] * (px - v[a]) + pl[k + 1] * (py - v[a + 1]) + pl[k + 2] * (pz - v[a + 2]);
-            if (plane >= 0) {
-                double dx = sp[4 * i] - px, dy = sp[4 * i + 1] - py, dz = sp[4 * i + 2] - pz;
-                double across = Math.max(0, Math.sqrt(Math.max(0, dx * dx + dy * dy + dz * dz - plane * plane)) - sp[4 * i + 3]);
-                double upper = r - Math.sqrt(plane * plane + across * across) + 1e-9 * r;
-                if (!(upper > 0)) {
-                    order[c] = OUT;
-                    return OUT;
-                }
-                bound[c] = Math.max(bound[c], key(upper));
-                if (bound[c] > best) {
-                    return UNMEASURED;
-                }
-            }
-        }
+    /** Measures candidate {@code c} of {@code chunk} if it is not yet; returns its order ({@link #OUT}: it does not touch). */
+    private long measure(OdeChunk chunk, int c, double px, double py, double pz, double r) {
         if (order[c] == UNMEASURED) {
             double depth = gimpactDepth(chunk, indexOf[c], px, py, pz, r, normal);
             order[c] = depth > 0 ? key(depth) : OUT;
@@ -496,7 +545,6 @@ final class ForceShapingFaces {
         int n = 2 * order.length;
         order = Arrays.copyOf(order, n);
         bound = Arrays.copyOf(bound, n);
-        tightened = Arrays.copyOf(tightened, n);
         runOf = Arrays.copyOf(runOf, n);
         indexOf = Arrays.copyOf(indexOf, n);
         keyOf = Arrays.copyOf(keyOf, n);
