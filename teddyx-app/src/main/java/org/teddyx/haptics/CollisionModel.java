@@ -186,23 +186,6 @@ public abstract class CollisionModel {
         out[2] = (z - oz) * odeScale;
     }
 
-    /**
-     * Runs ode4j's {@code collide} for the placed sphere against a trimesh of the given triangles
-     * (floats in ode4j's frame, their corners exactly as long as the triangles need), adding each
-     * contact as face {@code faces[triangle]} to {@code out}. See {@link ForceShapingFaces}.
-     */
-    final void collideBatch(float[] vertices, int[] corners, int[] faces, Contacts out) {
-        DTriMeshData data = OdeHelper.createTriMeshData();
-        data.build(vertices, corners);
-        DTriMesh geom = OdeHelper.createTriMesh(null, data, null, null, null);
-        try {
-            collideGeom(geom, faces, out);
-        } finally {
-            geom.destroy();
-            data.destroy();
-        }
-    }
-
     /** Whether the mesh is held in chunks behind a tree of boxes ({@link ForceShapingFaces} needs them). */
     boolean hasChunks() {
         return false;

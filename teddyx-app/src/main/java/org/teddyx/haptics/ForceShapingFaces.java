@@ -15,11 +15,12 @@ import java.util.Arrays;
  * steps, on its very floats, in double) and orders triangles as the filter does (deeper first,
  * equal depths by face index). The greedy grouping follows: the first in that order among the
  * triangles not yet grouped leads a new group, which takes every ungrouped triangle within the
- * parallel angle of it. Cheap upper bounds of the depth (the face plane's distance, the bounding
- * sphere) spare measuring the triangles that cannot come first, and a cone around each chunk's
- * normals lets a whole chunk be grouped, or passed over, at once. ode4j then collides the sphere
- * with the leaders, and its contacts give the depths the force is made of; the filter, run on
- * them, finds each in a group of its own.
+ * parallel angle of it. Upper bounds of the depth, for runs of 16 nearby triangles
+ * ({@link OdeChunk#subStart()}: their sphere and slab) and for single triangles (their plane and
+ * sphere), spare expanding the runs and measuring the triangles that cannot come first; each
+ * search starts from the last tick's leaders; a cone around each run's normals lets a whole run
+ * be grouped at once. ode4j then collides the sphere with the leaders, and its contacts give the
+ * depths the force is made of; the filter, run on them, finds each in a group of its own.
  *
  * <p>So the force is the filter's over ode4j's contacts of every triangle, but for one thing:
  * where two triangles are within GIMPACT's float rounding (some 1e-5 ode4j units) as deep, this
@@ -27,10 +28,9 @@ import java.util.Arrays;
  * out differently. The filter is discontinuous there in any case (a move of the cursor by that
  * rounding flips it); the force is the filter's for the order this measure sees.
  *
- * <p>The leaders are collided on one trimesh of just them. GIMPACT merges the contacts of one
- * call that meet at one point (two leaders along a shared crease, keeping the shallower); a leader
- * missing from its answer is collided again on a trimesh of its own, so every group's contact is
- * reported.
+ * <p>Each leader is collided on a trimesh of its own ({@link LeaderTrimeshes}, kept while it stays
+ * a leader): GIMPACT merges the contacts of one call that meet at one point (two leaders along a
+ * shared crease, keeping the shallower), so leader by leader every group's contact is reported.
  *
  * <p>One-sided meshes only: on a two-sided mesh the filter takes each group's largest true overlap,
  * which members other than the leader can hold, so there every contact is collided
@@ -99,11 +99,9 @@ final class ForceShapingFaces {
     private CollisionModel seedModel;
     /** For {@link #finishBySorting}: the candidates in order. */
     private long[] sorted = new long[1024];
-    /** The leaders' faces, and per leader count their floats and corners for one ode4j trimesh. */
-    private final int[] leaderFaces = new int[MAX_KEPT];
-    private final float[][] batchVertices = new float[CollisionModel.CONTACTS_PER_COLLIDE + 1][];
-    private final int[][] batchCorners = new int[CollisionModel.CONTACTS_PER_COLLIDE + 1][];
-    private final boolean[] reported = new boolean[MAX_KEPT];
+    /** The leaders' trimeshes, and a leader's face as the one-entry face map of its trimesh. */
+    private final LeaderTrimeshes trimeshes = new LeaderTrimeshes();
+    private final int[] oneFace = new int[1];
     private final double[] centre = new double[3];
     private final double[] normal = new double[3];
     private int keptCount;
@@ -127,52 +125,16 @@ final class ForceShapingFaces {
         int k = select(model, x, y, z, radius);
         out.clear();
         model.placeSphere(x, y, z, radius);
-        for (int from = 0; from < k; from += CollisionModel.CONTACTS_PER_COLLIDE) {
-            collideLeaders(model, from, Math.min(k, from + CollisionModel.CONTACTS_PER_COLLIDE), out);
+        for (int i = 0; i < k; i++) {
+            oneFace[0] = keptFaces[i];
+            model.collideGeom(trimeshes.of(keptChunk[i], keptIndex[i]), oneFace, out);
         }
         return out.count();
     }
 
-    /**
-     * Collides leaders {@code [from, to)} on one ode4j trimesh of just them. GIMPACT merges the
-     * contacts of one call that meet at one point (two leaders along a shared crease, keeping the
-     * shallower), so a leader missing from the answer is collided again alone.
-     */
-    private void collideLeaders(CollisionModel model, int from, int to, Contacts out) {
-        int n = to - from;
-        if (batchVertices[n] == null) {
-            batchVertices[n] = new float[9 * n];
-            int[] corners = new int[3 * n];
-            for (int i = 0; i < corners.length; i++) {
-                corners[i] = i;
-            }
-            batchCorners[n] = corners;
-        }
-        float[] v = batchVertices[n];
-        for (int i = 0; i < n; i++) {
-            OdeChunk chunk = keptChunk[from + i];
-            float[] cv = chunk.vertices();
-            int[] corners = chunk.corners();
-            for (int corner = 0; corner < 3; corner++) {
-                System.arraycopy(cv, 3 * corners[3 * keptIndex[from + i] + corner], v, 9 * i + 3 * corner, 3);
-            }
-            leaderFaces[i] = keptFaces[from + i];
-            reported[i] = false;
-        }
-        int before = out.count();
-        model.collideBatch(v, batchCorners[n], leaderFaces, out);
-        for (int j = before; j < out.count(); j++) {
-            for (int i = 0; i < n; i++) {
-                if (leaderFaces[i] == out.face(j)) {
-                    reported[i] = true;
-                }
-            }
-        }
-        for (int i = 0; i < n; i++) {
-            if (!reported[i]) {
-                model.collideTriangle(keptChunk[from + i], keptIndex[from + i], keptFaces[from + i], out);
-            }
-        }
+    /** ode4j trimeshes built for leaders so far (each is kept while it stays a leader). */
+    long trimeshesBuilt() {
+        return trimeshes.builds();
     }
 
     /** Triangles the sphere's bounds reached in the last {@link #collide} (-1: it collided every contact). */

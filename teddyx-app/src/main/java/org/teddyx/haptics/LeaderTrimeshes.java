@@ -1,0 +1,66 @@
+package org.teddyx.haptics;
+
+import org.ode4j.ode.DTriMesh;
+import org.ode4j.ode.DTriMeshData;
+import org.ode4j.ode.OdeHelper;
+
+/**
+ * ode4j trimeshes of one triangle each, for the leaders {@link ForceShapingFaces} hands ode4j,
+ * kept while they stay leaders. The cursor moves a fraction of a triangle per tick, so the leaders
+ * of one tick are mostly those of the last: each is built once (a trimesh costs GIMPACT some
+ * microseconds and kilobytes to set up) and collided tick after tick, and the least recently used
+ * gives way when a new one is needed. A triangle is named by its chunk and its index there; the
+ * chunk's floats are the trimesh's, so its contact is the one the chunk's own trimesh would give.
+ * Servo thread only.
+ */
+final class LeaderTrimeshes {
+    /** Trimeshes kept: a few ticks' worth of leaders on a rough surface. */
+    static final int CAPACITY = 32;
+    private static final int[] ONE_TRIANGLE = {0, 1, 2};
+
+    private final OdeChunk[] chunk = new OdeChunk[CAPACITY];
+    private final int[] index = new int[CAPACITY];
+    private final DTriMesh[] geom = new DTriMesh[CAPACITY];
+    private final DTriMeshData[] data = new DTriMeshData[CAPACITY];
+    private final long[] used = new long[CAPACITY];
+    private long clock;
+    private long builds;
+
+    /** The trimesh of triangle {@code i} of {@code c}, built if it is not kept. */
+    DTriMesh of(OdeChunk c, int i) {
+        clock++;
+        int slot = -1;
+        for (int k = 0; k < CAPACITY; k++) {
+            if (geom[k] != null && chunk[k] == c && index[k] == i) {
+                used[k] = clock;
+                return geom[k];
+            }
+            if (slot < 0 || (geom[slot] != null && (geom[k] == null || used[k] < used[slot]))) {
+                slot = k; // a free slot, else the least recently used
+            }
+        }
+        if (geom[slot] != null) {
+            geom[slot].destroy();
+            data[slot].destroy();
+        }
+        float[] v = new float[9];
+        float[] cv = c.vertices();
+        int[] corners = c.corners();
+        for (int corner = 0; corner < 3; corner++) {
+            System.arraycopy(cv, 3 * corners[3 * i + corner], v, 3 * corner, 3);
+        }
+        data[slot] = OdeHelper.createTriMeshData();
+        data[slot].build(v, ONE_TRIANGLE);
+        geom[slot] = OdeHelper.createTriMesh(null, data[slot], null, null, null);
+        chunk[slot] = c;
+        index[slot] = i;
+        used[slot] = clock;
+        builds++;
+        return geom[slot];
+    }
+
+    /** Trimeshes built so far. */
+    long builds() {
+        return builds;
+    }
+}
