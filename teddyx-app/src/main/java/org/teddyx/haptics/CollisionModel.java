@@ -4,8 +4,6 @@ import org.ode4j.ode.DContactGeom;
 import org.ode4j.ode.DContactGeomBuffer;
 import org.ode4j.ode.DGeom;
 import org.ode4j.ode.DSphere;
-import org.ode4j.ode.DTriMesh;
-import org.ode4j.ode.DTriMeshData;
 import org.ode4j.ode.OdeHelper;
 import org.teddyx.mesh.TriangleMesh;
 
@@ -27,10 +25,6 @@ public abstract class CollisionModel {
     final double odeScale;
     final DSphere sphere;
     final DContactGeomBuffer buffer = new DContactGeomBuffer(CONTACTS_PER_COLLIDE);
-    /** One triangle in ode4j's frame, and its face, for {@link #collideTriangle}. */
-    private final float[] oneTriangle = new float[9];
-    private final int[] oneFace = new int[1];
-    private static final int[] ONE_TRIANGLE_INDICES = {0, 1, 2};
 
     CollisionModel(TriangleMesh mesh) {
         this(mesh, Sidedness.of(mesh), odeFrame(mesh));
@@ -148,30 +142,6 @@ public abstract class CollisionModel {
         double s = odeScale;
         sphere.setRadius(radius * s);
         sphere.setPosition((x - ox) * s, (y - oy) * s, (z - oz) * s);
-    }
-
-    /**
-     * Runs ode4j's {@code collide} for the placed sphere against triangle {@code i} of
-     * {@code chunk} alone, on a trimesh of that one triangle (the chunk's own floats, so the
-     * contact the chunk would give), and adds its contact, as face {@code face}, to {@code out}.
-     * See {@link ForceShapingFaces}.
-     */
-    final void collideTriangle(OdeChunk chunk, int i, int face, Contacts out) {
-        float[] v = chunk.vertices();
-        int[] corners = chunk.corners();
-        for (int c = 0; c < 3; c++) {
-            System.arraycopy(v, 3 * corners[3 * i + c], oneTriangle, 3 * c, 3);
-        }
-        DTriMeshData data = OdeHelper.createTriMeshData();
-        data.build(oneTriangle, ONE_TRIANGLE_INDICES);
-        DTriMesh geom = OdeHelper.createTriMesh(null, data, null, null, null);
-        try {
-            oneFace[0] = face;
-            collideGeom(geom, oneFace, out);
-        } finally {
-            geom.destroy();
-            data.destroy();
-        }
     }
 
     /** ode4j's frame of this model: origin x, y, z and scale. */

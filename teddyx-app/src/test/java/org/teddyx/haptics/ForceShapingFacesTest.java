@@ -34,7 +34,7 @@ class ForceShapingFacesTest {
                 OdeChunk alone = builder.build(mesh, model.frame(), new int[] {face}, 1, null);
                 out.clear();
                 model.placeSphere(p[0], p[1], p[2], r);
-                model.collideTriangle(alone, 0, face, out);
+                AloneTriangle.collide(model, alone, 0, face, out);
                 model.toOde(p[0], p[1], p[2], q);
                 double measured = ForceShapingFaces.gimpactDepth(alone, 0, q[0], q[1], q[2],
                         r * model.odeScale, normal) / model.odeScale;
@@ -195,7 +195,7 @@ class ForceShapingFacesTest {
             OdeChunk alone = builder.build(mesh, model.frame(), new int[] {t}, 1, null);
             int before = out.count();
             model.placeSphere(p[0], p[1], p[2], r);
-            model.collideTriangle(alone, 0, t, out);
+            AloneTriangle.collide(model, alone, 0, t, out);
             if (out.count() > before) {
                 int i = out.count() - 1;
                 double depth = ForceShapingFaces.gimpactDepth(alone, 0, q[0], q[1], q[2], r * model.odeScale,

@@ -33,7 +33,7 @@ class LeaderTrimeshesTest {
         Contacts kept = new Contacts(4), alone = new Contacts(4);
         model.placeSphere(1.02 * c[0], 1.02 * c[1], 1.02 * c[2], 0.05);
         model.collideGeom(first, new int[] {face}, kept);
-        model.collideTriangle(chunk, 0, face, alone);
+        AloneTriangle.collide(model, chunk, 0, face, alone);
         assertEquals(1, kept.count());
         assertEquals(alone.depth(0), kept.depth(0), 0);
         assertEquals(alone.nx(0), kept.nx(0), 0);
