@@ -7,7 +7,7 @@ package org.teddyx.haptics;
  * than patching an old one the servo thread may still be reading. Flat arrays; the query walks
  * it with a caller's stack and allocates nothing.
  */
-final class BoxTree {
+final class BoxTree implements ChunkIndex {
     /** Per node: min x, y, z, max x, y, z. */
     private final double[] box;
     /** Per node: the left child, or {@code -1 - item} for a leaf. */
@@ -56,11 +56,8 @@ final class BoxTree {
         return node;
     }
 
-    /**
-     * Writes into {@code out} the leaves whose boxes meet the sphere of radius {@code r} at
-     * (x, y, z) and returns their number. {@code stack} must hold the tree's depth (64 is ample).
-     */
-    int query(double x, double y, double z, double r, int[] stack, int[] out) {
+    @Override
+    public int query(double x, double y, double z, double r, int[] stack, int[] out) {
         return BoxHierarchy.sphere(box, left, right, nodes, x, y, z, r, stack, out);
     }
 }

@@ -8,7 +8,7 @@ import org.teddyx.mesh.TriangleMesh;
  * axis, boxes from the triangles' corners. Flat arrays; the query walks it with a caller's stack
  * and allocates nothing.
  */
-final class ChunkTree {
+final class ChunkTree implements ChunkIndex {
     /** Triangle ids, permuted so that each leaf's triangles are contiguous. */
     final int[] order;
     /** Leaf {@code k} holds {@code order[leafStart[k] .. leafStart[k + 1])}. */
@@ -90,11 +90,8 @@ final class ChunkTree {
         System.arraycopy(b, 0, box, 6 * node, 6);
     }
 
-    /**
-     * Writes into {@code out} the leaves whose boxes meet the sphere of radius {@code r} at
-     * (x, y, z) and returns their number. {@code stack} must hold the tree's depth (64 is ample).
-     */
-    int query(double x, double y, double z, double r, int[] stack, int[] out) {
+    @Override
+    public int query(double x, double y, double z, double r, int[] stack, int[] out) {
         return BoxHierarchy.sphere(box, left, right, nodes, x, y, z, r, stack, out);
     }
 }

@@ -156,29 +156,6 @@ public abstract class CollisionModel {
         out[2] = (z - oz) * odeScale;
     }
 
-    /** Whether the mesh is held in chunks behind a tree of boxes ({@link ForceShapingFaces} needs them). */
-    boolean hasChunks() {
-        return false;
-    }
-
-    /**
-     * Finds the chunks whose boxes meet the sphere of radius {@code r} at (x, y, z), mesh frame,
-     * and returns their number; {@link #hitChunk} then gives each one. Servo thread only.
-     */
-    int chunksNear(double x, double y, double z, double r) {
-        throw new UnsupportedOperationException("the mesh is one trimesh");
-    }
-
-    /** The {@code i}th chunk the last {@link #chunksNear} found. */
-    OdeChunk hitChunk(int i) {
-        throw new UnsupportedOperationException("the mesh is one trimesh");
-    }
-
-    /** Per key of {@link OdeChunk#triangles()}, its face of {@link #mesh()}; null when the keys are the faces. */
-    int[] faceOfKey() {
-        return null;
-    }
-
     /**
      * Collides {@link #sphere} with the mesh geometry; the sphere is already placed in ode4j's
      * frame, (x, y, z) and {@code radius} are its centre and radius in the mesh's frame.

@@ -96,7 +96,7 @@ final class ForceShapingFaces {
     private final double[] seedNx = new double[MAX_SEEDS], seedNy = new double[MAX_SEEDS], seedNz = new double[MAX_SEEDS];
     private final long[] seedOrder = new long[MAX_SEEDS];
     private int seedCount;
-    private CollisionModel seedModel;
+    private ChunkModel seedModel;
     /** For {@link #finishBySorting}: the candidates in order. */
     private long[] sorted = new long[1024];
     /** The leaders' trimeshes, and a leader's face as the one-entry face map of its trimesh. */
@@ -118,11 +118,11 @@ final class ForceShapingFaces {
      * On a model it cannot select for (two-sided, or one trimesh) every contact is collided.
      */
     int collide(CollisionModel model, double x, double y, double z, double radius, Contacts out) {
-        if (model.sidedness() != Sidedness.ONE_SIDED || !model.hasChunks()) {
+        if (model.sidedness() != Sidedness.ONE_SIDED || !(model instanceof ChunkModel chunked)) {
             candidates = -1;
             return model.collide(x, y, z, radius, out);
         }
-        int k = select(model, x, y, z, radius);
+        int k = select(chunked, x, y, z, radius);
         out.clear();
         model.placeSphere(x, y, z, radius);
         for (int i = 0; i < k; i++) {
@@ -132,26 +132,16 @@ final class ForceShapingFaces {
         return out.count();
     }
 
-    /** ode4j trimeshes built for leaders so far (each is kept while it stays a leader). */
-    long trimeshesBuilt() {
-        return trimeshes.builds();
-    }
-
     /** Triangles the sphere's bounds reached in the last {@link #collide} (-1: it collided every contact). */
     int lastCandidates() {
         return candidates;
     }
 
-    /** The face of the {@code i}th triangle the last {@link #select} kept (the groups' leaders, deepest first). */
-    int keptFace(int i) {
-        return keptFaces[i];
-    }
-
     /**
      * Keeps the triangles that lead the groups of parallel normals under the sphere; returns how
-     * many ({@link #keptFace}).
+     * many.
      */
-    int select(CollisionModel model, double x, double y, double z, double radius) {
+    int select(ChunkModel model, double x, double y, double z, double radius) {
         model.toOde(x, y, z, centre);
         double px = centre[0], py = centre[1], pz = centre[2], r = radius * model.odeScale;
         findRuns(model, model.chunksNear(x, y, z, radius), px, py, pz, r);
@@ -185,8 +175,7 @@ final class ForceShapingFaces {
                     continue;
                 }
                 if (seedOrder[k] == UNMEASURED) {
-                    double depth = gimpactDepth(seedChunk[k], seedIndex[k], px, py, pz, r, normal);
-                    seedOrder[k] = depth > 0 ? key(depth) : OUT;
+                    seedOrder[k] = orderOf(seedChunk[k], seedIndex[k], px, py, pz, r);
                 }
                 if (seedOrder[k] < best || (seedOrder[k] == best && seedFace[k] < bestFace)) {
                     best = seedOrder[k];
@@ -254,22 +243,22 @@ final class ForceShapingFaces {
 
     /** Makes the last tick's leader {@code k} the next leader. */
     private void keepSeed(int k) {
-        keptNx[keptCount] = seedNx[k];
-        keptNy[keptCount] = seedNy[k];
-        keptNz[keptCount] = seedNz[k];
-        keptChunk[keptCount] = seedChunk[k];
-        keptIndex[keptCount] = seedIndex[k];
-        keptFaces[keptCount++] = seedFace[k];
+        keep(seedChunk[k], seedIndex[k], seedFace[k], seedNx[k], seedNy[k], seedNz[k]);
     }
 
     /** Makes candidate {@code c} the next leader. */
-    private void keep(CollisionModel model, int c) {
-        keptNx[keptCount] = nx[c];
-        keptNy[keptCount] = ny[c];
-        keptNz[keptCount] = nz[c];
-        keptChunk[keptCount] = runChunk[runOf[c]];
-        keptIndex[keptCount] = indexOf[c];
-        keptFaces[keptCount++] = face(model, c);
+    private void keep(ChunkModel model, int c) {
+        keep(runChunk[runOf[c]], indexOf[c], face(model, c), nx[c], ny[c], nz[c]);
+    }
+
+    /** Makes triangle {@code index} of {@code chunk}, mesh face {@code face} of normal (x, y, z), the next leader. */
+    private void keep(OdeChunk chunk, int index, int face, double x, double y, double z) {
+        keptNx[keptCount] = x;
+        keptNy[keptCount] = y;
+        keptNz[keptCount] = z;
+        keptChunk[keptCount] = chunk;
+        keptIndex[keptCount] = index;
+        keptFaces[keptCount++] = face;
     }
 
     /**
@@ -316,7 +305,7 @@ final class ForceShapingFaces {
      * unless it is within the parallel angle of a leader found in this pass (none found before
      * is: those within their angle are out already).
      */
-    private void finishBySorting(CollisionModel model, double px, double py, double pz, double r) {
+    private void finishBySorting(ChunkModel model, double px, double py, double pz, double r) {
         int n = 0;
         for (int q = 0; q < runs; q++) {
             int run = sortedRuns[q];
@@ -365,7 +354,7 @@ final class ForceShapingFaces {
      * run's sphere; otherwise GIMPACT may report {@code r} plus the distance behind, so the bound
      * is {@code r} plus the farthest the run reaches.
      */
-    private void findRuns(CollisionModel model, int chunks, double px, double py, double pz, double r) {
+    private void findRuns(ChunkModel model, int chunks, double px, double py, double pz, double r) {
         runs = 0;
         for (int h = 0; h < chunks; h++) {
             OdeChunk chunk = model.hitChunk(h);
@@ -427,7 +416,7 @@ final class ForceShapingFaces {
      * so far groups: bounding sphere against the cursor, then GIMPACT's first test (the face plane
      * within the radius), with an upper bound of the depth.
      */
-    private void expand(CollisionModel model, int run, double px, double py, double pz, double r) {
+    private void expand(ChunkModel model, int run, double px, double py, double pz, double r) {
         OdeChunk chunk = runChunk[run];
         float[] sp = chunk.spheres(), pl = chunk.planes(), v = chunk.vertices();
         int[] corners = chunk.corners(), triangles = chunk.triangles(), subStart = chunk.subStart();
@@ -486,10 +475,15 @@ final class ForceShapingFaces {
     /** Measures candidate {@code c} of {@code chunk} if it is not yet; returns its order ({@link #OUT}: it does not touch). */
     private long measure(OdeChunk chunk, int c, double px, double py, double pz, double r) {
         if (order[c] == UNMEASURED) {
-            double depth = gimpactDepth(chunk, indexOf[c], px, py, pz, r, normal);
-            order[c] = depth > 0 ? key(depth) : OUT;
+            order[c] = orderOf(chunk, indexOf[c], px, py, pz, r);
         }
         return order[c];
+    }
+
+    /** Triangle {@code i} of {@code chunk} measured: its order, or {@link #OUT} when it does not touch. */
+    private long orderOf(OdeChunk chunk, int i, double px, double py, double pz, double r) {
+        double depth = gimpactDepth(chunk, i, px, py, pz, r, normal);
+        return depth > 0 ? key(depth) : OUT;
     }
 
     /** The filter's order as one number, smaller first: deeper first, as floats (GIMPACT's precision). */
@@ -498,7 +492,7 @@ final class ForceShapingFaces {
     }
 
     /** Candidate {@code c}'s face of the mesh. */
-    private int face(CollisionModel model, int c) {
+    private int face(ChunkModel model, int c) {
         int[] faceOfKey = model.faceOfKey();
         return faceOfKey == null ? keyOf[c] : faceOfKey[keyOf[c]];
     }

@@ -10,12 +10,8 @@ import org.teddyx.mesh.TriangleMesh;
  * the previous state, and {@link ModelRefitter} only rebuilds the few it did. Made off the servo
  * thread and never changed afterwards.
  */
-final class RefitMeshModel extends CollisionModel {
-    private final OdeChunk[] chunks;
+final class RefitMeshModel extends ChunkModel {
     private final int[] triangleOfKey;
-    private final BoxTree tree;
-    private final int[] stack = new int[64];
-    private final int[] hits;
     private final Object lineage;
 
     /**
@@ -25,36 +21,9 @@ final class RefitMeshModel extends CollisionModel {
      */
     RefitMeshModel(TriangleMesh mesh, Sidedness sidedness, double[] frame, OdeChunk[] chunks,
             double[] boxes, int[] triangleOfKey, Object lineage) {
-        super(mesh, sidedness, frame);
-        this.lineage = lineage;
-        this.chunks = chunks;
+        super(mesh, sidedness, frame, new BoxTree(boxes, chunks.length), chunks);
         this.triangleOfKey = triangleOfKey;
-        this.tree = new BoxTree(boxes, chunks.length);
-        this.hits = new int[chunks.length];
-    }
-
-    @Override
-    void collideSphere(double x, double y, double z, double r, Contacts out) {
-        int n = tree.query(x, y, z, r, stack, hits);
-        for (int i = 0; i < n; i++) {
-            OdeChunk c = chunks[hits[i]];
-            collideGeom(c.geom(), c.triangles(), triangleOfKey, out);
-        }
-    }
-
-    @Override
-    boolean hasChunks() {
-        return true;
-    }
-
-    @Override
-    int chunksNear(double x, double y, double z, double r) {
-        return tree.query(x, y, z, r, stack, hits);
-    }
-
-    @Override
-    OdeChunk hitChunk(int i) {
-        return chunks[hits[i]];
+        this.lineage = lineage;
     }
 
     @Override
@@ -63,21 +32,7 @@ final class RefitMeshModel extends CollisionModel {
     }
 
     @Override
-    int odeCollide(double x, double y, double z, double r) {
-        int n = tree.query(x, y, z, r, stack, hits), contacts = 0;
-        for (int i = 0; i < n; i++) {
-            contacts += org.ode4j.ode.OdeHelper.collide(chunks[hits[i]].geom(), sphere, CONTACTS_PER_COLLIDE, buffer);
-        }
-        return contacts;
-    }
-
-    @Override
     Object lineage() {
         return lineage;
-    }
-
-    @Override
-    public int geomCount() {
-        return chunks.length;
     }
 }

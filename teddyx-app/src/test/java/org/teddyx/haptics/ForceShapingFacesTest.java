@@ -99,7 +99,7 @@ class ForceShapingFacesTest {
 
     @Test
     void selectionAllocatesNothingPerTick() {
-        CollisionModel model = CollisionModel.prepare(Icosphere.create(5, 1));
+        ChunkModel model = (ChunkModel) CollisionModel.prepare(Icosphere.create(5, 1));
         ForceShapingFaces shaping = new ForceShapingFaces(PARALLEL);
         Runnable select = () -> shaping.select(model, 0.02, -0.01, 1.03, 0.1);
         for (int i = 0; i < 20_000; i++) {

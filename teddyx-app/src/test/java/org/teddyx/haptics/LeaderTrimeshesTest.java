@@ -14,7 +14,7 @@ class LeaderTrimeshesTest {
     @Test
     void keptTrimeshIsReusedAndGivesTheChunksContact() {
         TriangleMesh mesh = Icosphere.create(3, 1);
-        CollisionModel model = CollisionModel.prepare(mesh);
+        ChunkModel model = (ChunkModel) CollisionModel.prepare(mesh);
         model.chunksNear(0, 0, 1, 0.2);
         OdeChunk chunk = model.hitChunk(0);
         LeaderTrimeshes trimeshes = new LeaderTrimeshes();
@@ -41,7 +41,7 @@ class LeaderTrimeshesTest {
 
     @Test
     void leastRecentlyUsedGivesWay() {
-        CollisionModel model = CollisionModel.prepare(Icosphere.create(4, 1));
+        ChunkModel model = (ChunkModel) CollisionModel.prepare(Icosphere.create(4, 1));
         model.chunksNear(0, 0, 1, 0.3);
         OdeChunk chunk = model.hitChunk(0);
         LeaderTrimeshes trimeshes = new LeaderTrimeshes();

@@ -1,0 +1,67 @@
+package org.teddyx.haptics;
+
+import org.ode4j.ode.OdeHelper;
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * A mesh as many small ode4j trimeshes ({@link OdeChunk}) behind a tree of boxes of our own.
+ * GIMPACT's sphere query tests the box of every triangle of a trimesh, so one trimesh costs time
+ * in proportion to the whole mesh on every tick; here the tree finds the few chunks whose boxes
+ * meet the cursor's sphere, and ode4j's {@code collide} runs on each of them, so ode4j still
+ * produces every contact. {@link ForceShapingFaces} reads the chunks' floats to pick the few
+ * triangles worth colliding at all.
+ */
+abstract class ChunkModel extends CollisionModel {
+    private final ChunkIndex index;
+    private final OdeChunk[] chunks;
+    private final int[] stack = new int[64];
+    private final int[] hits;
+
+    ChunkModel(TriangleMesh mesh, Sidedness sidedness, double[] frame, ChunkIndex index, OdeChunk[] chunks) {
+        super(mesh, sidedness, frame);
+        this.index = index;
+        this.chunks = chunks;
+        this.hits = new int[chunks.length];
+    }
+
+    /**
+     * Finds the chunks whose boxes meet the sphere of radius {@code r} at (x, y, z), mesh frame,
+     * and returns their number; {@link #hitChunk} then gives each one. Servo thread only.
+     */
+    final int chunksNear(double x, double y, double z, double r) {
+        return index.query(x, y, z, r, stack, hits);
+    }
+
+    /** The {@code i}th chunk the last {@link #chunksNear} found. */
+    final OdeChunk hitChunk(int i) {
+        return chunks[hits[i]];
+    }
+
+    /** Per key of {@link OdeChunk#triangles()}, its face of {@link #mesh()}; null when the keys are the faces. */
+    int[] faceOfKey() {
+        return null;
+    }
+
+    @Override
+    final void collideSphere(double x, double y, double z, double r, Contacts out) {
+        int n = chunksNear(x, y, z, r);
+        for (int i = 0; i < n; i++) {
+            OdeChunk c = hitChunk(i);
+            collideGeom(c.geom(), c.triangles(), faceOfKey(), out);
+        }
+    }
+
+    @Override
+    final int odeCollide(double x, double y, double z, double r) {
+        int n = chunksNear(x, y, z, r), contacts = 0;
+        for (int i = 0; i < n; i++) {
+            contacts += OdeHelper.collide(hitChunk(i).geom(), sphere, CONTACTS_PER_COLLIDE, buffer);
+        }
+        return contacts;
+    }
+
+    @Override
+    public final int geomCount() {
+        return chunks.length;
+    }
+}
