@@ -41,7 +41,7 @@ final class HapticsBench implements BenchCommand.Bench {
 
     @Override
     public String summary() {
-        return "servo-tick time sliding over 1k..1M-triangle meshes, beside raw ode4j collide";
+        return "servo-tick time sliding over 1k..1M-triangle meshes, beside raw ode4j collide and the every-contact set-up";
     }
 
     @Override
@@ -56,8 +56,8 @@ final class HapticsBench implements BenchCommand.Bench {
             }
             String value = args.get(++i);
             switch (a) {
-                case "--ticks" -> ticks = positive(a, value);
-                case "--max-triangles" -> maxTriangles = positive(a, value);
+                case "--ticks" -> ticks = OptionValues.positiveInt(a, value);
+                case "--max-triangles" -> maxTriangles = OptionValues.positiveInt(a, value);
                 case "--corpus" -> corpus = Path.of(value);
                 default -> throw new UsageException("unknown option " + a + " (expected --ticks N, --max-triangles N, --corpus DIR)");
             }
@@ -92,18 +92,6 @@ final class HapticsBench implements BenchCommand.Bench {
             benchMesh((String) m[0], mesh, ticks, out);
         }
         return Command.OK;
-    }
-
-    private static int positive(String option, String value) throws UsageException {
-        try {
-            int n = Integer.parseInt(value);
-            if (n > 0) {
-                return n;
-            }
-        } catch (NumberFormatException e) {
-            // reported below
-        }
-        throw new UsageException(option + " needs a positive integer, got '" + value + "'");
     }
 
     private static void benchMesh(String name, TriangleMesh mesh, int ticks, PrintStream out) {

@@ -49,7 +49,7 @@ final class SculptBench implements BenchCommand.Bench {
 
     @Override
     public String summary() {
-        return "servo-tick time while sculpting edits run on a 100k-triangle figure, beside ticks without edits";
+        return "servo-tick time while sculpting edits run on a 100k-triangle figure, beside ticks without edits and the every-contact Collider";
     }
 
     @Override
@@ -63,8 +63,8 @@ final class SculptBench implements BenchCommand.Bench {
             }
             String value = args.get(++i);
             switch (a) {
-                case "--seconds" -> seconds = positive(a, value);
-                case "--grid" -> n = positive(a, value);
+                case "--seconds" -> seconds = OptionValues.positiveInt(a, value);
+                case "--grid" -> n = OptionValues.positiveInt(a, value);
                 default -> throw new UsageException("unknown option " + a + " (expected --seconds N, --grid N)");
             }
         }
@@ -274,18 +274,6 @@ final class SculptBench implements BenchCommand.Bench {
             t[i] = map[tri[i]];
         }
         return new TriangleMesh(Arrays.copyOf(out, 3 * n), t);
-    }
-
-    private static int positive(String option, String value) throws UsageException {
-        try {
-            int v = Integer.parseInt(value);
-            if (v > 0) {
-                return v;
-            }
-        } catch (NumberFormatException e) {
-            // reported below
-        }
-        throw new UsageException(option + " needs a positive integer, got '" + value + "'");
     }
 
     /** The device as the bench plays it: a position and buttons set before each tick. */
