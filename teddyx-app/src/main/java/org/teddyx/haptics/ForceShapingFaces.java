@@ -65,7 +65,7 @@ final class ForceShapingFaces {
      */
     private OdeChunk[] runChunk = new OdeChunk[128];
     private int[] runIndex = new int[128], runFrom = new int[128], runTo = new int[128], sortedRuns = new int[128];
-    private long[] runBound = new long[128];
+    private long[] runBound = new long[128], byBound = new long[128];
     private int runs;
     /**
      * The candidates (triangles of expanded runs whose bounding sphere and plane the cursor
@@ -268,6 +268,7 @@ final class ForceShapingFaces {
      * left so: {@link #expand} tests each triangle against every leader.
      */
     private void group(double lx, double ly, double lz) {
+        int live = 0;
         for (int q = 0; q < runs; q++) {
             int run = sortedRuns[q];
             if (runFrom[run] == DEAD) {
@@ -283,20 +284,38 @@ final class ForceShapingFaces {
                 runFrom[run] = DEAD;
                 continue;
             }
-            if (runFrom[run] == UNEXPANDED || (cosHalf > 0 && cosAxis < cosParallel * cosHalf - sinParallel * sinHalf - 1e-9)) {
-                continue;
-            }
-            boolean alive = false;
-            for (int c = runFrom[run]; c < runTo[run]; c++) {
-                if (order[c] != OUT && lx * nx[c] + ly * ny[c] + lz * nz[c] >= cosParallel) {
-                    order[c] = OUT;
+            if (runFrom[run] != UNEXPANDED && !(cosHalf > 0 && cosAxis < cosParallel * cosHalf - sinParallel * sinHalf - 1e-9)) {
+                // Straddling: the candidates left within the angle go, the rest close up.
+                int to = runFrom[run];
+                for (int c = runFrom[run]; c < runTo[run]; c++) {
+                    if (order[c] != OUT && lx * nx[c] + ly * ny[c] + lz * nz[c] < cosParallel) {
+                        if (to != c) {
+                            move(c, to);
+                        }
+                        to++;
+                    }
                 }
-                alive |= order[c] != OUT;
+                runTo[run] = to;
+                if (to == runFrom[run]) {
+                    runFrom[run] = DEAD;
+                    continue;
+                }
             }
-            if (!alive) {
-                runFrom[run] = DEAD;
-            }
+            sortedRuns[live++] = run; // the runs left, still in bound order
         }
+        runs = live;
+    }
+
+    /** Moves candidate {@code from} to place {@code to} (of the same run). */
+    private void move(int from, int to) {
+        runOf[to] = runOf[from];
+        indexOf[to] = indexOf[from];
+        keyOf[to] = keyOf[from];
+        nx[to] = nx[from];
+        ny[to] = ny[from];
+        nz[to] = nz[from];
+        bound[to] = bound[from];
+        order[to] = order[from];
     }
 
     /**
@@ -362,10 +381,11 @@ final class ForceShapingFaces {
             double[] cones = chunk.subCones();
             for (int k = 0; k < chunk.runs(); k++) {
                 double dx = px - sp[4 * k], dy = py - sp[4 * k + 1], dz = pz - sp[4 * k + 2], rad = sp[4 * k + 3];
-                double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
-                if (d > r + rad) {
+                double d2 = dx * dx + dy * dy + dz * dz;
+                if (d2 > (r + rad) * (r + rad)) {
                     continue;
                 }
+                double d = Math.sqrt(d2);
                 // In front of every triangle: (p - c) within 90 degrees less the half-angle of
                 // the axis, by a margin that covers the triangles' offsets from the centre.
                 double cosAxis = d > 0 ? (cones[5 * k] * dx + cones[5 * k + 1] * dy + cones[5 * k + 2] * dz) / d : -1;
@@ -394,20 +414,20 @@ final class ForceShapingFaces {
                     runTo = Arrays.copyOf(runTo, n);
                     runBound = Arrays.copyOf(runBound, n);
                     sortedRuns = Arrays.copyOf(sortedRuns, n);
+                    byBound = Arrays.copyOf(byBound, n);
                 }
                 runChunk[runs] = chunk;
                 runIndex[runs] = k;
                 runFrom[runs] = UNEXPANDED;
                 runBound[runs] = key(upper);
-                // Insertion into the bound order: a few dozen runs, mostly arriving near it.
-                int j = runs;
-                while (j > 0 && runBound[sortedRuns[j - 1]] > runBound[runs]) {
-                    sortedRuns[j] = sortedRuns[j - 1];
-                    j--;
-                }
-                sortedRuns[j] = runs;
+                byBound[runs] = runBound[runs] | runs;
                 runs++;
             }
+        }
+        // Into the bound order at once: the runs arrive in the tree's order, not the bound's.
+        Arrays.sort(byBound, 0, runs);
+        for (int q = 0; q < runs; q++) {
+            sortedRuns[q] = (int) byBound[q];
         }
     }
 
@@ -423,24 +443,23 @@ final class ForceShapingFaces {
         // Rounding room for the bounds: they must not fall below the depth as measured.
         double slack = 1e-9 * r;
         int from = count;
-        for (int i = subStart[runIndex[run]]; i < subStart[runIndex[run] + 1]; i++) {
+        for (int i = subStart[runIndex[run]], end = subStart[runIndex[run] + 1]; i < end; i++) {
+            // Grouped by a leader found so far, first: it needs the normal alone, and it takes
+            // out about half of a run straddling a group's edge.
+            int k = 12 * i;
+            double fx = pl[k], fy = pl[k + 1], fz = pl[k + 2];
+            if (groupedByLeaders(fx, fy, fz) || (fx == 0 && fy == 0 && fz == 0)) {
+                continue;
+            }
             double dx = sp[4 * i] - px, dy = sp[4 * i + 1] - py, dz = sp[4 * i + 2] - pz, reach = r + sp[4 * i + 3];
             double d2 = dx * dx + dy * dy + dz * dz;
             if (d2 > reach * reach) {
                 continue;
             }
-            int a = 3 * corners[3 * i], k = 12 * i;
-            double fx = pl[k], fy = pl[k + 1], fz = pl[k + 2];
+            int a = 3 * corners[3 * i];
             double plane = fx * (px - v[a]) + fy * (py - v[a + 1]) + fz * (pz - v[a + 2]);
-            if (plane > r || plane < -r || (fx == 0 && fy == 0 && fz == 0)) {
+            if (plane > r || plane < -r) {
                 continue; // GIMPACT's first test: the face plane out of reach
-            }
-            boolean grouped = false;
-            for (int g = 0; g < keptCount && !grouped; g++) {
-                grouped = keptNx[g] * fx + keptNy[g] * fy + keptNz[g] * fz >= cosParallel;
-            }
-            if (grouped) {
-                continue;
             }
             // No deeper than over the triangle (r - plane). In front of it, no nearer than the
             // plane's distance and the bounding circle in the plane allow: the centre projects
