@@ -7,13 +7,16 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
+import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
-import java.util.concurrent.locks.LockSupport;
 import org.teddyx.falcon.DeviceCapabilities;
 import org.teddyx.falcon.HDAL;
+import org.teddyx.falcon.HapticDevice;
+import org.teddyx.falcon.HdalExtensions;
 import org.teddyx.falcon.ServoLoop;
 import org.teddyx.falcon.ServoOp;
+import org.teddyx.falcon.ServoStats;
 import org.teddyx.haptics.Collider;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.HapticSettings;
@@ -30,8 +33,9 @@ import org.teddyx.sculpt.ToolMode;
 
 /**
  * {@code ./teddyx bench sculpt}: the servo tick (read the device, the Collider's force, hand the
- * tool to sculpting) at 1 kHz on a thread of its own, sliding around a figure of about 100k
- * triangles, first with no edits, then while the sculpting worker carves along the same path and
+ * tool to sculpting) at 1 kHz on the HDAL's servo thread, as the app runs it with a device (the
+ * simulated one's thread: native, attached to the JVM, real-time when the system allows it),
+ * sliding around a figure of about 100k triangles, first with no edits, then while the sculpting worker carves along the same path and
  * swaps a refitted haptic model in every few milliseconds, then with no edits on the carved
  * figure: p50 / p99 / p99.9 / max per tick of each, with the ratio of the p99s, and what the edits
  * cost on the worker (steps, swaps, milliseconds per step). The first two run beside a peer, the
@@ -98,35 +102,45 @@ final class SculptBench implements BenchCommand.Bench {
         out.printf(Locale.ROOT, "set-up: sculpture, graphic buffers and haptic model in %.0f ms; %s %s, GC %s, %d cores%n",
                 (t1 - t0) / 1e6, System.getProperty("java.vm.name"), System.getProperty("java.version"), collectors(),
                 Runtime.getRuntime().availableProcessors());
-        out.printf(Locale.ROOT, "%-32s %8s %8s %8s %8s %8s %8s%n", "phase", "ticks", "p50 us", "p99 us", "p99.9 us", "max us",
-                "late");
         AtomicReference<Throwable> failure = new AtomicReference<>();
         long[] idle;
         long[] idlePeer;
         long[] editing;
         long[] editingPeer;
         long[] after;
+        long[] idleFixed;
+        long[] editingFixed;
         SculptSession.Stats stats;
         int triangles;
-        try (SculptWorker worker = new SculptWorker(session, failure::set)) {
+        try (HapticDevice device = HapticDevice.open("simulated"); SculptWorker worker = new SculptWorker(session, failure::set)) {
+            device.start();
+            out.printf(Locale.ROOT, "servo thread: the HDAL's, real-time (SCHED_FIFO) %s%n", HdalExtensions.servoRealtime() ? "yes" : "no");
+        out.printf(Locale.ROOT, "%-36s %8s %8s %8s %8s %8s %8s%n", "phase", "ticks", "p50 us", "p99 us", "p99.9 us", "max us",
+                    "late");
             // Warm-up (compiled code for the tick, the steps and the refit), then undone: the
             // phases start from the figure as built.
-            servo(loop, peer, path, 1, false, null, out);
-            servo(loop, op, path, 2, false, null, out);
-            servo(loop, op, path, 1, true, null, out);
+            servo(device, loop, peer, path, 1, false, null, out);
+            servo(device, loop, op, path, 2, false, null, out);
+            servo(device, loop, op, path, 1, true, null, out);
             undoAll(worker);
-            idlePeer = servo(loop, peer, path, seconds, false, "no edits, every contact (peer)", out);
-            idle = servo(loop, op, path, seconds, false, "no edits", out);
-            editingPeer = servo(loop, peer, path, seconds, true, "carving, every contact (peer)", out);
+            idlePeer = servo(device, loop, peer, path, seconds, false, "no edits, every contact (peer)", out);
+            idle = servo(device, loop, op, path, seconds, false, "no edits", out);
+            editingPeer = servo(device, loop, peer, path, seconds, true, "carving, every contact (peer)", out);
             undoAll(worker);
             SculptSession.Stats before = worker.call(SculptSession::stats).get(10, TimeUnit.SECONDS);
-            editing = servo(loop, op, path, seconds, true, "carving (worker stamping)", out);
+            editing = servo(device, loop, op, path, seconds, true, "carving (worker stamping)", out);
             SculptSession.Stats done = worker.call(SculptSession::stats).get(10, TimeUnit.SECONDS);
             stats = new SculptSession.Stats(done.steps() - before.steps(), done.hapticSwaps() - before.hapticSwaps(),
                     done.stampNanos() - before.stampNanos(), done.graphicNanos() - before.graphicNanos(),
                     done.hapticNanos() - before.hapticNanos());
-            after = servo(loop, op, path, seconds, false, "no edits, carved figure", out);
+            after = servo(device, loop, op, path, seconds, false, "no edits, carved figure", out);
             triangles = worker.call(s -> s.sculpture().mesh().faceCount()).get(10, TimeUnit.SECONDS);
+            // The machine's own tail: the same work every tick, as long at the median as the
+            // ticks without edits and while carving, on the same thread at the same rate.
+            idleFixed = servo(device, loop, FixedWork.lasting(p(idle, 0.5)), path, seconds, false, "fixed work, no-edits p50 (machine)",
+                    out);
+            editingFixed = servo(device, loop, FixedWork.lasting(p(editing, 0.5)), path, seconds, false,
+                    "fixed work, carving p50 (machine)", out);
         }
         if (failure.get() != null) {
             err.println("sculpting failed: " + failure.get());
@@ -134,6 +148,8 @@ final class SculptBench implements BenchCommand.Bench {
         }
         out.printf(Locale.ROOT, "p99 against the peer (every contact): %.2f without edits, %.2f while carving%n",
                 p(idle, 0.99) / (double) p(idlePeer, 0.99), p(editing, 0.99) / (double) p(editingPeer, 0.99));
+        out.printf(Locale.ROOT, "p99 against fixed work of the same p50 (the machine's tail): %.2f without edits, %.2f while carving%n",
+                p(idle, 0.99) / (double) p(idleFixed, 0.99), p(editing, 0.99) / (double) p(editingFixed, 0.99));
         out.printf(Locale.ROOT, "p99 while carving / p99 without edits: %.2f (before carving), %.2f (after, same figure as carved)%n",
                 p(editing, 0.99) / (double) p(idle, 0.99), p(editing, 0.99) / (double) p(after, 0.99));
         double steps = Math.max(1, stats.steps());
@@ -155,39 +171,46 @@ final class SculptBench implements BenchCommand.Bench {
     }
 
     /**
-     * Runs the servo op at 1 kHz on a thread of its own for {@code seconds}; prints a row for
-     * {@code phase} (none when null) and returns each tick's time, ns, sorted.
+     * Runs the servo op on the device's servo thread for {@code seconds} (a tick a millisecond);
+     * prints a row for {@code phase} (none when null) and returns each tick's time, ns, sorted.
+     * "late" counts the deadlines the servo thread missed (it woke a whole period late).
      */
-    private static long[] servo(BenchLoop loop, ServoOp op, double[] path, int seconds, boolean engaged, String phase,
-            PrintStream out) throws InterruptedException {
+    private static long[] servo(HapticDevice device, BenchLoop loop, ServoOp op, double[] path, int seconds, boolean engaged,
+            String phase, PrintStream out) throws Exception {
         int ticks = 1000 * seconds;
         long[] times = new long[ticks];
         // Each phase starts with the heap collected, so one phase's garbage (the peer makes a great
         // deal) is not collected during the next.
         System.gc();
         Thread.sleep(200);
-        int[] late = new int[1];
-        Thread t = new Thread(() -> {
-            int samples = path.length / 3;
-            long next = System.nanoTime();
-            for (int i = 0; i < ticks; i++) {
-                next += 1_000_000;
-                long wait = next - System.nanoTime();
-                if (wait > 0) {
-                    LockSupport.parkNanos(wait);
-                } else {
-                    late[0]++;
+        CountDownLatch done = new CountDownLatch(1);
+        int samples = path.length / 3;
+        int[] ran = new int[1];
+        ServoOp timed = new ServoOp() {
+            private int i;
+
+            @Override
+            public int doIt() {
+                if (i == ticks) {
+                    done.countDown();
+                    return HDAL.HDL_SERVOOP_EXIT;
                 }
                 int k = 3 * (i % samples);
                 loop.set(path[k], path[k + 1], path[k + 2], engaged ? HDAL.HDL_BUTTON_1 : 0);
                 long a = System.nanoTime();
                 op.doIt();
-                times[i] = System.nanoTime() - a;
+                times[i++] = System.nanoTime() - a;
+                ran[0] = i;
+                return HDAL.HDL_SERVOOP_CONTINUE;
             }
-        }, "bench-servo");
-        t.setPriority(Thread.MAX_PRIORITY);
-        t.start();
-        t.join();
+        };
+        HdalExtensions.resetServoStats();
+        device.createServoOp(timed, false);
+        if (!done.await(2L * seconds + 30, TimeUnit.SECONDS)) {
+            throw new IllegalStateException("the servo thread ran " + HdalExtensions.servoStats().opCalls() + " of " + ticks
+                    + " ticks in " + (2L * seconds + 30) + " s");
+        }
+        ServoStats stats = HdalExtensions.servoStats();
         loop.set(0, 0, 0, 0);
         op.doIt(); // let go of the tool between phases
         Thread.sleep(50);
@@ -196,8 +219,8 @@ final class SculptBench implements BenchCommand.Bench {
         if (phase == null) {
             return sorted;
         }
-        out.printf(Locale.ROOT, "%-32s %8d %8.1f %8.1f %8.1f %8.1f %8d%n", phase, ticks, p(sorted, 0.5) / 1e3, p(sorted, 0.99) / 1e3,
-                p(sorted, 0.999) / 1e3, sorted[ticks - 1] / 1e3, late[0]);
+        out.printf(Locale.ROOT, "%-36s %8d %8.1f %8.1f %8.1f %8.1f %8d%n", phase, ran[0], p(sorted, 0.5) / 1e3,
+                p(sorted, 0.99) / 1e3, p(sorted, 0.999) / 1e3, sorted[ticks - 1] / 1e3, stats.missedTicks());
         return sorted;
     }
 
@@ -274,6 +297,52 @@ final class SculptBench implements BenchCommand.Bench {
             t[i] = map[tri[i]];
         }
         return new TriangleMesh(Arrays.copyOf(out, 3 * n), t);
+    }
+
+    /**
+     * The same work every tick, no allocation: passes over a block of floats about as large as
+     * the triangles a tick reads. How its ticks spread at 1 kHz on the servo thread is the
+     * machine's doing alone (caches, interrupts, the hypervisor), the reference for the ticks'.
+     */
+    static final class FixedWork extends ServoOp {
+        private static final float[] DATA = new float[32 * 1024];
+        private final int passes;
+        private double sink;
+
+        static {
+            java.util.Random random = new java.util.Random(1);
+            for (int i = 0; i < DATA.length; i++) {
+                DATA[i] = random.nextFloat();
+            }
+        }
+
+        private FixedWork(int passes) {
+            this.passes = passes;
+        }
+
+        /** Fixed work whose ticks last about {@code nanos} each once warm. */
+        static FixedWork lasting(long nanos) {
+            FixedWork one = new FixedWork(1);
+            long best = Long.MAX_VALUE;
+            for (int i = 0; i < 3000; i++) {
+                long a = System.nanoTime();
+                one.doIt();
+                best = Math.min(best, System.nanoTime() - a);
+            }
+            return new FixedWork((int) Math.max(1, Math.round(nanos / (double) Math.max(1, best))));
+        }
+
+        @Override
+        public int doIt() {
+            double s = sink;
+            for (int p = 0; p < passes; p++) {
+                for (int i = 0; i < DATA.length; i += 4) {
+                    s += Math.sqrt(DATA[i] * DATA[i + 1] + DATA[i + 2]) * DATA[i + 3];
+                }
+            }
+            sink = s;
+            return HDAL.HDL_SERVOOP_CONTINUE;
+        }
     }
 
     /** The device as the bench plays it: a position and buttons set before each tick. */
