@@ -115,7 +115,7 @@ final class SculptBench implements BenchCommand.Bench {
         try (HapticDevice device = HapticDevice.open("simulated"); SculptWorker worker = new SculptWorker(session, failure::set)) {
             device.start();
             out.printf(Locale.ROOT, "servo thread: the HDAL's, real-time (SCHED_FIFO) %s%n", HdalExtensions.servoRealtime() ? "yes" : "no");
-        out.printf(Locale.ROOT, "%-36s %8s %8s %8s %8s %8s %8s%n", "phase", "ticks", "p50 us", "p99 us", "p99.9 us", "max us",
+            out.printf(Locale.ROOT, "%-36s %8s %8s %8s %8s %8s %8s%n", "phase", "ticks", "p50 us", "p99 us", "p99.9 us", "max us",
                     "late");
             // Warm-up (compiled code for the tick, the steps and the refit), then undone: the
             // phases start from the figure as built.
