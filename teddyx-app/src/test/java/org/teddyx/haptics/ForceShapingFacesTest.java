@@ -137,12 +137,16 @@ class ForceShapingFacesTest {
             double r = radius * (0.5 + random.nextDouble());
             double[] p = nearFace(random, mesh, random.nextInt(mesh.triangleCount()), 0.6 * r);
             shaping.collide(model, p[0], p[1], p[2], r, shaped);
-            filter.springVector(mesh, Sidedness.ONE_SIDED, shaped, r, a);
+            int shapedGroups = filter.springVector(mesh, Sidedness.ONE_SIDED, shaped, r, a);
             everyTriangleAlone(model, p, r, every, measured);
-            filter.springVector(mesh, Sidedness.ONE_SIDED, every, r, b);
+            int groups = filter.springVector(mesh, Sidedness.ONE_SIDED, every, r, b);
             filter.springVector(mesh, Sidedness.ONE_SIDED, measured, r, c);
             double diff = distance(a, b);
-            if (diff > 1e-9 * r) {
+            if (diff <= 1e-9 * r) {
+                // The leaders and nothing else: each leads a group of its own, one per group.
+                assertEquals(groups, shaped.count(), "contacts handed to ode4j against the filter's groups");
+                assertEquals(groups, shapedGroups, "groups among the leaders' contacts");
+            } else {
                 byMeasure++;
                 assertTrue(distance(a, c) <= 1e-4 * r, "spring vectors differ by " + diff + " at (" + p[0] + ", " + p[1] + ", " + p[2]
                         + ") r " + r + ": shaping " + a[0] + ", " + a[1] + ", " + a[2] + " (" + shaped.count() + " contacts), every "
