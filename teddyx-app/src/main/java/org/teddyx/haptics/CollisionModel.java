@@ -175,7 +175,19 @@ public abstract class CollisionModel {
      * through {@code keyMap} (null: not), for geometry whose faces are named by stable keys.
      */
     final void collideGeom(DGeom trimesh, int[] faceMap, int[] keyMap, Contacts out) {
-        int n = OdeHelper.collide(trimesh, sphere, CONTACTS_PER_COLLIDE, buffer);
+        addContacts(odeCollideGeom(trimesh), faceMap, keyMap, out);
+    }
+
+    /** ode4j's contacts of {@link #sphere} with {@code trimesh}, left in {@link #buffer}; returns their number. */
+    final int odeCollideGeom(DGeom trimesh) {
+        return OdeHelper.collide(trimesh, sphere, CONTACTS_PER_COLLIDE, buffer);
+    }
+
+    /**
+     * Adds the first {@code n} contacts of {@link #buffer} to {@code out}, in the mesh's frame, each
+     * triangle index mapped through {@code faceMap} and then {@code keyMap} (either null: not).
+     */
+    final void addContacts(int n, int[] faceMap, int[] keyMap, Contacts out) {
         double toMesh = 1 / odeScale;
         for (int i = 0; i < n; i++) {
             DContactGeom c = buffer.get(i);

@@ -125,11 +125,36 @@ final class ForceShapingFaces {
         int k = select(chunked, x, y, z, radius);
         out.clear();
         model.placeSphere(x, y, z, radius);
+        if (k > 1 && k <= CollisionModel.CONTACTS_PER_COLLIDE) {
+            // All the leaders in one call. GIMPACT computes each triangle's contact on its own and
+            // then merges contacts whose points hash alike (two leaders' contacts at a shared
+            // crease), so the call's contacts are the leaders' own when there is one per leader;
+            // otherwise (a merge, or a leader GIMPACT's floats find just out of reach) each leader
+            // is collided alone.
+            int n = model.odeCollideGeom(trimeshes.together(keptChunk, keptIndex, k));
+            if (n == k && eachOnce(model, k)) {
+                model.addContacts(n, keptFaces, null, out);
+                return out.count();
+            }
+        }
         for (int i = 0; i < k; i++) {
             oneFace[0] = keptFaces[i];
             model.collideGeom(trimeshes.of(keptChunk[i], keptIndex[i]), oneFace, out);
         }
         return out.count();
+    }
+
+    /** Whether ode4j's first {@code k} contacts in the model's buffer are of triangles 0 to k - 1, one each. */
+    private boolean eachOnce(CollisionModel model, int k) {
+        long seen = 0;
+        for (int i = 0; i < k; i++) {
+            int t = model.buffer.get(i).side1;
+            if (t < 0 || t >= k || (seen & (1L << t)) != 0) {
+                return false;
+            }
+            seen |= 1L << t;
+        }
+        return true;
     }
 
     /** Triangles the sphere's bounds reached in the last {@link #collide} (-1: it collided every contact). */

@@ -25,6 +25,12 @@ final class LeaderTrimeshes {
     private final long[] used = new long[CAPACITY];
     private long clock;
     private long builds;
+    /** The leaders of a tick on one trimesh ({@link #together}), and which they are. */
+    private DTriMesh together;
+    private DTriMeshData togetherData;
+    private final OdeChunk[] togetherChunk = new OdeChunk[ForceShapingFaces.MAX_KEPT];
+    private final int[] togetherIndex = new int[ForceShapingFaces.MAX_KEPT];
+    private int togetherCount;
 
     /** The trimesh of triangle {@code i} of {@code c}, built if it is not kept. */
     DTriMesh of(OdeChunk c, int i) {
@@ -57,6 +63,43 @@ final class LeaderTrimeshes {
         used[slot] = clock;
         builds++;
         return geom[slot];
+    }
+
+    /**
+     * One trimesh of triangles {@code index[i]} of {@code chunks[i]}, {@code i < k}, in that order
+     * (triangle {@code i} of the trimesh): the leaders of a tick collided in one call. Kept while
+     * the same triangles are asked for in the same order.
+     */
+    DTriMesh together(OdeChunk[] chunks, int[] index, int k) {
+        boolean same = together != null && togetherCount == k;
+        for (int i = 0; i < k && same; i++) {
+            same = togetherChunk[i] == chunks[i] && togetherIndex[i] == index[i];
+        }
+        if (same) {
+            return together;
+        }
+        if (together != null) {
+            together.destroy();
+            togetherData.destroy();
+        }
+        float[] v = new float[9 * k];
+        int[] corners = new int[3 * k];
+        for (int i = 0; i < k; i++) {
+            float[] cv = chunks[i].vertices();
+            int[] cc = chunks[i].corners();
+            for (int corner = 0; corner < 3; corner++) {
+                System.arraycopy(cv, 3 * cc[3 * index[i] + corner], v, 9 * i + 3 * corner, 3);
+                corners[3 * i + corner] = 3 * i + corner;
+            }
+            togetherChunk[i] = chunks[i];
+            togetherIndex[i] = index[i];
+        }
+        togetherCount = k;
+        togetherData = OdeHelper.createTriMeshData();
+        togetherData.build(v, corners);
+        together = OdeHelper.createTriMesh(null, togetherData, null, null, null);
+        builds++;
+        return together;
     }
 
     /** Trimeshes built so far. */
