@@ -28,9 +28,12 @@ import java.util.Arrays;
  * out differently. The filter is discontinuous there in any case (a move of the cursor by that
  * rounding flips it); the force is the filter's for the order this measure sees.
  *
- * <p>Each leader is collided on a trimesh of its own ({@link LeaderTrimeshes}, kept while it stays
- * a leader): GIMPACT merges the contacts of one call that meet at one point (two leaders along a
- * shared crease, keeping the shallower), so leader by leader every group's contact is reported.
+ * <p>The leaders are collided in one call, on one trimesh of them all ({@link LeaderTrimeshes},
+ * kept while they stay the leaders). GIMPACT computes each triangle's contact on its own and then
+ * merges the contacts of one call whose points hash alike (two leaders along a shared crease,
+ * keeping the shallower): so when the call reports one contact per leader they are the leaders'
+ * own, and otherwise each leader is collided on a trimesh of its own, every group's contact
+ * reported.
  *
  * <p>One-sided meshes only: on a two-sided mesh the filter takes each group's largest true overlap,
  * which members other than the leader can hold, so there every contact is collided

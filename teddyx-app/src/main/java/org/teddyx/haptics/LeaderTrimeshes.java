@@ -5,13 +5,14 @@ import org.ode4j.ode.DTriMeshData;
 import org.ode4j.ode.OdeHelper;
 
 /**
- * ode4j trimeshes of one triangle each, for the leaders {@link ForceShapingFaces} hands ode4j,
- * kept while they stay leaders. The cursor moves a fraction of a triangle per tick, so the leaders
- * of one tick are mostly those of the last: each is built once (a trimesh costs GIMPACT some
- * microseconds and kilobytes to set up) and collided tick after tick, and the least recently used
- * gives way when a new one is needed. A triangle is named by its chunk and its index there; the
- * chunk's floats are the trimesh's, so its contact is the one the chunk's own trimesh would give.
- * Servo thread only.
+ * ode4j trimeshes for the leaders {@link ForceShapingFaces} hands ode4j: one of all a tick's
+ * leaders ({@link #together}), kept while the leaders stay the same, and ones of a single
+ * triangle each ({@link #of}), for the ticks whose leaders GIMPACT cannot take in one call. The
+ * cursor moves a fraction of a triangle per tick, so the leaders of one tick are mostly those of
+ * the last: each one-triangle trimesh is built once (a trimesh costs GIMPACT some microseconds and
+ * kilobytes to set up) and collided tick after tick, and the least recently used gives way when a
+ * new one is needed. A triangle is named by its chunk and its index there; the chunk's floats are
+ * the trimesh's, so its contact is the one the chunk's own trimesh would give. Servo thread only.
  */
 final class LeaderTrimeshes {
     /** Trimeshes kept: a few ticks' worth of leaders on a rough surface. */
