@@ -54,40 +54,37 @@ final class ForceShapingFaces {
 
     /** An {@link #order} not measured yet, and one out of the running (it does not touch). */
     private static final long UNMEASURED = Long.MAX_VALUE - 1, OUT = Long.MAX_VALUE;
-    /** A run's {@code runFrom} before it is expanded, and once nothing in it is left. */
-    private static final int UNEXPANDED = -1, DEAD = -2;
+    /** A run's {@code runState} before it is expanded, once expanded, and once nothing in it is left. */
+    private static final int UNEXPANDED = -1, EXPANDED = 0, DEAD = -2;
+    /** Candidate slots per run: a run's triangles at most ({@link OdeChunk#RUN}), one bit each in {@link #runMask}. */
+    private static final int SLOTS = OdeChunk.RUN;
 
     private final double cosParallel, sinParallel;
     /**
      * The runs of triangles ({@link OdeChunk#subStart()}) whose bounding sphere the cursor
      * reaches: chunk, run there, and the order of an upper bound of their triangles' depths
-     * ({@link #key}); {@code sortedRuns} lists them by that bound. A run is expanded into
-     * candidates only when its bound could beat the best depth so far: {@code runFrom} is then
-     * its first candidate, {@code runTo} past its last; {@link #UNEXPANDED} before, {@link #DEAD}
-     * once all of it is grouped or out of reach.
+     * ({@link #key}); {@code sortedRuns} lists those left by that bound. A run is expanded into
+     * candidates only when its bound could beat the best depth so far ({@code runState}
+     * {@link #UNEXPANDED} before, {@link #EXPANDED} after, {@link #DEAD} once all of it is grouped
+     * or out of reach).
      */
     private OdeChunk[] runChunk = new OdeChunk[128];
-    private int[] runIndex = new int[128], runFrom = new int[128], runTo = new int[128], sortedRuns = new int[128];
+    private int[] runIndex = new int[128], runState = new int[128], sortedRuns = new int[128];
     private long[] runBound = new long[128], byBound = new long[128];
     private int runs;
     /**
-     * The candidates (triangles of expanded runs whose bounding sphere and plane the cursor
-     * reaches, not within the angle of a leader): per candidate its run, index in its chunk, key
-     * there ({@link OdeChunk#triangles()}: its face is looked up only for ties and leaders, the
-     * look-up being a miss in a large table) and face normal.
+     * The candidates: the triangles of an expanded run whose bounding sphere and plane the cursor
+     * reaches and that no leader groups, as bits of the run's {@code runMask} (bit {@code i}: the
+     * run's {@code i}th triangle), cleared as leaders group them or they are found not to touch.
+     * Candidate {@code c = SLOTS * run + i} has its place in the filter's order, smaller first: the
+     * depth's float bits (GIMPACT's precision) inverted; equal ones by face. {@code bound} is that
+     * of an upper bound of its depth, cheap to have; {@code order} that of the depth itself once
+     * measured ({@link #UNMEASURED} before, {@link #OUT} once found not to touch). Its normal, face
+     * and corners are read from its chunk when needed.
      */
-    private int[] runOf = new int[1024];
-    private int[] indexOf = new int[1024];
-    private int[] keyOf = new int[1024];
-    private double[] nx = new double[1024], ny = new double[1024], nz = new double[1024];
-    /**
-     * Per candidate, its place in the filter's order, smaller first: the depth's float bits
-     * (GIMPACT's precision) inverted; equal ones by face. {@code bound} is that of an upper bound of its
-     * depth, cheap to have; {@code order} that of the depth itself once measured ({@link #UNMEASURED}
-     * before, {@link #OUT} once grouped or found not to touch).
-     */
-    private long[] bound = new long[1024];
-    private long[] order = new long[1024];
+    private int[] runMask = new int[128];
+    private long[] bound = new long[SLOTS * 128];
+    private long[] order = new long[SLOTS * 128];
     private int count;
     /** The leaders: chunk, index there, face and normal (copied out of the candidates). */
     private final OdeChunk[] keptChunk = new OdeChunk[MAX_KEPT];
@@ -216,16 +213,13 @@ final class ForceShapingFaces {
                 if (runBound[run] > best) {
                     break; // in bound order: nothing from here on can come before the best
                 }
-                if (runFrom[run] == UNEXPANDED) {
-                    expand(model, run, px, py, pz, r);
+                if (runState[run] == UNEXPANDED) {
+                    expand(run, px, py, pz, r);
                 }
-                if (runFrom[run] == DEAD) {
-                    continue;
-                }
-                OdeChunk chunk = runChunk[run];
-                for (int c = runFrom[run]; c < runTo[run]; c++) {
-                    if (order[c] == UNMEASURED && bound[c] <= best) {
-                        measure(chunk, c, px, py, pz, r);
+                for (int m = runMask[run]; m != 0; m &= m - 1) {
+                    int c = SLOTS * run + Integer.numberOfTrailingZeros(m);
+                    if (order[c] == UNMEASURED && bound[c] <= best && measure(c, px, py, pz, r) == OUT) {
+                        continue;
                     }
                     if (order[c] < best || (order[c] == best && best != OUT && face(model, c) < bestFace)) {
                         best = order[c];
@@ -276,7 +270,16 @@ final class ForceShapingFaces {
 
     /** Makes candidate {@code c} the next leader. */
     private void keep(ChunkModel model, int c) {
-        keep(runChunk[runOf[c]], indexOf[c], face(model, c), nx[c], ny[c], nz[c]);
+        OdeChunk chunk = runChunk[c / SLOTS];
+        int t = triangle(c);
+        float[] pl = chunk.planes();
+        keep(chunk, t, face(model, c), pl[12 * t], pl[12 * t + 1], pl[12 * t + 2]);
+    }
+
+    /** Candidate {@code c}'s triangle in its chunk. */
+    private int triangle(int c) {
+        int run = c / SLOTS;
+        return runChunk[run].subStart()[runIndex[run]] + c % SLOTS;
     }
 
     /** Makes triangle {@code index} of {@code chunk}, mesh face {@code face} of normal (x, y, z), the next leader. */
@@ -299,51 +302,39 @@ final class ForceShapingFaces {
         int live = 0;
         for (int q = 0; q < runs; q++) {
             int run = sortedRuns[q];
-            if (runFrom[run] == DEAD) {
+            if (runState[run] == DEAD) {
                 continue;
             }
-            double[] cones = runChunk[run].subCones();
+            OdeChunk chunk = runChunk[run];
+            double[] cones = chunk.subCones();
             int k = 5 * runIndex[run];
             double cosAxis = lx * cones[k] + ly * cones[k + 1] + lz * cones[k + 2];
             double cosHalf = cones[k + 3], sinHalf = cones[k + 4];
             // Wholly within: cos(axis angle) >= cos(angle - half); wholly beyond: cos(axis angle)
             // < cos(angle + half). Margins for rounding.
             if (cosHalf > cosParallel && cosAxis >= cosParallel * cosHalf + sinParallel * sinHalf + 1e-9) {
-                runFrom[run] = DEAD;
+                runState[run] = DEAD;
                 continue;
             }
-            if (runFrom[run] != UNEXPANDED && !(cosHalf > 0 && cosAxis < cosParallel * cosHalf - sinParallel * sinHalf - 1e-9)) {
-                // Straddling: the candidates left within the angle go, the rest close up.
-                int to = runFrom[run];
-                for (int c = runFrom[run]; c < runTo[run]; c++) {
-                    if (order[c] != OUT && lx * nx[c] + ly * ny[c] + lz * nz[c] < cosParallel) {
-                        if (to != c) {
-                            move(c, to);
-                        }
-                        to++;
+            if (runState[run] == EXPANDED && !(cosHalf > 0 && cosAxis < cosParallel * cosHalf - sinParallel * sinHalf - 1e-9)) {
+                // Straddling: the candidates within the angle go.
+                float[] pl = chunk.planes();
+                int start = chunk.subStart()[runIndex[run]], mask = runMask[run];
+                for (int m = mask; m != 0; m &= m - 1) {
+                    int i = Integer.numberOfTrailingZeros(m), t = 12 * (start + i);
+                    if (lx * pl[t] + ly * pl[t + 1] + lz * pl[t + 2] >= cosParallel) {
+                        mask &= ~(1 << i);
                     }
                 }
-                runTo[run] = to;
-                if (to == runFrom[run]) {
-                    runFrom[run] = DEAD;
+                runMask[run] = mask;
+                if (mask == 0) {
+                    runState[run] = DEAD;
                     continue;
                 }
             }
             sortedRuns[live++] = run; // the runs left, still in bound order
         }
         runs = live;
-    }
-
-    /** Moves candidate {@code from} to place {@code to} (of the same run). */
-    private void move(int from, int to) {
-        runOf[to] = runOf[from];
-        indexOf[to] = indexOf[from];
-        keyOf[to] = keyOf[from];
-        nx[to] = nx[from];
-        ny[to] = ny[from];
-        nz[to] = nz[from];
-        bound[to] = bound[from];
-        order[to] = order[from];
     }
 
     /**
@@ -356,14 +347,12 @@ final class ForceShapingFaces {
         int n = 0;
         for (int q = 0; q < runs; q++) {
             int run = sortedRuns[q];
-            if (runFrom[run] == UNEXPANDED) {
-                expand(model, run, px, py, pz, r);
+            if (runState[run] == UNEXPANDED) {
+                expand(run, px, py, pz, r);
             }
-            if (runFrom[run] == DEAD) {
-                continue;
-            }
-            for (int c = runFrom[run]; c < runTo[run]; c++) {
-                if (order[c] != OUT && measure(runChunk[run], c, px, py, pz, r) != OUT) {
+            for (int m = runMask[run]; m != 0; m &= m - 1) {
+                int c = SLOTS * run + Integer.numberOfTrailingZeros(m);
+                if (measure(c, px, py, pz, r) != OUT) {
                     if (n == sorted.length) {
                         sorted = Arrays.copyOf(sorted, 2 * n);
                     }
@@ -384,9 +373,11 @@ final class ForceShapingFaces {
         int first = keptCount;
         for (int k = 0; k < n && keptCount < MAX_KEPT; k++) {
             int c = (int) sorted[k];
+            float[] pl = runChunk[c / SLOTS].planes();
+            int t = 12 * triangle(c);
             boolean grouped = false;
             for (int g = first; g < keptCount && !grouped; g++) {
-                grouped = keptNx[g] * nx[c] + keptNy[g] * ny[c] + keptNz[g] * nz[c] >= cosParallel;
+                grouped = keptNx[g] * pl[t] + keptNy[g] * pl[t + 1] + keptNz[g] * pl[t + 2] >= cosParallel;
             }
             if (!grouped) {
                 keep(model, c);
@@ -438,15 +429,18 @@ final class ForceShapingFaces {
                     int n = 2 * runs;
                     runChunk = Arrays.copyOf(runChunk, n);
                     runIndex = Arrays.copyOf(runIndex, n);
-                    runFrom = Arrays.copyOf(runFrom, n);
-                    runTo = Arrays.copyOf(runTo, n);
+                    runState = Arrays.copyOf(runState, n);
+                    runMask = Arrays.copyOf(runMask, n);
                     runBound = Arrays.copyOf(runBound, n);
                     sortedRuns = Arrays.copyOf(sortedRuns, n);
                     byBound = Arrays.copyOf(byBound, n);
+                    bound = Arrays.copyOf(bound, SLOTS * n);
+                    order = Arrays.copyOf(order, SLOTS * n);
                 }
                 runChunk[runs] = chunk;
                 runIndex[runs] = k;
-                runFrom[runs] = UNEXPANDED;
+                runState[runs] = UNEXPANDED;
+                runMask[runs] = 0;
                 runBound[runs] = key(upper);
                 byBound[runs] = runBound[runs] | runs;
                 runs++;
@@ -464,14 +458,14 @@ final class ForceShapingFaces {
      * so far groups: bounding sphere against the cursor, then GIMPACT's first test (the face plane
      * within the radius), with an upper bound of the depth.
      */
-    private void expand(ChunkModel model, int run, double px, double py, double pz, double r) {
+    private void expand(int run, double px, double py, double pz, double r) {
         OdeChunk chunk = runChunk[run];
         float[] sp = chunk.spheres(), pl = chunk.planes(), v = chunk.vertices();
-        int[] corners = chunk.corners(), triangles = chunk.triangles(), subStart = chunk.subStart();
+        int[] corners = chunk.corners(), subStart = chunk.subStart();
         // Rounding room for the bounds: they must not fall below the depth as measured.
         double slack = 1e-9 * r;
-        int from = count;
-        for (int i = subStart[runIndex[run]], end = subStart[runIndex[run] + 1]; i < end; i++) {
+        int start = subStart[runIndex[run]], mask = 0;
+        for (int i = start, end = subStart[runIndex[run] + 1]; i < end; i++) {
             // Grouped by a leader found so far, first: it needs the normal alone, and it takes
             // out about half of a run straddling a group's edge.
             int k = 12 * i;
@@ -502,27 +496,26 @@ final class ForceShapingFaces {
             if (!(upper > 0)) {
                 continue;
             }
-            if (count == order.length) {
-                grow();
-            }
-            runOf[count] = run;
-            indexOf[count] = i;
-            keyOf[count] = triangles[i];
-            nx[count] = fx;
-            ny[count] = fy;
-            nz[count] = fz;
-            bound[count] = key(upper);
-            order[count] = UNMEASURED;
+            int c = SLOTS * run + (i - start);
+            bound[c] = key(upper);
+            order[c] = UNMEASURED;
+            mask |= 1 << (i - start);
             count++;
         }
-        runFrom[run] = count > from ? from : DEAD;
-        runTo[run] = count;
+        runMask[run] = mask;
+        runState[run] = mask != 0 ? EXPANDED : DEAD;
     }
 
-    /** Measures candidate {@code c} of {@code chunk} if it is not yet; returns its order ({@link #OUT}: it does not touch). */
-    private long measure(OdeChunk chunk, int c, double px, double py, double pz, double r) {
+    /**
+     * Measures candidate {@code c} if it is not yet; returns its order ({@link #OUT}: it does not
+     * touch, and it leaves its run's candidates).
+     */
+    private long measure(int c, double px, double py, double pz, double r) {
         if (order[c] == UNMEASURED) {
-            order[c] = orderOf(chunk, indexOf[c], px, py, pz, r);
+            order[c] = orderOf(runChunk[c / SLOTS], triangle(c), px, py, pz, r);
+            if (order[c] == OUT) {
+                runMask[c / SLOTS] &= ~(1 << (c % SLOTS));
+            }
         }
         return order[c];
     }
@@ -540,20 +533,9 @@ final class ForceShapingFaces {
 
     /** Candidate {@code c}'s face of the mesh. */
     private int face(ChunkModel model, int c) {
+        int key = runChunk[c / SLOTS].triangles()[triangle(c)];
         int[] faceOfKey = model.faceOfKey();
-        return faceOfKey == null ? keyOf[c] : faceOfKey[keyOf[c]];
-    }
-
-    private void grow() {
-        int n = 2 * order.length;
-        order = Arrays.copyOf(order, n);
-        bound = Arrays.copyOf(bound, n);
-        runOf = Arrays.copyOf(runOf, n);
-        indexOf = Arrays.copyOf(indexOf, n);
-        keyOf = Arrays.copyOf(keyOf, n);
-        nx = Arrays.copyOf(nx, n);
-        ny = Arrays.copyOf(ny, n);
-        nz = Arrays.copyOf(nz, n);
+        return faceOfKey == null ? key : faceOfKey[key];
     }
 
     /**
