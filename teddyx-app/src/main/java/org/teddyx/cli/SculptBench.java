@@ -137,9 +137,9 @@ final class SculptBench implements BenchCommand.Bench {
             triangles = worker.call(s -> s.sculpture().mesh().faceCount()).get(10, TimeUnit.SECONDS);
             // The machine's own tail: the same work every tick, as long at the median as the
             // ticks without edits and while carving, on the same thread at the same rate.
-            idleFixed = servo(device, loop, FixedWork.lasting(p(idle, 0.5)), path, seconds, false, "fixed work, no-edits p50 (machine)",
-                    out);
-            editingFixed = servo(device, loop, FixedWork.lasting(p(editing, 0.5)), path, seconds, false,
+            idleFixed = servo(device, loop, fixedWork(device, loop, path, p(idle, 0.5), out), path, seconds, false,
+                    "fixed work, no-edits p50 (machine)", out);
+            editingFixed = servo(device, loop, fixedWork(device, loop, path, p(editing, 0.5), out), path, seconds, false,
                     "fixed work, carving p50 (machine)", out);
         }
         if (failure.get() != null) {
@@ -161,6 +161,17 @@ final class SculptBench implements BenchCommand.Bench {
             out.println("collider faults: " + collider.faultCount() + ", last: " + collider.lastFault());
         }
         return Command.OK;
+    }
+
+    /**
+     * Fixed work whose ticks on the servo thread last {@code nanos} at the median: sized from its
+     * time once warm, then once more from a second of ticks at 1 kHz (a paced tick starts colder).
+     */
+    private static FixedWork fixedWork(HapticDevice device, BenchLoop loop, double[] path, long nanos, PrintStream out)
+            throws Exception {
+        FixedWork work = FixedWork.lasting(nanos);
+        long paced = p(servo(device, loop, work, path, 1, false, null, out), 0.5);
+        return work.scaled(nanos / (double) Math.max(1, paced));
     }
 
     /** Undoes every stroke, so a phase starts from the figure as built. */
@@ -306,7 +317,9 @@ final class SculptBench implements BenchCommand.Bench {
      */
     static final class FixedWork extends ServoOp {
         private static final float[] DATA = new float[32 * 1024];
-        private final int passes;
+        /** Floats a unit of work reads: the block is read unit by unit, wrapping round. */
+        private static final int UNIT = 1024;
+        private final int units;
         private double sink;
 
         static {
@@ -316,15 +329,15 @@ final class SculptBench implements BenchCommand.Bench {
             }
         }
 
-        private FixedWork(int passes) {
-            this.passes = passes;
+        private FixedWork(int units) {
+            this.units = units;
         }
 
         /** Fixed work whose ticks last about {@code nanos} each once warm. */
         static FixedWork lasting(long nanos) {
             FixedWork one = new FixedWork(1);
             long best = Long.MAX_VALUE;
-            for (int i = 0; i < 3000; i++) {
+            for (int i = 0; i < 20_000; i++) {
                 long a = System.nanoTime();
                 one.doIt();
                 best = Math.min(best, System.nanoTime() - a);
@@ -332,11 +345,17 @@ final class SculptBench implements BenchCommand.Bench {
             return new FixedWork((int) Math.max(1, Math.round(nanos / (double) Math.max(1, best))));
         }
 
+        /** This work, {@code factor} times as much. */
+        FixedWork scaled(double factor) {
+            return new FixedWork((int) Math.max(1, Math.round(units * factor)));
+        }
+
         @Override
         public int doIt() {
             double s = sink;
-            for (int p = 0; p < passes; p++) {
-                for (int i = 0; i < DATA.length; i += 4) {
+            for (int u = 0; u < units; u++) {
+                int from = (u * UNIT) % DATA.length;
+                for (int i = from; i < from + UNIT; i += 4) {
                     s += Math.sqrt(DATA[i] * DATA[i + 1] + DATA[i + 2]) * DATA[i + 3];
                 }
             }
