@@ -2,10 +2,8 @@ package org.teddyx.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.teddyx.cli.CliRun.run;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
@@ -19,12 +17,6 @@ import org.teddyx.mesh.io.ObjWriter;
 
 /** {@code ./teddyx feel}: the headless loop on the simulated Falcon, its report, its recording and its errors. */
 class FeelCommandTest {
-    private static String[] run(String... args) {
-        ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
-        int status = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
-        return new String[] {String.valueOf(status), out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8)};
-    }
-
     @Test
     void aSessionOnTheSimulatedFalcon_reportsRateAndForces_andRecordsEveryTick(@TempDir Path dir) throws Exception {
         Path mesh = dir.resolve("ball.obj"), csv = dir.resolve("session.csv");
