@@ -35,12 +35,7 @@ final class ChunkTree implements ChunkIndex {
         double[] centroid = new double[3 * n];
         for (int t = 0; t < n; t++) {
             tree.order[t] = t;
-            for (int c = 0; c < 3; c++) {
-                int v = mesh.corner(t, c);
-                centroid[3 * t] += mesh.x(v) / 3;
-                centroid[3 * t + 1] += mesh.y(v) / 3;
-                centroid[3 * t + 2] += mesh.z(v) / 3;
-            }
+            mesh.centroid(t, centroid, 3 * t);
         }
         tree.split(mesh, centroid, 0, n, chunk);
         tree.leafStart[tree.leaves] = n;

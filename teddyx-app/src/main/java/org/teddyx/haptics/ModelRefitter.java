@@ -62,6 +62,8 @@ public final class ModelRefitter {
     private final List<Chunk> chunks = new ArrayList<>();
     private int[] chunkOfKey = new int[0];
     private final OdeChunk.Builder builder = new OdeChunk.Builder();
+    /** A triangle's centroid, for {@link #nearestChunk}. */
+    private final double[] triangleCentroid = new double[3];
     private CollisionModel current;
     private int lastRebuilt;
     private double edgeSum;
@@ -181,13 +183,8 @@ public final class ModelRefitter {
 
     /** The chunk whose box is nearest the triangle's centroid (0 inside it); the smaller one on a tie. */
     private int nearestChunk(TriangleMesh mesh, int t) {
-        double cx = 0, cy = 0, cz = 0;
-        for (int c = 0; c < 3; c++) {
-            int v = mesh.corner(t, c);
-            cx += mesh.x(v) / 3;
-            cy += mesh.y(v) / 3;
-            cz += mesh.z(v) / 3;
-        }
+        mesh.centroid(t, triangleCentroid, 0);
+        double cx = triangleCentroid[0], cy = triangleCentroid[1], cz = triangleCentroid[2];
         int best = 0;
         double bestD = Double.POSITIVE_INFINITY;
         for (int i = 0; i < chunks.size(); i++) {
@@ -220,13 +217,7 @@ public final class ModelRefitter {
             double[] min = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
             double[] max = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
             for (int j = 0; j < c.size; j++) {
-                int t = triangleOfKey[c.keys[j]];
-                for (int corner = 0; corner < 3; corner++) {
-                    int v = mesh.corner(t, corner);
-                    centroid[3 * j] += mesh.x(v) / 3;
-                    centroid[3 * j + 1] += mesh.y(v) / 3;
-                    centroid[3 * j + 2] += mesh.z(v) / 3;
-                }
+                mesh.centroid(triangleOfKey[c.keys[j]], centroid, 3 * j);
                 for (int k = 0; k < 3; k++) {
                     min[k] = Math.min(min[k], centroid[3 * j + k]);
                     max[k] = Math.max(max[k], centroid[3 * j + k]);

@@ -188,13 +188,7 @@ record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] triangles,
             int[] order = new int[count];
             for (int i = 0; i < count; i++) {
                 order[i] = i;
-                int t = faceOfKey == null ? given[i] : faceOfKey[given[i]];
-                for (int c = 0; c < 3; c++) {
-                    int v = mesh.corner(t, c);
-                    centroid[3 * i] += mesh.x(v) / 3;
-                    centroid[3 * i + 1] += mesh.y(v) / 3;
-                    centroid[3 * i + 2] += mesh.z(v) / 3;
-                }
+                mesh.centroid(faceOfKey == null ? given[i] : faceOfKey[given[i]], centroid, 3 * i);
             }
             int[] subStart = new int[count / RUN * 2 + 3];
             int runs = split(centroid, order, 0, count, subStart, 0);

@@ -75,6 +75,20 @@ public final class TriangleMesh {
         return triangles.clone();
     }
 
+    /** Writes the centroid of triangle {@code t} (a third of each corner, summed in corner order) into {@code out[at..at + 3)}. */
+    public void centroid(int t, double[] out, int at) {
+        double x = 0, y = 0, z = 0;
+        for (int c = 0; c < 3; c++) {
+            int v = 3 * triangles[3 * t + c];
+            x += positions[v] / 3;
+            y += positions[v + 1] / 3;
+            z += positions[v + 2] / 3;
+        }
+        out[at] = x;
+        out[at + 1] = y;
+        out[at + 2] = z;
+    }
+
     /** Writes the unit normal of triangle {@code t} (right-hand rule) into {@code out}; zero for a degenerate one. */
     public void faceNormal(int t, double[] out) {
         int a = 3 * triangles[3 * t], b = 3 * triangles[3 * t + 1], c = 3 * triangles[3 * t + 2];

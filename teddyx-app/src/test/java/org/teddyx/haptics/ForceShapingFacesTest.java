@@ -214,12 +214,7 @@ class ForceShapingFacesTest {
     /** The face's centroid moved by a normal distribution of deviation {@code spread} on each axis. */
     private static double[] nearFace(Random random, TriangleMesh mesh, int face, double spread) {
         double[] p = new double[3];
-        for (int c = 0; c < 3; c++) {
-            int v = mesh.corner(face, c);
-            p[0] += mesh.x(v) / 3;
-            p[1] += mesh.y(v) / 3;
-            p[2] += mesh.z(v) / 3;
-        }
+        mesh.centroid(face, p, 0);
         for (int k = 0; k < 3; k++) {
             p[k] += spread * random.nextGaussian();
         }

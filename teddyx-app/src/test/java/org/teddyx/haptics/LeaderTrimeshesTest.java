@@ -28,12 +28,7 @@ class LeaderTrimeshesTest {
         // The same contact as the triangle collided on a trimesh built for it alone.
         int face = chunk.triangles()[0];
         double[] c = new double[3];
-        for (int k = 0; k < 3; k++) {
-            int v = mesh.corner(face, k);
-            c[0] += mesh.x(v) / 3;
-            c[1] += mesh.y(v) / 3;
-            c[2] += mesh.z(v) / 3;
-        }
+        mesh.centroid(face, c, 0);
         Contacts kept = new Contacts(4), alone = new Contacts(4);
         model.placeSphere(1.02 * c[0], 1.02 * c[1], 1.02 * c[2], 0.05);
         model.collideGeom(first, new int[] {face}, kept);
