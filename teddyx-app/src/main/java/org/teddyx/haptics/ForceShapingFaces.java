@@ -255,7 +255,12 @@ final class ForceShapingFaces {
 
     /** Whether a triangle of normal (x, y, z) is within the parallel angle of a leader found so far. */
     private boolean groupedByLeaders(double x, double y, double z) {
-        for (int g = 0; g < keptCount; g++) {
+        return groupedByLeaders(0, x, y, z);
+    }
+
+    /** Whether a triangle of normal (x, y, z) is within the parallel angle of a leader from the {@code from}th on. */
+    private boolean groupedByLeaders(int from, double x, double y, double z) {
+        for (int g = from; g < keptCount; g++) {
             if (keptNx[g] * x + keptNy[g] * y + keptNz[g] * z >= cosParallel) {
                 return true;
             }
@@ -375,11 +380,7 @@ final class ForceShapingFaces {
             int c = (int) sorted[k];
             float[] pl = runChunk[c / SLOTS].planes();
             int t = 12 * triangle(c);
-            boolean grouped = false;
-            for (int g = first; g < keptCount && !grouped; g++) {
-                grouped = keptNx[g] * pl[t] + keptNy[g] * pl[t + 1] + keptNz[g] * pl[t + 2] >= cosParallel;
-            }
-            if (!grouped) {
+            if (!groupedByLeaders(first, pl[t], pl[t + 1], pl[t + 2])) {
                 keep(model, c);
             }
         }

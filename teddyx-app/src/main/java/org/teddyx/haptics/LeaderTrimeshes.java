@@ -51,11 +51,7 @@ final class LeaderTrimeshes {
             data[slot].destroy();
         }
         float[] v = new float[9];
-        float[] cv = c.vertices();
-        int[] corners = c.corners();
-        for (int corner = 0; corner < 3; corner++) {
-            System.arraycopy(cv, 3 * corners[3 * i + corner], v, 3 * corner, 3);
-        }
+        copyTriangle(c, i, v, 0);
         data[slot] = OdeHelper.createTriMeshData();
         data[slot].build(v, ONE_TRIANGLE);
         geom[slot] = OdeHelper.createTriMesh(null, data[slot], null, null, null);
@@ -86,10 +82,8 @@ final class LeaderTrimeshes {
         float[] v = new float[9 * k];
         int[] corners = new int[3 * k];
         for (int i = 0; i < k; i++) {
-            float[] cv = chunks[i].vertices();
-            int[] cc = chunks[i].corners();
+            copyTriangle(chunks[i], index[i], v, 9 * i);
             for (int corner = 0; corner < 3; corner++) {
-                System.arraycopy(cv, 3 * cc[3 * index[i] + corner], v, 9 * i + 3 * corner, 3);
                 corners[3 * i + corner] = 3 * i + corner;
             }
             togetherChunk[i] = chunks[i];
@@ -101,6 +95,15 @@ final class LeaderTrimeshes {
         together = OdeHelper.createTriMesh(null, togetherData, null, null, null);
         builds++;
         return together;
+    }
+
+    /** Copies the corners of triangle {@code i} of {@code c}, nine floats, into {@code into[at..]}. */
+    private static void copyTriangle(OdeChunk c, int i, float[] into, int at) {
+        float[] v = c.vertices();
+        int[] corners = c.corners();
+        for (int corner = 0; corner < 3; corner++) {
+            System.arraycopy(v, 3 * corners[3 * i + corner], into, at + 3 * corner, 3);
+        }
     }
 
     /** Trimeshes built so far. */
