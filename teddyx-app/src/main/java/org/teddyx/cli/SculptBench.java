@@ -196,7 +196,6 @@ final class SculptBench implements BenchCommand.Bench {
         Thread.sleep(200);
         CountDownLatch done = new CountDownLatch(1);
         int samples = path.length / 3;
-        int[] ran = new int[1];
         ServoOp timed = new ServoOp() {
             private int i;
 
@@ -211,7 +210,6 @@ final class SculptBench implements BenchCommand.Bench {
                 long a = System.nanoTime();
                 op.doIt();
                 times[i++] = System.nanoTime() - a;
-                ran[0] = i;
                 return HDAL.HDL_SERVOOP_CONTINUE;
             }
         };
@@ -230,7 +228,7 @@ final class SculptBench implements BenchCommand.Bench {
         if (phase == null) {
             return sorted;
         }
-        out.printf(Locale.ROOT, "%-36s %8d %8.1f %8.1f %8.1f %8.1f %8d%n", phase, ran[0], p(sorted, 0.5) / 1e3,
+        out.printf(Locale.ROOT, "%-36s %8d %8.1f %8.1f %8.1f %8.1f %8d%n", phase, ticks, p(sorted, 0.5) / 1e3,
                 p(sorted, 0.99) / 1e3, p(sorted, 0.999) / 1e3, sorted[ticks - 1] / 1e3, stats.missedTicks());
         return sorted;
     }
