@@ -68,11 +68,14 @@ class FeelNativeTest {
             // Depth bins of 0.5 mm from 0 to 3 mm along the descent onto the top of the sphere.
             double[] sum = new double[6];
             int[] count = new int[6];
-            int free = 0, contact = 0, afterStall = 0, sinceStall = Integer.MAX_VALUE;
+            int free = 0, contact = 0, afterStall = 0, lastStall = -1000;
             for (int i = 0; i < r.size(); i++) {
                 // A stalled servo thread (a tick over 1.5 ms after the last) lets the replayed device
                 // run ahead of the proxy, which then catches up over the next few ticks.
-                sinceStall = i > 0 && r.value(i, 0) - r.value(i - 1, 0) > 0.0015 ? 0 : sinceStall == Integer.MAX_VALUE ? sinceStall : sinceStall + 1;
+                if (i > 0 && r.value(i, 0) - r.value(i - 1, 0) > 0.0015) {
+                    lastStall = i;
+                }
+                int sinceStall = i - lastStall;
                 double x = r.value(i, 1), y = r.value(i, 2), z = r.value(i, 3);
                 double fx = r.value(i, 4), fy = r.value(i, 5), fz = r.value(i, 6);
                 double depth = felt.sphereRadius() + CURSOR - norm(x, y, z);
