@@ -25,6 +25,7 @@ static hm_slot *lookup(hm_map *m, int handle) {
 static void *release_slot(hm_map *m, hm_slot *s) {
     void *payload = s->payload;
     uint32_t generation = s->generation;
+    if (s->warms) atomic_fetch_sub(&m->warming, 1);
     memset(s, 0, sizeof *s);
     s->generation = generation;
     m->live--;
@@ -34,6 +35,7 @@ static void *release_slot(hm_map *m, hm_slot *s) {
 void hm_init(hm_map *m) {
     memset(m->slots, 0, sizeof m->slots);
     m->live = 0;
+    atomic_init(&m->warming, 0);
     pthread_mutex_init(&m->lock, NULL);
     pthread_condattr_t attr;
     pthread_condattr_init(&attr);
@@ -47,7 +49,7 @@ void hm_destroy(hm_map *m) {
     pthread_mutex_destroy(&m->lock);
 }
 
-int hm_reserve(hm_map *m, void *payload, int blocking) {
+int hm_reserve(hm_map *m, void *payload, int blocking, int warms) {
     pthread_mutex_lock(&m->lock);
     int handle = HDL_INVALID_HANDLE;
     for (int i = 0; i < HM_CAPACITY; i++) {
@@ -56,6 +58,8 @@ int hm_reserve(hm_map *m, void *payload, int blocking) {
         s->generation = s->generation + 1 >= HM_GENERATION_LIMIT ? 1 : s->generation + 1;
         s->state = HM_RESERVED;
         s->blocking = blocking != 0;
+        s->warms = warms != 0 && !s->blocking; /* a blocking op runs once: nothing to warm up for */
+        if (s->warms) atomic_fetch_add(&m->warming, 1);
         s->payload = payload;
         m->live++;
         handle = handle_of(i, s->generation);
@@ -105,6 +109,24 @@ int hm_begin_tick(hm_map *m, hm_entry *out, int max) {
     pthread_mutex_unlock(&m->lock);
     return n;
 }
+
+int hm_begin_warm_up(hm_map *m, hm_entry *out, int max) {
+    int n = 0;
+    pthread_mutex_lock(&m->lock);
+    for (int i = 0; i < HM_CAPACITY && n < max; i++) {
+        hm_slot *s = &m->slots[i];
+        if (s->state != HM_ACTIVE || s->doomed || !s->warms) continue;
+        s->busy = 1;
+        out[n].handle = handle_of(i, s->generation);
+        out[n].payload = s->payload;
+        out[n].status = HDL_SERVOOP_CONTINUE;
+        n++;
+    }
+    pthread_mutex_unlock(&m->lock);
+    return n;
+}
+
+int hm_warming(hm_map *m) { return atomic_load(&m->warming); }
 
 int hm_end_tick(hm_map *m, const hm_entry *entries, int n, void **release_out) {
     int released = 0;

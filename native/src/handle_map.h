@@ -28,6 +28,7 @@ typedef enum { HM_FREE = 0, HM_RESERVED, HM_ACTIVE, HM_DONE } hm_state;
 typedef struct {
     hm_state state;
     int blocking;   /* runs once, its creator waits for it */
+    int warms;      /* wants a warm-up call before each tick (never a blocking op) */
     int busy;       /* in the servo thread's current snapshot */
     int doomed;     /* destroyed (or its creator gave up) while busy: free after the call */
     int status;     /* a blocking op's result, for its creator */
@@ -47,6 +48,7 @@ typedef struct {
     pthread_cond_t done; /* a blocking op finished, or the servo thread stopped */
     hm_slot slots[HM_CAPACITY];
     int live;            /* slots not free */
+    atomic_int warming;  /* slots not free that want warm-ups: read without the lock */
 } hm_map;
 
 /* What hm_remove did with the payload. */
@@ -55,8 +57,11 @@ typedef enum { HM_REMOVED = 1, HM_DEFERRED = 0, HM_UNKNOWN = -1 } hm_removal;
 void hm_init(hm_map *m);
 void hm_destroy(hm_map *m);
 
-/* Reserves a slot for payload, not yet run by ticks. Returns its handle, or HDL_INVALID_HANDLE if full. */
-int hm_reserve(hm_map *m, void *payload, int blocking);
+/*
+ * Reserves a slot for payload, not yet run by ticks. Returns its handle, or HDL_INVALID_HANDLE if
+ * full. A non-blocking op that warms gets its warm-up snapshots (hm_begin_warm_up) too.
+ */
+int hm_reserve(hm_map *m, void *payload, int blocking, int warms);
 /* Makes a reserved op visible to the next tick. */
 void hm_publish(hm_map *m, int handle);
 
@@ -68,6 +73,15 @@ hm_removal hm_remove(hm_map *m, int handle, void **payload_out);
 
 /* Snapshot of the active ops, marked busy; returns how many were written (at most max). */
 int hm_begin_tick(hm_map *m, hm_entry *out, int max);
+
+/*
+ * Snapshot of the active ops that want a warm-up before the tick, marked busy like a tick's; its
+ * results go back through hm_end_tick as well (a failed warm-up removes its op).
+ */
+int hm_begin_warm_up(hm_map *m, hm_entry *out, int max);
+
+/* Ops not yet removed that want warm-ups; any thread, no lock. */
+int hm_warming(hm_map *m);
 
 /*
  * Takes the results of a snapshot back. Non-blocking ops that returned HDL_SERVOOP_EXIT (or a

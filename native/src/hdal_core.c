@@ -51,6 +51,7 @@ static atomic_int blocking_timeout_ms = HDAL_DEFAULT_BLOCKING_TIMEOUT_MS;
 /* Used by the servo thread only. */
 static hm_entry tick_entries[HM_CAPACITY];
 static void *tick_released[HM_CAPACITY];
+static int64_t last_warm_up_ns; /* how long the last warm-up took */
 
 static pthread_mutex_t stats_lock = PTHREAD_MUTEX_INITIALIZER;
 static servo_stats stats;
@@ -329,6 +330,34 @@ static void signal_startup(int state) {
 }
 
 /*
+ * Runs the warm-ups of the ops that want them shortly before the next deadline: the last warm-up's
+ * length plus HDAL_WARM_UP_GAP_NS before it, at most half a period. A tick already this late
+ * gets none. A warm-up that fails removes its op and zeroes the force, as a failed tick does.
+ */
+static void warm_up_ops(servo_timer *timer) {
+    int64_t lead = last_warm_up_ns + HDAL_WARM_UP_GAP_NS;
+    if (lead > HDAL_SERVO_PERIOD_NS / 2) lead = HDAL_SERVO_PERIOD_NS / 2;
+    int64_t at = timer->deadline_ns - lead;
+    if (timer->now(timer->ctx) >= at) return;
+    timer->sleep_until(at, timer->ctx);
+    int n = hm_begin_warm_up(&ops, tick_entries, HM_CAPACITY);
+    int64_t started = servo_monotonic_now(NULL);
+    for (int k = 0; k < n; k++) {
+        int status = callbacks.warm_up(tick_entries[k].payload, tick_entries[k].handle);
+        if (status == HDAL_OP_FAILED) zero_forces();
+        tick_entries[k].status = status;
+    }
+    int64_t finished = servo_monotonic_now(NULL);
+    last_warm_up_ns = finished - started;
+    int released = hm_end_tick(&ops, tick_entries, n, tick_released);
+    for (int k = 0; k < released; k++) callbacks.release(tick_released[k]);
+    pthread_mutex_lock(&stats_lock);
+    stats.warm_up_calls += (uint64_t)n;
+    stats.warm_up_ns += finished - started;
+    pthread_mutex_unlock(&stats_lock);
+}
+
+/*
  * One tick: read the devices, run every servo op, send the forces (thesis Section IV; CHAI3D's
  * three steps). Ops that returned HDL_SERVOOP_EXIT or threw are removed after the tick.
  */
@@ -340,9 +369,11 @@ static void *servo_main(void *unused) {
         return NULL;
     }
     signal_startup(1);
+    last_warm_up_ns = 0;
     servo_timer timer;
     servo_timer_start(&timer, HDAL_SERVO_PERIOD_NS, servo_monotonic_now, servo_monotonic_sleep_until, NULL);
     while (atomic_load(&running)) {
+        if (hm_warming(&ops) > 0 && callbacks.warm_up != NULL) warm_up_ops(&timer);
         servo_tick tick = servo_timer_wait(&timer);
         read_devices((double)((tick.missed + 1) * HDAL_SERVO_PERIOD_NS) * 1e-9);
         int n = hm_begin_tick(&ops, tick_entries, HM_CAPACITY);
@@ -445,8 +476,9 @@ int hdal_servo_realtime(void) { return atomic_load(&realtime); }
 
 /* ---- servo ops ---------------------------------------------------------------------------- */
 
-int hdal_create_servo_op(void *payload, int blocking) {
+int hdal_create_servo_op(void *payload, int flags) {
     pthread_once(&init_once, initialize);
+    int blocking = (flags & HDAL_OP_BLOCKING) != 0;
     if (blocking && on_servo_thread) {
         callbacks.release(payload);
         hdal_report_error(HDL_ERROR_INTERNAL,
@@ -458,7 +490,7 @@ int hdal_create_servo_op(void *payload, int blocking) {
         hdal_report_error(HDL_ERROR_INTERNAL, "hdlCreateServoOp: blocking servo op needs the servo thread: call hdlStart first");
         return HDL_INVALID_HANDLE;
     }
-    int handle = hm_reserve(&ops, payload, blocking);
+    int handle = hm_reserve(&ops, payload, blocking, (flags & HDAL_OP_WARMS) != 0);
     if (handle == HDL_INVALID_HANDLE) {
         callbacks.release(payload);
         hdal_report_error(HDL_ERROR_STACK_OVERFLOW, "hdlCreateServoOp: %d servo ops exist already, the most there can be",
@@ -520,6 +552,8 @@ void hdal_servo_stats(hdal_servo_summary *out) {
     out->p50_jitter_ns = servo_stats_jitter_quantile_ns(&stats, 0.50);
     out->p99_jitter_ns = servo_stats_jitter_quantile_ns(&stats, 0.99);
     out->max_jitter_ns = stats.max_jitter_ns;
+    out->warm_up_calls = stats.warm_up_calls;
+    out->warm_up_ns = stats.warm_up_ns;
     pthread_mutex_unlock(&stats_lock);
 }
 

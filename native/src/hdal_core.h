@@ -21,6 +21,12 @@
 #define HDAL_SERVO_PERIOD_NS 1000000  /* 1 kHz */
 #define HDAL_DEFAULT_BLOCKING_TIMEOUT_MS 2000
 #define HDAL_OP_FAILED (-1)           /* what run returns when the op threw */
+/*
+ * A warm-up ends this long before its tick is due, at the least: time for the servo thread to
+ * sleep again and wake on the deadline. It starts that long plus the last warm-up's length before
+ * the deadline, but never more than half a period before it.
+ */
+#define HDAL_WARM_UP_GAP_NS 150000
 
 typedef struct {
     /* Runs the op once on the servo thread: HDL_SERVOOP_EXIT, HDL_SERVOOP_CONTINUE or HDAL_OP_FAILED. */
@@ -32,6 +38,11 @@ typedef struct {
     /* Called first and last on the servo thread. attach returns 0, or nonzero to abandon the start. */
     int (*thread_attach)(void);
     void (*thread_detach)(void);
+    /*
+     * Warms an op up shortly before a tick (see hdal_create_servo_op): HDL_SERVOOP_CONTINUE, or
+     * HDAL_OP_FAILED when it threw, which removes the op and zeroes the force. May be NULL.
+     */
+    int (*warm_up)(void *payload, int handle);
 } hdal_callbacks;
 
 void hdal_set_callbacks(const hdal_callbacks *callbacks);
@@ -66,8 +77,16 @@ void hdal_stop(void); /* joins the thread; a no-op when it is not running */
 int hdal_servo_running(void);
 int hdal_servo_realtime(void); /* 1 if the thread got SCHED_FIFO */
 
-/* Servo ops: the core owns payload from here on, and frees it (release) even on failure. */
-int hdal_create_servo_op(void *payload, int blocking);
+/*
+ * Servo ops: the core owns payload from here on, and frees it (release) even on failure. flags:
+ * HDAL_OP_BLOCKING (run once, the caller waits), HDAL_OP_WARMS (a non-blocking op to be warmed up
+ * before each tick: shortly before the deadline the servo thread calls warm_up, sleeps again, and
+ * wakes for the tick, so an op that reads much data finds its code and data in cache; an idle
+ * processor loses them within the millisecond, under a hypervisor above all).
+ */
+#define HDAL_OP_BLOCKING 1
+#define HDAL_OP_WARMS 2
+int hdal_create_servo_op(void *payload, int flags);
 void hdal_destroy_servo_op(int handle);
 int hdal_live_servo_ops(void);
 void hdal_set_blocking_timeout_ms(int ms);
@@ -76,6 +95,8 @@ void hdal_set_blocking_timeout_ms(int ms);
 typedef struct {
     uint64_t ticks, missed, op_calls;
     int64_t op_ns, p50_jitter_ns, p99_jitter_ns, max_jitter_ns;
+    uint64_t warm_up_calls;
+    int64_t warm_up_ns;
 } hdal_servo_summary;
 void hdal_servo_stats(hdal_servo_summary *out);
 void hdal_reset_servo_stats(void);

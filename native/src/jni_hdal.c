@@ -11,6 +11,8 @@
  *   3. The servo thread attaches to the JVM once, as a daemon, when it starts (attach_servo_thread).
  *   4. Every tick the core calls run_servo_op, which calls doIt() with CallIntMethod, then checks
  *      for an exception: a throwing op is reported, its exception cleared, and it is removed.
+ *      An op whose class overrides warmUp() (ServoOp.warmsUp, read at creation) is also warmed
+ *      up shortly before each tick, through warm_up_servo_op, with the same exception handling.
  *   5. When doIt() returns HDL_SERVOOP_EXIT the core drops the op from the map and calls
  *      release_servo_op, which deletes the global reference: the op is garbage again.
  */
@@ -31,6 +33,8 @@
 static JavaVM *vm;
 static jclass servo_op_class;       /* global reference: keeps the class and its IDs valid */
 static jmethodID servo_op_do_it;    /* int ServoOp.doIt() */
+static jmethodID servo_op_warm_up;  /* void ServoOp.warmUp() */
+static jfieldID servo_op_warms_up;  /* boolean ServoOp.warmsUp: it overrides warmUp() */
 static jfieldID servo_op_handle;    /* int ServoOp.handle */
 static jmethodID throwable_to_string;
 
@@ -101,6 +105,16 @@ static int run_servo_op(void *payload, int handle) {
     return status == HDL_SERVOOP_EXIT ? HDL_SERVOOP_EXIT : HDL_SERVOOP_CONTINUE;
 }
 
+static int warm_up_servo_op(void *payload, int handle) {
+    JNIEnv *env = servo_env;
+    (*env)->CallVoidMethod(env, (jobject)payload, servo_op_warm_up);
+    if ((*env)->ExceptionCheck(env)) {
+        report_servo_op_exception(env, handle);
+        return HDAL_OP_FAILED;
+    }
+    return HDL_SERVOOP_CONTINUE;
+}
+
 static void release_servo_op(void *payload) {
     JNIEnv *env = current_env();
     (*env)->DeleteGlobalRef(env, (jobject)payload);
@@ -134,13 +148,18 @@ JNIEXPORT jint JNICALL JNI_OnLoad(JavaVM *loaded_vm, void *reserved) {
     (*env)->DeleteLocalRef(env, local);
     servo_op_do_it = (*env)->GetMethodID(env, servo_op_class, "doIt", "()I");
     servo_op_handle = (*env)->GetFieldID(env, servo_op_class, "handle", "I");
+    servo_op_warm_up = (*env)->GetMethodID(env, servo_op_class, "warmUp", "()V");
+    servo_op_warms_up = (*env)->GetFieldID(env, servo_op_class, "warmsUp", "Z");
     jclass throwable = (*env)->FindClass(env, "java/lang/Throwable");
-    if (servo_op_do_it == NULL || servo_op_handle == NULL || throwable == NULL) return JNI_ERR;
+    if (servo_op_do_it == NULL || servo_op_handle == NULL || servo_op_warm_up == NULL || servo_op_warms_up == NULL
+        || throwable == NULL)
+        return JNI_ERR;
     throwable_to_string = (*env)->GetMethodID(env, throwable, "toString", "()Ljava/lang/String;");
     (*env)->DeleteLocalRef(env, throwable);
     if (throwable_to_string == NULL) return JNI_ERR;
     hdal_callbacks callbacks = {
         .run = run_servo_op,
+        .warm_up = warm_up_servo_op,
         .release = release_servo_op,
         .assign_handle = assign_servo_op_handle,
         .thread_attach = attach_servo_thread,
@@ -312,7 +331,9 @@ JNIEXPORT jint JNICALL Java_org_teddyx_falcon_HDAL_hdlCreateServoOp(JNIEnv *env,
     jobject ref = (*env)->NewGlobalRef(env, op);
     if (ref == NULL) return HDL_INVALID_HANDLE; /* OutOfMemoryError pending */
     atomic_fetch_add(&live_refs, 1);
-    return hdal_create_servo_op(ref, blocking == JNI_TRUE);
+    int flags = blocking == JNI_TRUE ? HDAL_OP_BLOCKING : 0;
+    if ((*env)->GetBooleanField(env, op, servo_op_warms_up) == JNI_TRUE) flags |= HDAL_OP_WARMS;
+    return hdal_create_servo_op(ref, flags);
 }
 
 JNIEXPORT void JNICALL Java_org_teddyx_falcon_HDAL_hdlDestroyServoOp(JNIEnv *env, jclass cls, jint handle) {
@@ -419,12 +440,13 @@ JNIEXPORT jboolean JNICALL Java_org_teddyx_falcon_HdalExtensions_servoRealtime(J
 
 JNIEXPORT void JNICALL Java_org_teddyx_falcon_HdalExtensions_servoStats(JNIEnv *env, jclass cls, jlongArray out) {
     (void)cls;
-    if (!check_array(env, out, 7, "servoStats", "long")) return;
+    if (!check_array(env, out, 9, "servoStats", "long")) return;
     hdal_servo_summary s;
     hdal_servo_stats(&s);
-    jlong values[7] = {(jlong)s.ticks,  (jlong)s.missed,        (jlong)s.op_calls,     s.op_ns,
-                       s.p50_jitter_ns, s.p99_jitter_ns, s.max_jitter_ns};
-    (*env)->SetLongArrayRegion(env, out, 0, 7, values);
+    jlong values[9] = {(jlong)s.ticks,      (jlong)s.missed,  (jlong)s.op_calls,
+                       s.op_ns,             s.p50_jitter_ns,  s.p99_jitter_ns,
+                       s.max_jitter_ns,     (jlong)s.warm_up_calls, s.warm_up_ns};
+    (*env)->SetLongArrayRegion(env, out, 0, 9, values);
 }
 
 JNIEXPORT void JNICALL Java_org_teddyx_falcon_HdalExtensions_resetServoStats(JNIEnv *env, jclass cls) {

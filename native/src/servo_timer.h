@@ -35,6 +35,8 @@ typedef struct {
     int64_t max_jitter_ns;
     uint64_t op_calls; /* servo op upcalls, and the time spent in them */
     int64_t op_ns;
+    uint64_t warm_up_calls; /* warm-up upcalls before the ticks, and the time spent in them */
+    int64_t warm_up_ns;
     uint64_t jitter_us[SERVO_JITTER_BUCKETS];
 } servo_stats;
 

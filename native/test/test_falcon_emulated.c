@@ -65,7 +65,7 @@ static int run_op(void *payload, int handle) {
 
 static void release_op(void *payload) { (void)payload; }
 
-static const hdal_callbacks callbacks = {run_op, release_op, NULL, NULL, NULL};
+static const hdal_callbacks callbacks = {.run = run_op, .release = release_op};
 
 /* Polls until cond holds or ms pass. */
 #define WAIT_FOR(cond, ms)                                                 \

@@ -15,15 +15,15 @@ static void handles_are_positive_distinct_and_refuse_when_full(void) {
     hm_init(&map);
     int handles[HM_CAPACITY];
     for (int i = 0; i < HM_CAPACITY; i++) {
-        handles[i] = hm_reserve(&map, &payloads[i], 0);
+        handles[i] = hm_reserve(&map, &payloads[i], 0, 0);
         CHECK(handles[i] > 0);
         for (int j = 0; j < i; j += 97) CHECK(handles[j] != handles[i]);
     }
     CHECK(hm_live(&map) == HM_CAPACITY);
-    CHECK(hm_reserve(&map, &payloads[HM_CAPACITY], 0) == HDL_INVALID_HANDLE);
+    CHECK(hm_reserve(&map, &payloads[HM_CAPACITY], 0, 0) == HDL_INVALID_HANDLE);
     void *p;
     CHECK(hm_remove(&map, handles[5], &p) == HM_REMOVED && p == &payloads[5]);
-    int again = hm_reserve(&map, &payloads[HM_CAPACITY], 0);
+    int again = hm_reserve(&map, &payloads[HM_CAPACITY], 0, 0);
     CHECK(again > 0 && again != handles[5]); /* same slot, new generation */
     /* The stale handle of the reused slot is refused, and does not remove the new op. */
     CHECK(hm_remove(&map, handles[5], &p) == HM_UNKNOWN && p == NULL);
@@ -36,7 +36,7 @@ static void handles_are_positive_distinct_and_refuse_when_full(void) {
 
 static void reserved_ops_are_not_run_until_published(void) {
     hm_init(&map);
-    int h = hm_reserve(&map, &payloads[0], 0);
+    int h = hm_reserve(&map, &payloads[0], 0, 0);
     hm_entry entries[4];
     CHECK(hm_begin_tick(&map, entries, 4) == 0);
     hm_publish(&map, h);
@@ -50,8 +50,8 @@ static void reserved_ops_are_not_run_until_published(void) {
 
 static void exit_and_failure_remove_continue_keeps(void) {
     hm_init(&map);
-    int keep = hm_reserve(&map, &payloads[0], 0), exits = hm_reserve(&map, &payloads[1], 0),
-        fails = hm_reserve(&map, &payloads[2], 0);
+    int keep = hm_reserve(&map, &payloads[0], 0, 0), exits = hm_reserve(&map, &payloads[1], 0, 0),
+        fails = hm_reserve(&map, &payloads[2], 0, 0);
     hm_publish(&map, keep);
     hm_publish(&map, exits);
     hm_publish(&map, fails);
@@ -74,7 +74,7 @@ static void exit_and_failure_remove_continue_keeps(void) {
 
 static void removing_a_busy_op_defers_its_release_to_the_end_of_the_tick(void) {
     hm_init(&map);
-    int h = hm_reserve(&map, &payloads[0], 0);
+    int h = hm_reserve(&map, &payloads[0], 0, 0);
     hm_publish(&map, h);
     hm_entry entries[2];
     void *released[2];
@@ -114,7 +114,7 @@ static struct timespec in_ms(int ms) {
 
 static void blocking_op_runs_once_and_returns_to_its_creator(void) {
     hm_init(&map);
-    int h = hm_reserve(&map, &payloads[0], 1);
+    int h = hm_reserve(&map, &payloads[0], 1, 0);
     hm_publish(&map, h);
     pthread_t ticker;
     pthread_create(&ticker, NULL, tick_once_later, NULL);
@@ -130,7 +130,7 @@ static void blocking_op_runs_once_and_returns_to_its_creator(void) {
 
 static void blocking_op_that_times_out_is_removed(void) {
     hm_init(&map);
-    int h = hm_reserve(&map, &payloads[0], 1);
+    int h = hm_reserve(&map, &payloads[0], 1, 0);
     hm_publish(&map, h);
     struct timespec deadline = in_ms(30);
     int status = -5;
@@ -140,7 +140,7 @@ static void blocking_op_that_times_out_is_removed(void) {
     CHECK(hm_live(&map) == 0);
 
     /* Timing out while the servo thread runs the op: the servo side frees it afterwards. */
-    h = hm_reserve(&map, &payloads[1], 1);
+    h = hm_reserve(&map, &payloads[1], 1, 0);
     hm_publish(&map, h);
     hm_entry entries[2];
     void *released[2];
@@ -153,7 +153,7 @@ static void blocking_op_that_times_out_is_removed(void) {
 
     /* A stopped servo thread: the creator does not wait at all. */
     atomic_store(&running, 0);
-    h = hm_reserve(&map, &payloads[2], 1);
+    h = hm_reserve(&map, &payloads[2], 1, 0);
     hm_publish(&map, h);
     deadline = in_ms(60000);
     CHECK(hm_await(&map, h, &deadline, &running, &status, &p) == 0 && p == &payloads[2]);
@@ -170,7 +170,7 @@ static atomic_int stop_ticker;
 static void *worker(void *arg) {
     int id = (int)(intptr_t)arg;
     for (int i = 0; i < CYCLES; i++) {
-        int h = hm_reserve(&map, &payloads[id], 0);
+        int h = hm_reserve(&map, &payloads[id], 0, 0);
         CHECK(h > 0);
         hm_publish(&map, h);
         void *p;
@@ -204,6 +204,36 @@ static void concurrent_create_destroy_frees_every_op_exactly_once(void) {
     hm_destroy(&map);
 }
 
+static void warm_ups_snapshot_only_warming_non_blocking_ops(void) {
+    hm_init(&map);
+    int plain = hm_reserve(&map, &payloads[0], 0, 0), warming = hm_reserve(&map, &payloads[1], 0, 1),
+        blocking = hm_reserve(&map, &payloads[2], 1, 1), failing = hm_reserve(&map, &payloads[3], 0, 1);
+    CHECK(hm_warming(&map) == 2); /* a blocking op never warms up: it runs once */
+    hm_entry entries[4];
+    void *released[4];
+    CHECK(hm_begin_warm_up(&map, entries, 4) == 0); /* reserved, not published yet */
+    hm_publish(&map, plain);
+    hm_publish(&map, warming);
+    hm_publish(&map, blocking);
+    hm_publish(&map, failing);
+    int n = hm_begin_warm_up(&map, entries, 4);
+    CHECK(n == 2 && entries[0].handle == warming && entries[1].handle == failing);
+    /* Busy while warming up: destroying it then defers the release, as during a tick. */
+    void *p;
+    CHECK(hm_remove(&map, warming, &p) == HM_DEFERRED && p == NULL);
+    entries[1].status = -1; /* the warm-up failed */
+    CHECK(hm_end_tick(&map, entries, n, released) == 2);
+    CHECK(released[0] == &payloads[1] && released[1] == &payloads[3]);
+    CHECK(hm_warming(&map) == 0);
+    /* The blocking op is still waiting for its one tick: a warm-up snapshot did not end it. */
+    n = hm_begin_tick(&map, entries, 4);
+    CHECK(n == 2 && entries[0].handle == plain && entries[1].handle == blocking);
+    CHECK(hm_end_tick(&map, entries, n, released) == 0);
+    void *drained[4];
+    CHECK(hm_drain(&map, drained) == 2);
+    hm_destroy(&map);
+}
+
 int main(void) {
     handles_are_positive_distinct_and_refuse_when_full();
     reserved_ops_are_not_run_until_published();
@@ -212,5 +242,6 @@ int main(void) {
     blocking_op_runs_once_and_returns_to_its_creator();
     blocking_op_that_times_out_is_removed();
     concurrent_create_destroy_frees_every_op_exactly_once();
+    warm_ups_snapshot_only_warming_non_blocking_ops();
     return finish("test_handle_map");
 }

@@ -1,5 +1,6 @@
 /* The HDAL core with its servo thread, driven by C servo ops (no JVM). */
 #include <pthread.h>
+#include <stdlib.h>
 #include <stdatomic.h>
 #include <string.h>
 #include <time.h>
@@ -15,6 +16,14 @@ typedef struct {
     int fail;
     double force;   /* commands this force along x every call */
     atomic_int released;
+    /* Warm-ups (created with HDAL_OP_WARMS): counted, timed against the tick that follows. */
+    atomic_int warm_ups;
+    int fail_warm_up;
+    int warmed;             /* a warm-up since the last tick (servo thread only) */
+    int doubled;            /* warm-ups with no tick in between */
+    int64_t warm_end_ns;    /* when the last warm-up returned */
+    int64_t gaps_ns[4096];  /* warm-up end to its tick's start */
+    atomic_int gaps;
 } test_op;
 
 static atomic_int attached, detached;
@@ -23,12 +32,33 @@ static int run_op(void *payload, int handle) {
     (void)handle;
     test_op *op = payload;
     int calls = atomic_fetch_add(&op->calls, 1) + 1;
+    if (op->warmed) {
+        int g = atomic_load(&op->gaps);
+        if (g < 4096) op->gaps_ns[g] = hdal_system_time_ns() - op->warm_end_ns;
+        atomic_store(&op->gaps, g + 1);
+        op->warmed = 0;
+    }
     if (op->force != 0) {
         double f[3] = {op->force, 0, 0};
         hdal_set_tool_force(f);
     }
     if (op->fail) return HDAL_OP_FAILED;
     return op->exit_after != 0 && calls >= op->exit_after ? HDL_SERVOOP_EXIT : HDL_SERVOOP_CONTINUE;
+}
+
+static int warm_up_op(void *payload, int handle) {
+    (void)handle;
+    test_op *op = payload;
+    atomic_fetch_add(&op->warm_ups, 1);
+    if (op->warmed) op->doubled++;
+    op->warmed = 1;
+    op->warm_end_ns = hdal_system_time_ns();
+    return op->fail_warm_up ? HDAL_OP_FAILED : HDL_SERVOOP_CONTINUE;
+}
+
+static int compare_ns(const void *a, const void *b) {
+    int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+    return x < y ? -1 : x > y;
 }
 
 static void release_op(void *payload) { atomic_fetch_add(&((test_op *)payload)->released, 1); }
@@ -141,8 +171,53 @@ static void state_and_errors_follow_hdal(void) {
     CHECK(hdal_start() == 0);
 }
 
+static void a_warming_op_is_warmed_up_well_before_each_tick(void) {
+    static test_op warming, plain;
+    int w = hdal_create_servo_op(&warming, HDAL_OP_WARMS);
+    int p = hdal_create_servo_op(&plain, 0);
+    CHECK(w > 0 && p > 0);
+    sleep_ms(300);
+    hdal_destroy_servo_op(w);
+    hdal_destroy_servo_op(p);
+    sleep_ms(5);
+    int ticks = atomic_load(&warming.calls), warm_ups = atomic_load(&warming.warm_ups);
+    CHECK(ticks >= 100);
+    /* One warm-up before each tick but those already late for theirs, never two in a row. */
+    CHECK(warm_ups <= ticks + 1 && warm_ups >= ticks * 9 / 10);
+    CHECK(warming.doubled == 0);
+    CHECK(atomic_load(&plain.warm_ups) == 0 && atomic_load(&plain.calls) >= ticks - 2);
+    /* Its tick comes after the gap: the warm-up starts ahead of the deadline by the gap and more. */
+    int n = atomic_load(&warming.gaps);
+    if (n > 4096) n = 4096;
+    qsort(warming.gaps_ns, (size_t)n, sizeof warming.gaps_ns[0], compare_ns);
+    CHECK(n > 0 && warming.gaps_ns[n / 2] >= HDAL_WARM_UP_GAP_NS * 2 / 3);
+    hdal_servo_summary s;
+    hdal_servo_stats(&s);
+    CHECK(s.warm_up_calls >= (uint64_t)warm_ups && s.warm_up_ns >= 0);
+    CHECK(atomic_load(&warming.released) == 1 && atomic_load(&plain.released) == 1);
+}
+
+static void a_failing_warm_up_removes_its_op(void) {
+    static test_op pusher = {.force = 1.0}, failing = {.fail_warm_up = 1, .force = 2.0};
+    int h = hdal_create_servo_op(&pusher, 0);
+    sleep_ms(20);
+    while (hdal_get_error() != HDL_NO_ERROR) {
+    }
+    CHECK(hdal_create_servo_op(&failing, HDAL_OP_WARMS) > 0);
+    for (int i = 0; i < 2000 && atomic_load(&failing.released) == 0; i++) sleep_ms(1);
+    CHECK(atomic_load(&failing.released) == 1 && atomic_load(&failing.warm_ups) == 1);
+    CHECK(atomic_load(&failing.calls) <= 1); /* a tick may have run before its first warm-up */
+    sleep_ms(5);
+    double written[3];
+    hdal_last_written_force(written);
+    CHECK(written[0] == 1.0); /* the pusher's alone: the failed op commands nothing any more */
+    hdal_destroy_servo_op(h);
+    sleep_ms(5);
+    CHECK(atomic_load(&pusher.released) == 1);
+}
+
 int main(void) {
-    hdal_callbacks callbacks = {.run = run_op, .release = release_op, .thread_attach = attach, .thread_detach = detach};
+    hdal_callbacks callbacks = {.run = run_op, .warm_up = warm_up_op, .release = release_op, .thread_attach = attach, .thread_detach = detach};
     hdal_set_callbacks(&callbacks);
     CHECK(hdal_get_state() == HDAL_UNINITIALIZED);
     CHECK(hdal_start() == -1 && hdal_get_error() == HDL_SERVO_START_ERROR);
@@ -157,6 +232,8 @@ int main(void) {
     blocking_op_times_out_with_an_error_when_the_loop_is_stuck();
     start_stop_cycles_attach_and_detach_once_each();
     state_and_errors_follow_hdal();
+    a_warming_op_is_warmed_up_well_before_each_tick();
+    a_failing_warm_up_removes_its_op();
 
     /* Uninitializing the last device stops the thread and frees every op. */
     test_op left = {0};

@@ -57,8 +57,9 @@ public final class StubServoLoop implements ServoLoop {
     }
 
     /**
-     * One servo tick: snapshot the tool, run every op once, send the force. Ops that return
-     * {@code HDL_SERVOOP_EXIT} or throw are removed; a throw also zeroes this tick's force.
+     * One servo tick: snapshot the tool, warm up the ops that warm up ({@link ServoOp#warmUp()}),
+     * run every op once, send the force. Ops that return {@code HDL_SERVOOP_EXIT} or throw (in the
+     * tick or the warm-up) are removed; a throw also zeroes this tick's force.
      */
     public void tick() {
         List<Map.Entry<Integer, Entry>> snapshot;
@@ -70,8 +71,14 @@ public final class StubServoLoop implements ServoLoop {
             snapshot = new ArrayList<>(ops.entrySet());
         }
         try {
+            // As on the native loop: the warm-ups first, as if shortly before the tick.
             for (Map.Entry<Integer, Entry> e : snapshot) {
-                runOne(e.getKey(), e.getValue());
+                if (!e.getValue().blocking && e.getValue().op.warmsUp()) {
+                    runOne(e.getKey(), e.getValue(), true);
+                }
+            }
+            for (Map.Entry<Integer, Entry> e : snapshot) {
+                runOne(e.getKey(), e.getValue(), false);
             }
         } finally {
             synchronized (this) {
@@ -88,16 +95,22 @@ public final class StubServoLoop implements ServoLoop {
         }
     }
 
-    private void runOne(int handle, Entry entry) {
+    /** Runs an op's tick, or its warm-up ({@code warmUp}), unless an op before it destroyed it. */
+    private void runOne(int handle, Entry entry, boolean warmUp) {
         synchronized (this) {
             if (ops.get(handle) != entry) {
-                return; /* destroyed by an op that ran earlier this tick */
+                return; /* destroyed by an op that ran earlier this tick, or failed warming up */
             }
         }
         int status;
         boolean failed = false;
         try {
-            status = entry.op.doIt();
+            if (warmUp) {
+                entry.op.warmUp();
+                status = HDAL.HDL_SERVOOP_CONTINUE;
+            } else {
+                status = entry.op.doIt();
+            }
         } catch (Throwable t) { // like the native loop: whatever doIt throws is reported, never propagated
             synchronized (this) {
                 lastException = t;

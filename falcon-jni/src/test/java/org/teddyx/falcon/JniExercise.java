@@ -25,6 +25,11 @@ final class JniExercise {
                     calls.incrementAndGet();
                     return HDAL.HDL_SERVOOP_CONTINUE;
                 }
+
+                @Override
+                public void warmUp() {
+                    device.toolPosition(p); // the warm-up upcall, under the checks too
+                }
             }, false);
             device.createServoOp(new ServoOp() {
                 @Override
@@ -44,6 +49,17 @@ final class JniExercise {
                 @Override
                 public int doIt() {
                     throw new IllegalStateException("thrown on purpose under -Xcheck:jni");
+                }
+            }, false);
+            device.createServoOp(new ServoOp() {
+                @Override
+                public int doIt() {
+                    return HDAL.HDL_SERVOOP_CONTINUE;
+                }
+
+                @Override
+                public void warmUp() {
+                    throw new IllegalStateException("thrown from a warm-up on purpose under -Xcheck:jni");
                 }
             }, false);
             Thread.sleep(100);

@@ -222,6 +222,95 @@ class ServoThreadTest {
         assertEquals(1, HdalExtensions.liveServoOps());
     }
 
+    /** Counts its ticks and warm-ups, and how often a tick came without a warm-up since the last or after two. */
+    static final class Warming extends ServoOp {
+        final AtomicLong ticks = new AtomicLong(), warmUps = new AtomicLong();
+        final AtomicInteger doubled = new AtomicInteger(), threads = new AtomicInteger();
+        private volatile Thread servoThread;
+        private boolean warmed;
+
+        @Override
+        public int doIt() {
+            ticks.incrementAndGet();
+            servoThread = Thread.currentThread();
+            warmed = false;
+            return HDAL.HDL_SERVOOP_CONTINUE;
+        }
+
+        @Override
+        public void warmUp() {
+            warmUps.incrementAndGet();
+            if (servoThread != null && servoThread != Thread.currentThread()) {
+                threads.incrementAndGet();
+            }
+            if (warmed) {
+                doubled.incrementAndGet();
+            }
+            warmed = true;
+        }
+    }
+
+    /**
+     * An op that overrides warmUp() is called there once before each tick, on the servo thread,
+     * and never twice without a tick between; an op that does not override it is not; the loop's
+     * statistics count the warm-ups and their time.
+     */
+    @Test
+    void anOpThatOverridesWarmUpIsWarmedUpBeforeEachTickOnTheServoThread() throws Exception {
+        Warming warming = new Warming();
+        Counter plain = new Counter();
+        assertTrue(warming.warmsUp());
+        assertFalse(plain.warmsUp());
+        device.createServoOp(warming, false);
+        device.createServoOp(plain, false);
+        Thread.sleep(100);
+        HdalExtensions.resetServoStats();
+        long t0 = warming.ticks.get(), w0 = warming.warmUps.get();
+        Thread.sleep(1000);
+        ServoStats stats = HdalExtensions.servoStats();
+        long ticks = warming.ticks.get() - t0, warmUps = warming.warmUps.get() - w0;
+        assertTrue(ticks >= 500, "ticks " + ticks);
+        // Every tick but those already late for their warm-up (a stalled machine) is warmed up.
+        assertTrue(warmUps >= 0.9 * ticks && warmUps <= ticks + 1, "warm-ups " + warmUps + " for " + ticks + " ticks");
+        assertEquals(0, warming.doubled.get(), "two warm-ups with no tick between");
+        assertEquals(0, warming.threads.get(), "a warm-up off the servo thread");
+        assertTrue(Math.abs(stats.warmUpCalls() - warmUps) <= 2, stats + " against " + warmUps);
+        assertTrue(stats.warmUpNanos() > 0 && stats.nanosPerWarmUp() < 1e6, stats.toString());
+        assertTrue(stats.opCalls() >= 2 * stats.warmUpCalls() - 4, "the plain op is not warmed up: " + stats);
+    }
+
+    @Test
+    void exceptionInWarmUpIsReportedAndTheOpRemovedLikeOneInDoIt() throws Exception {
+        IllegalStateException boom = new IllegalStateException("cold");
+        AtomicInteger warmUps = new AtomicInteger();
+        Counter survivor = new Counter();
+        device.createServoOp(survivor, false);
+        int handle = device.createServoOp(new ServoOp() {
+            @Override
+            public int doIt() {
+                return HDAL.HDL_SERVOOP_CONTINUE;
+            }
+
+            @Override
+            public void warmUp() {
+                warmUps.incrementAndGet();
+                throw boom;
+            }
+        }, false);
+        for (int i = 0; i < 200 && warmUps.get() == 0; i++) {
+            Thread.sleep(5);
+        }
+        Thread.sleep(20);
+        assertEquals(1, warmUps.get());
+        String detail = HdalExtensions.lastErrorDetail();
+        assertTrue(detail.contains("servo op " + handle + " threw java.lang.IllegalStateException: cold"), detail);
+        assertSame(boom, HdalExtensions.takeServoOpException());
+        assertEquals(1, HdalExtensions.liveServoOps());
+        long before = survivor.calls.get();
+        Thread.sleep(20);
+        assertTrue(survivor.calls.get() > before, "the other ops and the loop go on");
+    }
+
     @Test
     void exceptionInABlockingOpBecomesTheCauseOfTheCreatorsException() {
         IllegalArgumentException cause = new IllegalArgumentException("bad snapshot");

@@ -95,6 +95,58 @@ class StubServoLoopTest {
     }
 
     @Test
+    void eachTickWarmsUpTheOpsThatWarmUpBeforeRunningAnyOp() throws HdalException {
+        List<String> calls = new ArrayList<>();
+        loop.createServoOp(new ServoOp() {
+            @Override
+            public int doIt() {
+                calls.add("tick a");
+                return HDAL.HDL_SERVOOP_CONTINUE;
+            }
+        }, false);
+        loop.createServoOp(new ServoOp() {
+            @Override
+            public int doIt() {
+                calls.add("tick b");
+                return HDAL.HDL_SERVOOP_CONTINUE;
+            }
+
+            @Override
+            public void warmUp() {
+                calls.add("warm b");
+            }
+        }, false);
+        loop.ticks(2);
+        assertEquals(List.of("warm b", "tick a", "tick b", "warm b", "tick a", "tick b"), calls);
+    }
+
+    @Test
+    void anOpWhoseWarmUpThrowsIsRemovedBeforeItsTick() throws HdalException {
+        RuntimeException boom = new RuntimeException("cold");
+        AtomicInteger ticks = new AtomicInteger();
+        loop.createServoOp(new ServoOp() {
+            @Override
+            public int doIt() {
+                ticks.incrementAndGet();
+                loop.setToolForce(new double[] {3, 0, 0});
+                return HDAL.HDL_SERVOOP_CONTINUE;
+            }
+
+            @Override
+            public void warmUp() {
+                throw boom;
+            }
+        }, false);
+        loop.tick();
+        assertEquals(0, ticks.get());
+        assertSame(boom, loop.takeServoOpException());
+        assertEquals(0, loop.liveServoOps());
+        double[] f = new double[3];
+        loop.lastForce(f);
+        assertArrayEquals(new double[] {0, 0, 0}, f);
+    }
+
+    @Test
     void forcesAreClampedToTheDeviceMaximum() throws HdalException {
         loop.createServoOp(new ServoOp() {
             @Override

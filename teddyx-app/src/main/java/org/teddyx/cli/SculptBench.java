@@ -104,8 +104,10 @@ final class SculptBench implements BenchCommand.Bench {
                 Runtime.getRuntime().availableProcessors());
         AtomicReference<Throwable> failure = new AtomicReference<>();
         long[] idle;
+        long[] idleCold;
         long[] idlePeer;
         long[] editing;
+        long[] editingCold;
         long[] editingPeer;
         long[] after;
         long[] idleFixed;
@@ -115,39 +117,47 @@ final class SculptBench implements BenchCommand.Bench {
         try (HapticDevice device = HapticDevice.open("simulated"); SculptWorker worker = new SculptWorker(session, failure::set)) {
             device.start();
             out.printf(Locale.ROOT, "servo thread: the HDAL's, real-time (SCHED_FIFO) %s%n", HdalExtensions.servoRealtime() ? "yes" : "no");
-            out.printf(Locale.ROOT, "%-36s %8s %8s %8s %8s %8s %8s%n", "phase", "ticks", "p50 us", "p99 us", "p99.9 us", "max us",
-                    "late");
+            out.printf(Locale.ROOT, "%-36s %8s %8s %8s %8s %8s %8s %10s%n", "phase", "ticks", "p50 us", "p99 us", "p99.9 us", "max us",
+                    "late", "warm-up us");
             // Warm-up (compiled code for the tick, the steps and the refit), then undone: the
             // phases start from the figure as built.
-            servo(device, loop, peer, path, 1, false, null, out);
-            servo(device, loop, op, path, 2, false, null, out);
-            servo(device, loop, op, path, 1, true, null, out);
+            servo(device, loop, peer, path, 1, false, false, null, out);
+            servo(device, loop, op, path, 2, false, true, null, out);
+            servo(device, loop, op, path, 1, true, true, null, out);
             undoAll(worker);
-            idlePeer = servo(device, loop, peer, path, seconds, false, "no edits, every contact (peer)", out);
-            idle = servo(device, loop, op, path, seconds, false, "no edits", out);
-            editingPeer = servo(device, loop, peer, path, seconds, true, "carving, every contact (peer)", out);
+            // The peer as the thesis ran it: no warm-ups. Ours beside it without them, then as
+            // the app runs it, warmed up before each tick.
+            idlePeer = servo(device, loop, peer, path, seconds, false, false, "no edits, every contact (peer)", out);
+            idleCold = servo(device, loop, op, path, seconds, false, false, "no edits, not warmed up", out);
+            idle = servo(device, loop, op, path, seconds, false, true, "no edits", out);
+            editingPeer = servo(device, loop, peer, path, seconds, true, false, "carving, every contact (peer)", out);
+            undoAll(worker);
+            editingCold = servo(device, loop, op, path, seconds, true, false, "carving, not warmed up", out);
             undoAll(worker);
             SculptSession.Stats before = worker.call(SculptSession::stats).get(10, TimeUnit.SECONDS);
-            editing = servo(device, loop, op, path, seconds, true, "carving (worker stamping)", out);
+            editing = servo(device, loop, op, path, seconds, true, true, "carving (worker stamping)", out);
             SculptSession.Stats done = worker.call(SculptSession::stats).get(10, TimeUnit.SECONDS);
             stats = new SculptSession.Stats(done.steps() - before.steps(), done.hapticSwaps() - before.hapticSwaps(),
                     done.stampNanos() - before.stampNanos(), done.graphicNanos() - before.graphicNanos(),
                     done.hapticNanos() - before.hapticNanos());
-            after = servo(device, loop, op, path, seconds, false, "no edits, carved figure", out);
+            after = servo(device, loop, op, path, seconds, false, true, "no edits, carved figure", out);
             triangles = worker.call(s -> s.sculpture().mesh().faceCount()).get(10, TimeUnit.SECONDS);
-            // The machine's own tail: the same work every tick, as long at the median as the
-            // ticks without edits and while carving, on the same thread at the same rate.
-            idleFixed = servo(device, loop, fixedWork(device, loop, path, p(idle, 0.5), out), path, seconds, false,
+            // The machine's own tail: the same work every tick (and warm-up), as long at the
+            // median as the ticks without edits and while carving, on the same thread at the same rate.
+            idleFixed = servo(device, loop, fixedWork(device, loop, path, p(idle, 0.5), out), path, seconds, false, true,
                     "fixed work, no-edits p50 (machine)", out);
-            editingFixed = servo(device, loop, fixedWork(device, loop, path, p(editing, 0.5), out), path, seconds, false,
+            editingFixed = servo(device, loop, fixedWork(device, loop, path, p(editing, 0.5), out), path, seconds, false, true,
                     "fixed work, carving p50 (machine)", out);
         }
         if (failure.get() != null) {
             err.println("sculpting failed: " + failure.get());
             return 1;
         }
-        out.printf(Locale.ROOT, "p99 against the peer (every contact): %.2f without edits, %.2f while carving%n",
-                p(idle, 0.99) / (double) p(idlePeer, 0.99), p(editing, 0.99) / (double) p(editingPeer, 0.99));
+        out.printf(Locale.ROOT, "p99 against the peer (every contact), neither warmed up: %.2f without edits, %.2f while carving%n",
+                p(idleCold, 0.99) / (double) p(idlePeer, 0.99), p(editingCold, 0.99) / (double) p(editingPeer, 0.99));
+        out.printf(Locale.ROOT, "p99 warmed up / not warmed up: %.2f without edits, %.2f while carving (p50: %.2f, %.2f)%n",
+                p(idle, 0.99) / (double) p(idleCold, 0.99), p(editing, 0.99) / (double) p(editingCold, 0.99),
+                p(idle, 0.5) / (double) p(idleCold, 0.5), p(editing, 0.5) / (double) p(editingCold, 0.5));
         out.printf(Locale.ROOT, "p99 against fixed work of the same p50 (the machine's tail): %.2f without edits, %.2f while carving%n",
                 p(idle, 0.99) / (double) p(idleFixed, 0.99), p(editing, 0.99) / (double) p(editingFixed, 0.99));
         out.printf(Locale.ROOT, "p99 while carving / p99 without edits: %.2f (before carving), %.2f (after, same figure as carved)%n",
@@ -170,7 +180,7 @@ final class SculptBench implements BenchCommand.Bench {
     private static FixedWork fixedWork(HapticDevice device, BenchLoop loop, double[] path, long nanos, PrintStream out)
             throws Exception {
         FixedWork work = FixedWork.lasting(nanos);
-        long paced = p(servo(device, loop, work, path, 1, false, null, out), 0.5);
+        long paced = p(servo(device, loop, work, path, 1, false, true, null, out), 0.5);
         return work.scaled(nanos / (double) Math.max(1, paced));
     }
 
@@ -182,40 +192,23 @@ final class SculptBench implements BenchCommand.Bench {
     }
 
     /**
-     * Runs the servo op on the device's servo thread for {@code seconds} (a tick a millisecond);
-     * prints a row for {@code phase} (none when null) and returns each tick's time, ns, sorted.
-     * "late" counts the deadlines the servo thread missed (it woke a whole period late).
+     * Runs the servo op on the device's servo thread for {@code seconds} (a tick a millisecond),
+     * warmed up before each tick ({@link ServoOp#warmUp()}) when {@code warm}; prints a row for
+     * {@code phase} (none when null) and returns each tick's time, ns, sorted. "late" counts the
+     * deadlines the servo thread missed (it woke a whole period late); "warm-up us" is the mean
+     * warm-up, which runs between ticks, outside the tick's time.
      */
     private static long[] servo(HapticDevice device, BenchLoop loop, ServoOp op, double[] path, int seconds, boolean engaged,
-            String phase, PrintStream out) throws Exception {
+            boolean warm, String phase, PrintStream out) throws Exception {
         int ticks = 1000 * seconds;
-        long[] times = new long[ticks];
         // Each phase starts with the heap collected, so one phase's garbage (the peer makes a great
         // deal) is not collected during the next.
         System.gc();
         Thread.sleep(200);
-        CountDownLatch done = new CountDownLatch(1);
-        int samples = path.length / 3;
-        ServoOp timed = new ServoOp() {
-            private int i;
-
-            @Override
-            public int doIt() {
-                if (i == ticks) {
-                    done.countDown();
-                    return HDAL.HDL_SERVOOP_EXIT;
-                }
-                int k = 3 * (i % samples);
-                loop.set(path[k], path[k + 1], path[k + 2], engaged ? HDAL.HDL_BUTTON_1 : 0);
-                long a = System.nanoTime();
-                op.doIt();
-                times[i++] = System.nanoTime() - a;
-                return HDAL.HDL_SERVOOP_CONTINUE;
-            }
-        };
+        Timed timed = warm ? new WarmedUp(op, loop, path, ticks, engaged) : new Timed(op, loop, path, ticks, engaged);
         HdalExtensions.resetServoStats();
         device.createServoOp(timed, false);
-        if (!done.await(2L * seconds + 30, TimeUnit.SECONDS)) {
+        if (!timed.done.await(2L * seconds + 30, TimeUnit.SECONDS)) {
             throw new IllegalStateException("the servo thread ran " + HdalExtensions.servoStats().opCalls() + " of " + ticks
                     + " ticks in " + (2L * seconds + 30) + " s");
         }
@@ -223,14 +216,60 @@ final class SculptBench implements BenchCommand.Bench {
         loop.set(0, 0, 0, 0);
         op.doIt(); // let go of the tool between phases
         Thread.sleep(50);
-        long[] sorted = times.clone();
+        long[] sorted = timed.times.clone();
         Arrays.sort(sorted);
         if (phase == null) {
             return sorted;
         }
-        out.printf(Locale.ROOT, "%-36s %8d %8.1f %8.1f %8.1f %8.1f %8d%n", phase, ticks, p(sorted, 0.5) / 1e3,
-                p(sorted, 0.99) / 1e3, p(sorted, 0.999) / 1e3, sorted[ticks - 1] / 1e3, stats.missedTicks());
+        out.printf(Locale.ROOT, "%-36s %8d %8.1f %8.1f %8.1f %8.1f %8d %10s%n", phase, ticks, p(sorted, 0.5) / 1e3,
+                p(sorted, 0.99) / 1e3, p(sorted, 0.999) / 1e3, sorted[ticks - 1] / 1e3, stats.missedTicks(),
+                warm ? String.format(Locale.ROOT, "%.1f", stats.nanosPerWarmUp() / 1e3) : "-");
         return sorted;
+    }
+
+    /** Plays the path to an op on the servo thread, one position a tick, and times each tick. */
+    private static class Timed extends ServoOp {
+        final ServoOp op;
+        final long[] times;
+        final CountDownLatch done = new CountDownLatch(1);
+        private final BenchLoop loop;
+        private final double[] path;
+        private final boolean engaged;
+        private int i;
+
+        Timed(ServoOp op, BenchLoop loop, double[] path, int ticks, boolean engaged) {
+            this.op = op;
+            this.loop = loop;
+            this.path = path;
+            this.engaged = engaged;
+            this.times = new long[ticks];
+        }
+
+        @Override
+        public int doIt() {
+            if (i == times.length) {
+                done.countDown();
+                return HDAL.HDL_SERVOOP_EXIT;
+            }
+            int k = 3 * (i % (path.length / 3));
+            loop.set(path[k], path[k + 1], path[k + 2], engaged ? HDAL.HDL_BUTTON_1 : 0);
+            long a = System.nanoTime();
+            op.doIt();
+            times[i++] = System.nanoTime() - a;
+            return HDAL.HDL_SERVOOP_CONTINUE;
+        }
+    }
+
+    /** {@link Timed}, the op warmed up before each tick as the app's servo thread does. */
+    private static final class WarmedUp extends Timed {
+        WarmedUp(ServoOp op, BenchLoop loop, double[] path, int ticks, boolean engaged) {
+            super(op, loop, path, ticks, engaged);
+        }
+
+        @Override
+        public void warmUp() {
+            op.warmUp();
+        }
     }
 
     private static long p(long[] sorted, double q) {
@@ -359,6 +398,12 @@ final class SculptBench implements BenchCommand.Bench {
             }
             sink = s;
             return HDAL.HDL_SERVOOP_CONTINUE;
+        }
+
+        /** The same passes once more: warmed up as the Collider's ticks are. */
+        @Override
+        public void warmUp() {
+            doIt();
         }
     }
 

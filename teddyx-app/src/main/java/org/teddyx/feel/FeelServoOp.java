@@ -118,6 +118,14 @@ final class FeelServoOp extends ServoOp {
         return HDAL.HDL_SERVOOP_CONTINUE;
     }
 
+    /** The Collider's warm-up: its search once more, shortly before the tick (nothing once stopping). */
+    @Override
+    public void warmUp() {
+        if (!stopping) {
+            collider.warmUp();
+        }
+    }
+
     /** Asks the op to send zero force on its next tick and leave. Any thread. */
     void stop() {
         stopping = true;

@@ -29,6 +29,8 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
             new Workspace(-0.03, -0.03, -0.03, 0.03, 0.03, 0.03), 8, 3000, 20);
     private static final long PERIOD_NANOS = 1_000_000;
     private static final long BLOCKING_TIMEOUT_MS = 2000;
+    /** A warm-up ends at least this long before its tick, as on the native loop. */
+    private static final long WARM_UP_GAP_NANOS = 150_000;
 
     private final CopyOnWriteArrayList<ServoOp> ops = new CopyOnWriteArrayList<>();
     private final AtomicReference<double[]> tool = new AtomicReference<>(new double[3]);
@@ -49,12 +51,28 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
     private void loop() {
         long deadline = System.nanoTime();
         double[] forceCopy = new double[3];
+        long lastWarmUp = 0;
         while (running) {
             deadline += PERIOD_NANOS;
-            long wait;
-            while ((wait = deadline - System.nanoTime()) > 0) {
-                LockSupport.parkNanos(wait);
+            // The native loop's warm-ups (ServoOp.warmUp): the last one's length plus a gap
+            // before the deadline, at most half a period, and none for a tick already late.
+            long warmUpAt = deadline - Math.min(PERIOD_NANOS / 2, lastWarmUp + WARM_UP_GAP_NANOS);
+            if (warmingOps() && System.nanoTime() < warmUpAt) {
+                parkUntil(warmUpAt);
+                long started = System.nanoTime();
+                for (ServoOp op : ops) {
+                    if (op.warmsUp()) {
+                        try {
+                            op.warmUp();
+                        } catch (RuntimeException e) {
+                            ops.remove(op);
+                            force[0] = force[1] = force[2] = 0;
+                        }
+                    }
+                }
+                lastWarmUp = System.nanoTime() - started;
             }
+            long wait = parkUntil(deadline);
             if (-wait > 10 * PERIOD_NANOS) {
                 deadline = System.nanoTime(); // far behind (a pause): skip the missed ticks, keep the period
             }
@@ -82,6 +100,24 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
                 forceCopy = last;
             }
         }
+    }
+
+    /** Parks until {@code deadline} (System.nanoTime); returns how far past it (negative) it woke. */
+    private static long parkUntil(long deadline) {
+        long wait;
+        while ((wait = deadline - System.nanoTime()) > 0) {
+            LockSupport.parkNanos(wait);
+        }
+        return wait;
+    }
+
+    private boolean warmingOps() {
+        for (ServoOp op : ops) {
+            if (op.warmsUp()) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** Puts the tool at device point (x, y, z), clamped to the workspace; any thread. */

@@ -54,6 +54,11 @@ public final class Collider {
     private final ForceGate gate;
     private final VelocityEstimator velocity = new VelocityEstimator(VELOCITY_CUTOFF_HZ);
     private final double[] goal = new double[3];
+    /** Whether {@link #goal} holds the last tick's tool centre, and the tool radius it had (mesh frame). */
+    private boolean goalKnown;
+    private double goalRadius;
+    /** Where a warm-up's contacts go: never those the force is made of. */
+    private final Contacts warmUpContacts = new Contacts(256);
     private final double[] spring = new double[3];
     private final double[] extension = new double[3];
     private double lastFx, lastFy, lastFz;
@@ -188,6 +193,8 @@ public final class Collider {
             return;
         }
         view.toMesh(x, y, z, goal);
+        goalKnown = true;
+        goalRadius = radius;
         switch (settings.model()) {
             case THESIS -> {
                 lastContacts = shaping != null ? shaping.collide(model, goal[0], goal[1], goal[2], radius, contacts)
@@ -212,6 +219,33 @@ public final class Collider {
         view.vectorToDevice(spring[0], spring[1], spring[2], extension);
         SpringDamper.force(extension[0], extension[1], extension[2], velocity.vx(), velocity.vy(), velocity.vz(),
                 stiffness, damping, maxForce, out);
+    }
+
+    /**
+     * Warms the next tick up ({@link org.teddyx.falcon.ServoOp#warmUp}): runs its collision search
+     * once more where the tool was at the last tick, on the model the next tick will take (a new
+     * one handed over since is met here first), and drops the contacts. Between ticks the idle
+     * processor loses the search's code and data from its caches; this reads them back. It changes
+     * nothing the force is computed from: the search's result depends on the position and the
+     * model alone (the last leaders it keeps only shorten the next search), the contacts go to a
+     * buffer of their own, and the tick places the tool sphere again. A fault here is left to the
+     * tick, which meets it with its own safety. Servo thread.
+     */
+    public void warmUp() {
+        CollisionModel next = nextModel.get();
+        if (next == null || !goalKnown) {
+            return;
+        }
+        try {
+            double x = goal[0], y = goal[1], z = goal[2];
+            if (settings.model() == ForceModel.THESIS && shaping != null) {
+                shaping.collide(next, x, y, z, goalRadius, warmUpContacts);
+            } else {
+                next.collide(x, y, z, goalRadius, warmUpContacts);
+            }
+        } catch (RuntimeException fault) {
+            // the tick that follows meets the same fault and zeroes the force
+        }
     }
 
     /** The workspace-to-scene mapping the last tick used: the one to draw that tick's cursor with. Servo thread. */

@@ -66,6 +66,12 @@ public final class SculptServoOp extends ServoOp {
         return HDAL.HDL_SERVOOP_CONTINUE;
     }
 
+    /** The Collider's warm-up: its search once more, shortly before the tick. */
+    @Override
+    public void warmUp() {
+        collider.warmUp();
+    }
+
     /** The force sent on the last tick, N (servo thread's; read it elsewhere only for display). */
     public double[] lastForce() {
         return force.clone();

@@ -189,4 +189,41 @@ class FeelPiecesTest {
             assertEquals(HDAL.HDAL_ISREADY, mouse.state());
         }
     }
+
+    @Test
+    void theMouseLoop_warmsUpAnOpThatWarmsUpBeforeEachTickAheadOfTheDeadline() throws Exception {
+        try (MouseServoLoop mouse = new MouseServoLoop()) {
+            AtomicLong ticks = new AtomicLong(), warmUps = new AtomicLong(), doubled = new AtomicLong(), gapsOver100us = new AtomicLong();
+            mouse.createServoOp(new ServoOp() {
+                private long warmedAt = -1;
+
+                @Override
+                public int doIt() {
+                    if (warmedAt >= 0 && System.nanoTime() - warmedAt >= 100_000) {
+                        gapsOver100us.incrementAndGet();
+                    }
+                    warmedAt = -1;
+                    return ticks.incrementAndGet() < 300 ? HDAL.HDL_SERVOOP_CONTINUE : HDAL.HDL_SERVOOP_EXIT;
+                }
+
+                @Override
+                public void warmUp() {
+                    warmUps.incrementAndGet();
+                    if (warmedAt >= 0) {
+                        doubled.incrementAndGet();
+                    }
+                    warmedAt = System.nanoTime();
+                }
+            }, false);
+            long deadline = System.nanoTime() + 10_000_000_000L;
+            while (ticks.get() < 300 && System.nanoTime() < deadline) {
+                Thread.sleep(5);
+            }
+            assertEquals(300, ticks.get());
+            assertEquals(0, doubled.get(), "two warm-ups with no tick between");
+            // A tick already late gets none, and one whose warm-up woke late has less than the gap ahead: most have it.
+            assertTrue(warmUps.get() >= 200 && warmUps.get() <= 300, "warm-ups " + warmUps.get());
+            assertTrue(gapsOver100us.get() >= warmUps.get() / 2, gapsOver100us.get() + " of " + warmUps.get() + " warm-ups 100 us or more ahead");
+        }
+    }
 }
