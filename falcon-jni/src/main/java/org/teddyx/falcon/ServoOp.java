@@ -30,7 +30,7 @@ public abstract class ServoOp {
      * Whether this op's class overrides {@link #warmUp()}: the servo loop wakes early for an op
      * that does, and for no other. Read by the native loop when the op is created.
      */
-    final boolean warmsUp = overridesWarmUp(getClass());
+    private final boolean warmsUp = overridesWarmUp(getClass());
 
     /** Called on the servo thread; returns {@code HDL_SERVOOP_CONTINUE} or {@code HDL_SERVOOP_EXIT}. */
     public abstract int doIt();
