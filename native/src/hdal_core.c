@@ -52,6 +52,8 @@ static atomic_int blocking_timeout_ms = HDAL_DEFAULT_BLOCKING_TIMEOUT_MS;
 static hm_entry tick_entries[HM_CAPACITY];
 static void *tick_released[HM_CAPACITY];
 static int64_t last_warm_up_ns; /* how long the last warm-up took */
+static int64_t last_ops_ns;     /* how long the last tick's ops took */
+static int64_t last_warm_up_late_ns; /* how late the servo thread woke for the last warm-up */
 
 static pthread_mutex_t stats_lock = PTHREAD_MUTEX_INITIALIZER;
 static servo_stats stats;
@@ -331,17 +333,27 @@ static void signal_startup(int state) {
 
 /*
  * Runs the warm-ups of the ops that want them shortly before the next deadline: the last warm-up's
- * length plus HDAL_WARM_UP_GAP_NS before it, at most half a period. A tick already this late
+ * length (and how late the thread woke for it) plus HDAL_WARM_UP_GAP_NS before it, at most half a
+ * period. A tick already this late
  * gets none. A warm-up that fails removes its op and zeroes the force, as a failed tick does.
+ *
+ * Then it waits out the gap on the processor instead of sleeping: a processor that idles even
+ * that long (a virtual one above all, which gives its core back to the host at once) loses part
+ * of what the warm-up brought into its caches. It does so only while the thread stays busy for at
+ * most half of each period (warm-up, wait and the last tick's ops); a real-time thread that never
+ * slept would be stopped by the kernel's real-time throttling. Otherwise it sleeps to the deadline.
  */
 static void warm_up_ops(servo_timer *timer) {
-    int64_t lead = last_warm_up_ns + HDAL_WARM_UP_GAP_NS;
+    /* Woken late (timer slack: 50 us for a thread that is not real-time), the warm-up would eat
+     * into the gap: the next one starts earlier by as much. */
+    int64_t lead = last_warm_up_ns + last_warm_up_late_ns + HDAL_WARM_UP_GAP_NS;
     if (lead > HDAL_SERVO_PERIOD_NS / 2) lead = HDAL_SERVO_PERIOD_NS / 2;
     int64_t at = timer->deadline_ns - lead;
     if (timer->now(timer->ctx) >= at) return;
     timer->sleep_until(at, timer->ctx);
     int n = hm_begin_warm_up(&ops, tick_entries, HM_CAPACITY);
     int64_t started = servo_monotonic_now(NULL);
+    last_warm_up_late_ns = started - at < 0 ? 0 : started - at > HDAL_WARM_UP_GAP_NS ? HDAL_WARM_UP_GAP_NS : started - at;
     for (int k = 0; k < n; k++) {
         int status = callbacks.warm_up(tick_entries[k].payload, tick_entries[k].handle);
         if (status == HDAL_OP_FAILED) zero_forces();
@@ -351,9 +363,21 @@ static void warm_up_ops(servo_timer *timer) {
     last_warm_up_ns = finished - started;
     int released = hm_end_tick(&ops, tick_entries, n, tick_released);
     for (int k = 0; k < released; k++) callbacks.release(tick_released[k]);
+    int64_t waited = 0;
+    int64_t remaining = timer->deadline_ns - servo_monotonic_now(NULL);
+    if (remaining > 0 && last_warm_up_ns + remaining + last_ops_ns <= HDAL_SERVO_PERIOD_NS / 2) {
+        int64_t from = servo_monotonic_now(NULL), now;
+        while ((now = servo_monotonic_now(NULL)) < timer->deadline_ns) {
+#if defined(__x86_64__) || defined(__i386__)
+            __builtin_ia32_pause(); /* a spin-wait hint: kinder to the sibling hyperthread */
+#endif
+        }
+        waited = now - from;
+    }
     pthread_mutex_lock(&stats_lock);
     stats.warm_up_calls += (uint64_t)n;
     stats.warm_up_ns += finished - started;
+    stats.warm_up_wait_ns += waited;
     pthread_mutex_unlock(&stats_lock);
 }
 
@@ -370,6 +394,8 @@ static void *servo_main(void *unused) {
     }
     signal_startup(1);
     last_warm_up_ns = 0;
+    last_ops_ns = 0;
+    last_warm_up_late_ns = 0;
     servo_timer timer;
     servo_timer_start(&timer, HDAL_SERVO_PERIOD_NS, servo_monotonic_now, servo_monotonic_sleep_until, NULL);
     while (atomic_load(&running)) {
@@ -384,6 +410,7 @@ static void *servo_main(void *unused) {
             tick_entries[k].status = status;
         }
         int64_t finished = servo_monotonic_now(NULL);
+        last_ops_ns = finished - started;
         int released = hm_end_tick(&ops, tick_entries, n, tick_released);
         for (int k = 0; k < released; k++) callbacks.release(tick_released[k]);
         write_devices();
@@ -554,6 +581,7 @@ void hdal_servo_stats(hdal_servo_summary *out) {
     out->max_jitter_ns = stats.max_jitter_ns;
     out->warm_up_calls = stats.warm_up_calls;
     out->warm_up_ns = stats.warm_up_ns;
+    out->warm_up_wait_ns = stats.warm_up_wait_ns;
     pthread_mutex_unlock(&stats_lock);
 }
 

@@ -80,9 +80,10 @@ int hdal_servo_realtime(void); /* 1 if the thread got SCHED_FIFO */
 /*
  * Servo ops: the core owns payload from here on, and frees it (release) even on failure. flags:
  * HDAL_OP_BLOCKING (run once, the caller waits), HDAL_OP_WARMS (a non-blocking op to be warmed up
- * before each tick: shortly before the deadline the servo thread calls warm_up, sleeps again, and
- * wakes for the tick, so an op that reads much data finds its code and data in cache; an idle
- * processor loses them within the millisecond, under a hypervisor above all).
+ * before each tick: shortly before the deadline the servo thread calls warm_up, then waits for the
+ * tick, on the processor while that keeps it busy under half of each period, so an op that reads
+ * much data finds its code and data in cache; an idle processor loses them within the
+ * millisecond, under a hypervisor above all).
  */
 #define HDAL_OP_BLOCKING 1
 #define HDAL_OP_WARMS 2
@@ -96,7 +97,7 @@ typedef struct {
     uint64_t ticks, missed, op_calls;
     int64_t op_ns, p50_jitter_ns, p99_jitter_ns, max_jitter_ns;
     uint64_t warm_up_calls;
-    int64_t warm_up_ns;
+    int64_t warm_up_ns, warm_up_wait_ns;
 } hdal_servo_summary;
 void hdal_servo_stats(hdal_servo_summary *out);
 void hdal_reset_servo_stats(void);

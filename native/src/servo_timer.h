@@ -37,6 +37,7 @@ typedef struct {
     int64_t op_ns;
     uint64_t warm_up_calls; /* warm-up upcalls before the ticks, and the time spent in them */
     int64_t warm_up_ns;
+    int64_t warm_up_wait_ns; /* spent waiting on the processor between warm-ups and their ticks */
     uint64_t jitter_us[SERVO_JITTER_BUCKETS];
 } servo_stats;
 

@@ -19,6 +19,7 @@ typedef struct {
     /* Warm-ups (created with HDAL_OP_WARMS): counted, timed against the tick that follows. */
     atomic_int warm_ups;
     int fail_warm_up;
+    int warm_up_sleep_us;   /* each warm-up and tick lasts this long */
     int warmed;             /* a warm-up since the last tick (servo thread only) */
     int doubled;            /* warm-ups with no tick in between */
     int64_t warm_end_ns;    /* when the last warm-up returned */
@@ -27,6 +28,16 @@ typedef struct {
 } test_op;
 
 static atomic_int attached, detached;
+
+static void sleep_ms(int ms) {
+    struct timespec t = {ms / 1000, (long)(ms % 1000) * 1000000L};
+    nanosleep(&t, NULL);
+}
+
+static void sleep_us(int us) {
+    struct timespec t = {0, (long)us * 1000L};
+    nanosleep(&t, NULL);
+}
 
 static int run_op(void *payload, int handle) {
     (void)handle;
@@ -38,6 +49,7 @@ static int run_op(void *payload, int handle) {
         atomic_store(&op->gaps, g + 1);
         op->warmed = 0;
     }
+    if (op->warm_up_sleep_us > 0) sleep_us(op->warm_up_sleep_us);
     if (op->force != 0) {
         double f[3] = {op->force, 0, 0};
         hdal_set_tool_force(f);
@@ -52,6 +64,7 @@ static int warm_up_op(void *payload, int handle) {
     atomic_fetch_add(&op->warm_ups, 1);
     if (op->warmed) op->doubled++;
     op->warmed = 1;
+    if (op->warm_up_sleep_us > 0) sleep_us(op->warm_up_sleep_us);
     op->warm_end_ns = hdal_system_time_ns();
     return op->fail_warm_up ? HDAL_OP_FAILED : HDL_SERVOOP_CONTINUE;
 }
@@ -65,10 +78,6 @@ static void release_op(void *payload) { atomic_fetch_add(&((test_op *)payload)->
 static int attach(void) { atomic_fetch_add(&attached, 1); return 0; }
 static void detach(void) { atomic_fetch_add(&detached, 1); }
 
-static void sleep_ms(int ms) {
-    struct timespec t = {ms / 1000, (long)(ms % 1000) * 1000000L};
-    nanosleep(&t, NULL);
-}
 
 static void non_blocking_op_runs_until_exit_then_is_released(void) {
     test_op op = {.exit_after = 25};
@@ -194,7 +203,24 @@ static void a_warming_op_is_warmed_up_well_before_each_tick(void) {
     hdal_servo_summary s;
     hdal_servo_stats(&s);
     CHECK(s.warm_up_calls >= (uint64_t)warm_ups && s.warm_up_ns >= 0);
+    /* A quick op: the gap after its warm-ups is waited out on the processor. */
+    CHECK(s.warm_up_wait_ns > (int64_t)s.warm_up_calls * HDAL_WARM_UP_GAP_NS / 4);
     CHECK(atomic_load(&warming.released) == 1 && atomic_load(&plain.released) == 1);
+}
+
+static void an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_on_the_processor(void) {
+    static test_op slow = {.warm_up_sleep_us = 250};
+    int h = hdal_create_servo_op(&slow, HDAL_OP_WARMS);
+    sleep_ms(50);
+    hdal_reset_servo_stats();
+    sleep_ms(200);
+    hdal_servo_summary s;
+    hdal_servo_stats(&s);
+    hdal_destroy_servo_op(h);
+    sleep_ms(5);
+    /* 250 us of warm-up, 150 us of gap and 250 us of tick: past half the period, so it sleeps. */
+    CHECK(s.warm_up_calls > 50 && s.warm_up_wait_ns == 0);
+    CHECK(atomic_load(&slow.released) == 1);
 }
 
 static void a_failing_warm_up_removes_its_op(void) {
@@ -233,6 +259,7 @@ int main(void) {
     start_stop_cycles_attach_and_detach_once_each();
     state_and_errors_follow_hdal();
     a_warming_op_is_warmed_up_well_before_each_tick();
+    an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_on_the_processor();
     a_failing_warm_up_removes_its_op();
 
     /* Uninitializing the last device stops the thread and frees every op. */

@@ -4,14 +4,20 @@ package org.teddyx.falcon;
  * The servo loop's figures over a span of time: ticks run, deadlines missed (skipped because a
  * tick woke a whole period late), servo op upcalls and the time spent in them, and the tick-period
  * jitter |period - 1 ms| at the median, the 99th percentile (1 us resolution) and its maximum;
- * and the warm-ups run before the ticks ({@link ServoOp#warmUp()}) and the time spent in them.
+ * and the warm-ups run before the ticks ({@link ServoOp#warmUp()}), the time spent in them, and the
+ * time spent waiting on the processor between them and their ticks.
  */
 public record ServoStats(long ticks, long missedTicks, long opCalls, long opNanos,
                          long p50JitterNanos, long p99JitterNanos, long maxJitterNanos,
-                         long warmUpCalls, long warmUpNanos) {
+                         long warmUpCalls, long warmUpNanos, long warmUpWaitNanos) {
     /** Mean nanoseconds per servo op call, or 0 when none ran. */
     public double nanosPerOpCall() {
         return opCalls == 0 ? 0 : (double) opNanos / opCalls;
+    }
+
+    /** Mean nanoseconds per tick the loop's thread was busy: ops, warm-ups and the waits after them. */
+    public double busyNanosPerTick() {
+        return ticks == 0 ? 0 : (double) (opNanos + warmUpNanos + warmUpWaitNanos) / ticks;
     }
 
     /** Mean nanoseconds per warm-up call, or 0 when none ran. */

@@ -117,8 +117,8 @@ final class SculptBench implements BenchCommand.Bench {
         try (HapticDevice device = HapticDevice.open("simulated"); SculptWorker worker = new SculptWorker(session, failure::set)) {
             device.start();
             out.printf(Locale.ROOT, "servo thread: the HDAL's, real-time (SCHED_FIFO) %s%n", HdalExtensions.servoRealtime() ? "yes" : "no");
-            out.printf(Locale.ROOT, "%-36s %8s %8s %8s %8s %8s %8s %10s%n", "phase", "ticks", "p50 us", "p99 us", "p99.9 us", "max us",
-                    "late", "warm-up us");
+            out.printf(Locale.ROOT, "%-36s %8s %8s %8s %8s %8s %8s %10s %8s%n", "phase", "ticks", "p50 us", "p99 us", "p99.9 us", "max us",
+                    "late", "warm-up us", "busy us");
             // Warm-up (compiled code for the tick, the steps and the refit), then undone: the
             // phases start from the figure as built.
             servo(device, loop, peer, path, 1, false, false, null, out);
@@ -196,7 +196,8 @@ final class SculptBench implements BenchCommand.Bench {
      * warmed up before each tick ({@link ServoOp#warmUp()}) when {@code warm}; prints a row for
      * {@code phase} (none when null) and returns each tick's time, ns, sorted. "late" counts the
      * deadlines the servo thread missed (it woke a whole period late); "warm-up us" is the mean
-     * warm-up, which runs between ticks, outside the tick's time.
+     * warm-up, which runs between ticks, outside the tick's time; "busy us" the servo thread's
+     * busy time per tick: ticks, warm-ups, and the waits on the processor after them.
      */
     private static long[] servo(HapticDevice device, BenchLoop loop, ServoOp op, double[] path, int seconds, boolean engaged,
             boolean warm, String phase, PrintStream out) throws Exception {
@@ -221,9 +222,9 @@ final class SculptBench implements BenchCommand.Bench {
         if (phase == null) {
             return sorted;
         }
-        out.printf(Locale.ROOT, "%-36s %8d %8.1f %8.1f %8.1f %8.1f %8d %10s%n", phase, ticks, p(sorted, 0.5) / 1e3,
+        out.printf(Locale.ROOT, "%-36s %8d %8.1f %8.1f %8.1f %8.1f %8d %10s %8.1f%n", phase, ticks, p(sorted, 0.5) / 1e3,
                 p(sorted, 0.99) / 1e3, p(sorted, 0.999) / 1e3, sorted[ticks - 1] / 1e3, stats.missedTicks(),
-                warm ? String.format(Locale.ROOT, "%.1f", stats.nanosPerWarmUp() / 1e3) : "-");
+                warm ? String.format(Locale.ROOT, "%.1f", stats.nanosPerWarmUp() / 1e3) : "-", stats.busyNanosPerTick() / 1e3);
         return sorted;
     }
 

@@ -51,15 +51,19 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
     private void loop() {
         long deadline = System.nanoTime();
         double[] forceCopy = new double[3];
-        long lastWarmUp = 0;
+        long lastWarmUp = 0, lastLate = 0, lastTicks = 0;
         while (running) {
             deadline += PERIOD_NANOS;
             // The native loop's warm-ups (ServoOp.warmUp): the last one's length plus a gap
             // before the deadline, at most half a period, and none for a tick already late.
-            long warmUpAt = deadline - Math.min(PERIOD_NANOS / 2, lastWarmUp + WARM_UP_GAP_NANOS);
+            // The gap is waited out on the processor, as there, while that keeps the thread busy
+            // under half of each period.
+            // It starts earlier by as much as the park overslept last time (timer slack).
+            long warmUpAt = deadline - Math.min(PERIOD_NANOS / 2, lastWarmUp + lastLate + WARM_UP_GAP_NANOS);
             if (warmingOps() && System.nanoTime() < warmUpAt) {
                 parkUntil(warmUpAt);
                 long started = System.nanoTime();
+                lastLate = Math.min(WARM_UP_GAP_NANOS, started - warmUpAt);
                 for (ServoOp op : ops) {
                     if (op.warmsUp()) {
                         try {
@@ -70,13 +74,20 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
                         }
                     }
                 }
-                lastWarmUp = System.nanoTime() - started;
+                long finished = System.nanoTime();
+                lastWarmUp = finished - started;
+                if (lastWarmUp + (deadline - finished) + lastTicks <= PERIOD_NANOS / 2) {
+                    while (System.nanoTime() < deadline) {
+                        Thread.onSpinWait();
+                    }
+                }
             }
             long wait = parkUntil(deadline);
             if (-wait > 10 * PERIOD_NANOS) {
                 deadline = System.nanoTime(); // far behind (a pause): skip the missed ticks, keep the period
             }
             reading = tool.get();
+            long ticksStarted = System.nanoTime();
             for (ServoOp op : ops) {
                 int status;
                 try {
@@ -92,6 +103,7 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
                     }
                 }
             }
+            lastTicks = System.nanoTime() - ticksStarted;
             // What a Falcon would have been sent; the mouse has no motors. Copied out only when it changed.
             double[] last = lastForce.get();
             if (last[0] != force[0] || last[1] != force[1] || last[2] != force[2]) {

@@ -41,14 +41,20 @@ class SculptBenchTest {
         assertTrue(Integer.parseInt(carving.group(1)) > 0 && Integer.parseInt(carving.group(2)) > 0, r[1]);
     }
 
-    /** A row of 1000 ticks with a positive median, a p99 at least that, and the given warm-up column (if a time, above 0). */
+    /**
+     * A row of 1000 ticks with a positive median, a p99 at least that, the given warm-up column (if
+     * a time, above 0), and the servo thread's busy time.
+     */
     private static void assertRow(String output, String phase, String warmUp) {
         Matcher m = Pattern.compile("(?m)^" + Pattern.quote(phase) + " +(\\d+) +([0-9.]+) +([0-9.]+) +[0-9.]+ +[0-9.]+ +\\d+ +("
-                + warmUp + ")$").matcher(output);
+                + warmUp + ") +([0-9.]+)$").matcher(output);
         assertTrue(m.find(), phase + "\n" + output);
         assertEquals(1000, Integer.parseInt(m.group(1)), phase);
         assertTrue(Double.parseDouble(m.group(2)) > 0 && Double.parseDouble(m.group(3)) >= Double.parseDouble(m.group(2)),
                 phase + "\n" + output);
         assertTrue(m.group(4).equals("-") || Double.parseDouble(m.group(4)) > 0, "warm-ups ran: " + phase + "\n" + output);
+        // Busy at least for the tick's median, and never the whole millisecond.
+        double busy = Double.parseDouble(m.group(5));
+        assertTrue(busy >= 0.5 * Double.parseDouble(m.group(2)) && busy < 1000, "busy " + busy + " us: " + phase + "\n" + output);
     }
 }
