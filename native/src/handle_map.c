@@ -94,12 +94,13 @@ hm_removal hm_remove(hm_map *m, int handle, void **payload_out) {
     return result;
 }
 
-int hm_begin_tick(hm_map *m, hm_entry *out, int max) {
+/* Snapshot of the active ops (only those that warm up, if warm_ups), marked busy. */
+static int snapshot(hm_map *m, hm_entry *out, int max, int warm_ups) {
     int n = 0;
     pthread_mutex_lock(&m->lock);
     for (int i = 0; i < HM_CAPACITY && n < max; i++) {
         hm_slot *s = &m->slots[i];
-        if (s->state != HM_ACTIVE || s->doomed) continue;
+        if (s->state != HM_ACTIVE || s->doomed || (warm_ups && !s->warms)) continue;
         s->busy = 1;
         out[n].handle = handle_of(i, s->generation);
         out[n].payload = s->payload;
@@ -110,21 +111,9 @@ int hm_begin_tick(hm_map *m, hm_entry *out, int max) {
     return n;
 }
 
-int hm_begin_warm_up(hm_map *m, hm_entry *out, int max) {
-    int n = 0;
-    pthread_mutex_lock(&m->lock);
-    for (int i = 0; i < HM_CAPACITY && n < max; i++) {
-        hm_slot *s = &m->slots[i];
-        if (s->state != HM_ACTIVE || s->doomed || !s->warms) continue;
-        s->busy = 1;
-        out[n].handle = handle_of(i, s->generation);
-        out[n].payload = s->payload;
-        out[n].status = HDL_SERVOOP_CONTINUE;
-        n++;
-    }
-    pthread_mutex_unlock(&m->lock);
-    return n;
-}
+int hm_begin_tick(hm_map *m, hm_entry *out, int max) { return snapshot(m, out, max, 0); }
+
+int hm_begin_warm_up(hm_map *m, hm_entry *out, int max) { return snapshot(m, out, max, 1); }
 
 int hm_warming(hm_map *m) { return atomic_load(&m->warming); }
 

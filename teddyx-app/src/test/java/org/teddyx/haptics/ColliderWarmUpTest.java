@@ -28,9 +28,10 @@ class ColliderWarmUpTest {
         HapticSettings settings = HapticSettings.defaults(forceModel);
         ViewTransform view = ViewTransform.fit(sphere.bounds(), settings.device(), new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
         double[] path = SlidePath.lap(sphere, view, settings.cursorRadius(), 0.001, 1500);
-        ModelRefitter refitter = new ModelRefitter(sphere, identity(sphere.triangleCount()));
+        ModelRefitter refitter = new ModelRefitter(sphere, TriangleKeys.identity(sphere.triangleCount()));
         TriangleMesh edited = dented(sphere, 0.02);
-        CollisionModel edit = refitter.refit(edited, identity(edited.triangleCount()), identity(edited.triangleCount()));
+        int[] keys = TriangleKeys.identity(edited.triangleCount());
+        CollisionModel edit = refitter.refit(edited, keys, keys);
         CollisionModel otherFigure = CollisionModel.prepare(dented(sphere, -0.01));
 
         Collider plain = everyContact ? Collider.everyContact(settings) : new Collider(settings);
@@ -86,13 +87,5 @@ class ColliderWarmUpTest {
             }
         }
         return new TriangleMesh(p, m.triangles());
-    }
-
-    private static int[] identity(int n) {
-        int[] k = new int[n];
-        for (int i = 0; i < n; i++) {
-            k[i] = i;
-        }
-        return k;
     }
 }

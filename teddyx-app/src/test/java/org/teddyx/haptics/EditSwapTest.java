@@ -23,18 +23,10 @@ class EditSwapTest {
         return new TriangleMesh(p, m.triangles());
     }
 
-    private static int[] identity(int n) {
-        int[] k = new int[n];
-        for (int i = 0; i < n; i++) {
-            k[i] = i;
-        }
-        return k;
-    }
-
     @Test
     void anEditThatJumpsTheForceIsSlewedAndTheGateStaysOpen() {
         TriangleMesh sphere = Icosphere.create(4, 1);
-        ModelRefitter refitter = new ModelRefitter(sphere, identity(sphere.triangleCount()));
+        ModelRefitter refitter = new ModelRefitter(sphere, TriangleKeys.identity(sphere.triangleCount()));
         HapticSettings settings = HapticSettings.defaults(ForceModel.THESIS);
         Servo servo = new Servo(settings, refitter.model());
         double r = settings.cursorRadius();
@@ -43,7 +35,8 @@ class EditSwapTest {
         servo.settle(0, 0, 1 + 2 * r, 0, 0, 1 + r - 0.001);
         double before = Servo.norm(servo.force.clone());
         TriangleMesh edited = bulged(sphere, 0.002); // 2 mm more under a 1 mm press: a jump of several newtons
-        servo.collider.setModel(refitter.refit(edited, identity(edited.triangleCount()), identity(edited.triangleCount())));
+        int[] keys = TriangleKeys.identity(edited.triangleCount());
+        servo.collider.setModel(refitter.refit(edited, keys, keys));
         double small = Collider.SMALL_FORCE_FRACTION * settings.device().maxForce();
         double last = before;
         for (int i = 0; i < Collider.EDIT_SLEW_TICKS; i++) {
@@ -64,7 +57,7 @@ class EditSwapTest {
         servo.armAt(0, 0, 1 + 2 * r);
         servo.settle(0, 0, 1 + 2 * r, 0, 0, 1 + r - 0.001);
         TriangleMesh other = bulged(sphere, 0.002);
-        servo.collider.setModel(new ModelRefitter(other, identity(other.triangleCount())).model());
+        servo.collider.setModel(new ModelRefitter(other, TriangleKeys.identity(other.triangleCount())).model());
         servo.tick(0, 0, 1 + r - 0.001);
         assertFalse(servo.collider.forcesEnabled(), "a model of another lineage is a new figure");
     }
