@@ -25,7 +25,10 @@ static hm_slot *lookup(hm_map *m, int handle) {
 static void *release_slot(hm_map *m, hm_slot *s) {
     void *payload = s->payload;
     uint32_t generation = s->generation;
-    if (s->warms) atomic_fetch_sub(&m->warming, 1);
+    if (s->warms) {
+        atomic_fetch_sub(&m->warming, 1);
+        atomic_fetch_add(&m->warming_changes, 1);
+    }
     memset(s, 0, sizeof *s);
     s->generation = generation;
     m->live--;
@@ -36,6 +39,7 @@ void hm_init(hm_map *m) {
     memset(m->slots, 0, sizeof m->slots);
     m->live = 0;
     atomic_init(&m->warming, 0);
+    atomic_init(&m->warming_changes, 0);
     pthread_mutex_init(&m->lock, NULL);
     pthread_condattr_t attr;
     pthread_condattr_init(&attr);
@@ -59,7 +63,10 @@ int hm_reserve(hm_map *m, void *payload, int blocking, int warms) {
         s->state = HM_RESERVED;
         s->blocking = blocking != 0;
         s->warms = warms != 0 && !s->blocking; /* a blocking op runs once: nothing to warm up for */
-        if (s->warms) atomic_fetch_add(&m->warming, 1);
+        if (s->warms) {
+            atomic_fetch_add(&m->warming, 1);
+            atomic_fetch_add(&m->warming_changes, 1);
+        }
         s->payload = payload;
         m->live++;
         handle = handle_of(i, s->generation);
@@ -116,6 +123,8 @@ int hm_begin_tick(hm_map *m, hm_entry *out, int max) { return snapshot(m, out, m
 int hm_begin_warm_up(hm_map *m, hm_entry *out, int max) { return snapshot(m, out, max, 1); }
 
 int hm_warming(hm_map *m) { return atomic_load(&m->warming); }
+
+unsigned hm_warming_changes(hm_map *m) { return atomic_load(&m->warming_changes); }
 
 int hm_end_tick(hm_map *m, const hm_entry *entries, int n, void **release_out) {
     int released = 0;
@@ -184,7 +193,11 @@ int hm_drain(hm_map *m, void **out) {
     pthread_mutex_lock(&m->lock);
     for (int i = 0; i < HM_CAPACITY; i++) {
         hm_slot *s = &m->slots[i];
-        if (s->state == HM_FREE || s->busy) continue;
+        if (s->state == HM_FREE) continue;
+        if (s->busy) {
+            s->doomed = 1; /* running right now (a tick or a warm-up): freed when it returns */
+            continue;
+        }
         out[n++] = release_slot(m, s);
     }
     pthread_cond_broadcast(&m->done);

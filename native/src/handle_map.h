@@ -49,6 +49,7 @@ typedef struct {
     hm_slot slots[HM_CAPACITY];
     int live;            /* slots not free */
     atomic_int warming;  /* slots not free that want warm-ups: read without the lock */
+    atomic_uint warming_changes; /* counts every op that wants warm-ups coming or going */
 } hm_map;
 
 /* What hm_remove did with the payload. */
@@ -83,6 +84,9 @@ int hm_begin_warm_up(hm_map *m, hm_entry *out, int max);
 /* Ops not yet removed that want warm-ups; any thread, no lock. */
 int hm_warming(hm_map *m);
 
+/* Changes so far to the ops that want warm-ups (one for each that came or went); no lock. */
+unsigned hm_warming_changes(hm_map *m);
+
 /*
  * Takes the results of a snapshot back. Non-blocking ops that returned HDL_SERVOOP_EXIT (or a
  * negative status, meaning they failed), doomed ops and abandoned blocking ops are removed and
@@ -103,7 +107,10 @@ int hm_await(hm_map *m, int handle, const struct timespec *deadline, atomic_int 
 /* Wakes every hm_await (the servo thread stopped). */
 void hm_wake_all(hm_map *m);
 
-/* Removes every op that is not busy; writes the payloads to out (capacity HM_CAPACITY). */
+/*
+ * Removes every op: writes the payloads of those not busy to out (capacity HM_CAPACITY), and
+ * dooms the busy ones, which the servo thread frees when their call returns.
+ */
 int hm_drain(hm_map *m, void **out);
 
 int hm_live(hm_map *m);

@@ -54,6 +54,9 @@ static void *tick_released[HM_CAPACITY];
 static int64_t last_warm_up_ns; /* how long the last warm-up took */
 static int64_t last_ops_ns;     /* how long the last tick's ops took */
 static int64_t last_warm_up_late_ns; /* how late the servo thread woke for the last warm-up */
+static int warm_up_rest;              /* periods left without warm-ups: the last did not fit */
+static int warm_ups_too_long;         /* warm-ups in a row too long to end a gap before the tick */
+static unsigned last_warming_changes; /* hm_warming_changes at the last tick */
 
 static pthread_mutex_t stats_lock = PTHREAD_MUTEX_INITIALIZER;
 static servo_stats stats;
@@ -337,6 +340,10 @@ static void signal_startup(int state) {
  * period. A tick already this late
  * gets none. A warm-up that fails removes its op and zeroes the force, as a failed tick does.
  *
+ * Warm-ups too long for that (with the gap, over half a period) would make the ticks late: after
+ * HDAL_WARM_UPS_TOO_LONG_TO_REST in a row they rest for HDAL_WARM_UP_REST_PERIODS, then are tried again, or at once when an op that warms up
+ * comes or goes. A tick the thread overslept for goes without.
+ *
  * Then it waits out the gap on the processor instead of sleeping: a processor that idles even
  * that long (a virtual one above all, which gives its core back to the host at once) loses part
  * of what the warm-up brought into its caches. It does so only while the thread stays busy for at
@@ -344,6 +351,10 @@ static void signal_startup(int state) {
  * slept would be stopped by the kernel's real-time throttling. Otherwise it sleeps to the deadline.
  */
 static void warm_up_ops(servo_timer *timer) {
+    if (warm_up_rest > 0) {
+        warm_up_rest--;
+        return;
+    }
     /* Woken late (timer slack: 50 us for a thread that is not real-time), the warm-up would eat
      * into the gap: the next one starts earlier by as much. */
     int64_t lead = last_warm_up_ns + last_warm_up_late_ns + HDAL_WARM_UP_GAP_NS;
@@ -351,9 +362,13 @@ static void warm_up_ops(servo_timer *timer) {
     int64_t at = timer->deadline_ns - lead;
     if (timer->now(timer->ctx) >= at) return;
     timer->sleep_until(at, timer->ctx);
+    int64_t woke = timer->now(timer->ctx);
+    last_warm_up_late_ns = woke - at < 0 ? 0 : woke - at > HDAL_WARM_UP_GAP_NS ? HDAL_WARM_UP_GAP_NS : woke - at;
+    /* Overslept so far that the warm-up would run into its tick: this tick goes without. */
+    if (woke + last_warm_up_ns > timer->deadline_ns) return;
     int n = hm_begin_warm_up(&ops, tick_entries, HM_CAPACITY);
+    if (n == 0) return; /* reserved, not yet published: nothing to warm, nothing to wait for */
     int64_t started = servo_monotonic_now(NULL);
-    last_warm_up_late_ns = started - at < 0 ? 0 : started - at > HDAL_WARM_UP_GAP_NS ? HDAL_WARM_UP_GAP_NS : started - at;
     for (int k = 0; k < n; k++) {
         int status = callbacks.warm_up(tick_entries[k].payload, tick_entries[k].handle);
         if (status == HDAL_OP_FAILED) zero_forces();
@@ -361,11 +376,20 @@ static void warm_up_ops(servo_timer *timer) {
     }
     int64_t finished = servo_monotonic_now(NULL);
     last_warm_up_ns = finished - started;
+    /* Warm-ups too long to end a gap before their tick would make the ticks late: after a few in a
+     * row (one alone may be a first call, a collection), rest a while, then measure them afresh. */
+    if (last_warm_up_ns + HDAL_WARM_UP_GAP_NS <= HDAL_SERVO_PERIOD_NS / 2) {
+        warm_ups_too_long = 0;
+    } else if (++warm_ups_too_long >= HDAL_WARM_UPS_TOO_LONG_TO_REST) {
+        warm_ups_too_long = 0;
+        warm_up_rest = HDAL_WARM_UP_REST_PERIODS;
+        last_warm_up_ns = 0;
+    }
     int released = hm_end_tick(&ops, tick_entries, n, tick_released);
     for (int k = 0; k < released; k++) callbacks.release(tick_released[k]);
     int64_t waited = 0;
     int64_t remaining = timer->deadline_ns - servo_monotonic_now(NULL);
-    if (remaining > 0 && last_warm_up_ns + remaining + last_ops_ns <= HDAL_SERVO_PERIOD_NS / 2) {
+    if (remaining > 0 && (finished - started) + remaining + last_ops_ns <= HDAL_SERVO_PERIOD_NS / 2) {
         int64_t from = servo_monotonic_now(NULL), now;
         while ((now = servo_monotonic_now(NULL)) < timer->deadline_ns) {
 #if defined(__x86_64__) || defined(__i386__)
@@ -396,10 +420,23 @@ static void *servo_main(void *unused) {
     last_warm_up_ns = 0;
     last_ops_ns = 0;
     last_warm_up_late_ns = 0;
+    warm_up_rest = 0;
+    warm_ups_too_long = 0;
+    last_warming_changes = hm_warming_changes(&ops);
     servo_timer timer;
     servo_timer_start(&timer, HDAL_SERVO_PERIOD_NS, servo_monotonic_now, servo_monotonic_sleep_until, NULL);
     while (atomic_load(&running)) {
-        if (hm_warming(&ops) > 0 && callbacks.warm_up != NULL) warm_up_ops(&timer);
+        unsigned changes = hm_warming_changes(&ops);
+        if (changes != last_warming_changes) { /* ops to warm up came or went: measure them afresh */
+            last_warming_changes = changes;
+            warm_up_rest = 0;
+            warm_ups_too_long = 0;
+            last_warm_up_ns = 0;
+        }
+        if (hm_warming(&ops) > 0 && callbacks.warm_up != NULL) {
+            warm_up_ops(&timer);
+            if (!atomic_load(&running)) break; /* stopped during the warm-up: no tick after it */
+        }
         servo_tick tick = servo_timer_wait(&timer);
         read_devices((double)((tick.missed + 1) * HDAL_SERVO_PERIOD_NS) * 1e-9);
         int n = hm_begin_tick(&ops, tick_entries, HM_CAPACITY);

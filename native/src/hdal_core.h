@@ -27,6 +27,10 @@
  * the deadline, but never more than half a period before it.
  */
 #define HDAL_WARM_UP_GAP_NS 150000
+/* Periods without warm-ups after a few in a row too long to end a gap before their ticks (then
+ * they are tried again). */
+#define HDAL_WARM_UP_REST_PERIODS 1000
+#define HDAL_WARM_UPS_TOO_LONG_TO_REST 3
 
 typedef struct {
     /* Runs the op once on the servo thread: HDL_SERVOOP_EXIT, HDL_SERVOOP_CONTINUE or HDAL_OP_FAILED. */

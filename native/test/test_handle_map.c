@@ -234,6 +234,22 @@ static void warm_ups_snapshot_only_warming_non_blocking_ops(void) {
     hm_destroy(&map);
 }
 
+static void draining_dooms_a_busy_op_so_the_servo_thread_frees_it_after_the_call(void) {
+    hm_init(&map);
+    int busy = hm_reserve(&map, &payloads[0], 0, 1), idle = hm_reserve(&map, &payloads[1], 0, 0);
+    hm_publish(&map, busy);
+    hm_publish(&map, idle);
+    hm_entry entries[4];
+    void *released[4], *drained[4];
+    CHECK(hm_begin_warm_up(&map, entries, 4) == 1 && entries[0].handle == busy);
+    CHECK(hm_drain(&map, drained) == 1 && drained[0] == &payloads[1]);
+    CHECK(hm_begin_tick(&map, entries + 1, 3) == 0); /* doomed: never run again */
+    entries[0].status = HDL_SERVOOP_CONTINUE;
+    CHECK(hm_end_tick(&map, entries, 1, released) == 1 && released[0] == &payloads[0]);
+    CHECK(hm_live(&map) == 0 && hm_warming(&map) == 0);
+    hm_destroy(&map);
+}
+
 int main(void) {
     handles_are_positive_distinct_and_refuse_when_full();
     reserved_ops_are_not_run_until_published();
@@ -243,5 +259,6 @@ int main(void) {
     blocking_op_that_times_out_is_removed();
     concurrent_create_destroy_frees_every_op_exactly_once();
     warm_ups_snapshot_only_warming_non_blocking_ops();
+    draining_dooms_a_busy_op_so_the_servo_thread_frees_it_after_the_call();
     return finish("test_handle_map");
 }

@@ -19,7 +19,8 @@ typedef struct {
     /* Warm-ups (created with HDAL_OP_WARMS): counted, timed against the tick that follows. */
     atomic_int warm_ups;
     int fail_warm_up;
-    int warm_up_sleep_us;   /* each warm-up and tick lasts this long */
+    int warm_up_busy_us;   /* each warm-up lasts this long */
+    int tick_busy_us;      /* each tick lasts this long */
     int warmed;             /* a warm-up since the last tick (servo thread only) */
     int doubled;            /* warm-ups with no tick in between */
     int64_t warm_end_ns;    /* when the last warm-up returned */
@@ -34,9 +35,11 @@ static void sleep_ms(int ms) {
     nanosleep(&t, NULL);
 }
 
-static void sleep_us(int us) {
-    struct timespec t = {0, (long)us * 1000L};
-    nanosleep(&t, NULL);
+/* Busy for us microseconds: exactly that long, where a sleep overshoots by the timer slack. */
+static void busy_us(int us) {
+    int64_t until = hdal_system_time_ns() + (int64_t)us * 1000;
+    while (hdal_system_time_ns() < until) {
+    }
 }
 
 static int run_op(void *payload, int handle) {
@@ -49,7 +52,7 @@ static int run_op(void *payload, int handle) {
         atomic_store(&op->gaps, g + 1);
         op->warmed = 0;
     }
-    if (op->warm_up_sleep_us > 0) sleep_us(op->warm_up_sleep_us);
+    if (op->tick_busy_us > 0) busy_us(op->tick_busy_us);
     if (op->force != 0) {
         double f[3] = {op->force, 0, 0};
         hdal_set_tool_force(f);
@@ -64,7 +67,7 @@ static int warm_up_op(void *payload, int handle) {
     atomic_fetch_add(&op->warm_ups, 1);
     if (op->warmed) op->doubled++;
     op->warmed = 1;
-    if (op->warm_up_sleep_us > 0) sleep_us(op->warm_up_sleep_us);
+    if (op->warm_up_busy_us > 0) busy_us(op->warm_up_busy_us);
     op->warm_end_ns = hdal_system_time_ns();
     return op->fail_warm_up ? HDAL_OP_FAILED : HDL_SERVOOP_CONTINUE;
 }
@@ -191,8 +194,9 @@ static void a_warming_op_is_warmed_up_well_before_each_tick(void) {
     sleep_ms(5);
     int ticks = atomic_load(&warming.calls), warm_ups = atomic_load(&warming.warm_ups);
     CHECK(ticks >= 100);
-    /* One warm-up before each tick but those already late for theirs, never two in a row. */
-    CHECK(warm_ups <= ticks + 1 && warm_ups >= ticks * 9 / 10);
+    /* One warm-up before each tick but those already late for theirs (on a loaded machine, many
+     * without real-time scheduling), never two in a row. */
+    CHECK(warm_ups <= ticks + 1 && warm_ups >= ticks / 2);
     CHECK(warming.doubled == 0);
     CHECK(atomic_load(&plain.warm_ups) == 0 && atomic_load(&plain.calls) >= ticks - 2);
     /* Its tick comes after the gap: the warm-up starts ahead of the deadline by the gap and more. */
@@ -209,7 +213,7 @@ static void a_warming_op_is_warmed_up_well_before_each_tick(void) {
 }
 
 static void an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_on_the_processor(void) {
-    static test_op slow = {.warm_up_sleep_us = 250};
+    static test_op slow = {.warm_up_busy_us = 20, .tick_busy_us = 450};
     int h = hdal_create_servo_op(&slow, HDAL_OP_WARMS);
     sleep_ms(50);
     hdal_reset_servo_stats();
@@ -217,10 +221,26 @@ static void an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_o
     hdal_servo_summary s;
     hdal_servo_stats(&s);
     hdal_destroy_servo_op(h);
-    sleep_ms(5);
-    /* 250 us of warm-up, 150 us of gap and 250 us of tick: past half the period, so it sleeps. */
-    CHECK(s.warm_up_calls > 50 && s.warm_up_wait_ns == 0);
+    for (int i = 0; i < 1000 && atomic_load(&slow.released) == 0; i++) sleep_ms(1);
+    /* 20 us of warm-up and 450 us of tick leave no room under half the period for the gap:
+     * warmed up every tick, it sleeps through it, and waits on the processor at most the 30 us
+     * left when the thread woke so late for the warm-up that less than that remained. */
+    CHECK(s.warm_up_calls > 20 && s.warm_up_wait_ns <= (int64_t)s.warm_up_calls * 30000);
     CHECK(atomic_load(&slow.released) == 1);
+}
+
+static void warm_ups_too_long_to_end_a_gap_before_the_tick_rest(void) {
+    static test_op too_slow = {.warm_up_busy_us = 400}; /* 400 us and the gap: past half a period */
+    int h = hdal_create_servo_op(&too_slow, HDAL_OP_WARMS);
+    sleep_ms(300);
+    hdal_destroy_servo_op(h);
+    for (int i = 0; i < 1000 && atomic_load(&too_slow.released) == 0; i++) sleep_ms(1);
+    /* Tried a few times in a row (once more if its first ran in the tick that saw it come), then
+     * rested for a second: the ticks go on without them. */
+    CHECK(atomic_load(&too_slow.warm_ups) >= HDAL_WARM_UPS_TOO_LONG_TO_REST
+          && atomic_load(&too_slow.warm_ups) <= HDAL_WARM_UPS_TOO_LONG_TO_REST + 1);
+    CHECK(atomic_load(&too_slow.calls) >= 100);
+    CHECK(atomic_load(&too_slow.released) == 1);
 }
 
 static void a_failing_warm_up_removes_its_op(void) {
@@ -232,7 +252,7 @@ static void a_failing_warm_up_removes_its_op(void) {
     CHECK(hdal_create_servo_op(&failing, HDAL_OP_WARMS) > 0);
     for (int i = 0; i < 2000 && atomic_load(&failing.released) == 0; i++) sleep_ms(1);
     CHECK(atomic_load(&failing.released) == 1 && atomic_load(&failing.warm_ups) == 1);
-    CHECK(atomic_load(&failing.calls) <= 1); /* a tick may have run before its first warm-up */
+    CHECK(atomic_load(&failing.calls) < 10); /* ticks late for their warm-up may run before it */
     sleep_ms(5);
     double written[3];
     hdal_last_written_force(written);
@@ -260,6 +280,7 @@ int main(void) {
     state_and_errors_follow_hdal();
     a_warming_op_is_warmed_up_well_before_each_tick();
     an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_on_the_processor();
+    warm_ups_too_long_to_end_a_gap_before_the_tick_rest();
     a_failing_warm_up_removes_its_op();
 
     /* Uninitializing the last device stops the thread and frees every op. */

@@ -31,6 +31,8 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
     private static final long BLOCKING_TIMEOUT_MS = 2000;
     /** A warm-up ends at least this long before its tick, as on the native loop. */
     private static final long WARM_UP_GAP_NANOS = 150_000;
+    /** Ticks without warm-ups after a few in a row too long to end a gap before their ticks. */
+    private static final int WARM_UP_REST_PERIODS = 1000, WARM_UPS_TOO_LONG_TO_REST = 3;
 
     private final CopyOnWriteArrayList<ServoOp> ops = new CopyOnWriteArrayList<>();
     private final AtomicReference<double[]> tool = new AtomicReference<>(new double[3]);
@@ -40,6 +42,9 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
     private final Thread thread;
     private volatile boolean running = true;
     private volatile double[] reading = new double[3];
+    /** The loop thread's: the last warm-up's length, how late its park woke, the last tick's ops' time; ticks left to rest. */
+    private long lastWarmUp, lastLate, lastTicks;
+    private int warmUpRest, warmUpsTooLong;
 
     public MouseServoLoop() {
         thread = new Thread(this::loop, "mouse servo");
@@ -51,36 +56,10 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
     private void loop() {
         long deadline = System.nanoTime();
         double[] forceCopy = new double[3];
-        long lastWarmUp = 0, lastLate = 0, lastTicks = 0;
         while (running) {
             deadline += PERIOD_NANOS;
-            // The native loop's warm-ups (ServoOp.warmUp): the last one's length plus a gap
-            // before the deadline, at most half a period, and none for a tick already late.
-            // The gap is waited out on the processor, as there, while that keeps the thread busy
-            // under half of each period.
-            // It starts earlier by as much as the park overslept last time (timer slack).
-            long warmUpAt = deadline - Math.min(PERIOD_NANOS / 2, lastWarmUp + lastLate + WARM_UP_GAP_NANOS);
-            if (warmingOps() && System.nanoTime() < warmUpAt) {
-                parkUntil(warmUpAt);
-                long started = System.nanoTime();
-                lastLate = Math.min(WARM_UP_GAP_NANOS, started - warmUpAt);
-                for (ServoOp op : ops) {
-                    if (op.warmsUp()) {
-                        try {
-                            op.warmUp();
-                        } catch (RuntimeException e) {
-                            ops.remove(op);
-                            force[0] = force[1] = force[2] = 0;
-                        }
-                    }
-                }
-                long finished = System.nanoTime();
-                lastWarmUp = finished - started;
-                if (lastWarmUp + (deadline - finished) + lastTicks <= PERIOD_NANOS / 2) {
-                    while (System.nanoTime() < deadline) {
-                        Thread.onSpinWait();
-                    }
-                }
+            if (warmingOps()) {
+                warmUp(deadline);
             }
             long wait = parkUntil(deadline);
             if (-wait > 10 * PERIOD_NANOS) {
@@ -110,6 +89,55 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
                 System.arraycopy(force, 0, forceCopy, 0, 3);
                 lastForce.set(forceCopy);
                 forceCopy = last;
+            }
+        }
+    }
+
+    /**
+     * The native loop's warm-ups ({@link ServoOp#warmUp}), on the loop's thread before the tick
+     * due at {@code deadline}: they start the last one's length, plus as much as the park overslept
+     * for it (timer slack), plus a gap before the deadline, at most half a period; none for a tick
+     * already that late or one the park overslept for. The gap is waited out on the processor
+     * while that keeps the thread busy under half of each period. After a few warm-ups in a row
+     * too long to end a gap before their tick, they rest a second, then are tried again.
+     */
+    private void warmUp(long deadline) {
+        if (warmUpRest > 0) {
+            warmUpRest--;
+            return;
+        }
+        long at = deadline - Math.min(PERIOD_NANOS / 2, lastWarmUp + lastLate + WARM_UP_GAP_NANOS);
+        if (System.nanoTime() >= at) {
+            return;
+        }
+        parkUntil(at);
+        long started = System.nanoTime();
+        lastLate = Math.min(WARM_UP_GAP_NANOS, started - at);
+        if (started + lastWarmUp > deadline) {
+            return;
+        }
+        for (ServoOp op : ops) {
+            if (op.warmsUp()) {
+                try {
+                    op.warmUp();
+                } catch (RuntimeException e) {
+                    ops.remove(op);
+                    force[0] = force[1] = force[2] = 0;
+                }
+            }
+        }
+        long finished = System.nanoTime();
+        lastWarmUp = finished - started;
+        if (lastWarmUp + WARM_UP_GAP_NANOS <= PERIOD_NANOS / 2) {
+            warmUpsTooLong = 0;
+        } else if (++warmUpsTooLong >= WARM_UPS_TOO_LONG_TO_REST) {
+            warmUpsTooLong = 0;
+            warmUpRest = WARM_UP_REST_PERIODS;
+            lastWarmUp = 0;
+        }
+        if (warmUpRest == 0 && lastWarmUp + (deadline - finished) + lastTicks <= PERIOD_NANOS / 2) {
+            while (System.nanoTime() < deadline) {
+                Thread.onSpinWait();
             }
         }
     }

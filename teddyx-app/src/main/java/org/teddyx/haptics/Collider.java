@@ -243,8 +243,9 @@ public final class Collider {
             } else {
                 next.collide(x, y, z, goalRadius, warmUpContacts);
             }
-        } catch (RuntimeException fault) {
-            // the tick that follows meets the same fault and zeroes the force
+        } catch (Throwable fault) {
+            // The tick that follows meets the same fault and zeroes the force; thrown on, it
+            // would remove the servo op for good, where the tick re-arms.
         }
     }
 

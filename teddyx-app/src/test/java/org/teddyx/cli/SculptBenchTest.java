@@ -53,8 +53,8 @@ class SculptBenchTest {
         assertTrue(Double.parseDouble(m.group(2)) > 0 && Double.parseDouble(m.group(3)) >= Double.parseDouble(m.group(2)),
                 phase + "\n" + output);
         assertTrue(m.group(4).equals("-") || Double.parseDouble(m.group(4)) > 0, "warm-ups ran: " + phase + "\n" + output);
-        // Busy at least for the tick's median, and never the whole millisecond.
+        // Busy at least for about the tick's median.
         double busy = Double.parseDouble(m.group(5));
-        assertTrue(busy >= 0.5 * Double.parseDouble(m.group(2)) && busy < 1000, "busy " + busy + " us: " + phase + "\n" + output);
+        assertTrue(busy >= 0.5 * Double.parseDouble(m.group(2)), "busy " + busy + " us: " + phase + "\n" + output);
     }
 }

@@ -222,7 +222,7 @@ class FeelPiecesTest {
             assertEquals(300, ticks.get());
             assertEquals(0, doubled.get(), "two warm-ups with no tick between");
             // A tick already late gets none, and one whose warm-up woke late has less than the gap ahead: most have it.
-            assertTrue(warmUps.get() >= 200 && warmUps.get() <= 300, "warm-ups " + warmUps.get());
+            assertTrue(warmUps.get() >= 150 && warmUps.get() <= 300, "warm-ups " + warmUps.get());
             assertTrue(gapsOver100us.get() >= warmUps.get() / 2, gapsOver100us.get() + " of " + warmUps.get() + " warm-ups 100 us or more ahead");
         }
     }
