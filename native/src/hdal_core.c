@@ -364,8 +364,9 @@ static void warm_up_ops(servo_timer *timer) {
     timer->sleep_until(at, timer->ctx);
     int64_t woke = timer->now(timer->ctx);
     last_warm_up_late_ns = woke - at < 0 ? 0 : woke - at > HDAL_WARM_UP_GAP_NS ? HDAL_WARM_UP_GAP_NS : woke - at;
-    /* Overslept so far that the warm-up would run into its tick: this tick goes without. */
-    if (woke + last_warm_up_ns > timer->deadline_ns) return;
+    /* Overslept by the whole gap, so the warm-up would run into its tick: this tick goes without.
+     * (Not judged by the last warm-up's length: one long one would then stop them all.) */
+    if (woke > at + HDAL_WARM_UP_GAP_NS) return;
     int n = hm_begin_warm_up(&ops, tick_entries, HM_CAPACITY);
     if (n == 0) return; /* reserved, not yet published: nothing to warm, nothing to wait for */
     int64_t started = servo_monotonic_now(NULL);

@@ -21,6 +21,7 @@ typedef struct {
     int fail_warm_up;
     int warm_up_busy_us;   /* each warm-up lasts this long */
     int tick_busy_us;      /* each tick lasts this long */
+    int first_warm_up_busy_us; /* the first warm-up lasts this long */
     int warmed;             /* a warm-up since the last tick (servo thread only) */
     int doubled;            /* warm-ups with no tick in between */
     int64_t warm_end_ns;    /* when the last warm-up returned */
@@ -68,6 +69,7 @@ static int warm_up_op(void *payload, int handle) {
     if (op->warmed) op->doubled++;
     op->warmed = 1;
     if (op->warm_up_busy_us > 0) busy_us(op->warm_up_busy_us);
+    if (op->first_warm_up_busy_us > 0 && atomic_load(&op->warm_ups) == 1) busy_us(op->first_warm_up_busy_us);
     op->warm_end_ns = hdal_system_time_ns();
     return op->fail_warm_up ? HDAL_OP_FAILED : HDL_SERVOOP_CONTINUE;
 }
@@ -243,6 +245,18 @@ static void warm_ups_too_long_to_end_a_gap_before_the_tick_rest(void) {
     CHECK(atomic_load(&too_slow.released) == 1);
 }
 
+static void one_long_warm_up_does_not_stop_the_next(void) {
+    static test_op once_slow = {.first_warm_up_busy_us = 700};
+    int h = hdal_create_servo_op(&once_slow, HDAL_OP_WARMS);
+    sleep_ms(300);
+    hdal_destroy_servo_op(h);
+    for (int i = 0; i < 1000 && atomic_load(&once_slow.released) == 0; i++) sleep_ms(1);
+    /* The next warm-up starts half a period early, then they are back to the gap. */
+    int ticks = atomic_load(&once_slow.calls), warm_ups = atomic_load(&once_slow.warm_ups);
+    CHECK(ticks >= 100 && warm_ups >= ticks / 2);
+    CHECK(atomic_load(&once_slow.released) == 1);
+}
+
 static void a_failing_warm_up_removes_its_op(void) {
     static test_op pusher = {.force = 1.0}, failing = {.fail_warm_up = 1, .force = 2.0};
     int h = hdal_create_servo_op(&pusher, 0);
@@ -281,6 +295,7 @@ int main(void) {
     a_warming_op_is_warmed_up_well_before_each_tick();
     an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_on_the_processor();
     warm_ups_too_long_to_end_a_gap_before_the_tick_rest();
+    one_long_warm_up_does_not_stop_the_next();
     a_failing_warm_up_removes_its_op();
 
     /* Uninitializing the last device stops the thread and frees every op. */

@@ -113,8 +113,8 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
         parkUntil(at);
         long started = System.nanoTime();
         lastLate = Math.min(WARM_UP_GAP_NANOS, started - at);
-        if (started + lastWarmUp > deadline) {
-            return;
+        if (started > at + WARM_UP_GAP_NANOS) {
+            return; // overslept by the whole gap: this tick goes without
         }
         for (ServoOp op : ops) {
             if (op.warmsUp()) {
