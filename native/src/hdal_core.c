@@ -335,14 +335,33 @@ static void signal_startup(int state) {
 }
 
 /*
+ * Calls each op of the snapshot in tick_entries (its tick or its warm-up: call), zeroing the force
+ * for one that fails, then hands the snapshot back and frees the ops it removed. Returns the time
+ * spent in the calls.
+ */
+static int64_t run_snapshot(int n, int (*call)(void *payload, int handle)) {
+    int64_t started = servo_monotonic_now(NULL);
+    for (int k = 0; k < n; k++) {
+        int status = call(tick_entries[k].payload, tick_entries[k].handle);
+        if (status == HDAL_OP_FAILED) zero_forces(); /* a fault sends zero force */
+        tick_entries[k].status = status;
+    }
+    int64_t spent = servo_monotonic_now(NULL) - started;
+    int released = hm_end_tick(&ops, tick_entries, n, tick_released);
+    for (int k = 0; k < released; k++) callbacks.release(tick_released[k]);
+    return spent;
+}
+
+/*
  * Runs the warm-ups of the ops that want them shortly before the next deadline: the last warm-up's
  * length (and how late the thread woke for it) plus HDAL_WARM_UP_GAP_NS before it, at most half a
- * period. A tick already this late
- * gets none. A warm-up that fails removes its op and zeroes the force, as a failed tick does.
+ * period. A tick already this late gets none. A warm-up that fails removes its op and zeroes the
+ * force, as a failed tick does.
  *
  * Warm-ups too long for that (with the gap, over half a period) would make the ticks late: after
- * HDAL_WARM_UPS_TOO_LONG_TO_REST in a row they rest for HDAL_WARM_UP_REST_PERIODS, then are tried again, or at once when an op that warms up
- * comes or goes. A tick the thread overslept for goes without.
+ * HDAL_WARM_UPS_TOO_LONG_TO_REST in a row they rest for HDAL_WARM_UP_REST_PERIODS, then are tried
+ * again, or at once when an op that warms up comes or goes. A tick the thread overslept for goes
+ * without.
  *
  * Then it waits out the gap on the processor instead of sleeping: a processor that idles even
  * that long (a virtual one above all, which gives its core back to the host at once) loses part
@@ -369,14 +388,8 @@ static void warm_up_ops(servo_timer *timer) {
     if (woke > at + HDAL_WARM_UP_GAP_NS) return;
     int n = hm_begin_warm_up(&ops, tick_entries, HM_CAPACITY);
     if (n == 0) return; /* reserved, not yet published: nothing to warm, nothing to wait for */
-    int64_t started = servo_monotonic_now(NULL);
-    for (int k = 0; k < n; k++) {
-        int status = callbacks.warm_up(tick_entries[k].payload, tick_entries[k].handle);
-        if (status == HDAL_OP_FAILED) zero_forces();
-        tick_entries[k].status = status;
-    }
-    int64_t finished = servo_monotonic_now(NULL);
-    last_warm_up_ns = finished - started;
+    int64_t spent = run_snapshot(n, callbacks.warm_up);
+    last_warm_up_ns = spent;
     /* Warm-ups too long to end a gap before their tick would make the ticks late: after a few in a
      * row (one alone may be a first call, a collection), rest a while, then measure them afresh. */
     if (last_warm_up_ns + HDAL_WARM_UP_GAP_NS <= HDAL_SERVO_PERIOD_NS / 2) {
@@ -386,23 +399,18 @@ static void warm_up_ops(servo_timer *timer) {
         warm_up_rest = HDAL_WARM_UP_REST_PERIODS;
         last_warm_up_ns = 0;
     }
-    int released = hm_end_tick(&ops, tick_entries, n, tick_released);
-    for (int k = 0; k < released; k++) callbacks.release(tick_released[k]);
-    int64_t waited = 0;
-    int64_t remaining = timer->deadline_ns - servo_monotonic_now(NULL);
-    if (remaining > 0 && (finished - started) + remaining + last_ops_ns <= HDAL_SERVO_PERIOD_NS / 2) {
-        int64_t from = servo_monotonic_now(NULL), now;
+    int64_t from = servo_monotonic_now(NULL), now = from;
+    if (timer->deadline_ns > from && spent + (timer->deadline_ns - from) + last_ops_ns <= HDAL_SERVO_PERIOD_NS / 2) {
         while ((now = servo_monotonic_now(NULL)) < timer->deadline_ns) {
 #if defined(__x86_64__) || defined(__i386__)
             __builtin_ia32_pause(); /* a spin-wait hint: kinder to the sibling hyperthread */
 #endif
         }
-        waited = now - from;
     }
     pthread_mutex_lock(&stats_lock);
     stats.warm_up_calls += (uint64_t)n;
-    stats.warm_up_ns += finished - started;
-    stats.warm_up_wait_ns += waited;
+    stats.warm_up_ns += spent;
+    stats.warm_up_wait_ns += now - from;
     pthread_mutex_unlock(&stats_lock);
 }
 
@@ -441,21 +449,12 @@ static void *servo_main(void *unused) {
         servo_tick tick = servo_timer_wait(&timer);
         read_devices((double)((tick.missed + 1) * HDAL_SERVO_PERIOD_NS) * 1e-9);
         int n = hm_begin_tick(&ops, tick_entries, HM_CAPACITY);
-        int64_t started = servo_monotonic_now(NULL);
-        for (int k = 0; k < n; k++) {
-            int status = callbacks.run(tick_entries[k].payload, tick_entries[k].handle);
-            if (status == HDAL_OP_FAILED) zero_forces(); /* a fault sends zero force */
-            tick_entries[k].status = status;
-        }
-        int64_t finished = servo_monotonic_now(NULL);
-        last_ops_ns = finished - started;
-        int released = hm_end_tick(&ops, tick_entries, n, tick_released);
-        for (int k = 0; k < released; k++) callbacks.release(tick_released[k]);
+        last_ops_ns = run_snapshot(n, callbacks.run);
         write_devices();
         pthread_mutex_lock(&stats_lock);
         servo_stats_record(&stats, &tick, HDAL_SERVO_PERIOD_NS);
         stats.op_calls += (uint64_t)n;
-        stats.op_ns += finished - started;
+        stats.op_ns += last_ops_ns;
         pthread_mutex_unlock(&stats_lock);
     }
     /* Every shutdown sends zero force. */

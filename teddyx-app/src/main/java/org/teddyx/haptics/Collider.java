@@ -197,8 +197,7 @@ public final class Collider {
         goalRadius = radius;
         switch (settings.model()) {
             case THESIS -> {
-                lastContacts = shaping != null ? shaping.collide(model, goal[0], goal[1], goal[2], radius, contacts)
-                        : model.collide(goal[0], goal[1], goal[2], radius, contacts);
+                lastContacts = thesisContacts(model, goal[0], goal[1], goal[2], radius, contacts);
                 filter.springVector(model.mesh(), model.sidedness(), contacts, radius, spring);
             }
             case NAIVE -> {
@@ -238,8 +237,8 @@ public final class Collider {
         }
         try {
             double x = goal[0], y = goal[1], z = goal[2];
-            if (settings.model() == ForceModel.THESIS && shaping != null) {
-                shaping.collide(next, x, y, z, goalRadius, warmUpContacts);
+            if (settings.model() == ForceModel.THESIS) {
+                thesisContacts(next, x, y, z, goalRadius, warmUpContacts);
             } else {
                 next.collide(x, y, z, goalRadius, warmUpContacts);
             }
@@ -247,6 +246,14 @@ public final class Collider {
             // The tick that follows meets the same fault and zeroes the force; thrown on, it
             // would remove the servo op for good, where the tick re-arms.
         }
+    }
+
+    /**
+     * The thesis model's contacts of the tool sphere with {@code m}: those of the triangles that
+     * can shape its force, or every contact for the peer; returns their number.
+     */
+    private int thesisContacts(CollisionModel m, double x, double y, double z, double radius, Contacts out) {
+        return shaping != null ? shaping.collide(m, x, y, z, radius, out) : m.collide(x, y, z, radius, out);
     }
 
     /** The workspace-to-scene mapping the last tick used: the one to draw that tick's cursor with. Servo thread. */
