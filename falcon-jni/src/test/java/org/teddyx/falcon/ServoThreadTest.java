@@ -57,18 +57,24 @@ class ServoThreadTest {
         Counter counter = new Counter();
         device.createServoOp(counter, false);
         Thread.sleep(200); // let the loop settle
+        // The counts are read on either side of the reset and of the snapshot, so a test thread
+        // descheduled between the two reads cannot make the op seem to run more or less than ticked.
+        long c0Before = counter.calls.get();
         HdalExtensions.resetServoStats();
-        long c0 = counter.calls.get();
+        long c0After = counter.calls.get();
         long t0 = System.nanoTime();
         Thread.sleep(3000);
+        long c1Before = counter.calls.get();
         ServoStats stats = HdalExtensions.servoStats();
-        long c1 = counter.calls.get();
+        long c1After = counter.calls.get();
         long t1 = System.nanoTime();
         double seconds = (t1 - t0) * 1e-9;
         double scheduled = (stats.ticks() + stats.missedTicks()) / seconds;
         assertTrue(Math.abs(scheduled - 1000) <= 10, "deadlines run or missed: " + scheduled + " a second (" + stats + ")");
         assertTrue(stats.ticks() >= 0.9 * 1000 * seconds, "ticks run: " + stats.ticks() + " in " + seconds + " s");
-        assertTrue(Math.abs((c1 - c0) - stats.ticks()) <= 2, "op calls " + (c1 - c0) + " against ticks " + stats.ticks());
+        // One tick may be part-done at each read: its call counted but not yet its tick.
+        assertTrue(c1Before - c0After <= stats.ticks() + 1 && stats.ticks() <= c1After - c0Before + 1,
+                "op calls " + (c1Before - c0After) + " to " + (c1After - c0Before) + " against ticks " + stats.ticks());
     }
 
     @Test
@@ -264,18 +270,23 @@ class ServoThreadTest {
         device.createServoOp(warming, false);
         device.createServoOp(plain, false);
         Thread.sleep(100);
+        long w0Before = warming.warmUps.get();
         HdalExtensions.resetServoStats();
         long t0 = warming.ticks.get(), w0 = warming.warmUps.get();
         Thread.sleep(1000);
+        long w1Before = warming.warmUps.get();
         ServoStats stats = HdalExtensions.servoStats();
+        long w1After = warming.warmUps.get();
         long ticks = warming.ticks.get() - t0, warmUps = warming.warmUps.get() - w0;
         assertTrue(ticks >= 500, "ticks " + ticks);
         // Every tick but those already late for their warm-up (a loaded machine) is warmed up.
         assertTrue(warmUps >= 0.5 * ticks && warmUps <= ticks + 1, "warm-ups " + warmUps + " for " + ticks + " ticks");
         assertEquals(0, warming.doubled.get(), "two warm-ups with no tick between");
         assertEquals(0, warming.threads.get(), "a warm-up off the servo thread");
-        // The stats and the counters are read a moment apart: some ticks' slack.
-        assertTrue(Math.abs(stats.warmUpCalls() - warmUps) <= 20, stats + " against " + warmUps);
+        // The counters are read on either side of the reset and of the snapshot; one warm-up may
+        // be part-done at each read.
+        assertTrue(w1Before - w0 <= stats.warmUpCalls() + 1 && stats.warmUpCalls() <= w1After - w0Before + 1,
+                stats + " against " + (w1Before - w0) + " to " + (w1After - w0Before) + " warm-ups");
         assertTrue(stats.warmUpNanos() > 0 && stats.nanosPerWarmUp() < 1e6, stats.toString());
         assertTrue(stats.opCalls() >= 2 * stats.warmUpCalls() - 40, "the plain op is not warmed up: " + stats);
     }
