@@ -369,9 +369,17 @@ static int64_t run_snapshot(int n, int (*call)(void *payload, int handle)) {
  * most half of each period (warm-up, wait and the last tick's ops); a real-time thread that never
  * slept would be stopped by the kernel's real-time throttling. Otherwise it sleeps to the deadline.
  */
+/* Counts a tick that goes without its warm-up (late or resting), so that the statistics account for every tick. */
+static void count_without_warm_up(uint64_t *counter) {
+    pthread_mutex_lock(&stats_lock);
+    (*counter)++;
+    pthread_mutex_unlock(&stats_lock);
+}
+
 static void warm_up_ops(servo_timer *timer) {
     if (warm_up_rest > 0) {
         warm_up_rest--;
+        count_without_warm_up(&stats.rested_from_warm_up);
         return;
     }
     /* Woken late (timer slack: 50 us for a thread that is not real-time), the warm-up would eat
@@ -379,13 +387,19 @@ static void warm_up_ops(servo_timer *timer) {
     int64_t lead = last_warm_up_ns + last_warm_up_late_ns + HDAL_WARM_UP_GAP_NS;
     if (lead > HDAL_SERVO_PERIOD_NS / 2) lead = HDAL_SERVO_PERIOD_NS / 2;
     int64_t at = timer->deadline_ns - lead;
-    if (timer->now(timer->ctx) >= at) return;
+    if (timer->now(timer->ctx) >= at) {
+        count_without_warm_up(&stats.late_for_warm_up);
+        return;
+    }
     timer->sleep_until(at, timer->ctx);
     int64_t woke = timer->now(timer->ctx);
     last_warm_up_late_ns = woke - at < 0 ? 0 : woke - at > HDAL_WARM_UP_GAP_NS ? HDAL_WARM_UP_GAP_NS : woke - at;
     /* Overslept by the whole gap, so the warm-up would run into its tick: this tick goes without.
      * (Not judged by the last warm-up's length: one long one would then stop them all.) */
-    if (woke > at + HDAL_WARM_UP_GAP_NS) return;
+    if (woke > at + HDAL_WARM_UP_GAP_NS) {
+        count_without_warm_up(&stats.late_for_warm_up);
+        return;
+    }
     int n = hm_begin_warm_up(&ops, tick_entries, HM_CAPACITY);
     if (n == 0) return; /* reserved, not yet published: nothing to warm, nothing to wait for */
     int64_t spent = run_snapshot(n, callbacks.warm_up);
@@ -619,6 +633,8 @@ void hdal_servo_stats(hdal_servo_summary *out) {
     out->warm_up_calls = stats.warm_up_calls;
     out->warm_up_ns = stats.warm_up_ns;
     out->warm_up_wait_ns = stats.warm_up_wait_ns;
+    out->late_for_warm_up = stats.late_for_warm_up;
+    out->rested_from_warm_up = stats.rested_from_warm_up;
     pthread_mutex_unlock(&stats_lock);
 }
 

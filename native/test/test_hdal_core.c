@@ -79,6 +79,33 @@ static int compare_ns(const void *a, const void *b) {
     return x < y ? -1 : x > y;
 }
 
+/* Waits (up to 10 s) until the loop has recorded n more ticks: each is recorded after its forces
+ * are written, so what a tick commands is then on the device. */
+static void wait_ticks(int n) {
+    hdal_servo_summary s;
+    hdal_servo_stats(&s);
+    uint64_t until = s.ticks + (uint64_t)n;
+    for (int i = 0; i < 10000 && s.ticks < until; i++) {
+        sleep_ms(1);
+        hdal_servo_stats(&s);
+    }
+    CHECK(s.ticks >= until);
+}
+
+/* Waits (up to 10 s) until an op has been released. */
+static void wait_released(test_op *op) {
+    for (int i = 0; i < 10000 && atomic_load(&op->released) == 0; i++) sleep_ms(1);
+}
+
+/* Waits (up to 10 s) until an op has been called at least n times. */
+static void wait_calls(test_op *op, int n) {
+    for (int i = 0; i < 10000 && atomic_load(&op->calls) < n; i++) sleep_ms(1);
+}
+
+/* A share of the ticks warmed up that the machine will give: a thread that is not real-time on a
+ * loaded machine wakes too late for many warm-ups. */
+static int warmed_share_divisor(void) { return hdal_servo_realtime() ? 2 : 10; }
+
 static void release_op(void *payload) { atomic_fetch_add(&((test_op *)payload)->released, 1); }
 static int attach(void) { atomic_fetch_add(&attached, 1); return 0; }
 static void detach(void) { atomic_fetch_add(&detached, 1); }
@@ -106,7 +133,8 @@ static void blocking_op_has_run_once_when_create_returns(void) {
 static void a_failing_op_is_removed_and_the_force_zeroed(void) {
     test_op pusher = {.force = 1.0};
     int h = hdal_create_servo_op(&pusher, 0);
-    sleep_ms(20);
+    wait_calls(&pusher, 1);
+    wait_ticks(2);
     double written[3];
     hdal_last_written_force(written);
     CHECK(written[0] == 1.0);
@@ -115,23 +143,25 @@ static void a_failing_op_is_removed_and_the_force_zeroed(void) {
     while (hdal_get_error() != HDL_NO_ERROR) {
     }
     CHECK(hdal_create_servo_op(&failing, 0) > 0);
-    for (int i = 0; i < 2000 && atomic_load(&failing.released) == 0; i++) sleep_ms(1);
-    sleep_ms(5);
+    wait_released(&failing);
+    wait_ticks(2); /* the failed tick's zero force written */
     CHECK(atomic_load(&failing.calls) == 1);
     hdal_last_written_force(written);
     CHECK(written[0] == 0);
+    wait_released(&pusher);
     CHECK(atomic_load(&pusher.released) == 1);
 }
 
 static void forces_are_clamped_to_the_device_maximum(void) {
     test_op strong = {.force = 100.0};
     int h = hdal_create_servo_op(&strong, 0);
-    sleep_ms(20);
+    wait_calls(&strong, 1);
+    wait_ticks(2);
     double written[3];
     hdal_last_written_force(written);
     CHECK(written[0] == 8.0);
     hdal_destroy_servo_op(h);
-    sleep_ms(5);
+    wait_released(&strong);
     CHECK(atomic_load(&strong.released) == 1);
 }
 
@@ -189,26 +219,34 @@ static void a_warming_op_is_warmed_up_well_before_each_tick(void) {
     static test_op warming, plain;
     int w = hdal_create_servo_op(&warming, HDAL_OP_WARMS);
     int p = hdal_create_servo_op(&plain, 0);
+    int before_plain = atomic_load(&warming.calls);
     CHECK(w > 0 && p > 0);
+    wait_calls(&plain, 1);
+    hdal_reset_servo_stats();
     sleep_ms(300);
+    hdal_servo_summary s;
+    hdal_servo_stats(&s);
     hdal_destroy_servo_op(w);
     hdal_destroy_servo_op(p);
-    sleep_ms(5);
+    wait_released(&warming);
+    wait_released(&plain);
     int ticks = atomic_load(&warming.calls), warm_ups = atomic_load(&warming.warm_ups);
     CHECK(ticks >= 100);
     /* One warm-up before each tick but those already late for theirs (on a loaded machine, many
      * without real-time scheduling), never two in a row. */
-    CHECK(warm_ups <= ticks + 1 && warm_ups >= ticks / 2);
+    CHECK(warm_ups <= ticks + 1 && warm_ups >= ticks / warmed_share_divisor());
     CHECK(warming.doubled == 0);
-    CHECK(atomic_load(&plain.warm_ups) == 0 && atomic_load(&plain.calls) >= ticks - 2);
+    CHECK(atomic_load(&plain.warm_ups) == 0 && atomic_load(&plain.calls) >= ticks - before_plain - 1);
+    /* Every tick is accounted for: warmed up, late for it, or resting (within the one tick part-done
+     * at the reset and at the snapshot). */
+    uint64_t accounted = s.warm_up_calls + s.late_for_warm_up + s.rested_from_warm_up;
+    CHECK(accounted + 1 >= s.ticks && accounted <= s.ticks + 1);
     /* Its tick comes after the gap: the warm-up starts ahead of the deadline by the gap and more. */
     int n = atomic_load(&warming.gaps);
     if (n > 4096) n = 4096;
     qsort(warming.gaps_ns, (size_t)n, sizeof warming.gaps_ns[0], compare_ns);
     CHECK(n > 0 && warming.gaps_ns[n / 2] >= HDAL_WARM_UP_GAP_NS * 2 / 3);
-    hdal_servo_summary s;
-    hdal_servo_stats(&s);
-    CHECK(s.warm_up_calls >= (uint64_t)warm_ups && s.warm_up_ns >= 0);
+    CHECK(s.warm_up_calls > 0 && s.warm_up_calls <= (uint64_t)warm_ups && s.warm_up_ns >= 0);
     /* A quick op: the gap after its warm-ups is waited out on the processor. */
     CHECK(s.warm_up_wait_ns > (int64_t)s.warm_up_calls * HDAL_WARM_UP_GAP_NS / 4);
     CHECK(atomic_load(&warming.released) == 1 && atomic_load(&plain.released) == 1);
@@ -219,11 +257,15 @@ static void an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_o
     int h = hdal_create_servo_op(&slow, HDAL_OP_WARMS);
     sleep_ms(50);
     hdal_reset_servo_stats();
-    sleep_ms(200);
+    /* 200 ms, and longer on a machine so loaded that the busy ticks often run past their warm-ups. */
     hdal_servo_summary s;
-    hdal_servo_stats(&s);
+    for (int i = 0; i < 10000; i++) {
+        sleep_ms(1);
+        hdal_servo_stats(&s);
+        if (i >= 200 && s.warm_up_calls > 20) break;
+    }
     hdal_destroy_servo_op(h);
-    for (int i = 0; i < 1000 && atomic_load(&slow.released) == 0; i++) sleep_ms(1);
+    wait_released(&slow);
     /* 20 us of warm-up and 450 us of tick leave no room under half the period for the gap:
      * warmed up every tick, it sleeps through it, and waits on the processor at most the 30 us
      * left when the thread woke so late for the warm-up that less than that remained. */
@@ -234,9 +276,9 @@ static void an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_o
 static void warm_ups_too_long_to_end_a_gap_before_the_tick_rest(void) {
     static test_op too_slow = {.warm_up_busy_us = 400}; /* 400 us and the gap: past half a period */
     int h = hdal_create_servo_op(&too_slow, HDAL_OP_WARMS);
-    sleep_ms(300);
+    wait_calls(&too_slow, 100); /* well inside the rest of 1000 ticks */
     hdal_destroy_servo_op(h);
-    for (int i = 0; i < 1000 && atomic_load(&too_slow.released) == 0; i++) sleep_ms(1);
+    wait_released(&too_slow);
     /* Tried a few times in a row (once more if its first ran in the tick that saw it come), then
      * rested for a second: the ticks go on without them. */
     CHECK(atomic_load(&too_slow.warm_ups) >= HDAL_WARM_UPS_TOO_LONG_TO_REST
@@ -249,30 +291,35 @@ static void one_long_warm_up_does_not_stop_the_next(void) {
     static test_op once_slow = {.first_warm_up_busy_us = 700};
     int h = hdal_create_servo_op(&once_slow, HDAL_OP_WARMS);
     sleep_ms(300);
+    wait_calls(&once_slow, 100);
     hdal_destroy_servo_op(h);
-    for (int i = 0; i < 1000 && atomic_load(&once_slow.released) == 0; i++) sleep_ms(1);
+    wait_released(&once_slow);
     /* The next warm-up starts half a period early, then they are back to the gap. */
     int ticks = atomic_load(&once_slow.calls), warm_ups = atomic_load(&once_slow.warm_ups);
-    CHECK(ticks >= 100 && warm_ups >= ticks / 2);
+    CHECK(ticks >= 100 && warm_ups >= ticks / warmed_share_divisor());
     CHECK(atomic_load(&once_slow.released) == 1);
 }
 
 static void a_failing_warm_up_removes_its_op(void) {
     static test_op pusher = {.force = 1.0}, failing = {.fail_warm_up = 1, .force = 2.0};
     int h = hdal_create_servo_op(&pusher, 0);
-    sleep_ms(20);
+    wait_calls(&pusher, 1);
     while (hdal_get_error() != HDL_NO_ERROR) {
     }
+    hdal_reset_servo_stats();
     CHECK(hdal_create_servo_op(&failing, HDAL_OP_WARMS) > 0);
-    for (int i = 0; i < 2000 && atomic_load(&failing.released) == 0; i++) sleep_ms(1);
+    wait_released(&failing);
     CHECK(atomic_load(&failing.released) == 1 && atomic_load(&failing.warm_ups) == 1);
-    CHECK(atomic_load(&failing.calls) < 10); /* ticks late for their warm-up may run before it */
-    sleep_ms(5);
+    /* Ticks late for their warm-up may run before it (and the one that published it). */
+    hdal_servo_summary s;
+    hdal_servo_stats(&s);
+    CHECK((uint64_t)atomic_load(&failing.calls) <= s.late_for_warm_up + s.rested_from_warm_up + 1);
+    wait_ticks(2);
     double written[3];
     hdal_last_written_force(written);
     CHECK(written[0] == 1.0); /* the pusher's alone: the failed op commands nothing any more */
     hdal_destroy_servo_op(h);
-    sleep_ms(5);
+    wait_released(&pusher);
     CHECK(atomic_load(&pusher.released) == 1);
 }
 

@@ -52,9 +52,9 @@ class ServoOpLeakTest {
             }
             device.destroyServoOp(handle);
         }
-        Thread.sleep(10); // an op destroyed while it ran is freed at the end of that tick
-        assertEquals(0, HdalExtensions.liveServoOps());
-        assertEquals(0, HdalExtensions.liveServoOpRefs());
+        // An op destroyed while it ran is freed at the end of that tick.
+        assertTrue(Await.until(() -> HdalExtensions.liveServoOps() == 0 && HdalExtensions.liveServoOpRefs() == 0),
+                HdalExtensions.liveServoOps() + " ops, " + HdalExtensions.liveServoOpRefs() + " global refs live");
         assertAllCollected(sample);
     }
 
@@ -78,9 +78,8 @@ class ServoOpLeakTest {
             sample.add(new WeakReference<>(op));
             device.createServoOp(op, false);
         }
-        for (int i = 0; i < 400 && HdalExtensions.liveServoOps() > 0; i++) {
-            Thread.sleep(5);
-        }
+        // An op leaves the live count at the end of its tick, and its global ref just after.
+        Await.until(() -> HdalExtensions.liveServoOps() == 0 && HdalExtensions.liveServoOpRefs() == 0);
         while (HDAL.hdlGetError() != HDAL.HDL_NO_ERROR) {
             // the throwing ops' errors
         }
@@ -129,11 +128,10 @@ class ServoOpLeakTest {
             w.join(60_000);
         }
         assertTrue(failures.isEmpty(), () -> "callers failed: " + failures);
-        Thread.sleep(10);
         assertEquals(threads * (cycles / 100), blockingCreated.get());
         assertEquals(blockingCreated.get(), blockingRuns.get(), "every blocking op ran exactly once");
-        assertEquals(0, HdalExtensions.liveServoOps());
-        assertEquals(0, HdalExtensions.liveServoOpRefs());
+        assertTrue(Await.until(() -> HdalExtensions.liveServoOps() == 0 && HdalExtensions.liveServoOpRefs() == 0),
+                HdalExtensions.liveServoOps() + " ops, " + HdalExtensions.liveServoOpRefs() + " global refs live");
     }
 
     static void assertAllCollected(List<WeakReference<ServoOp>> sample) throws InterruptedException {

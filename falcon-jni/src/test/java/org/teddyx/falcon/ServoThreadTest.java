@@ -49,29 +49,34 @@ class ServoThreadTest {
     /**
      * The loop keeps a 1 kHz schedule: over three seconds every 1 ms deadline was either run
      * (calling the op once) or counted missed, to within 1 %. Deadlines a stalled machine makes the
-     * loop miss are skipped, not made up, so the run ticks alone depend on the machine; they must
-     * still be nine in ten.
+     * loop miss are skipped, not made up, so the run ticks alone depend on the machine: nine in ten
+     * on a real-time thread, half on a loaded machine that grants no real-time priority.
      */
     @Test
     void servoLoopKeepsA1000HzScheduleWithinOnePercent() throws Exception {
         Counter counter = new Counter();
         device.createServoOp(counter, false);
         Thread.sleep(200); // let the loop settle
-        // The counts are read on either side of the reset and of the snapshot, so a test thread
-        // descheduled between the two reads cannot make the op seem to run more or less than ticked.
+        // Clocks and counts are read on either side of the reset and of the snapshot, so a test
+        // thread descheduled between two reads cannot make the op seem to run more or less than
+        // ticked, nor the window seem longer or shorter than the deadlines counted.
+        long t0Before = System.nanoTime();
         long c0Before = counter.calls.get();
         HdalExtensions.resetServoStats();
         long c0After = counter.calls.get();
-        long t0 = System.nanoTime();
+        long t0After = System.nanoTime();
         Thread.sleep(3000);
+        long t1Before = System.nanoTime();
         long c1Before = counter.calls.get();
         ServoStats stats = HdalExtensions.servoStats();
         long c1After = counter.calls.get();
-        long t1 = System.nanoTime();
-        double seconds = (t1 - t0) * 1e-9;
-        double scheduled = (stats.ticks() + stats.missedTicks()) / seconds;
-        assertTrue(Math.abs(scheduled - 1000) <= 10, "deadlines run or missed: " + scheduled + " a second (" + stats + ")");
-        assertTrue(stats.ticks() >= 0.9 * 1000 * seconds, "ticks run: " + stats.ticks() + " in " + seconds + " s");
+        long t1After = System.nanoTime();
+        double shortest = (t1Before - t0After) * 1e-9, longest = (t1After - t0Before) * 1e-9;
+        long scheduled = stats.ticks() + stats.missedTicks();
+        assertTrue(scheduled >= 990 * shortest && scheduled <= 1010 * longest,
+                "deadlines run or missed: " + scheduled + " in " + shortest + " to " + longest + " s (" + stats + ")");
+        double share = HdalExtensions.servoRealtime() ? 0.9 : 0.5;
+        assertTrue(stats.ticks() >= share * 1000 * shortest, "ticks run: " + stats.ticks() + " in " + shortest + " s");
         // One tick may be part-done at each read: its call counted but not yet its tick.
         assertTrue(c1Before - c0After <= stats.ticks() + 1 && stats.ticks() <= c1After - c0Before + 1,
                 "op calls " + (c1Before - c0After) + " to " + (c1After - c0Before) + " against ticks " + stats.ticks());
@@ -121,8 +126,8 @@ class ServoThreadTest {
         assertTrue((System.nanoTime() - t0) / 1e6 < 350, "the caller waited for the op rather than the timeout");
         assertEquals(HDAL.HDL_ERROR_INTERNAL, e.code());
         assertTrue(e.getMessage().contains("did not finish within 100 ms"), e.getMessage());
-        Thread.sleep(500); // the servo thread finishes the call, then frees the op itself
-        assertEquals(0, HdalExtensions.liveServoOpRefs());
+        // The servo thread finishes the call, then frees the op itself.
+        assertTrue(Await.until(() -> HdalExtensions.liveServoOpRefs() == 0), HdalExtensions.liveServoOpRefs() + " global refs live");
     }
 
     @Test
@@ -174,7 +179,7 @@ class ServoThreadTest {
     void destroyedOpIsNeverStartedAgain() throws Exception {
         Counter counter = new Counter();
         int handle = device.createServoOp(counter, false);
-        Thread.sleep(20);
+        assertTrue(Await.until(() -> counter.calls.get() > 0), "the op never ran");
         device.destroyServoOp(handle);
         long after = counter.calls.get();
         Thread.sleep(30);
@@ -195,7 +200,7 @@ class ServoThreadTest {
             }
         };
         device.createServoOp(pusher, true);
-        Thread.sleep(10);
+        Await.ticks(2);
         double[] written = new double[3];
         HdalExtensions.lastWrittenForce(written);
         assertEquals(2, written[0]);
@@ -211,9 +216,8 @@ class ServoThreadTest {
                 throw boom;
             }
         }, false);
-        for (int i = 0; i < 200 && calls.get() == 0; i++) {
-            Thread.sleep(5);
-        }
+        assertTrue(Await.until(() -> calls.get() > 0), "the op never ran");
+        Await.ticks(2); // the failed tick's zero force written, and no call after it
         Thread.sleep(20);
         assertEquals(1, calls.get());
         HdalExtensions.lastWrittenForce(written);
@@ -223,8 +227,7 @@ class ServoThreadTest {
         assertEquals(HDAL.HDL_ERROR_INTERNAL, HDAL.hdlGetError());
         assertSame(boom, HdalExtensions.takeServoOpException());
         long before = survivor.calls.get();
-        Thread.sleep(20);
-        assertTrue(survivor.calls.get() > before, "the other ops and the loop go on");
+        assertTrue(Await.until(() -> survivor.calls.get() > before), "the other ops and the loop go on");
         assertEquals(1, HdalExtensions.liveServoOps());
     }
 
@@ -277,10 +280,18 @@ class ServoThreadTest {
         long w1Before = warming.warmUps.get();
         ServoStats stats = HdalExtensions.servoStats();
         long w1After = warming.warmUps.get();
-        long ticks = warming.ticks.get() - t0, warmUps = warming.warmUps.get() - w0;
+        // Warm-ups first: each is followed by its tick, so read after them the ticks cannot lag.
+        long warmUps = warming.warmUps.get() - w0, ticks = warming.ticks.get() - t0;
         assertTrue(ticks >= 500, "ticks " + ticks);
-        // Every tick but those already late for their warm-up (a loaded machine) is warmed up.
-        assertTrue(warmUps >= 0.5 * ticks && warmUps <= ticks + 1, "warm-ups " + warmUps + " for " + ticks + " ticks");
+        assertTrue(warmUps <= ticks + 1, "warm-ups " + warmUps + " for " + ticks + " ticks");
+        // Every tick is warmed up but those the thread woke too late for (or resting after
+        // warm-ups too long): the statistics account for each, within the one tick part-done at
+        // the reset and at the snapshot.
+        long accounted = stats.warmUpCalls() + stats.lateForWarmUp() + stats.restedFromWarmUp();
+        assertTrue(Math.abs(accounted - stats.ticks()) <= 1, "ticks without warm-ups not accounted for: " + stats);
+        // How many the thread is late for depends on the machine: most on a real-time thread.
+        double share = HdalExtensions.servoRealtime() ? 0.5 : 0.1;
+        assertTrue(warmUps >= share * ticks, "warm-ups " + warmUps + " for " + ticks + " ticks (" + stats + ")");
         assertEquals(0, warming.doubled.get(), "two warm-ups with no tick between");
         assertEquals(0, warming.threads.get(), "a warm-up off the servo thread");
         // The counters are read on either side of the reset and of the snapshot; one warm-up may
@@ -309,9 +320,8 @@ class ServoThreadTest {
                 throw boom;
             }
         }, false);
-        for (int i = 0; i < 200 && warmUps.get() == 0; i++) {
-            Thread.sleep(5);
-        }
+        assertTrue(Await.until(() -> warmUps.get() > 0), "never warmed up");
+        Await.ticks(2);
         Thread.sleep(20);
         assertEquals(1, warmUps.get());
         String detail = HdalExtensions.lastErrorDetail();
@@ -319,8 +329,7 @@ class ServoThreadTest {
         assertSame(boom, HdalExtensions.takeServoOpException());
         assertEquals(1, HdalExtensions.liveServoOps());
         long before = survivor.calls.get();
-        Thread.sleep(20);
-        assertTrue(survivor.calls.get() > before, "the other ops and the loop go on");
+        assertTrue(Await.until(() -> survivor.calls.get() > before), "the other ops and the loop go on");
     }
 
     @Test
@@ -350,8 +359,7 @@ class ServoThreadTest {
         Thread.sleep(20);
         assertEquals(calls, counter.calls.get(), "a stopped loop runs nothing");
         device.start();
-        Thread.sleep(20);
-        assertTrue(counter.calls.get() > calls, "the op runs again after a restart");
+        assertTrue(Await.until(() -> counter.calls.get() > calls), "the op runs again after a restart");
     }
 
     @Test

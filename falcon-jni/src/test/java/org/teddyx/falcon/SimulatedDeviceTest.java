@@ -62,7 +62,7 @@ class SimulatedDeviceTest {
                     return HDAL.HDL_SERVOOP_EXIT;
                 }
             }, true);
-            Thread.sleep(5);
+            Await.ticks(2);
             double[] written = new double[3];
             HdalExtensions.lastWrittenForce(written);
             assertArrayEquals(new double[] {8 * 0.6, 8 * 0.8, 0}, written, 1e-12);
@@ -74,13 +74,13 @@ class SimulatedDeviceTest {
         try (HapticDevice device = HapticDevice.open("simulated")) {
             device.start();
             HdalExtensions.simulateButtons(HDAL.HDL_BUTTON_1 | HDAL.HDL_BUTTON_4);
-            Thread.sleep(5);
+            Await.ticks(2); // the buttons are read at a tick
             assertEquals(HDAL.HDL_BUTTON_1 | HDAL.HDL_BUTTON_4, device.toolButtons());
             boolean[] any = new boolean[1];
             HDAL.hdlToolButton(any);
             assertTrue(any[0]);
             HdalExtensions.simulateButtons(0);
-            Thread.sleep(5);
+            Await.ticks(2);
             HDAL.hdlToolButton(any);
             assertFalse(any[0]);
         }
@@ -115,12 +115,12 @@ class SimulatedDeviceTest {
             assertEquals(HDAL.HDAL_NOT_CALIBRATED, device.state(), "still in the middle, never extended");
             Thread.sleep(1000);
             assertEquals(HDAL.HDAL_NOT_CALIBRATED, device.state(), "extended but not back in");
-            Thread.sleep(1100);
-            assertEquals(HDAL.HDAL_ISREADY, device.state(), "out and back in: homed");
+            // The trajectory is back in at 1.8 s of the device's ticks; a stalled loop gets there later.
+            assertTrue(Await.until(() -> device.state() == HDAL.HDAL_ISREADY), "out and back in: homed, not " + device.state());
         }
         try (HapticDevice device = HapticDevice.open("simulated")) {
             device.start();
-            Thread.sleep(20);
+            Await.ticks(2);
             assertEquals(HDAL.HDAL_ISREADY, device.state(), "the default simulated Falcon starts homed");
         }
         HdalException bad = assertThrows(HdalException.class, () -> HapticDevice.open("simulated:homed=maybe"));
