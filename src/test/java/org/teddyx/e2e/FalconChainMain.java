@@ -32,6 +32,7 @@ public final class FalconChainMain {
             AtomicBoolean failed = new AtomicBoolean();
             double[] lastForce = new double[3];
             double[] lastPosition = new double[3];
+            HdalExtensions.resetServoStats(); // the ticks from here on: one op call each
             falcon.createServoOp(new ServoOp() {
                 final double[] p = new double[3];
                 final double[] f = new double[3];
@@ -62,8 +63,16 @@ public final class FalconChainMain {
                 failure = Devices.failure();
             }
             failed.set(true);
+            // The calls read on either side of the loop's tick count, so that a descheduled main
+            // thread cannot make them seem to differ.
+            long callsBefore = calls.get();
+            long ticks = HdalExtensions.servoStats().ticks();
             long callsAtFailure = calls.get();
-            Thread.sleep(100);
+            // The loop goes on: wait for it to call the op a while longer, however loaded the machine.
+            long deadline = System.nanoTime() + 10_000_000_000L;
+            while (calls.get() - callsAtFailure <= 20 && System.nanoTime() < deadline) {
+                Thread.sleep(5);
+            }
             double[] written = new double[3];
             HdalExtensions.lastWrittenForce(written);
             int error = HDAL.hdlGetError();
@@ -73,6 +82,8 @@ public final class FalconChainMain {
                         lastPosition[0], lastPosition[1], lastPosition[2]));
             }
             System.out.println("calls=" + callsAtFailure);
+            System.out.println("callsBeforeTicks=" + callsBefore);
+            System.out.println("ticks=" + ticks);
             System.out.println("callsAfterFailure=" + (calls.get() - callsAtFailure));
             System.out.println("failure=" + failure);
             System.out.println("error=0x" + Integer.toHexString(error));

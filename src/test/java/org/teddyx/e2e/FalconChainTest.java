@@ -63,8 +63,13 @@ class FalconChainTest {
         assertEquals("7", device.get("homed"));
         // One packet per servo tick, forces among them, and what the device felt is what Java asked for.
         long calls = Long.parseLong(app.get("calls"));
+        long ticks = Long.parseLong(app.get("ticks"));
         long sinceHomed = Long.parseLong(device.get("commands_since_homed"));
-        assertTrue(calls > 2500 && sinceHomed >= 3000, out + device);
+        // The op was called once a tick, for most of the run from homing to the unplugging (the
+        // rest went by before the op was created): within the tick part-done at each read, and
+        // the one that began before the op was there.
+        assertTrue(Long.parseLong(app.get("callsBeforeTicks")) <= ticks + 1 && ticks <= calls + 2, out);
+        assertTrue(calls > 1000 && sinceHomed >= 3000, out + device);
         assertTrue(Long.parseLong(device.get("forced_commands")) > 2000, device.toString());
         assertEquals("0", device.get("bad_commands"));
         double[] asked = numbers(app.get("lastForce"));

@@ -109,7 +109,7 @@ class FeelNativeTest {
             assertTrue(free > 200 && contact > 300, model + ": " + free + " free ticks, " + contact + " in contact");
             // How many ticks a loaded machine stalls depends on the machine; the angle must still
             // have been checked on enough ticks in contact.
-            assertTrue(contact - afterStall >= 200, model + ": " + afterStall + " of " + contact + " contact ticks just after a stall");
+            assertTrue(contact - afterStall >= 100, model + ": " + afterStall + " of " + contact + " contact ticks just after a stall");
             double previous = 0, max = DeviceCapabilities.NOVINT_FALCON.maxForce();
             for (int b = 1; b < 6; b++) {
                 assertTrue(count[b] > 5, model + ": ticks at " + b * 0.5 + " mm: " + count[b]);

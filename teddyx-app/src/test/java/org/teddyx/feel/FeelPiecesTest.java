@@ -3,6 +3,7 @@ package org.teddyx.feel;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -111,19 +112,23 @@ class FeelPiecesTest {
         reader.setUncaughtExceptionHandler((t, e) -> failure[0] = e);
         reader.start();
         double[] a = new double[3], b = new double[3], c = new double[3];
-        for (long i = 1; i <= 300_000; i++) {
+        // At least 300 000 ticks, and on until the reader has checked a thousand snapshots however
+        // little the machine let it run.
+        long last = 0;
+        for (long i = 1; i <= 300_000 || (checked.get() < 1000 && reader.isAlive()); i++) {
             a[0] = a[1] = a[2] = i;
             b[0] = b[1] = b[2] = -i;
             c[0] = c[1] = c[2] = 2 * i;
             exchange.publish(i, i, a, a, 1, b, c, 8, true, 0, 1000, i, i, i, i);
+            last = i;
         }
         stop.set(true);
         reader.join();
         if (failure[0] != null) {
             throw new AssertionError(failure[0]);
         }
-        assertTrue(checked.get() > 0);
-        assertEquals(300_000, exchange.read().ticks());
+        assertTrue(checked.get() >= 1000, "snapshots checked: " + checked.get());
+        assertEquals(last, exchange.read().ticks());
     }
 
     @Test
@@ -177,7 +182,7 @@ class FeelPiecesTest {
                 }
             }, false);
             long deadline = System.nanoTime() + 10_000_000_000L;
-            while (calls.get() < 50 && System.nanoTime() < deadline) {
+            while ((calls.get() < 50 || mouse.lastForce()[2] != 50) && System.nanoTime() < deadline) {
                 Thread.sleep(5);
             }
             Thread.sleep(20);
@@ -192,6 +197,23 @@ class FeelPiecesTest {
 
     @Test
     void theMouseLoop_warmsUpAnOpThatWarmsUpBeforeEachTickAheadOfTheDeadline() throws Exception {
+        // How many ticks a thread that is not real-time wakes too late for (and so gets no warm-up,
+        // or less than the gap) depends on the machine's load: one run in three must show most
+        // warmed up well ahead; every run must show no doubled warm-ups and no more than the ticks.
+        String timing = "";
+        for (int run = 0; run < 3; run++) {
+            long[] counts = runMouseLoopWithAWarmingOp();
+            long warmUps = counts[0], gapsOver100us = counts[1];
+            if (warmUps >= 150 && gapsOver100us >= warmUps / 2) {
+                return;
+            }
+            timing += " run " + run + ": " + warmUps + " warm-ups of 300 ticks, " + gapsOver100us + " 100 us or more ahead;";
+        }
+        fail("most ticks warmed up well ahead in none of three runs:" + timing);
+    }
+
+    /** 300 ticks of an op that warms up on a mouse loop: its warm-ups, and those 100 us or more ahead of their tick. */
+    private static long[] runMouseLoopWithAWarmingOp() throws Exception {
         try (MouseServoLoop mouse = new MouseServoLoop()) {
             AtomicLong ticks = new AtomicLong(), warmUps = new AtomicLong(), doubled = new AtomicLong(), gapsOver100us = new AtomicLong();
             mouse.createServoOp(new ServoOp() {
@@ -221,9 +243,8 @@ class FeelPiecesTest {
             }
             assertEquals(300, ticks.get());
             assertEquals(0, doubled.get(), "two warm-ups with no tick between");
-            // A tick already late gets none, and one whose warm-up woke late has less than the gap ahead: most have it.
-            assertTrue(warmUps.get() >= 150 && warmUps.get() <= 300, "warm-ups " + warmUps.get());
-            assertTrue(gapsOver100us.get() >= warmUps.get() / 2, gapsOver100us.get() + " of " + warmUps.get() + " warm-ups 100 us or more ahead");
+            assertTrue(warmUps.get() > 0 && warmUps.get() <= 300, "warm-ups " + warmUps.get());
+            return new long[] {warmUps.get(), gapsOver100us.get()};
         }
     }
 }

@@ -150,13 +150,15 @@ class SimulatedDeviceSculptingTest {
         HapticSettings settings = HapticSettings.defaults(ForceModel.THESIS);
         ViewTransform view = ViewTransform.fit(sphere.bounds(), settings.device(), IDENTITY, 0.8);
         double toolRadius = settings.cursorRadius() / view.scale();
-        // A recorded stroke: hover above the pole, press in with button 1 for 0.6 s, let go, lift.
+        // A recorded stroke: hover above the pole, press in with button 1 for 1.6 s, let go, lift.
+        // (Each sculpting step carves at most 0.05 s worth: a worker a loaded machine starves
+        // carves less in the press, so it is long enough for a quarter of the cap even then.)
         double[] above = new double[3], in = new double[3];
         view.toDevice(0, 0, 1 + 1.5 * toolRadius, above);
         view.toDevice(0, 0, 1 + 0.6 * toolRadius, in);
         Path replay = dir.resolve("stroke.txt");
         Files.writeString(replay, String.format(Locale.ROOT,
-                "# t x y z buttons%n0 %f %f %f 0%n0.3 %f %f %f 0%n0.5 %f %f %f 1%n1.1 %f %f %f 1%n1.2 %f %f %f 0%n1.3 %f %f %f 0%n",
+                "# t x y z buttons%n0 %f %f %f 0%n0.3 %f %f %f 0%n0.5 %f %f %f 1%n2.1 %f %f %f 1%n2.2 %f %f %f 0%n2.3 %f %f %f 0%n",
                 above[0], above[1], above[2], above[0], above[1], above[2], in[0], in[1], in[2], in[0], in[1], in[2],
                 in[0], in[1], in[2], above[0], above[1], above[2]));
         Collider collider = new Collider(settings);
@@ -170,7 +172,13 @@ class SimulatedDeviceSculptingTest {
             op.setView(view);
             device.start();
             device.createServoOp(op, false);
-            Thread.sleep(1600);
+            // The device's clock is its ticks': wait for the stroke to end (it goes onto the undo
+            // history then) rather than for a time a stalled loop can outlast.
+            long deadline = System.nanoTime() + 20_000_000_000L;
+            while (worker.call(s -> s.sculpture().undoSteps() == 0 || s.sculpture().inStroke()).get(10, TimeUnit.SECONDS)
+                    && System.nanoTime() < deadline) {
+                Thread.sleep(20);
+            }
             assertNull(HdalExtensions.takeServoOpException());
             assertNull(failure.get());
             double carved = worker.call(s -> SculptureTest.volume(s.figure())).get(10, TimeUnit.SECONDS);
