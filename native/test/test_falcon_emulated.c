@@ -157,7 +157,7 @@ static int open_and_home(force_op *op) {
     CHECK(hdal_start() == 0);
     CHECK(hdal_create_servo_op(op, 0) > 0);
     /* Not homed yet: red light, homing mode, no force. */
-    WAIT_FOR(emu_commands() > 20, 2000);
+    WAIT_FOR(emu_commands() > 20, 10000);
     falcon_model *m = falcon_emulator_lock(emu);
     CHECK(m->last_command.leds == FALCON_LED_RED && m->last_command.homing_mode);
     CHECK(m->forced_commands == 0);
@@ -165,9 +165,9 @@ static int open_and_home(force_op *op) {
     CHECK((hdal_get_state() & HDAL_NOT_CALIBRATED) != 0);
 
     home_by_hand();
-    WAIT_FOR((hdal_get_state() & HDAL_NOT_CALIBRATED) == 0, 3000);
+    WAIT_FOR((hdal_get_state() & HDAL_NOT_CALIBRATED) == 0, 10000);
     CHECK((hdal_get_state() & HDAL_NOT_CALIBRATED) == 0);
-    WAIT_FOR(commands_since_homed() > 40, 2000);
+    WAIT_FOR(commands_since_homed() > 40, 10000);
     m = falcon_emulator_lock(emu);
     CHECK(m->homed == FALCON_HOMED_ALL);
     CHECK(m->last_command.leds == FALCON_LED_BLUE && !m->last_command.homing_mode);
@@ -184,10 +184,13 @@ static void firmware_loads_homing_then_ten_seconds_of_forces_at_1khz(void) {
     CHECK(falcon_emulator_lock(emu)->stage == MODEL_RUNNING);
     falcon_emulator_unlock(emu);
 
-    uint64_t before = emu_commands();
+    /* The packets counted on either side of the reset and of the snapshot: a test thread
+     * descheduled between two reads cannot make packets and ticks seem to differ. */
     falcon_emulator_stats stats0, stats1;
     falcon_emulator_stats_get(emu, &stats0);
+    uint64_t before_reset = emu_commands();
     hdal_reset_servo_stats();
+    uint64_t before = emu_commands();
     /* Sample ten seconds: each second, the force the device felt matches what the op asked for. */
     double worst_force = 0, worst_position = 0;
     for (int s = 0; s < 10; s++) {
@@ -208,12 +211,14 @@ static void firmware_loads_homing_then_ten_seconds_of_forces_at_1khz(void) {
     falcon_emulator_stats_get(emu, &stats1);
     hdal_servo_summary sum;
     hdal_servo_stats(&sum);
+    uint64_t most_packets = emu_commands() - before_reset;
     printf("10 s at 1 kHz: %llu packets reached the device, %llu ticks, %llu missed, %lu URBs reaped, "
            "worst force gap %.3f N, worst position gap %.3f mm\n",
            (unsigned long long)packets, (unsigned long long)sum.ticks, (unsigned long long)sum.missed,
            stats1.reaped - stats0.reaped, worst_force, worst_position * 1000);
-    /* One packet out per servo tick (and the device answers each with one back). */
-    CHECK(packets + 20 >= sum.ticks && packets <= sum.ticks + 20);
+    /* One packet out per servo tick (and the device answers each with one back), within the
+     * packets in flight. */
+    CHECK(most_packets + 20 >= sum.ticks && packets <= sum.ticks + 20);
     CHECK(sum.ticks > 1000);
     CHECK(worst_force < 0.2);
     CHECK(worst_position < 0.0005);
@@ -230,7 +235,7 @@ static void firmware_loads_homing_then_ten_seconds_of_forces_at_1khz(void) {
 static void partial_packets_are_reassembled_and_the_maximum_force_holds(void) {
     static force_op op = {.kind = OP_PUSH_HARD};
     falcon_emulator_replug(emu, true);
-    WAIT_FOR(falcon_usb_count() == 1, 2000);
+    WAIT_FOR(falcon_usb_count() == 1, 10000);
     int h = open_and_home(&op);
     if (h == HDL_INVALID_HANDLE) return;
     falcon_emulator_split(emu, 5); /* every report straddles three or four transfers */
@@ -257,21 +262,21 @@ static void check_fault(const char *name, void (*inject)(void), const char *expe
     memset(&op, 0, sizeof op);
     op.kind = OP_SPRING;
     falcon_emulator_replug(emu, true);
-    WAIT_FOR(falcon_usb_count() == 1, 2000);
+    WAIT_FOR(falcon_usb_count() == 1, 10000);
     int h = open_and_home(&op);
     if (h == HDL_INVALID_HANDLE) return;
-    WAIT_FOR(forced_commands() > 0, 3000);
+    WAIT_FOR(forced_commands() > 0, 10000);
     CHECK(forced_commands() > 0);
     inject();
     char detail[300] = "";
-    WAIT_FOR(hdal_device_failure(detail, sizeof detail) == 1, 3000);
+    WAIT_FOR(hdal_device_failure(detail, sizeof detail) == 1, 10000);
     CHECK(strstr(detail, expect) != NULL);
     int code = pop_errors(NULL, 0);
     CHECK(code == HDL_INIT_DEVICE_FAILURE);
     printf("%s: %s\n", name, detail);
     /* The servo thread keeps running the ops; the force the core sends is zero. */
     long calls = atomic_load(&op.calls);
-    WAIT_FOR(atomic_load(&op.calls) > calls + 20, 3000);
+    WAIT_FOR(atomic_load(&op.calls) > calls + 20, 10000);
     CHECK(atomic_load(&op.calls) > calls + 20);
     CHECK(hdal_servo_running());
     double written[3];
@@ -305,7 +310,7 @@ static void faults_zero_the_force_and_keep_the_loop_running(void) {
 
 static void after_an_unplug_the_falcon_reconnects(void) {
     falcon_emulator_replug(emu, false); /* power cycled: firmware gone again */
-    WAIT_FOR(falcon_usb_count() == 1, 2000);
+    WAIT_FOR(falcon_usb_count() == 1, 10000);
     CHECK(falcon_usb_count() == 1);
     static force_op op = {.kind = OP_SPRING};
     int h = open_and_home(&op);

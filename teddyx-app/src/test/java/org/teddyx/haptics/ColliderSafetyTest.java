@@ -104,7 +104,10 @@ class ColliderSafetyTest {
         ui.start();
         int lowTicks = 0, highTicks = 0;
         try {
-            for (int i = 0; i < 20_000; i++) {
+            // 20 000 ticks, and on until both floors were felt (the swapping thread may not have
+            // run at all yet on a busy machine), up to ten seconds.
+            long deadline = System.nanoTime() + 10_000_000_000L;
+            for (int i = 0; i < 20_000 || ((lowTicks == 0 || highTicks == 0) && System.nanoTime() < deadline); i++) {
                 double f = servo.tick(0.001, 0.001, z)[2];
                 if (Math.abs(f - k * 0.001) < 1e-6) {
                     lowTicks++;

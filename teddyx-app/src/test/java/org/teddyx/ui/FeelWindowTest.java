@@ -78,8 +78,10 @@ class FeelWindowTest {
         // Push in one notch at a time until the figure pushes back.
         for (int notch = 0; snapshot().forceMagnitude() == 0; notch++) {
             assertTrue(notch < 30, "the wheel never pressed the cursor into the figure");
+            double zBefore = snapshot().deviceZ();
             driver.robot.mouseWheel(-1);
-            Thread.sleep(60);
+            // One notch seen by the loop before the next, however busy the event thread.
+            await("a wheel notch to move the cursor in", () -> snapshot().deviceZ() < zBefore);
         }
         FeelSnapshot pressed = snapshot();
         assertTrue(pressed.forceZ() > 0, "the figure pushes the cursor back toward the user: " + pressed);

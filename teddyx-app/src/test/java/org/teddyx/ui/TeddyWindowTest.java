@@ -192,6 +192,10 @@ class TeddyWindowTest {
                 .filter(b -> "Spinner.nextButton".equals(b.getName())).findFirst().orElseThrow());
         for (int i = 0; i < 5; i++) {
             driver.click(up);
+            // Each click seen before the next: a press held past the spinner's auto-repeat delay
+            // on a busy event thread would step it more than once.
+            double expected = 1.0 + 0.1 * (i + 1);
+            await("elevation " + expected, () -> Math.abs(window.parameterPanel().parameters().elevation() - expected) < 1e-9);
         }
         await("the preview at elevation 1.5", () -> !window.building() && pipeline.calls.get(pipeline.calls.size() - 1).elevation() == 1.5
                 && window.viewer().mesh() == pipeline.lastFigure);
