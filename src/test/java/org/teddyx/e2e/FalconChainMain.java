@@ -32,7 +32,6 @@ public final class FalconChainMain {
             AtomicBoolean failed = new AtomicBoolean();
             double[] lastForce = new double[3];
             double[] lastPosition = new double[3];
-            HdalExtensions.resetServoStats(); // the ticks from here on: one op call each
             falcon.createServoOp(new ServoOp() {
                 final double[] p = new double[3];
                 final double[] f = new double[3];
@@ -55,6 +54,12 @@ public final class FalconChainMain {
                     return HDAL.HDL_SERVOOP_CONTINUE;
                 }
             }, false);
+            // The ticks from here on, one op call each. The calls are read on either side of the
+            // reset here and of the snapshot below, so that a descheduled main thread cannot make
+            // them seem to differ from the ticks.
+            long callsBeforeReset = calls.get();
+            HdalExtensions.resetServoStats();
+            long callsAfterReset = calls.get();
 
             String failure = null;
             t0 = System.nanoTime();
@@ -63,8 +68,6 @@ public final class FalconChainMain {
                 failure = Devices.failure();
             }
             failed.set(true);
-            // The calls read on either side of the loop's tick count, so that a descheduled main
-            // thread cannot make them seem to differ.
             long callsBefore = calls.get();
             long ticks = HdalExtensions.servoStats().ticks();
             long callsAtFailure = calls.get();
@@ -82,7 +85,8 @@ public final class FalconChainMain {
                         lastPosition[0], lastPosition[1], lastPosition[2]));
             }
             System.out.println("calls=" + callsAtFailure);
-            System.out.println("callsBeforeTicks=" + callsBefore);
+            System.out.println("callsWithinTicks=" + (callsBefore - callsAfterReset));
+            System.out.println("callsAroundTicks=" + (callsAtFailure - callsBeforeReset));
             System.out.println("ticks=" + ticks);
             System.out.println("callsAfterFailure=" + (calls.get() - callsAtFailure));
             System.out.println("failure=" + failure);

@@ -66,9 +66,10 @@ class FalconChainTest {
         long ticks = Long.parseLong(app.get("ticks"));
         long sinceHomed = Long.parseLong(device.get("commands_since_homed"));
         // The op was called once a tick, for most of the run from homing to the unplugging (the
-        // rest went by before the op was created): within the tick part-done at each read, and
-        // the one that began before the op was there.
-        assertTrue(Long.parseLong(app.get("callsBeforeTicks")) <= ticks + 1 && ticks <= calls + 2, out);
+        // rest went by before the op was created): the calls counted within the loop's reset and
+        // snapshot, and around them, bracket its ticks, within the tick part-done at each read.
+        assertTrue(Long.parseLong(app.get("callsWithinTicks")) <= ticks + 1 && ticks <= Long.parseLong(app.get("callsAroundTicks")) + 1,
+                out);
         assertTrue(calls > 1000 && sinceHomed >= 3000, out + device);
         assertTrue(Long.parseLong(device.get("forced_commands")) > 2000, device.toString());
         assertEquals("0", device.get("bad_commands"));
