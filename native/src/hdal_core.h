@@ -102,8 +102,9 @@ typedef struct {
     int64_t op_ns, p50_jitter_ns, p99_jitter_ns, max_jitter_ns;
     uint64_t warm_up_calls;
     int64_t warm_up_ns, warm_up_wait_ns;
-    /* Ticks with ops to warm up that went without: woken too late for it, or warm-ups resting. */
-    uint64_t late_for_warm_up, rested_from_warm_up;
+    /* Ticks with ops to warm up, each counted once: warmed up (however many ops), or without,
+     * woken too late for it or warm-ups resting. */
+    uint64_t warmed_up_ticks, late_for_warm_up, rested_from_warm_up;
 } hdal_servo_summary;
 void hdal_servo_stats(hdal_servo_summary *out);
 void hdal_reset_servo_stats(void);

@@ -440,14 +440,15 @@ JNIEXPORT jboolean JNICALL Java_org_teddyx_falcon_HdalExtensions_servoRealtime(J
 
 JNIEXPORT void JNICALL Java_org_teddyx_falcon_HdalExtensions_servoStats(JNIEnv *env, jclass cls, jlongArray out) {
     (void)cls;
-    if (!check_array(env, out, 12, "servoStats", "long")) return;
+    if (!check_array(env, out, 13, "servoStats", "long")) return;
     hdal_servo_summary s;
     hdal_servo_stats(&s);
-    jlong values[12] = {(jlong)s.ticks,         (jlong)s.missed,        (jlong)s.op_calls,
-                        s.op_ns,                s.p50_jitter_ns,        s.p99_jitter_ns,
-                        s.max_jitter_ns,        (jlong)s.warm_up_calls, s.warm_up_ns,
-                        s.warm_up_wait_ns,      (jlong)s.late_for_warm_up, (jlong)s.rested_from_warm_up};
-    (*env)->SetLongArrayRegion(env, out, 0, 12, values);
+    jlong values[13] = {(jlong)s.ticks,           (jlong)s.missed,           (jlong)s.op_calls,
+                        s.op_ns,                  s.p50_jitter_ns,           s.p99_jitter_ns,
+                        s.max_jitter_ns,          (jlong)s.warm_up_calls,    s.warm_up_ns,
+                        s.warm_up_wait_ns,        (jlong)s.warmed_up_ticks,  (jlong)s.late_for_warm_up,
+                        (jlong)s.rested_from_warm_up};
+    (*env)->SetLongArrayRegion(env, out, 0, 13, values);
 }
 
 JNIEXPORT void JNICALL Java_org_teddyx_falcon_HdalExtensions_resetServoStats(JNIEnv *env, jclass cls) {

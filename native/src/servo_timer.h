@@ -38,8 +38,9 @@ typedef struct {
     uint64_t warm_up_calls; /* warm-up upcalls before the ticks, and the time spent in them */
     int64_t warm_up_ns;
     int64_t warm_up_wait_ns; /* spent waiting on the processor between warm-ups and their ticks */
-    uint64_t late_for_warm_up;    /* ticks with ops to warm up that went without: the thread was late */
-    uint64_t rested_from_warm_up; /* ticks with ops to warm up that went without: warm-ups resting */
+    /* Ticks with ops to warm up, each counted once: warmed up, or without because the thread woke
+     * too late for it, or because warm-ups were resting. */
+    uint64_t warmed_up_ticks, late_for_warm_up, rested_from_warm_up;
     uint64_t jitter_us[SERVO_JITTER_BUCKETS];
 } servo_stats;
 

@@ -168,6 +168,7 @@ static int open_and_home(force_op *op) {
     WAIT_FOR((hdal_get_state() & HDAL_NOT_CALIBRATED) == 0, 10000);
     CHECK((hdal_get_state() & HDAL_NOT_CALIBRATED) == 0);
     WAIT_FOR(commands_since_homed() > 40, 10000);
+    CHECK(commands_since_homed() > 40);
     m = falcon_emulator_lock(emu);
     CHECK(m->homed == FALCON_HOMED_ALL);
     CHECK(m->last_command.leds == FALCON_LED_BLUE && !m->last_command.homing_mode);

@@ -95,11 +95,19 @@ static void wait_ticks(int n) {
 /* Waits (up to 10 s) until an op has been released. */
 static void wait_released(test_op *op) {
     for (int i = 0; i < 10000 && atomic_load(&op->released) == 0; i++) sleep_ms(1);
+    CHECK(atomic_load(&op->released) > 0);
 }
 
 /* Waits (up to 10 s) until an op has been called at least n times. */
 static void wait_calls(test_op *op, int n) {
     for (int i = 0; i < 10000 && atomic_load(&op->calls) < n; i++) sleep_ms(1);
+    CHECK(atomic_load(&op->calls) >= n);
+}
+
+/* Waits (up to 10 s) until an op has been warmed up at least n times. */
+static void wait_warm_ups(test_op *op, int n) {
+    for (int i = 0; i < 10000 && atomic_load(&op->warm_ups) < n; i++) sleep_ms(1);
+    CHECK(atomic_load(&op->warm_ups) >= n);
 }
 
 /* A share of the ticks warmed up that the machine will give: a thread that is not real-time on a
@@ -219,7 +227,7 @@ static void a_warming_op_is_warmed_up_well_before_each_tick(void) {
     static test_op warming, plain;
     int w = hdal_create_servo_op(&warming, HDAL_OP_WARMS);
     int p = hdal_create_servo_op(&plain, 0);
-    int before_plain = atomic_load(&warming.calls);
+    int warming_calls_before_plain = atomic_load(&warming.calls);
     CHECK(w > 0 && p > 0);
     wait_calls(&plain, 1);
     hdal_reset_servo_stats();
@@ -236,11 +244,13 @@ static void a_warming_op_is_warmed_up_well_before_each_tick(void) {
      * without real-time scheduling), never two in a row. */
     CHECK(warm_ups <= ticks + 1 && warm_ups >= ticks / warmed_share_divisor());
     CHECK(warming.doubled == 0);
-    CHECK(atomic_load(&plain.warm_ups) == 0 && atomic_load(&plain.calls) >= ticks - before_plain - 1);
-    /* Every tick is accounted for: warmed up, late for it, or resting (within the one tick part-done
-     * at the reset and at the snapshot). */
-    uint64_t accounted = s.warm_up_calls + s.late_for_warm_up + s.rested_from_warm_up;
-    CHECK(accounted + 1 >= s.ticks && accounted <= s.ticks + 1);
+    CHECK(atomic_load(&plain.warm_ups) == 0 && atomic_load(&plain.calls) >= ticks - warming_calls_before_plain - 1);
+    /* Every tick is accounted for, once: warmed up or late for it; a quick op's warm-ups never rest.
+     * The warm-ups are counted before their ticks: one may be on either side of the reset or the
+     * snapshot. */
+    CHECK(s.warmed_up_ticks + s.late_for_warm_up + s.rested_from_warm_up == s.ticks);
+    CHECK(s.rested_from_warm_up == 0);
+    CHECK(s.warm_up_calls + 1 >= s.warmed_up_ticks && s.warm_up_calls <= s.warmed_up_ticks + 1);
     /* Its tick comes after the gap: the warm-up starts ahead of the deadline by the gap and more. */
     int n = atomic_load(&warming.gaps);
     if (n > 4096) n = 4096;
@@ -276,9 +286,16 @@ static void an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_o
 static void warm_ups_too_long_to_end_a_gap_before_the_tick_rest(void) {
     static test_op too_slow = {.warm_up_busy_us = 400}; /* 400 us and the gap: past half a period */
     int h = hdal_create_servo_op(&too_slow, HDAL_OP_WARMS);
-    wait_calls(&too_slow, 100); /* well inside the rest of 1000 ticks */
+    hdal_reset_servo_stats();
+    wait_warm_ups(&too_slow, HDAL_WARM_UPS_TOO_LONG_TO_REST);
+    int calls = atomic_load(&too_slow.calls);
+    wait_calls(&too_slow, (calls > 100 ? calls : 100) + 100); /* well inside the rest of 1000 ticks */
+    hdal_servo_summary s;
+    hdal_servo_stats(&s);
     hdal_destroy_servo_op(h);
     wait_released(&too_slow);
+    /* The ticks since the third went without, resting (bar a few between the reads). */
+    CHECK(s.rested_from_warm_up >= 90 && s.rested_from_warm_up <= s.ticks);
     /* Tried a few times in a row (once more if its first ran in the tick that saw it come), then
      * rested for a second: the ticks go on without them. */
     CHECK(atomic_load(&too_slow.warm_ups) >= HDAL_WARM_UPS_TOO_LONG_TO_REST

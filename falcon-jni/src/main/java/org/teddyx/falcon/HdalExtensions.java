@@ -41,9 +41,9 @@ public final class HdalExtensions {
 
     /** The servo loop's statistics since the last {@link #resetServoStats()}. */
     public static ServoStats servoStats() {
-        long[] s = new long[12];
+        long[] s = new long[13];
         servoStats(s);
-        return new ServoStats(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10], s[11]);
+        return new ServoStats(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10], s[11], s[12]);
     }
 
     private static native void servoStats(long[] out);

@@ -5,14 +5,15 @@ package org.teddyx.falcon;
  * tick woke a whole period late), servo op upcalls and the time spent in them, and the tick-period
  * jitter |period - 1 ms| at the median, the 99th percentile (1 us resolution) and its maximum;
  * and the warm-ups run before the ticks ({@link ServoOp#warmUp()}), the time spent in them, and the
- * time spent waiting on the processor between them and their ticks; and the ticks with ops to warm
- * up that went without (woken too late for their warm-up, or warm-ups resting after a few too long
- * to end before their ticks), so that every such tick is accounted for.
+ * time spent waiting on the processor between them and their ticks (warm-up calls count each op
+ * warmed up); and the ticks with ops to warm up, each counted once, with the tick: warmed up, or
+ * without because the thread woke too late for its warm-up, or because warm-ups were resting after
+ * a few too long to end before their ticks.
  */
 public record ServoStats(long ticks, long missedTicks, long opCalls, long opNanos,
                          long p50JitterNanos, long p99JitterNanos, long maxJitterNanos,
                          long warmUpCalls, long warmUpNanos, long warmUpWaitNanos,
-                         long lateForWarmUp, long restedFromWarmUp) {
+                         long warmedUpTicks, long lateForWarmUp, long restedFromWarmUp) {
     /** Mean nanoseconds per servo op call, or 0 when none ran. */
     public double nanosPerOpCall() {
         return opCalls == 0 ? 0 : (double) opNanos / opCalls;

@@ -73,7 +73,10 @@ class ServoThreadTest {
         long t1After = System.nanoTime();
         double shortest = (t1Before - t0After) * 1e-9, longest = (t1After - t0Before) * 1e-9;
         long scheduled = stats.ticks() + stats.missedTicks();
-        assertTrue(scheduled >= 990 * shortest && scheduled <= 1010 * longest,
+        // A stall of the loop across the reset counts the deadlines it missed before it as well:
+        // at most its longest period's worth.
+        long stalledAcrossReset = stats.maxJitterNanos() / 1_000_000;
+        assertTrue(scheduled >= 990 * shortest && scheduled <= 1010 * longest + stalledAcrossReset,
                 "deadlines run or missed: " + scheduled + " in " + shortest + " to " + longest + " s (" + stats + ")");
         double share = HdalExtensions.servoRealtime() ? 0.9 : 0.5;
         assertTrue(stats.ticks() >= share * 1000 * shortest, "ticks run: " + stats.ticks() + " in " + shortest + " s");
@@ -285,10 +288,12 @@ class ServoThreadTest {
         assertTrue(ticks >= 500, "ticks " + ticks);
         assertTrue(warmUps <= ticks + 1, "warm-ups " + warmUps + " for " + ticks + " ticks");
         // Every tick is warmed up but those the thread woke too late for (or resting after
-        // warm-ups too long): the statistics account for each, within the one tick part-done at
-        // the reset and at the snapshot.
-        long accounted = stats.warmUpCalls() + stats.lateForWarmUp() + stats.restedFromWarmUp();
-        assertTrue(Math.abs(accounted - stats.ticks()) <= 1, "ticks without warm-ups not accounted for: " + stats);
+        // warm-ups too long): the statistics count each once, with its tick. The warm-up calls
+        // are counted before their ticks: one may be on either side of the reset or the snapshot.
+        assertEquals(stats.ticks(), stats.warmedUpTicks() + stats.lateForWarmUp() + stats.restedFromWarmUp(),
+                "ticks not accounted for: " + stats);
+        assertTrue(Math.abs(stats.warmUpCalls() - stats.warmedUpTicks()) <= 1, stats.toString());
+        assertEquals(0, stats.restedFromWarmUp(), "a quick op's warm-ups rested: " + stats);
         // How many the thread is late for depends on the machine: most on a real-time thread.
         double share = HdalExtensions.servoRealtime() ? 0.5 : 0.1;
         assertTrue(warmUps >= share * ticks, "warm-ups " + warmUps + " for " + ticks + " ticks (" + stats + ")");

@@ -93,8 +93,9 @@ class FeelPiecesTest {
     void aSnapshotIsNeverTorn() throws Exception {
         SnapshotExchange exchange = new SnapshotExchange();
         AtomicBoolean stop = new AtomicBoolean();
-        AtomicLong checked = new AtomicLong();
+        AtomicLong checked = new AtomicLong(), distinct = new AtomicLong();
         Thread reader = new Thread(() -> {
+            long lastTick = -1;
             while (!stop.get()) {
                 FeelSnapshot s = exchange.read();
                 if (s == null) {
@@ -106,28 +107,39 @@ class FeelPiecesTest {
                     throw new AssertionError("torn snapshot at tick " + s.ticks() + ": " + s);
                 }
                 checked.incrementAndGet();
+                if (s.ticks() != lastTick) {
+                    lastTick = s.ticks();
+                    distinct.incrementAndGet();
+                }
             }
         });
         Throwable[] failure = new Throwable[1];
         reader.setUncaughtExceptionHandler((t, e) -> failure[0] = e);
         reader.start();
         double[] a = new double[3], b = new double[3], c = new double[3];
-        // At least 300 000 ticks, and on until the reader has checked a thousand snapshots however
-        // little the machine let it run.
-        long last = 0;
-        for (long i = 1; i <= 300_000 || (checked.get() < 1000 && reader.isAlive()); i++) {
+        // At least 300 000 ticks, and on until the reader has read a thousand different ones
+        // however little the machine let it run (up to ten seconds). A read that races a write
+        // fails and is retried, so a reader meets a writer that never pauses only rarely: every
+        // 64 ticks the writer pauses a microsecond, as a servo tick leaves the rest of its period.
+        long last = 0, deadline = System.nanoTime() + 10_000_000_000L;
+        for (long i = 1; i <= 300_000 || (distinct.get() < 1000 && reader.isAlive() && System.nanoTime() < deadline); i++) {
             a[0] = a[1] = a[2] = i;
             b[0] = b[1] = b[2] = -i;
             c[0] = c[1] = c[2] = 2 * i;
             exchange.publish(i, i, a, a, 1, b, c, 8, true, 0, 1000, i, i, i, i);
             last = i;
+            if (i % 64 == 0) {
+                for (long until = System.nanoTime() + 1000; System.nanoTime() < until;) {
+                    Thread.onSpinWait();
+                }
+            }
         }
         stop.set(true);
         reader.join();
         if (failure[0] != null) {
             throw new AssertionError(failure[0]);
         }
-        assertTrue(checked.get() >= 1000, "snapshots checked: " + checked.get());
+        assertTrue(distinct.get() >= 1000, "ticks read: " + distinct.get() + " in " + checked.get() + " snapshots checked");
         assertEquals(last, exchange.read().ticks());
     }
 
