@@ -352,9 +352,15 @@ static int64_t run_snapshot(int n, int (*call)(void *payload, int handle)) {
     return spent;
 }
 
-/* What became of a tick's warm-up: recorded with its tick, so that each tick with ops to warm up
- * is counted warmed up, late for it or resting, once. */
+/* What became of a tick's warm-up, and what it cost: recorded with its tick, under one lock, so that
+ * each tick with ops to warm up is counted warmed up, late for it or resting, once. */
 typedef enum { WARM_UP_NONE, WARM_UP_DONE, WARM_UP_LATE, WARM_UP_RESTED } warm_up_outcome;
+typedef struct {
+    warm_up_outcome outcome;
+    int calls;       /* ops warmed up */
+    int64_t ns;      /* spent in their warm-ups */
+    int64_t wait_ns; /* spent waiting on the processor after them */
+} warm_up_report;
 
 /*
  * Runs the warm-ups of the ops that want them shortly before the next deadline: the last warm-up's
@@ -373,25 +379,25 @@ typedef enum { WARM_UP_NONE, WARM_UP_DONE, WARM_UP_LATE, WARM_UP_RESTED } warm_u
  * most half of each period (warm-up, wait and the last tick's ops); a real-time thread that never
  * slept would be stopped by the kernel's real-time throttling. Otherwise it sleeps to the deadline.
  */
-static warm_up_outcome warm_up_ops(servo_timer *timer) {
+static warm_up_report warm_up_ops(servo_timer *timer) {
     if (warm_up_rest > 0) {
         warm_up_rest--;
-        return WARM_UP_RESTED;
+        return (warm_up_report){.outcome = WARM_UP_RESTED};
     }
     /* Woken late (timer slack: 50 us for a thread that is not real-time), the warm-up would eat
      * into the gap: the next one starts earlier by as much. */
     int64_t lead = last_warm_up_ns + last_warm_up_late_ns + HDAL_WARM_UP_GAP_NS;
     if (lead > HDAL_SERVO_PERIOD_NS / 2) lead = HDAL_SERVO_PERIOD_NS / 2;
     int64_t at = timer->deadline_ns - lead;
-    if (timer->now(timer->ctx) >= at) return WARM_UP_LATE;
+    if (timer->now(timer->ctx) >= at) return (warm_up_report){.outcome = WARM_UP_LATE};
     timer->sleep_until(at, timer->ctx);
     int64_t woke = timer->now(timer->ctx);
     last_warm_up_late_ns = woke - at < 0 ? 0 : woke - at > HDAL_WARM_UP_GAP_NS ? HDAL_WARM_UP_GAP_NS : woke - at;
     /* Overslept by the whole gap, so the warm-up would run into its tick: this tick goes without.
      * (Not judged by the last warm-up's length: one long one would then stop them all.) */
-    if (woke > at + HDAL_WARM_UP_GAP_NS) return WARM_UP_LATE;
+    if (woke > at + HDAL_WARM_UP_GAP_NS) return (warm_up_report){.outcome = WARM_UP_LATE};
     int n = hm_begin_warm_up(&ops, tick_entries, HM_CAPACITY);
-    if (n == 0) return WARM_UP_NONE; /* reserved, not yet published: nothing to warm, nothing to wait for */
+    if (n == 0) return (warm_up_report){.outcome = WARM_UP_NONE}; /* reserved, not yet published: nothing to warm */
     int64_t spent = run_snapshot(n, callbacks.warm_up);
     last_warm_up_ns = spent;
     /* Warm-ups too long to end a gap before their tick would make the ticks late: after a few in a
@@ -411,12 +417,7 @@ static warm_up_outcome warm_up_ops(servo_timer *timer) {
 #endif
         }
     }
-    pthread_mutex_lock(&stats_lock);
-    stats.warm_up_calls += (uint64_t)n;
-    stats.warm_up_ns += spent;
-    stats.warm_up_wait_ns += now - from;
-    pthread_mutex_unlock(&stats_lock);
-    return WARM_UP_DONE;
+    return (warm_up_report){.outcome = WARM_UP_DONE, .calls = n, .ns = spent, .wait_ns = now - from};
 }
 
 /*
@@ -447,7 +448,7 @@ static void *servo_main(void *unused) {
             warm_ups_too_long = 0;
             last_warm_up_ns = 0;
         }
-        warm_up_outcome warm_up = WARM_UP_NONE;
+        warm_up_report warm_up = {.outcome = WARM_UP_NONE};
         if (hm_warming(&ops) > 0 && callbacks.warm_up != NULL) {
             warm_up = warm_up_ops(&timer);
             if (!atomic_load(&running)) break; /* stopped during the warm-up: no tick after it */
@@ -461,9 +462,12 @@ static void *servo_main(void *unused) {
         servo_stats_record(&stats, &tick, HDAL_SERVO_PERIOD_NS);
         stats.op_calls += (uint64_t)n;
         stats.op_ns += last_ops_ns;
-        stats.warmed_up_ticks += warm_up == WARM_UP_DONE;
-        stats.late_for_warm_up += warm_up == WARM_UP_LATE;
-        stats.rested_from_warm_up += warm_up == WARM_UP_RESTED;
+        stats.warm_up_calls += (uint64_t)warm_up.calls;
+        stats.warm_up_ns += warm_up.ns;
+        stats.warm_up_wait_ns += warm_up.wait_ns;
+        stats.warmed_up_ticks += warm_up.outcome == WARM_UP_DONE;
+        stats.late_for_warm_up += warm_up.outcome == WARM_UP_LATE;
+        stats.rested_from_warm_up += warm_up.outcome == WARM_UP_RESTED;
         pthread_mutex_unlock(&stats_lock);
     }
     /* Every shutdown sends zero force. */

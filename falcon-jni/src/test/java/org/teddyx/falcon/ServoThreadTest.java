@@ -288,11 +288,11 @@ class ServoThreadTest {
         assertTrue(ticks >= 500, "ticks " + ticks);
         assertTrue(warmUps <= ticks + 1, "warm-ups " + warmUps + " for " + ticks + " ticks");
         // Every tick is warmed up but those the thread woke too late for (or resting after
-        // warm-ups too long): the statistics count each once, with its tick. The warm-up calls
-        // are counted before their ticks: one may be on either side of the reset or the snapshot.
+        // warm-ups too long): the statistics count each once, with its tick, and the warm-up calls
+        // with it: one warming op, one call per warmed tick.
         assertEquals(stats.ticks(), stats.warmedUpTicks() + stats.lateForWarmUp() + stats.restedFromWarmUp(),
                 "ticks not accounted for: " + stats);
-        assertTrue(Math.abs(stats.warmUpCalls() - stats.warmedUpTicks()) <= 1, stats.toString());
+        assertEquals(stats.warmedUpTicks(), stats.warmUpCalls(), stats.toString());
         assertEquals(0, stats.restedFromWarmUp(), "a quick op's warm-ups rested: " + stats);
         // How many the thread is late for depends on the machine: most on a real-time thread.
         double share = HdalExtensions.servoRealtime() ? 0.5 : 0.1;
