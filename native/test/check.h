@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <time.h>
 
 /* The C tests' one assertion: reports file, line and the failed condition, and counts it. */
 static int failures = 0;
@@ -21,6 +22,25 @@ static int failures = 0;
                     #b, check_b_);                                                                        \
             failures++;                                                                                   \
         }                                                                                                 \
+    } while (0)
+
+static inline void sleep_ms(int ms) {
+    struct timespec t = {ms / 1000, (long)(ms % 1000) * 1000000L};
+    nanosleep(&t, NULL);
+}
+
+/* Polls until cond holds or ms pass: what another thread does, waited for with a deadline instead
+ * of a fixed sleep a loaded machine can outlast. */
+#define WAIT_FOR(cond, ms)                                                          \
+    do {                                                                            \
+        for (int waited_ = 0; !(cond) && waited_ < (ms); waited_ += 5) sleep_ms(5); \
+    } while (0)
+
+/* Waits up to 10 s for cond, then checks it. */
+#define AWAIT(cond)              \
+    do {                         \
+        WAIT_FOR(cond, 10000);   \
+        CHECK(cond);             \
     } while (0)
 
 static int finish(const char *name) {

@@ -24,11 +24,6 @@ static falcon_emulator *emu;
 static char firmware_file[64] = "/tmp/teddyx-falcon-fw-XXXXXX";
 static char falcon_name[128];
 
-static void sleep_ms(int ms) {
-    struct timespec t = {ms / 1000, (long)(ms % 1000) * 1000000L};
-    nanosleep(&t, NULL);
-}
-
 /* ---- C servo ops -------------------------------------------------------------------------- */
 
 typedef enum { OP_IDLE, OP_SPRING, OP_PUSH_HARD } op_kind;
@@ -66,12 +61,6 @@ static int run_op(void *payload, int handle) {
 static void release_op(void *payload) { (void)payload; }
 
 static const hdal_callbacks callbacks = {.run = run_op, .release = release_op};
-
-/* Polls until cond holds or ms pass. */
-#define WAIT_FOR(cond, ms)                                                 \
-    do {                                                                   \
-        for (int waited_ = 0; !(cond) && waited_ < (ms); waited_ += 5) sleep_ms(5); \
-    } while (0)
 
 static uint64_t emu_commands(void) {
     uint64_t n = falcon_emulator_lock(emu)->commands;
@@ -165,10 +154,8 @@ static int open_and_home(force_op *op) {
     CHECK((hdal_get_state() & HDAL_NOT_CALIBRATED) != 0);
 
     home_by_hand();
-    WAIT_FOR((hdal_get_state() & HDAL_NOT_CALIBRATED) == 0, 10000);
-    CHECK((hdal_get_state() & HDAL_NOT_CALIBRATED) == 0);
-    WAIT_FOR(commands_since_homed() > 40, 10000);
-    CHECK(commands_since_homed() > 40);
+    AWAIT((hdal_get_state() & HDAL_NOT_CALIBRATED) == 0);
+    AWAIT(commands_since_homed() > 40);
     m = falcon_emulator_lock(emu);
     CHECK(m->homed == FALCON_HOMED_ALL);
     CHECK(m->last_command.leds == FALCON_LED_BLUE && !m->last_command.homing_mode);
@@ -266,8 +253,7 @@ static void check_fault(const char *name, void (*inject)(void), const char *expe
     WAIT_FOR(falcon_usb_count() == 1, 10000);
     int h = open_and_home(&op);
     if (h == HDL_INVALID_HANDLE) return;
-    WAIT_FOR(forced_commands() > 0, 10000);
-    CHECK(forced_commands() > 0);
+    AWAIT(forced_commands() > 0);
     inject();
     char detail[300] = "";
     WAIT_FOR(hdal_device_failure(detail, sizeof detail) == 1, 10000);
@@ -277,8 +263,7 @@ static void check_fault(const char *name, void (*inject)(void), const char *expe
     printf("%s: %s\n", name, detail);
     /* The servo thread keeps running the ops; the force the core sends is zero. */
     long calls = atomic_load(&op.calls);
-    WAIT_FOR(atomic_load(&op.calls) > calls + 20, 10000);
-    CHECK(atomic_load(&op.calls) > calls + 20);
+    AWAIT(atomic_load(&op.calls) > calls + 20);
     CHECK(hdal_servo_running());
     double written[3];
     hdal_last_written_force(written);
@@ -311,8 +296,7 @@ static void faults_zero_the_force_and_keep_the_loop_running(void) {
 
 static void after_an_unplug_the_falcon_reconnects(void) {
     falcon_emulator_replug(emu, false); /* power cycled: firmware gone again */
-    WAIT_FOR(falcon_usb_count() == 1, 10000);
-    CHECK(falcon_usb_count() == 1);
+    AWAIT(falcon_usb_count() == 1);
     static force_op op = {.kind = OP_SPRING};
     int h = open_and_home(&op);
     if (h == HDL_INVALID_HANDLE) return;

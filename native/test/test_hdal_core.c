@@ -31,11 +31,6 @@ typedef struct {
 
 static atomic_int attached, detached;
 
-static void sleep_ms(int ms) {
-    struct timespec t = {ms / 1000, (long)(ms % 1000) * 1000000L};
-    nanosleep(&t, NULL);
-}
-
 /* Busy for us microseconds: exactly that long, where a sleep overshoots by the timer slack. */
 static void busy_us(int us) {
     int64_t until = hdal_system_time_ns() + (int64_t)us * 1000;
@@ -92,24 +87,6 @@ static void wait_ticks(int n) {
     CHECK(s.ticks >= until);
 }
 
-/* Waits (up to 10 s) until an op has been released. */
-static void wait_released(test_op *op) {
-    for (int i = 0; i < 10000 && atomic_load(&op->released) == 0; i++) sleep_ms(1);
-    CHECK(atomic_load(&op->released) > 0);
-}
-
-/* Waits (up to 10 s) until an op has been called at least n times. */
-static void wait_calls(test_op *op, int n) {
-    for (int i = 0; i < 10000 && atomic_load(&op->calls) < n; i++) sleep_ms(1);
-    CHECK(atomic_load(&op->calls) >= n);
-}
-
-/* Waits (up to 10 s) until an op has been warmed up at least n times. */
-static void wait_warm_ups(test_op *op, int n) {
-    for (int i = 0; i < 10000 && atomic_load(&op->warm_ups) < n; i++) sleep_ms(1);
-    CHECK(atomic_load(&op->warm_ups) >= n);
-}
-
 /* A share of the ticks warmed up that the machine will give: a thread that is not real-time on a
  * loaded machine wakes too late for many warm-ups. */
 static int warmed_share_divisor(void) { return hdal_servo_realtime() ? 2 : 10; }
@@ -141,7 +118,7 @@ static void blocking_op_has_run_once_when_create_returns(void) {
 static void a_failing_op_is_removed_and_the_force_zeroed(void) {
     test_op pusher = {.force = 1.0};
     int h = hdal_create_servo_op(&pusher, 0);
-    wait_calls(&pusher, 1);
+    AWAIT(atomic_load(&pusher.calls) >= 1);
     wait_ticks(2);
     double written[3];
     hdal_last_written_force(written);
@@ -151,25 +128,25 @@ static void a_failing_op_is_removed_and_the_force_zeroed(void) {
     while (hdal_get_error() != HDL_NO_ERROR) {
     }
     CHECK(hdal_create_servo_op(&failing, 0) > 0);
-    wait_released(&failing);
+    AWAIT(atomic_load(&failing.released) > 0);
     wait_ticks(2); /* the failed tick's zero force written */
     CHECK(atomic_load(&failing.calls) == 1);
     hdal_last_written_force(written);
     CHECK(written[0] == 0);
-    wait_released(&pusher);
+    AWAIT(atomic_load(&pusher.released) > 0);
     CHECK(atomic_load(&pusher.released) == 1);
 }
 
 static void forces_are_clamped_to_the_device_maximum(void) {
     test_op strong = {.force = 100.0};
     int h = hdal_create_servo_op(&strong, 0);
-    wait_calls(&strong, 1);
+    AWAIT(atomic_load(&strong.calls) >= 1);
     wait_ticks(2);
     double written[3];
     hdal_last_written_force(written);
     CHECK(written[0] == 8.0);
     hdal_destroy_servo_op(h);
-    wait_released(&strong);
+    AWAIT(atomic_load(&strong.released) > 0);
     CHECK(atomic_load(&strong.released) == 1);
 }
 
@@ -229,15 +206,15 @@ static void a_warming_op_is_warmed_up_well_before_each_tick(void) {
     int p = hdal_create_servo_op(&plain, 0);
     int warming_calls_before_plain = atomic_load(&warming.calls);
     CHECK(w > 0 && p > 0);
-    wait_calls(&plain, 1);
+    AWAIT(atomic_load(&plain.calls) >= 1);
     hdal_reset_servo_stats();
     sleep_ms(300);
     hdal_servo_summary s;
     hdal_servo_stats(&s);
     hdal_destroy_servo_op(w);
     hdal_destroy_servo_op(p);
-    wait_released(&warming);
-    wait_released(&plain);
+    AWAIT(atomic_load(&warming.released) > 0);
+    AWAIT(atomic_load(&plain.released) > 0);
     int ticks = atomic_load(&warming.calls), warm_ups = atomic_load(&warming.warm_ups);
     CHECK(ticks >= 100);
     /* One warm-up before each tick but those already late for theirs (on a loaded machine, many
@@ -246,11 +223,10 @@ static void a_warming_op_is_warmed_up_well_before_each_tick(void) {
     CHECK(warming.doubled == 0);
     CHECK(atomic_load(&plain.warm_ups) == 0 && atomic_load(&plain.calls) >= ticks - warming_calls_before_plain - 1);
     /* Every tick is accounted for, once: warmed up or late for it; a quick op's warm-ups never rest.
-     * The warm-ups are counted before their ticks: one may be on either side of the reset or the
-     * snapshot. */
+     * The warm-up calls are recorded with their ticks: one warming op, one call per warmed tick. */
     CHECK(s.warmed_up_ticks + s.late_for_warm_up + s.rested_from_warm_up == s.ticks);
     CHECK(s.rested_from_warm_up == 0);
-    CHECK(s.warm_up_calls + 1 >= s.warmed_up_ticks && s.warm_up_calls <= s.warmed_up_ticks + 1);
+    CHECK(s.warm_up_calls == s.warmed_up_ticks);
     /* Its tick comes after the gap: the warm-up starts ahead of the deadline by the gap and more. */
     int n = atomic_load(&warming.gaps);
     if (n > 4096) n = 4096;
@@ -275,7 +251,7 @@ static void an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_o
         if (i >= 200 && s.warm_up_calls > 20) break;
     }
     hdal_destroy_servo_op(h);
-    wait_released(&slow);
+    AWAIT(atomic_load(&slow.released) > 0);
     /* 20 us of warm-up and 450 us of tick leave no room under half the period for the gap:
      * warmed up every tick, it sleeps through it, and waits on the processor at most the 30 us
      * left when the thread woke so late for the warm-up that less than that remained. */
@@ -287,13 +263,13 @@ static void warm_ups_too_long_to_end_a_gap_before_the_tick_rest(void) {
     static test_op too_slow = {.warm_up_busy_us = 400}; /* 400 us and the gap: past half a period */
     int h = hdal_create_servo_op(&too_slow, HDAL_OP_WARMS);
     hdal_reset_servo_stats();
-    wait_warm_ups(&too_slow, HDAL_WARM_UPS_TOO_LONG_TO_REST);
+    AWAIT(atomic_load(&too_slow.warm_ups) >= HDAL_WARM_UPS_TOO_LONG_TO_REST);
     int calls = atomic_load(&too_slow.calls);
-    wait_calls(&too_slow, (calls > 100 ? calls : 100) + 100); /* well inside the rest of 1000 ticks */
+    AWAIT(atomic_load(&too_slow.calls) >= (calls > 100 ? calls : 100) + 100); /* well inside the rest of 1000 ticks */
     hdal_servo_summary s;
     hdal_servo_stats(&s);
     hdal_destroy_servo_op(h);
-    wait_released(&too_slow);
+    AWAIT(atomic_load(&too_slow.released) > 0);
     /* The ticks since the third went without, resting (bar a few between the reads). */
     CHECK(s.rested_from_warm_up >= 90 && s.rested_from_warm_up <= s.ticks);
     /* Tried a few times in a row (once more if its first ran in the tick that saw it come), then
@@ -308,9 +284,9 @@ static void one_long_warm_up_does_not_stop_the_next(void) {
     static test_op once_slow = {.first_warm_up_busy_us = 700};
     int h = hdal_create_servo_op(&once_slow, HDAL_OP_WARMS);
     sleep_ms(300);
-    wait_calls(&once_slow, 100);
+    AWAIT(atomic_load(&once_slow.calls) >= 100);
     hdal_destroy_servo_op(h);
-    wait_released(&once_slow);
+    AWAIT(atomic_load(&once_slow.released) > 0);
     /* The next warm-up starts half a period early, then they are back to the gap. */
     int ticks = atomic_load(&once_slow.calls), warm_ups = atomic_load(&once_slow.warm_ups);
     CHECK(ticks >= 100 && warm_ups >= ticks / warmed_share_divisor());
@@ -320,12 +296,12 @@ static void one_long_warm_up_does_not_stop_the_next(void) {
 static void a_failing_warm_up_removes_its_op(void) {
     static test_op pusher = {.force = 1.0}, failing = {.fail_warm_up = 1, .force = 2.0};
     int h = hdal_create_servo_op(&pusher, 0);
-    wait_calls(&pusher, 1);
+    AWAIT(atomic_load(&pusher.calls) >= 1);
     while (hdal_get_error() != HDL_NO_ERROR) {
     }
     hdal_reset_servo_stats();
     CHECK(hdal_create_servo_op(&failing, HDAL_OP_WARMS) > 0);
-    wait_released(&failing);
+    AWAIT(atomic_load(&failing.released) > 0);
     CHECK(atomic_load(&failing.released) == 1 && atomic_load(&failing.warm_ups) == 1);
     /* Ticks late for their warm-up may run before it (and the one that published it). */
     hdal_servo_summary s;
@@ -336,7 +312,7 @@ static void a_failing_warm_up_removes_its_op(void) {
     hdal_last_written_force(written);
     CHECK(written[0] == 1.0); /* the pusher's alone: the failed op commands nothing any more */
     hdal_destroy_servo_op(h);
-    wait_released(&pusher);
+    AWAIT(atomic_load(&pusher.released) > 0);
     CHECK(atomic_load(&pusher.released) == 1);
 }
 
