@@ -3,6 +3,7 @@ package org.teddyx.cli;
 import java.io.PrintStream;
 import java.util.List;
 import org.teddyx.falcon.Devices;
+import org.teddyx.io.Quoted;
 
 /** {@code ./teddyx devices}: every haptic or pointing device TeddyX can open, with its state. */
 final class DevicesCommand implements Command {
@@ -24,7 +25,7 @@ final class DevicesCommand implements Command {
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
         if (!args.isEmpty()) {
-            throw new UsageException("devices takes no arguments, got " + args);
+            throw new UsageException("devices takes no arguments, got " + Quoted.of(String.join(" ", args)));
         }
         List<Devices.Entry> all = Devices.all();
         int width = all.stream().mapToInt(e -> e.name().length()).max().orElse(0);

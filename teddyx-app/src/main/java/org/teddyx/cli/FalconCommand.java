@@ -1,13 +1,13 @@
 package org.teddyx.cli;
 
-import java.io.BufferedReader;
 import java.io.InputStream;
-import java.io.InputStreamReader;
 import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.util.List;
 import java.util.Locale;
 import org.teddyx.falcon.FalconKinematics;
+import org.teddyx.io.InputLimits;
+import org.teddyx.io.Quoted;
+import org.teddyx.io.TextLines;
 
 /**
  * {@code ./teddyx falcon kinematics [--forces]}: the Falcon's kinematics on their own, so they
@@ -51,16 +51,16 @@ final class FalconCommand implements Command {
             if (a.equals("--forces")) {
                 forces = true;
             } else {
-                throw new UsageException("unknown option '" + a + "'");
+                throw new UsageException("unknown option " + Quoted.of(a));
             }
         }
-        BufferedReader reader = new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8));
+        TextLines reader = TextLines.of(in, "standard input", InputLimits.INPUT_LINES);
         double[] position = new double[3];
         double[] force = new double[3];
         int[] commands = new int[3];
         String line;
         int number = 0;
-        while ((line = reader.readLine()) != null) {
+        while ((line = reader.next()) != null) {
             number++;
             String text = line.strip();
             if (text.isEmpty() || text.startsWith("#")) {
@@ -70,7 +70,7 @@ final class FalconCommand implements Command {
             int want = forces ? 6 : 3;
             if (f.length != want) {
                 throw new UsageException("line " + number + ": expected " + (forces ? "'e1 e2 e3 fx fy fz'" : "'e1 e2 e3'")
-                        + " (" + want + " numbers), got '" + text + "'");
+                        + " (" + want + " numbers), got " + Quoted.of(text));
             }
             int[] e = new int[3];
             for (int i = 0; i < 3; i++) {
@@ -102,7 +102,7 @@ final class FalconCommand implements Command {
             }
             return v;
         } catch (NumberFormatException ex) {
-            throw new UsageException("line " + line + ": encoder e" + which + " '" + s + "' is not an integer");
+            throw new UsageException("line " + line + ": encoder e" + which + " " + Quoted.of(s) + " is not an integer");
         }
     }
 
@@ -114,7 +114,7 @@ final class FalconCommand implements Command {
             }
             return v;
         } catch (NumberFormatException ex) {
-            throw new UsageException("line " + line + ": force f" + axis + " '" + s + "' is not a finite number");
+            throw new UsageException("line " + line + ": force f" + axis + " " + Quoted.of(s) + " is not a finite number");
         }
     }
 

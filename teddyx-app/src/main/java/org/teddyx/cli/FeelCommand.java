@@ -2,7 +2,6 @@ package org.teddyx.cli;
 
 import java.io.PrintStream;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
@@ -20,6 +19,8 @@ import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.ViewTransform;
+import org.teddyx.io.InputLimits;
+import org.teddyx.io.Quoted;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjFormatException;
 import org.teddyx.mesh.io.ObjReader;
@@ -64,26 +65,16 @@ final class FeelCommand implements Command {
             switch (a) {
                 case "--device" -> {
                     try {
-                        kind = DeviceKind.parse(value(args, ++i, a));
+                        kind = DeviceKind.parse(OptionValues.value(args, ++i, a));
                     } catch (IllegalArgumentException e) {
                         throw new UsageException(e.getMessage());
                     }
                 }
-                case "--seconds" -> {
-                    String v = value(args, ++i, a);
-                    try {
-                        seconds = Double.parseDouble(v);
-                    } catch (NumberFormatException e) {
-                        throw new UsageException("--seconds wants a number, got '" + v + "'");
-                    }
-                    if (!(seconds >= 0.5 && seconds <= 3600)) {
-                        throw new UsageException("--seconds must be 0.5..3600, got " + v);
-                    }
-                }
-                case "--record" -> record = Path.of(value(args, ++i, a));
+                case "--seconds" -> seconds = OptionValues.number(args, ++i, a, InputLimits.FEEL_SECONDS);
+                case "--record" -> record = Path.of(OptionValues.value(args, ++i, a));
                 case "--model" -> {
                     try {
-                        model = ForceModel.parse(value(args, ++i, a));
+                        model = ForceModel.parse(OptionValues.value(args, ++i, a));
                     } catch (IllegalArgumentException e) {
                         throw new UsageException(e.getMessage());
                     }
@@ -91,7 +82,7 @@ final class FeelCommand implements Command {
                 case "--unhomed" -> unhomed = true;
                 default -> {
                     if (a.startsWith("-") || input != null) {
-                        throw new UsageException("unexpected argument '" + a + "'");
+                        throw new UsageException("unexpected argument " + Quoted.of(a));
                     }
                     input = Path.of(a);
                 }
@@ -106,10 +97,6 @@ final class FeelCommand implements Command {
         if (unhomed && kind != DeviceKind.SIMULATED) {
             throw new UsageException("--unhomed is for the simulated Falcon (a real one says itself whether it is homed)");
         }
-        if (!Files.isRegularFile(input)) {
-            err.println("teddyx feel: " + input + ": no such file");
-            return BAD_INPUT;
-        }
         TriangleMesh mesh;
         try {
             if (input.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj")) {
@@ -123,9 +110,6 @@ final class FeelCommand implements Command {
             return BAD_INPUT;
         } catch (ObjFormatException e) {
             err.println("teddyx feel: " + e.getMessage());
-            return BAD_INPUT;
-        } catch (NoSuchFileException e) {
-            err.println("teddyx feel: " + input + ": no such file");
             return BAD_INPUT;
         }
         if (mesh.triangleCount() == 0) {
@@ -252,12 +236,5 @@ final class FeelCommand implements Command {
             }
             return OK;
         }
-    }
-
-    private static String value(List<String> args, int i, String option) throws UsageException {
-        if (i >= args.size()) {
-            throw new UsageException(option + " needs a value");
-        }
-        return args.get(i);
     }
 }

@@ -10,6 +10,7 @@ import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
+import org.teddyx.io.Quoted;
 import org.teddyx.samples.Samples;
 
 /**
@@ -39,11 +40,11 @@ final class FiguresCommand implements Command {
         for (int i = 0; i < args.size(); i++) {
             String a = args.get(i);
             switch (a) {
-                case "-o", "--output" -> dir = Path.of(TriangulateCommand.value(args, ++i, a));
+                case "-o", "--output" -> dir = Path.of(OptionValues.value(args, ++i, a));
                 case "--no-repair" -> repair = false;
                 default -> {
                     if (a.startsWith("-") || stroke != null) {
-                        throw new UsageException(a.startsWith("-") ? "unknown option " + a : "one stroke file at most");
+                        throw new UsageException(a.startsWith("-") ? "unknown option " + Quoted.of(a) : "one stroke file at most");
                     }
                     stroke = Path.of(a);
                 }

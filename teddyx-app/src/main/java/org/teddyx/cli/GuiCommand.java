@@ -2,6 +2,8 @@ package org.teddyx.cli;
 
 import java.awt.GraphicsEnvironment;
 import java.io.PrintStream;
+import java.nio.file.InvalidPathException;
+import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
@@ -9,6 +11,9 @@ import org.teddyx.falcon.HDAL;
 import org.teddyx.feel.DeviceKind;
 import org.teddyx.feel.DevicePreference;
 import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.io.InputFile;
+import org.teddyx.io.InputFileException;
+import org.teddyx.io.Quoted;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.samples.SampleFigure;
 import org.teddyx.ui.JsonStrokeFiles;
@@ -111,20 +116,44 @@ final class GuiCommand implements Command {
             switch (a) {
                 case "--device" -> device = args.get(++i);
                 case "--firmware" -> firmware = args.get(++i);
-                default -> throw new UsageException("unknown argument '" + a + "'");
+                default -> throw new UsageException("unknown argument " + Quoted.of(a));
             }
+        }
+        if (device != null) {
+            requireReadableReplay(device);
         }
         if (firmware != null) {
             if (device != null && !device.startsWith("falcon")) {
-                throw new UsageException("--firmware is for a Falcon, not for --device " + device);
+                throw new UsageException("--firmware is for a Falcon, not for --device " + Quoted.of(device));
             }
-            if (!java.nio.file.Files.isReadable(java.nio.file.Path.of(firmware))) {
-                throw new UsageException("cannot read the firmware file " + firmware);
-            }
+            requireReadable("--firmware", firmware);
             String base = device != null ? device : "falcon";
-            return base + (base.contains(":") ? "," : ":") + "firmware=" + java.nio.file.Path.of(firmware).toAbsolutePath();
+            return base + (base.contains(":") ? "," : ":") + "firmware=" + Path.of(firmware).toAbsolutePath();
         }
         return device;
+    }
+
+    /** The native library reads a replayed trajectory ({@code simulated:replay=FILE}); check it here, in one line. */
+    private static void requireReadableReplay(String device) throws UsageException {
+        int colon = device.indexOf(':');
+        if (colon < 0) {
+            return;
+        }
+        for (String option : device.substring(colon + 1).split(",")) {
+            if (option.startsWith("replay=")) {
+                requireReadable("--device " + device.substring(0, colon) + ":replay", option.substring("replay=".length()));
+            }
+        }
+    }
+
+    private static void requireReadable(String option, String file) throws UsageException {
+        try {
+            InputFile.requireReadable(Path.of(file));
+        } catch (InputFileException e) {
+            throw new UsageException(option + " " + e.getMessage());
+        } catch (InvalidPathException e) {
+            throw new UsageException(option + " " + Quoted.of(file) + ": not a file name");
+        }
     }
 
     private static SketchedStroke sampleStroke() {

@@ -6,6 +6,7 @@ import java.util.List;
 import org.teddyx.geometry.inflation.HumpsTable;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.io.Quoted;
 
 /**
  * {@code ./teddyx humps STROKE [options]}: the thesis's "humps" finding and its B-spline cure as
@@ -37,7 +38,8 @@ final class HumpsCommand implements Command {
     public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
         InflationArguments parsed = InflationArguments.parse(args);
         if (parsed.rest.size() != 1 || parsed.rest.get(0).startsWith("-")) {
-            throw new UsageException(parsed.rest.isEmpty() ? "name the stroke file" : "unexpected " + parsed.rest);
+            throw new UsageException(parsed.rest.isEmpty() ? "name the stroke file"
+                    : "unexpected " + Quoted.of(String.join(" ", parsed.rest)));
         }
         PlanarFigure figure;
         try {

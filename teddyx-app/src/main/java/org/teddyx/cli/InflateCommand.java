@@ -13,6 +13,8 @@ import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.io.InputLimits;
+import org.teddyx.io.Quoted;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjWriter;
 
@@ -54,28 +56,20 @@ final class InflateCommand implements Command {
         for (int i = 0; i < rest.size(); i++) {
             String arg = rest.get(i);
             if (arg.equals("-o") || arg.equals("--output")) {
-                target = Path.of(InflationArguments.value(rest, ++i, arg));
+                target = Path.of(OptionValues.value(rest, ++i, arg));
             } else if (arg.equals("--report")) {
                 report = true;
             } else if (arg.equals("--refine")) {
                 refine = true;
             } else if (arg.equals("--refine-iterations")) {
                 refine = true;
-                String k = InflationArguments.value(rest, ++i, arg);
-                try {
-                    refineIterations = Integer.parseInt(k);
-                } catch (NumberFormatException e) {
-                    throw new UsageException("--refine-iterations takes a whole number, got '" + k + "'");
-                }
-                if (refineIterations < 1) {
-                    throw new UsageException("--refine-iterations must be at least 1, got " + refineIterations);
-                }
+                refineIterations = OptionValues.integer(rest, ++i, arg, InputLimits.REFINE_ITERATIONS);
             } else if (arg.startsWith("-")) {
-                throw new UsageException("unknown option " + arg);
+                throw new UsageException("unknown option " + Quoted.of(arg));
             } else if (stroke == null) {
                 stroke = Path.of(arg);
             } else {
-                throw new UsageException("one stroke only, got " + stroke + " and " + arg);
+                throw new UsageException("one stroke only, got " + Quoted.of(stroke.toString()) + " and " + Quoted.of(arg));
             }
         }
         if (stroke == null) {

@@ -5,6 +5,7 @@ import java.util.List;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.Smoothing;
+import org.teddyx.io.InputLimits;
 
 /** Parses the inflation options shared by {@code inflate} and {@code humps}; leaves the rest to the command. */
 final class InflationArguments {
@@ -17,11 +18,15 @@ final class InflationArguments {
             String arg = args.get(i);
             try {
                 switch (arg) {
-                    case "--elevation" -> a.options = a.options.withElevation(number(args, ++i, arg));
-                    case "--elevation-mode" -> a.options = a.options.withMode(ElevationMode.of(value(args, ++i, arg)));
-                    case "--roundness" -> a.options = a.options.withRoundness(integer(args, ++i, arg));
-                    case "--smooth" -> a.options = a.options.withSmoothing(Smoothing.of(value(args, ++i, arg)));
-                    case "--iterations" -> a.options = a.options.withIterations(integer(args, ++i, arg));
+                    case "--elevation" -> a.options = a.options.withElevation(
+                            OptionValues.number(args, ++i, arg, InputLimits.ELEVATION));
+                    case "--elevation-mode" -> a.options = a.options.withMode(
+                            ElevationMode.of(OptionValues.value(args, ++i, arg)));
+                    case "--roundness" -> a.options = a.options.withRoundness(
+                            OptionValues.integer(args, ++i, arg, InputLimits.ROUNDNESS));
+                    case "--smooth" -> a.options = a.options.withSmoothing(Smoothing.of(OptionValues.value(args, ++i, arg)));
+                    case "--iterations" -> a.options = a.options.withIterations(
+                            OptionValues.integer(args, ++i, arg, InputLimits.SMOOTHING_ITERATIONS));
                     default -> a.rest.add(arg);
                 }
             } catch (IllegalArgumentException e) {
@@ -29,30 +34,5 @@ final class InflationArguments {
             }
         }
         return a;
-    }
-
-    static String value(List<String> args, int i, String option) throws UsageException {
-        if (i >= args.size()) {
-            throw new UsageException(option + " needs a value");
-        }
-        return args.get(i);
-    }
-
-    private static double number(List<String> args, int i, String option) throws UsageException {
-        String v = value(args, i, option);
-        try {
-            return Double.parseDouble(v);
-        } catch (NumberFormatException e) {
-            throw new UsageException(option + " needs a number, got '" + v + "'");
-        }
-    }
-
-    private static int integer(List<String> args, int i, String option) throws UsageException {
-        String v = value(args, i, option);
-        try {
-            return Integer.parseInt(v);
-        } catch (NumberFormatException e) {
-            throw new UsageException(option + " needs a whole number, got '" + v + "'");
-        }
     }
 }

@@ -5,6 +5,10 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import org.teddyx.Version;
+import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.io.InputFileException;
+import org.teddyx.io.Quoted;
+import org.teddyx.mesh.io.ObjFormatException;
 
 /** The {@code ./teddyx} command line: the window by default, or one of the subcommands. */
 public final class Main {
@@ -43,21 +47,32 @@ public final class Main {
         }
         for (Command c : commands()) {
             if (c.name().equals(word)) {
+                if (rest.contains("--help") || rest.contains("-h")) {
+                    out.println("usage: teddyx " + c.synopsis());
+                    out.println("  " + c.summary());
+                    return Command.OK;
+                }
                 try {
                     return c.run(rest, out, err);
                 } catch (UsageException e) {
-                    err.println("teddyx " + word + ": " + e.getMessage());
-                    err.println("usage: teddyx " + c.synopsis());
+                    report(err, word, e.getMessage() + " (see teddyx " + word + " --help)");
+                    return Command.BAD_INPUT;
+                } catch (InputFileException | ObjFormatException | InvalidStrokeException e) {
+                    report(err, word, e.getMessage()); // already names the file and where
                     return Command.BAD_INPUT;
                 } catch (Exception e) {
-                    err.println("teddyx " + word + ": " + describe(e));
+                    report(err, word, describe(e));
                     return Command.FAILURE;
                 }
             }
         }
-        err.println("teddyx: unknown command '" + word + "'");
-        printUsage(err);
+        err.println("teddyx: unknown command " + Quoted.of(word) + " (see teddyx --help)");
         return Command.BAD_INPUT;
+    }
+
+    /** The one line an error gets: line breaks in what it quotes never start a second one. */
+    private static void report(PrintStream err, String command, String message) {
+        err.println(("teddyx " + command + ": " + message).replace('\n', ' ').replace('\r', ' '));
     }
 
     static void printUsage(PrintStream out) {
@@ -66,6 +81,7 @@ public final class Main {
         out.println("usage: teddyx [COMMAND] [ARGS]");
         out.println("  teddyx --version        print the version");
         out.println("  teddyx --help           print this help");
+        out.println("  teddyx COMMAND --help   print that command's usage");
         for (Command c : commands()) {
             out.printf("  teddyx %-40s %s%n", c.synopsis(), c.summary());
         }

@@ -1,8 +1,24 @@
 package org.teddyx.cli;
 
-/** Command-line option values read with a usage error that names the option and the value. */
+import java.math.BigDecimal;
+import java.util.List;
+import org.teddyx.io.InputLimits;
+import org.teddyx.io.Quoted;
+
+/**
+ * Command-line option values read with a usage error that names the option, the range it takes
+ * ({@link InputLimits}) and the value given, quoted with {@link Quoted}.
+ */
 final class OptionValues {
     private OptionValues() {
+    }
+
+    /** The value after {@code option} at {@code args[i]}. */
+    static String value(List<String> args, int i, String option) throws UsageException {
+        if (i >= args.size()) {
+            throw new UsageException(option + " needs a value");
+        }
+        return args.get(i);
     }
 
     /** {@code value} as a positive integer, for {@code option}. */
@@ -15,6 +31,48 @@ final class OptionValues {
         } catch (NumberFormatException e) {
             // reported below
         }
-        throw new UsageException(option + " needs a positive integer, got '" + value + "'");
+        throw new UsageException(option + " needs a positive integer, got " + Quoted.of(value));
+    }
+
+    /** {@code value} as a number in {@code range}, for {@code option}. */
+    static double number(String option, String value, InputLimits.Range range) throws UsageException {
+        try {
+            double v = Double.parseDouble(value);
+            if (range.contains(v)) {
+                return v;
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw new UsageException(option + " needs a number from " + format(range.min()) + " to " + format(range.max())
+                + ", got " + Quoted.of(value));
+    }
+
+    /** {@code value} as a whole number in {@code range}, for {@code option}. */
+    static int integer(String option, String value, InputLimits.Range range) throws UsageException {
+        try {
+            int v = Integer.parseInt(value);
+            if (range.contains(v)) {
+                return v;
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw new UsageException(option + " needs a whole number from " + format(range.min()) + " to "
+                + format(range.max()) + ", got " + Quoted.of(value));
+    }
+
+    /** {@code args[i]}, the value of {@code option}, as a number in {@code range}. */
+    static double number(List<String> args, int i, String option, InputLimits.Range range) throws UsageException {
+        return number(option, value(args, i, option), range);
+    }
+
+    /** {@code args[i]}, the value of {@code option}, as a whole number in {@code range}. */
+    static int integer(List<String> args, int i, String option, InputLimits.Range range) throws UsageException {
+        return integer(option, value(args, i, option), range);
+    }
+
+    private static String format(double v) {
+        return BigDecimal.valueOf(v).stripTrailingZeros().toPlainString();
     }
 }

@@ -1,8 +1,6 @@
 package org.teddyx.cli;
 
 import java.io.PrintStream;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -13,6 +11,8 @@ import org.teddyx.geometry.halfedge.NonManifoldMeshException;
 import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.refine.SharpEdges;
+import org.teddyx.io.InputLimits;
+import org.teddyx.io.Quoted;
 import org.teddyx.mesh.Distribution;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
@@ -49,22 +49,12 @@ final class RefineCommand implements Command {
         for (int i = 0; i < args.size(); i++) {
             String a = args.get(i);
             switch (a) {
-                case "-o", "--output" -> target = Path.of(value(args, ++i, a));
-                case "--iterations", "-k" -> {
-                    String k = value(args, ++i, a);
-                    try {
-                        iterations = Integer.parseInt(k);
-                    } catch (NumberFormatException e) {
-                        throw new UsageException("--iterations wants a whole number, got '" + k + "'");
-                    }
-                    if (iterations < 0 || iterations > 1000) {
-                        throw new UsageException("--iterations must be 0..1000, got " + iterations);
-                    }
-                }
+                case "-o", "--output" -> target = Path.of(OptionValues.value(args, ++i, a));
+                case "--iterations", "-k" -> iterations = OptionValues.integer(args, ++i, a, InputLimits.REFINE_ITERATIONS);
                 case "--report" -> report = true;
                 default -> {
                     if (a.startsWith("-") || in != null) {
-                        throw new UsageException("unexpected argument '" + a + "'");
+                        throw new UsageException("unexpected argument " + Quoted.of(a));
                     }
                     in = Path.of(a);
                 }
@@ -72,10 +62,6 @@ final class RefineCommand implements Command {
         }
         if (in == null || target == null) {
             throw new UsageException(in == null ? "name the input mesh" : "name the output with -o OUT.obj");
-        }
-        if (!Files.isRegularFile(in)) {
-            err.println("teddyx refine: " + in + ": no such file");
-            return BAD_INPUT;
         }
         TriangleMesh mesh;
         HalfEdgeMesh half;
@@ -87,9 +73,6 @@ final class RefineCommand implements Command {
             return BAD_INPUT;
         } catch (NonManifoldMeshException e) {
             err.println("teddyx refine: " + in + ": " + e.getMessage());
-            return BAD_INPUT;
-        } catch (NoSuchFileException e) {
-            err.println("teddyx refine: " + in + ": no such file");
             return BAD_INPUT;
         }
         RefineOptions options = RefineOptions.defaults().withIterations(iterations);
@@ -122,12 +105,5 @@ final class RefineCommand implements Command {
         out.println(what + ":");
         out.println("  before  " + Distribution.of(before).format(number));
         out.println("  after   " + Distribution.of(after).format(number));
-    }
-
-    private static String value(List<String> args, int i, String option) throws UsageException {
-        if (i >= args.size()) {
-            throw new UsageException(option + " needs a value");
-        }
-        return args.get(i);
     }
 }

@@ -11,6 +11,7 @@ import org.teddyx.render.MeshBuffers;
 import org.teddyx.render.MeshRenderer;
 import org.teddyx.render.OffscreenRenderer;
 import org.teddyx.render.ViewPose;
+import org.teddyx.io.Quoted;
 
 /**
  * {@code ./teddyx bench render}: frames per second of the Mesh Viewing Pane's scene, drawn
@@ -66,7 +67,7 @@ final class RenderBench implements BenchCommand.Bench {
                     default -> throw new UsageException("bench render: unknown option " + a);
                 }
             } catch (NumberFormatException | ArrayIndexOutOfBoundsException e) {
-                throw new UsageException("bench render: bad value '" + v + "' for " + a);
+                throw new UsageException("bench render: bad value " + Quoted.of(v) + " for " + a);
             }
             i++;
         }

@@ -10,6 +10,7 @@ import org.teddyx.falcon.HapticDevice;
 import org.teddyx.falcon.HdalExtensions;
 import org.teddyx.falcon.ServoOp;
 import org.teddyx.falcon.ServoStats;
+import org.teddyx.io.Quoted;
 
 /**
  * {@code ./teddyx bench servo [--seconds N]}: the cost of the JNI upcall to {@code doIt()} beside
@@ -90,7 +91,7 @@ final class ServoBench implements BenchCommand.Bench {
                     throw new UsageException("--seconds " + v + ": must be at least 1");
                 }
             } else {
-                throw new UsageException("servo: unknown argument '" + a + "' (expected --seconds N)");
+                throw new UsageException("servo: unknown argument " + Quoted.of(a) + " (expected --seconds N)");
             }
         }
         return seconds;

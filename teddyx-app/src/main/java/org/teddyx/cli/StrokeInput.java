@@ -1,7 +1,6 @@
 package org.teddyx.cli;
 
 import java.io.IOException;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Locale;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
@@ -21,14 +20,10 @@ final class StrokeInput {
     /**
      * @param minDistance the filter's minimum distance for a JSON stroke; negative: the default
      * @throws InvalidStrokeException naming the file and what is wrong where
+     * @throws org.teddyx.io.InputFileException when the file cannot be read as a stroke file at all
      */
     static Stroke load(Path file, boolean repair, double minDistance) throws IOException {
-        Stroke raw;
-        try {
-            raw = StrokeFiles.read(file);
-        } catch (NoSuchFileException e) {
-            throw new InvalidStrokeException(file + ": no such file");
-        }
+        Stroke raw = StrokeFiles.read(file);
         boolean dat = file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".dat");
         return prepare(raw, dat ? 0 : minDistance, repair, file.getFileName().toString());
     }

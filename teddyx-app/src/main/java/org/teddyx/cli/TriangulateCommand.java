@@ -11,6 +11,8 @@ import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.Triangulation;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.geometry.triangulation.Triangulator;
+import org.teddyx.io.InputLimits;
+import org.teddyx.io.Quoted;
 
 /**
  * {@code ./teddyx triangulate STROKE [--method thesis|exact] [--stage cdt|pruned] [--no-repair]
@@ -74,26 +76,27 @@ final class TriangulateCommand implements Command {
                 switch (a) {
                     case "--method" -> {
                         try {
-                            method = TriangulationMethod.parse(value(args, ++i, a));
+                            method = TriangulationMethod.parse(OptionValues.value(args, ++i, a));
                         } catch (IllegalArgumentException e) {
                             throw new UsageException(e.getMessage());
                         }
                     }
                     case "--stage" -> {
-                        stage = value(args, ++i, a);
+                        stage = OptionValues.value(args, ++i, a);
                         if (!stage.equals("cdt") && !stage.equals("pruned")) {
-                            throw new UsageException("unknown stage '" + stage + "' (cdt or pruned)");
+                            throw new UsageException("unknown stage " + Quoted.of(stage) + " (cdt or pruned)");
                         }
                     }
                     case "--no-repair" -> repair = false;
-                    case "--min-distance" -> minDistance = distance(value(args, ++i, a));
-                    case "-o", "--output" -> output = Path.of(value(args, ++i, a));
+                    case "--min-distance" -> minDistance = OptionValues.number(args, ++i, a, InputLimits.MIN_DISTANCE);
+                    case "-o", "--output" -> output = Path.of(OptionValues.value(args, ++i, a));
                     default -> {
                         if (a.startsWith("-")) {
-                            throw new UsageException("unknown option " + a);
+                            throw new UsageException("unknown option " + Quoted.of(a));
                         }
                         if (stroke != null) {
-                            throw new UsageException("one stroke file, got " + stroke + " and " + a);
+                            throw new UsageException("one stroke file, got " + Quoted.of(stroke.toString()) + " and "
+                                    + Quoted.of(a));
                         }
                         stroke = Path.of(a);
                     }
@@ -107,24 +110,5 @@ final class TriangulateCommand implements Command {
             }
             return new Options(stroke, method, stage, repair, minDistance, output);
         }
-    }
-
-    static String value(List<String> args, int i, String option) throws UsageException {
-        if (i >= args.size()) {
-            throw new UsageException(option + " needs a value");
-        }
-        return args.get(i);
-    }
-
-    static double distance(String text) throws UsageException {
-        try {
-            double d = Double.parseDouble(text);
-            if (d >= 0 && Double.isFinite(d)) {
-                return d;
-            }
-        } catch (NumberFormatException e) {
-            // reported below
-        }
-        throw new UsageException("--min-distance needs a finite number >= 0, got '" + text + "'");
     }
 }

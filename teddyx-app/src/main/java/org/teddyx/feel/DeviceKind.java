@@ -2,6 +2,7 @@ package org.teddyx.feel;
 
 import java.util.Arrays;
 import java.util.stream.Collectors;
+import org.teddyx.io.Quoted;
 
 /**
  * The devices a user can feel the figure with: the thesis's Novint Falcon, the simulated Falcon
@@ -45,7 +46,7 @@ public enum DeviceKind {
                 return k;
             }
         }
-        throw new IllegalArgumentException("unknown device '" + word + "'; expected one of "
+        throw new IllegalArgumentException("unknown device " + Quoted.of(word) + "; expected one of "
                 + Arrays.stream(values()).map(DeviceKind::word).collect(Collectors.joining(", ")));
     }
 }

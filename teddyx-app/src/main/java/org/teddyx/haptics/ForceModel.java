@@ -2,6 +2,7 @@ package org.teddyx.haptics;
 
 import java.util.Arrays;
 import java.util.stream.Collectors;
+import org.teddyx.io.Quoted;
 
 /** How the Collider turns the tool sphere's contacts with the mesh into a force. */
 public enum ForceModel {
@@ -37,7 +38,7 @@ public enum ForceModel {
                 return m;
             }
         }
-        throw new IllegalArgumentException("unknown force model '" + word + "'; expected one of "
+        throw new IllegalArgumentException("unknown force model " + Quoted.of(word) + "; expected one of "
                 + Arrays.stream(values()).map(ForceModel::word).collect(Collectors.joining(", ")));
     }
 }

@@ -1,5 +1,7 @@
 package org.teddyx.geometry.inflation;
 
+import org.teddyx.io.Quoted;
+
 /** How far a chordal point is raised (and lowered) from the drawing plane, before the elevation factor. */
 public enum ElevationMode {
     /**
@@ -39,6 +41,6 @@ public enum ElevationMode {
                 return m;
             }
         }
-        throw new IllegalArgumentException("unknown elevation mode '" + word + "' (thesis or teddy)");
+        throw new IllegalArgumentException("unknown elevation mode " + Quoted.of(word) + " (thesis or teddy)");
     }
 }

@@ -1,5 +1,7 @@
 package org.teddyx.geometry.inflation;
 
+import org.teddyx.io.Quoted;
+
 /** Whether the raised chordal axis is smoothed before the mesh is built. */
 public enum Smoothing {
     /** The chordal points stay where the elevation put them: the thesis's "humps" show. */
@@ -31,6 +33,6 @@ public enum Smoothing {
                 return s;
             }
         }
-        throw new IllegalArgumentException("unknown smoothing '" + word + "' (none or bspline)");
+        throw new IllegalArgumentException("unknown smoothing " + Quoted.of(word) + " (none or bspline)");
     }
 }

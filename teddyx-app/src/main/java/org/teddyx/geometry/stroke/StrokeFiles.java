@@ -2,12 +2,14 @@ package org.teddyx.geometry.stroke;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.teddyx.io.AtomicFile;
+import org.teddyx.io.InputLimits;
+import org.teddyx.io.Quoted;
+import org.teddyx.io.TextLines;
 
 /**
  * Reads and writes strokes: the app's own JSON stroke file ({@code .json}, see {@link StrokeJson})
@@ -23,9 +25,10 @@ public final class StrokeFiles {
      * else the JSON stroke file).
      *
      * @throws InvalidStrokeException when the file is malformed, naming the file and line
+     * @throws org.teddyx.io.InputFileException when it is missing, unreadable, too large or not UTF-8 text
      */
     public static Stroke read(Path file) throws IOException {
-        String text = Files.readString(file, StandardCharsets.UTF_8);
+        String text = TextLines.read(file, InputLimits.STROKE_FILE);
         String name = file.getFileName().toString();
         try {
             return isDat(file) ? parseDat(text) : StrokeJson.parse(text);
@@ -65,12 +68,15 @@ public final class StrokeFiles {
                 break;
             }
             if (row.equalsIgnoreCase("HOLE") || row.equalsIgnoreCase("STEINER")) {
-                throw new InvalidStrokeException("line " + line + ": " + row
+                throw new InvalidStrokeException("line " + line + ": " + row.toUpperCase(Locale.ROOT)
                         + " rings are not supported (a stroke is a single outer loop)");
             }
             String[] cells = row.split("\\s+");
             if (cells.length != 2) {
-                throw new InvalidStrokeException("line " + line + ": expected 'x y', got '" + row + "'");
+                throw new InvalidStrokeException("line " + line + ": expected 'x y', got " + Quoted.of(row));
+            }
+            if (points.size() == InputLimits.MAX_STROKE_POINTS) {
+                throw tooManyPoints(line);
             }
             points.add(new double[] {number(cells[0], line), number(cells[1], line)});
             lines.add(line);
@@ -89,8 +95,14 @@ public final class StrokeFiles {
         try {
             return Double.parseDouble(cell);
         } catch (NumberFormatException e) {
-            throw new InvalidStrokeException("line " + line + ": '" + cell + "' is not a number");
+            throw new InvalidStrokeException("line " + line + ": " + Quoted.of(cell) + " is not a number");
         }
+    }
+
+    /** The error for a stroke whose point at {@code line} is one more than a stroke may have. */
+    static InvalidStrokeException tooManyPoints(int line) {
+        return new InvalidStrokeException("line " + line + ": more than " + InputLimits.MAX_STROKE_POINTS
+                + " points, the most a stroke may have");
     }
 
     static String formatDat(Stroke s) {

@@ -2,6 +2,8 @@ package org.teddyx.geometry.stroke;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.teddyx.io.InputLimits;
+import org.teddyx.io.Quoted;
 
 /**
  * The app's stroke file: JSON, as the sketchpad saves a stroke.
@@ -16,10 +18,13 @@ import java.util.List;
  *
  * Coordinates are sketchpad pixels (y downward), in drawing order; the loop closes from the last
  * point to the first. Other members are ignored. The reader is a small strict JSON parser that
- * knows the line of every value, so an error says where it is.
+ * knows the line of every value (lines end at LF, CR LF or CR), so an error says where it is; it
+ * refuses nesting deeper than {@link InputLimits#MAX_JSON_DEPTH} and strokes of more than
+ * {@link InputLimits#MAX_STROKE_POINTS} points.
  */
 final class StrokeJson {
     static final String FORMAT = "teddyx-stroke";
+    private static final String HEX = "0123456789abcdef";
 
     private final String text;
     private int pos;
@@ -47,6 +52,7 @@ final class StrokeJson {
         skipSpace();
         expect('{');
         String format = null;
+        int formatLine = 1;
         Stroke stroke = null;
         boolean first = true;
         while (true) {
@@ -60,9 +66,12 @@ final class StrokeJson {
             expect(':');
             skipSpace();
             switch (key) {
-                case "format" -> format = string();
+                case "format" -> {
+                    formatLine = line;
+                    format = string();
+                }
                 case "points" -> stroke = points();
-                default -> skipValue();
+                default -> skipValue(2); // the stroke object is level 1
             }
             skipSpace();
             first = false;
@@ -78,7 +87,8 @@ final class StrokeJson {
             throw error("unexpected text after the stroke object");
         }
         if (format != null && !format.equals(FORMAT)) {
-            throw new InvalidStrokeException("line 1: format is '" + format + "', expected '" + FORMAT + "'");
+            throw new InvalidStrokeException("line " + formatLine + ": format is " + Quoted.of(format) + ", expected '"
+                    + FORMAT + "'");
         }
         if (stroke == null) {
             throw new InvalidStrokeException("line " + line + ": the stroke file has no \"points\" array");
@@ -106,6 +116,9 @@ final class StrokeJson {
                 double y = number();
                 skipSpace();
                 expect(']');
+                if (pts.size() == InputLimits.MAX_STROKE_POINTS) {
+                    throw StrokeFiles.tooManyPoints(at);
+                }
                 pts.add(new double[] {x, y});
                 lines.add(at);
                 skipSpace();
@@ -137,7 +150,7 @@ final class StrokeJson {
             throw error("expected a number");
         }
         if (!cell.matches("-?(0|[1-9][0-9]*)(\\.[0-9]+)?([eE][+-]?[0-9]+)?")) {
-            throw error("'" + cell + "' is not a JSON number");
+            throw error(Quoted.of(cell) + " is not a JSON number");
         }
         return StrokeFiles.number(cell, line);
     }
@@ -147,7 +160,7 @@ final class StrokeJson {
         StringBuilder out = new StringBuilder();
         while (pos < text.length() && text.charAt(pos) != '"') {
             char c = text.charAt(pos++);
-            if (c == '\n') {
+            if (c == '\n' || c == '\r') {
                 throw error("a string runs past the end of the line");
             }
             if (c == '\\' && pos < text.length()) {
@@ -155,13 +168,7 @@ final class StrokeJson {
                 switch (e) {
                     case 'n' -> out.append('\n');
                     case 't' -> out.append('\t');
-                    case 'u' -> {
-                        if (pos + 4 > text.length()) {
-                            throw error("a \\u escape is cut short");
-                        }
-                        out.append((char) Integer.parseInt(text.substring(pos, pos + 4), 16));
-                        pos += 4;
-                    }
+                    case 'u' -> out.append(unicodeEscape());
                     default -> out.append(e);
                 }
             } else {
@@ -172,12 +179,32 @@ final class StrokeJson {
         return out.toString();
     }
 
-    private void skipValue() {
+    /** The four hex digits after {@code \\u}, as the character they name. */
+    private char unicodeEscape() {
+        int end = Math.min(pos + 4, text.length());
+        int code = 0;
+        for (int k = pos; k < pos + 4; k++) {
+            int digit = k < end ? HEX.indexOf(Character.toLowerCase(text.charAt(k))) : -1;
+            if (digit < 0) {
+                throw error("bad \\u escape " + Quoted.of("\\u" + text.substring(pos, end))
+                        + " (four hex digits expected)");
+            }
+            code = 16 * code + digit;
+        }
+        pos += 4;
+        return (char) code;
+    }
+
+    /** Skips a value that is, if an array or an object, at nesting level {@code depth}; refuses deeper than the limit. */
+    private void skipValue(int depth) {
         char c = peek();
         if (c == '"') {
             string();
         } else if (c == '[' || c == '{') {
             char close = c == '[' ? ']' : '}';
+            if (depth > InputLimits.MAX_JSON_DEPTH) {
+                throw error("arrays and objects nested deeper than " + InputLimits.MAX_JSON_DEPTH);
+            }
             pos++;
             skipSpace();
             if (peek() == close) {
@@ -192,7 +219,7 @@ final class StrokeJson {
                     expect(':');
                     skipSpace();
                 }
-                skipValue();
+                skipValue(depth + 1);
                 skipSpace();
                 if (peek() == ',') {
                     pos++;
@@ -212,10 +239,10 @@ final class StrokeJson {
 
     private void skipSpace() {
         while (pos < text.length() && Character.isWhitespace(text.charAt(pos))) {
-            if (text.charAt(pos) == '\n') {
-                line++;
+            char c = text.charAt(pos++);
+            if (c == '\n' || c == '\r' && (pos == text.length() || text.charAt(pos) != '\n')) {
+                line++; // LF, CR LF and a lone CR each end one line
             }
-            pos++;
         }
     }
 
@@ -228,7 +255,7 @@ final class StrokeJson {
 
     private void expect(char c) {
         if (peek() != c) {
-            throw error("expected '" + c + "' but found '" + text.charAt(pos) + "'");
+            throw error("expected '" + c + "' but found " + Quoted.of(text.charAt(pos)));
         }
         pos++;
     }

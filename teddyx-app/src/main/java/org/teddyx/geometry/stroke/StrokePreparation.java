@@ -2,7 +2,7 @@ package org.teddyx.geometry.stroke;
 
 /**
  * From the points a pen or a file gave to the polygon the triangulation takes, the same way for
- * every caller (the sketchpad, the command line): reject non-finite coordinates, filter successive
+ * every caller (the sketchpad, the command line): reject non-finite or huge coordinates and too many points, filter successive
  * points to the minimum distance (thesis Section II), repair pen artefacts unless told not to
  * (seam overshoot, tiny corner loops), and validate.
  */
@@ -15,7 +15,7 @@ public final class StrokePreparation {
      * @throws InvalidStrokeException naming the first problem and where it is
      */
     public static Stroke prepare(Stroke raw, double minDistance, boolean repair) {
-        StrokeValidator.requireFinite(raw);
+        StrokeValidator.requireUsable(raw);
         Stroke filtered = minDistance < 0 ? StrokeFilter.filter(raw) : StrokeFilter.filter(raw, minDistance);
         Stroke repaired = repair ? StrokeRepair.repair(filtered) : filtered;
         return StrokeValidator.validate(repaired);

@@ -2,11 +2,12 @@ package org.teddyx.geometry.stroke;
 
 import java.util.Optional;
 import org.teddyx.geometry.Point2;
+import org.teddyx.io.InputLimits;
 
 /**
  * Decides whether a stroke bounds a simple polygon (thesis Section II: "the program then first
  * analyzes whether or not the stroke intersects itself"). The checks, in order: finite
- * coordinates, at least three distinct points, a non-zero area, and no self-intersection
+ * coordinates of bounded magnitude, at least three distinct points, a non-zero area, and no self-intersection
  * ({@link SelfIntersections}, O(n log n)). Repeated consecutive points are dropped first.
  */
 public final class StrokeValidator {
@@ -18,7 +19,7 @@ public final class StrokeValidator {
      * @throws InvalidStrokeException naming the first problem found and where it is
      */
     public static Stroke validate(Stroke stroke) {
-        requireFinite(stroke);
+        requireUsable(stroke);
         Stroke loop = stroke.withoutRepeats();
         if (loop.size() < 3) {
             throw new InvalidStrokeException("invalid stroke: it has " + loop.size()
@@ -37,13 +38,25 @@ public final class StrokeValidator {
     }
 
     /**
-     * @throws InvalidStrokeException naming the first point with a NaN or infinite coordinate
+     * Checks what the pipeline can take at all: at most {@link InputLimits#MAX_STROKE_POINTS}
+     * points, each coordinate a finite number of magnitude at most {@link InputLimits#MAX_COORDINATE}.
+     *
+     * @throws InvalidStrokeException naming the first point out of bounds, with its file line
      */
-    public static void requireFinite(Stroke stroke) {
+    public static void requireUsable(Stroke stroke) {
+        if (stroke.size() > InputLimits.MAX_STROKE_POINTS) {
+            throw new InvalidStrokeException("invalid stroke: it has " + stroke.size() + " points, more than the "
+                    + InputLimits.MAX_STROKE_POINTS + " a stroke may have");
+        }
         for (int i = 0; i < stroke.size(); i++) {
-            if (!Double.isFinite(stroke.x(i)) || !Double.isFinite(stroke.y(i))) {
+            double x = stroke.x(i), y = stroke.y(i);
+            if (!Double.isFinite(x) || !Double.isFinite(y)) {
                 throw new InvalidStrokeException("invalid stroke: " + stroke.describePoint(i)
                         + " has a coordinate that is not a finite number");
+            }
+            if (Math.abs(x) > InputLimits.MAX_COORDINATE || Math.abs(y) > InputLimits.MAX_COORDINATE) {
+                throw new InvalidStrokeException("invalid stroke: " + stroke.describePoint(i)
+                        + " has a coordinate outside " + InputLimits.COORDINATE_RANGE + ", the range accepted");
             }
         }
     }

@@ -1,6 +1,7 @@
 package org.teddyx.geometry.triangulation;
 
 import java.util.Locale;
+import org.teddyx.io.Quoted;
 
 /** How {@link Triangulator} triangulates a stroke. */
 public enum TriangulationMethod {
@@ -19,7 +20,7 @@ public enum TriangulationMethod {
                 return m;
             }
         }
-        throw new IllegalArgumentException("unknown triangulation method '" + name + "' (thesis or exact)");
+        throw new IllegalArgumentException("unknown triangulation method " + Quoted.of(name) + " (thesis or exact)");
     }
 
     /** The name used on the command line. */

@@ -2,14 +2,17 @@ package org.teddyx.mesh.io;
 
 import java.io.IOException;
 
-/** A malformed OBJ file: the message names the file, the line number and what is wrong. */
+/**
+ * A malformed OBJ file: the message names the file, the line number ({@code FILE:LINE: problem})
+ * and what is wrong; a problem of the whole file has no line ({@code FILE: problem}).
+ */
 public final class ObjFormatException extends IOException {
     private static final long serialVersionUID = 1L;
 
     private final int line;
 
     public ObjFormatException(String source, int line, String problem) {
-        super(source + ":" + line + ": " + problem);
+        super(source + (line > 0 ? ":" + line : "") + ": " + problem);
         this.line = line;
     }
 

@@ -3,10 +3,11 @@ package org.teddyx.mesh.io;
 import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.Reader;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Set;
+import org.teddyx.io.InputLimits;
+import org.teddyx.io.Quoted;
+import org.teddyx.io.TextLines;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -15,7 +16,8 @@ import org.teddyx.mesh.TriangleMesh;
  * polygons fanned into triangles, and lines continued with a trailing backslash. Grouping,
  * smoothing and material statements are accepted and ignored, as are free-form and line elements
  * TeddyX has no use for. Anything else is an error naming the line, so a corrupt file is never
- * mistaken for a figure.
+ * mistaken for a figure; so is a vertex coordinate outside {@link InputLimits#MAX_COORDINATE}
+ * (the refinement's quadric fits and normals would overflow) and any number that is not finite.
  */
 public final class ObjReader {
     /** Statements that are valid OBJ but carry nothing TeddyX draws or feels. */
@@ -36,23 +38,34 @@ public final class ObjReader {
         this.source = source;
     }
 
-    /** Reads the OBJ file at {@code path}. */
+    /** Where the lines come from: a bounded UTF-8 file or a reader. */
+    private interface Lines {
+        String next() throws IOException;
+    }
+
+    /**
+     * Reads the OBJ file at {@code path}, at most {@link InputLimits#OBJ_FILE}'s size.
+     *
+     * @throws org.teddyx.io.InputFileException when it is missing, unreadable, too large or not UTF-8 text
+     */
     public static ObjModel read(Path path) throws IOException {
-        try (BufferedReader in = Files.newBufferedReader(path, StandardCharsets.UTF_8)) {
-            return read(in, path.toString());
-        } catch (java.nio.charset.MalformedInputException e) {
-            throw new ObjFormatException(path.toString(), 0, "not a text file (invalid UTF-8)");
+        try (TextLines lines = TextLines.open(path, InputLimits.OBJ_FILE)) {
+            return read(lines::next, path.toString());
         }
     }
 
     /** Reads OBJ text; {@code source} names it in error messages. */
     public static ObjModel read(Reader reader, String source) throws IOException {
-        ObjReader r = new ObjReader(source);
         BufferedReader in = reader instanceof BufferedReader b ? b : new BufferedReader(reader);
+        return read(in::readLine, source);
+    }
+
+    private static ObjModel read(Lines in, String source) throws IOException {
+        ObjReader r = new ObjReader(source);
         StringBuilder logical = new StringBuilder();
         int lineNo = 0, startLine = 0;
         String raw;
-        while ((raw = in.readLine()) != null) {
+        while ((raw = in.next()) != null) {
             lineNo++;
             if (logical.length() == 0) {
                 startLine = lineNo;
@@ -84,15 +97,15 @@ public final class ObjReader {
         switch (tok[0]) {
             case "v" -> {
                 if (tok.length < 4) {
-                    throw new ObjFormatException(source, lineNo, "vertex needs x y z, got '" + text + "'");
+                    throw new ObjFormatException(source, lineNo, "vertex needs x y z, got " + Quoted.of(text));
                 }
                 for (int k = 1; k <= 3; k++) {
-                    positions.add(number(tok[k], lineNo, "vertex coordinate"));
+                    positions.add(coordinate(tok[k], lineNo));
                 }
             }
             case "vn" -> {
                 if (tok.length < 4) {
-                    throw new ObjFormatException(source, lineNo, "normal needs x y z, got '" + text + "'");
+                    throw new ObjFormatException(source, lineNo, "normal needs x y z, got " + Quoted.of(text));
                 }
                 for (int k = 1; k <= 3; k++) {
                     normals.add(number(tok[k], lineNo, "normal component"));
@@ -100,7 +113,7 @@ public final class ObjReader {
             }
             case "vt" -> {
                 if (tok.length < 2) {
-                    throw new ObjFormatException(source, lineNo, "texture coordinate needs u, got '" + text + "'");
+                    throw new ObjFormatException(source, lineNo, "texture coordinate needs u, got " + Quoted.of(text));
                 }
                 for (int k = 1; k < tok.length; k++) {
                     number(tok[k], lineNo, "texture coordinate");
@@ -110,7 +123,7 @@ public final class ObjReader {
             case "f", "fo" -> face(tok, lineNo);
             default -> {
                 if (!IGNORED.contains(tok[0])) {
-                    throw new ObjFormatException(source, lineNo, "unknown statement '" + abbreviate(tok[0]) + "'");
+                    throw new ObjFormatException(source, lineNo, "unknown statement " + Quoted.of(tok[0]));
                 }
             }
         }
@@ -126,7 +139,7 @@ public final class ObjReader {
         for (int i = 0; i < corners; i++) {
             String[] parts = tok[i + 1].split("/", -1);
             if (parts.length > 3 || parts[0].isEmpty()) {
-                throw new ObjFormatException(source, lineNo, "bad face vertex '" + tok[i + 1] + "'");
+                throw new ObjFormatException(source, lineNo, "bad face vertex " + Quoted.of(tok[i + 1]));
             }
             v[i] = index(parts[0], positions.size() / 3, lineNo, "vertex");
             if (parts.length >= 2 && !parts[1].isEmpty()) {
@@ -152,7 +165,7 @@ public final class ObjReader {
         try {
             i = Integer.parseInt(token);
         } catch (NumberFormatException e) {
-            throw new ObjFormatException(source, lineNo, "bad " + what + " index '" + abbreviate(token) + "'");
+            throw new ObjFormatException(source, lineNo, "bad " + what + " index " + Quoted.of(token));
         }
         int resolved = i > 0 ? i - 1 : count + i; // negative indices count back from the latest
         if (i == 0 || resolved < 0 || resolved >= count) {
@@ -167,10 +180,19 @@ public final class ObjReader {
         try {
             d = Double.parseDouble(token);
         } catch (NumberFormatException e) {
-            throw new ObjFormatException(source, lineNo, "bad " + what + " '" + abbreviate(token) + "'");
+            throw new ObjFormatException(source, lineNo, "bad " + what + " " + Quoted.of(token));
         }
         if (!Double.isFinite(d)) {
-            throw new ObjFormatException(source, lineNo, what + " is not finite: " + token);
+            throw new ObjFormatException(source, lineNo, what + " is not finite: " + Quoted.of(token));
+        }
+        return d;
+    }
+
+    private double coordinate(String token, int lineNo) throws ObjFormatException {
+        double d = number(token, lineNo, "vertex coordinate");
+        if (Math.abs(d) > InputLimits.MAX_COORDINATE) {
+            throw new ObjFormatException(source, lineNo, "vertex coordinate " + Quoted.of(token) + " is outside "
+                    + InputLimits.COORDINATE_RANGE + ", the range accepted");
         }
         return d;
     }
@@ -192,10 +214,6 @@ public final class ObjReader {
             }
         }
         return new ObjModel(mesh, cornerNormals);
-    }
-
-    private static String abbreviate(String s) {
-        return s.length() <= 40 ? s : s.substring(0, 40) + "...";
     }
 
     /** A growable double array: OBJ files can hold millions of coordinates. */

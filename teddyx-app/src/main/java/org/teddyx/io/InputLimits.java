@@ -1,0 +1,84 @@
+package org.teddyx.io;
+
+/**
+ * The most TeddyX accepts from a user, in one place, so that bad or hostile input is refused
+ * with one line before any work instead of running out of memory, stack or precision deep inside
+ * the pipeline. The README's Command line section lists the same figures.
+ */
+public final class InputLimits {
+    private InputLimits() {}
+
+    /** How much of a file is read, and how long one of its lines may be, for one kind of file. */
+    public record FileLimit(String what, long maxBytes, int maxLineBytes) {
+        /** The limit in words, e.g. {@code 64 MiB}. */
+        public String size() {
+            return bytes(maxBytes);
+        }
+    }
+
+    /**
+     * A stroke file (JSON or {@code .dat}): 64 MiB, about 2 million points' worth of text, far more
+     * than {@link #MAX_STROKE_POINTS}. One line may take the whole file (a minified JSON stroke).
+     */
+    public static final FileLimit STROKE_FILE = new FileLimit("a stroke file", 64L << 20, 64 << 20);
+
+    /**
+     * An OBJ mesh: 512 MiB, several times the 1.3-million-triangle meshes the haptics benchmark
+     * reads; a line (a statement, before continuation lines are joined) is at most 1 MiB.
+     */
+    public static final FileLimit OBJ_FILE = new FileLimit("an OBJ mesh", 512L << 20, 1 << 20);
+
+    /** Lines read from standard input ({@code falcon kinematics}): endless, but each at most 64 KiB. */
+    public static final FileLimit INPUT_LINES = new FileLimit("a line of input", Long.MAX_VALUE, 64 << 10);
+
+    /** A size in words: {@code 64 MiB}, {@code 64 KiB} or a number of bytes. */
+    public static String bytes(long n) {
+        if (n % (1L << 20) == 0) {
+            return (n >> 20) + " MiB";
+        }
+        return n % (1L << 10) == 0 ? (n >> 10) + " KiB" : n + " bytes";
+    }
+
+    /**
+     * Points in one stroke: a sketched stroke has a few hundred to a few thousand; the 2D pipeline
+     * and the inflation take memory in proportion (a million points would take gigabytes).
+     */
+    public static final int MAX_STROKE_POINTS = 100_000;
+
+    /**
+     * The largest magnitude of a coordinate in a stroke or an OBJ mesh. With |x| at most 1e9 a
+     * difference is at most 2e9, the in-circle determinant (fourth powers of differences) stays
+     * below 1e38 and the inflation's squared distances and heights far inside the range of a
+     * double, so neither the exact predicates nor the surface computations can overflow.
+     */
+    public static final double MAX_COORDINATE = 1e9;
+
+    /** {@link #MAX_COORDINATE} as error messages state the range. */
+    public static final String COORDINATE_RANGE = "-1e9..1e9";
+
+    /** Nesting of arrays and objects in a JSON stroke file (the app writes 2 levels). */
+    public static final int MAX_JSON_DEPTH = 64;
+
+    /** Characters of the user's input an error message quotes at most ({@link Quoted}). */
+    public static final int QUOTED_CHARACTERS = 40;
+
+    /** The range of a numeric command-line option, both ends included. */
+    public record Range(double min, double max) {
+        public boolean contains(double v) {
+            return v >= min && v <= max; // false for NaN
+        }
+    }
+
+    /** {@code --elevation}: the elevation factor (the thesis uses 1 to 4). */
+    public static final Range ELEVATION = new Range(0.01, 100);
+    /** {@code --roundness}: points inserted into each arc. */
+    public static final Range ROUNDNESS = new Range(0, 64);
+    /** {@code --iterations} of {@code inflate} and {@code humps}: rounds of B-spline smoothing. */
+    public static final Range SMOOTHING_ITERATIONS = new Range(0, 1000);
+    /** {@code refine --iterations} and {@code inflate --refine-iterations}: refinement passes. */
+    public static final Range REFINE_ITERATIONS = new Range(0, 1000);
+    /** {@code --min-distance}: the stroke filter's spacing, in the stroke's units. */
+    public static final Range MIN_DISTANCE = new Range(0, MAX_COORDINATE);
+    /** {@code feel --seconds}: how long the haptic session runs. */
+    public static final Range FEEL_SECONDS = new Range(0.5, 3600);
+}
