@@ -40,9 +40,9 @@ class CommandLineTest {
     }
 
     @Test
-    void anUnknownCommandIsABadInputWithUsage() throws Exception {
+    void anUnknownCommandIsABadInputOnOneLine() throws Exception {
         ChildJvm.Result r = ChildJvm.run(List.of("-jar", appJar().toString(), "frobnicate"), Map.of(), 60);
         assertEquals(2, r.status());
-        assertTrue(r.err().contains("unknown command 'frobnicate'"), r.err());
+        assertEquals("teddyx: unknown command 'frobnicate' (see teddyx --help)", r.err().strip());
     }
 }

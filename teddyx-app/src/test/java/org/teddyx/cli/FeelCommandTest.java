@@ -91,7 +91,7 @@ class FeelCommandTest {
 
         r = run("feel", bad.toString(), "--seconds", "soon");
         assertEquals("2", r[0]);
-        assertTrue(r[2].contains("--seconds wants a number, got 'soon'"), r[2]);
+        assertTrue(r[2].contains("--seconds needs a number from 0.5 to 3600, got 'soon'"), r[2]);
 
         r = run("feel", bad.toString(), "--device", "joystick");
         assertEquals("2", r[0]);

@@ -29,7 +29,7 @@ class GuiOptionsTest {
     @Test
     void badOptionsAreUsageErrors() {
         assertTrue(assertThrows(UsageException.class, () -> GuiCommand.deviceName(List.of("--firmware", tmp.resolve("none").toString())))
-                .getMessage().contains("cannot read the firmware file"));
+                .getMessage().equals("--firmware " + tmp.resolve("none") + ": no such file"));
         assertThrows(UsageException.class, () -> GuiCommand.deviceName(List.of("--device")));
         assertThrows(UsageException.class, () -> GuiCommand.deviceName(List.of("--frob")));
     }

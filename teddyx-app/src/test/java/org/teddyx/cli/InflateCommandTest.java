@@ -77,7 +77,8 @@ class InflateCommandTest {
     @Test
     void badOptionsAreUsageErrors(@TempDir Path dir) throws Exception {
         String out = dir.resolve("o.obj").toString();
-        assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--elevation", "-1", "-o", out).err().contains("positive"));
+        assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--elevation", "-1", "-o", out).err()
+                .contains("--elevation needs a number from 0.01 to 100, got '-1'"));
         assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--elevation-mode", "tall", "-o", out).err().contains("thesis or teddy"));
         assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--roundness", "x", "-o", out).err().contains("whole number"));
         assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--smooth", "laplace", "-o", out).err().contains("none or bspline"));

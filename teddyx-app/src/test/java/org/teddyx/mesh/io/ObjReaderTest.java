@@ -71,7 +71,7 @@ class ObjReaderTest {
                 new Case("v 0 0 0\n", 0, "no faces"))) {
             ObjFormatException e = assertThrows(ObjFormatException.class, () -> parse(c.text()), c.text());
             assertEquals(c.line(), e.line(), e.getMessage());
-            assertTrue(e.getMessage().startsWith("test.obj:" + c.line() + ": "), e.getMessage());
+            assertTrue(e.getMessage().startsWith(c.line() > 0 ? "test.obj:" + c.line() + ": " : "test.obj: "), e.getMessage());
             assertTrue(e.getMessage().contains(c.words()), e.getMessage());
         }
     }
@@ -82,7 +82,8 @@ class ObjReaderTest {
         byte[] bytes = new byte[512];
         new java.util.Random(1).nextBytes(bytes);
         Files.write(f, bytes);
-        assertThrows(ObjFormatException.class, () -> ObjReader.read(f));
+        String m = assertThrows(org.teddyx.io.InputFileException.class, () -> ObjReader.read(f)).getMessage();
+        assertTrue(m.startsWith(f + ": not UTF-8 text (") && m.contains("at byte offset"), m);
     }
 
     @Test
