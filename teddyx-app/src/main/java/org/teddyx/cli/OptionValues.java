@@ -2,6 +2,7 @@ package org.teddyx.cli;
 
 import java.math.BigDecimal;
 import java.util.List;
+import java.util.function.Function;
 import org.teddyx.io.InputLimits;
 import org.teddyx.io.Quoted;
 
@@ -36,30 +37,26 @@ final class OptionValues {
 
     /** {@code value} as a number in {@code range}, for {@code option}. */
     static double number(String option, String value, InputLimits.Range range) throws UsageException {
-        try {
-            double v = Double.parseDouble(value);
-            if (range.contains(v)) {
-                return v;
-            }
-        } catch (NumberFormatException e) {
-            // reported below
-        }
-        throw new UsageException(option + " needs a number from " + format(range.min()) + " to " + format(range.max())
-                + ", got " + Quoted.of(value));
+        return inRange(option, value, range, Double::valueOf, "a number");
     }
 
     /** {@code value} as a whole number in {@code range}, for {@code option}. */
     static int integer(String option, String value, InputLimits.Range range) throws UsageException {
+        return inRange(option, value, range, Integer::valueOf, "a whole number");
+    }
+
+    private static <T extends Number> T inRange(String option, String value, InputLimits.Range range,
+            Function<String, T> parse, String what) throws UsageException {
         try {
-            int v = Integer.parseInt(value);
-            if (range.contains(v)) {
+            T v = parse.apply(value);
+            if (range.contains(v.doubleValue())) {
                 return v;
             }
         } catch (NumberFormatException e) {
             // reported below
         }
-        throw new UsageException(option + " needs a whole number from " + format(range.min()) + " to "
-                + format(range.max()) + ", got " + Quoted.of(value));
+        throw new UsageException(option + " needs " + what + " from " + format(range.min()) + " to " + format(range.max())
+                + ", got " + Quoted.of(value));
     }
 
     /** {@code args[i]}, the value of {@code option}, as a number in {@code range}. */
