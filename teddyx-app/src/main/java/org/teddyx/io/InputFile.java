@@ -123,10 +123,11 @@ public final class InputFile {
 
         @Override
         public int read(byte[] b, int off, int len) throws IOException {
-            long room = limit.maxBytes() - count + 1; // one byte more than allowed shows the file is too large
+            long room = limit.maxBytes() - count; // asking one byte more than allowed shows the file is too large
+            int ask = room >= len ? len : (int) room + 1;
             int n;
             try {
-                n = super.read(b, off, (int) Math.min(len, Math.max(1, room)));
+                n = super.read(b, off, ask);
             } catch (InputFileException e) {
                 throw e;
             } catch (IOException e) {

@@ -124,6 +124,16 @@ class FalconCommandTest {
         assertTrue(d.getMessage().contains("match no position"), d.getMessage());
     }
 
+    @Test
+    void binaryOrEndlessStandardInputIsRefusedNamingWhereReadingStopped() {
+        String nul = assertThrows(org.teddyx.io.InputFileException.class, () -> run("0 0 0\n\0\0\0\n", "kinematics"))
+                .getMessage();
+        assertEquals("standard input: not UTF-8 text (a NUL byte at byte offset 6, line 2)", nul);
+        String endless = assertThrows(org.teddyx.io.InputFileException.class, () -> run("1".repeat(100_000), "kinematics"))
+                .getMessage();
+        assertEquals("standard input: line 1 is longer than 64 KiB, the most for a line of input", endless);
+    }
+
     private static double[] solve(double[][] m, double[] y) {
         double det = det(m);
         double[] x = new double[3];
