@@ -3,7 +3,9 @@ package org.teddyx.falcon;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
+import java.nio.file.AccessDeniedException;
 import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
@@ -26,6 +28,8 @@ import java.util.Properties;
  *   <li>{@code teddyx.falcon.cache} - the cache root (default {@code $XDG_CACHE_HOME/teddyx}
  *       or {@code ~/.cache/teddyx}).</li>
  * </ul>
+ * When the cache cannot be written, the library goes to {@code java.io.tmpdir/teddyx-USER} instead,
+ * with one line on stderr saying so; when neither can, loading fails with one line saying why.
  */
 public final class NativeLibrary {
     /** The library's base name: {@code libfalconjni.so} on Linux. */
@@ -95,31 +99,69 @@ public final class NativeLibrary {
             }
             bytes = in.readAllBytes();
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot read " + resource + " from the falcon-jni jar", e);
+            throw new UnsatisfiedLinkError("cannot read " + resource + " from the falcon-jni jar: " + reason(e));
         }
-        Path dir = cacheRoot().resolve("falcon-jni-" + version()).resolve(os() + "-" + arch());
-        Path target = dir.resolve(System.mapLibraryName(NAME));
+        Path cache = cacheRoot();
         try {
-            if (Files.isRegularFile(target) && sha256(Files.readAllBytes(target)).equals(sha256(bytes))) {
-                return target;
-            }
-            Files.createDirectories(dir);
-            // Write beside the target, then rename: a concurrent JVM never loads a half-written file.
-            Path tmp = Files.createTempFile(dir, NAME, ".tmp");
-            try {
-                Files.write(tmp, bytes);
-                try {
-                    Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-                } catch (AtomicMoveNotSupportedException e) {
-                    Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-                }
-            } finally {
-                Files.deleteIfExists(tmp);
-            }
-            return target;
+            return extractInto(cache, bytes);
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot extract the native library to " + dir, e);
+            // As LWJGL does: an unwritable cache (a read-only or odd HOME) falls back to a folder of
+            // this user's own in the temporary directory, and says so once.
+            Path fallback = fallbackRoot();
+            try {
+                Files.createDirectories(fallback);
+                // A shared temporary directory: a folder someone else made there could swap the library under us.
+                String owner = Files.getOwner(fallback).getName();
+                if (!owner.equals(System.getProperty("user.name"))) {
+                    throw new IOException("owned by " + owner);
+                }
+                Path extracted = extractInto(fallback, bytes);
+                System.err.println("teddyx: cannot write the native library cache " + cache + " (" + reason(e) + "); using "
+                        + fallback + " instead");
+                return extracted;
+            } catch (IOException again) {
+                throw new UnsatisfiedLinkError("cannot write the native library to the cache " + cache + " (" + reason(e)
+                        + ") nor to " + fallback + " (" + reason(again) + "); set -D" + CACHE_PROPERTY + "=DIR to a writable folder");
+            }
         }
+    }
+
+    /** {@code java.io.tmpdir/teddyx-USER}: the cache of last resort, one per user. */
+    static Path fallbackRoot() {
+        String user = System.getProperty("user.name", "user").replaceAll("[^A-Za-z0-9._-]", "_");
+        return Paths.get(System.getProperty("java.io.tmpdir")).resolve("teddyx-" + user);
+    }
+
+    /** Extracts the library under {@code root} (versioned, per platform) unless an identical copy is there. */
+    private static Path extractInto(Path root, byte[] bytes) throws IOException {
+        Path dir = root.resolve("falcon-jni-" + version()).resolve(os() + "-" + arch());
+        Path target = dir.resolve(System.mapLibraryName(NAME));
+        if (Files.isRegularFile(target) && sha256(Files.readAllBytes(target)).equals(sha256(bytes))) {
+            return target;
+        }
+        Files.createDirectories(dir);
+        // Write beside the target, then rename: a concurrent JVM never loads a half-written file.
+        Path tmp = Files.createTempFile(dir, NAME, ".tmp");
+        try {
+            Files.write(tmp, bytes);
+            try {
+                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
+            }
+        } finally {
+            Files.deleteIfExists(tmp);
+        }
+        return target;
+    }
+
+    /** The system's reason for {@code e}, without the paths a FileSystemException repeats. */
+    private static String reason(IOException e) {
+        if (e instanceof AccessDeniedException) {
+            return "permission denied";
+        }
+        String text = e instanceof FileSystemException f && f.getReason() != null ? f.getReason() : e.getMessage();
+        return text == null ? e.getClass().getSimpleName() : text.toLowerCase(Locale.ROOT);
     }
 
     static String sha256(byte[] data) {

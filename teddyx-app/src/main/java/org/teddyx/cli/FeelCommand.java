@@ -20,6 +20,7 @@ import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.ViewTransform;
+import org.teddyx.io.AtomicFile;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjFormatException;
 import org.teddyx.mesh.io.ObjReader;
@@ -110,6 +111,9 @@ final class FeelCommand implements Command {
             err.println("teddyx feel: " + input + ": no such file");
             return BAD_INPUT;
         }
+        if (record != null) {
+            AtomicFile.check(record); // now, not after the session: a recording that cannot be written is refused before it is made
+        }
         TriangleMesh mesh;
         try {
             if (input.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj")) {
@@ -131,13 +135,6 @@ final class FeelCommand implements Command {
         if (mesh.triangleCount() == 0) {
             err.println("teddyx feel: " + input + ": the mesh has no triangles to feel");
             return BAD_INPUT;
-        }
-        if (record != null) {
-            Path dir = record.toAbsolutePath().getParent();
-            if (dir == null || !Files.isDirectory(dir)) {
-                err.println("teddyx feel: --record " + record + ": no such folder " + dir);
-                return BAD_INPUT;
-            }
         }
         return new Run(mesh, input, kind, seconds, record, model, unhomed, out, err).go();
     }

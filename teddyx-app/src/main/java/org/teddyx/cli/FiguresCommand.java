@@ -10,6 +10,7 @@ import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
+import org.teddyx.io.AtomicFile;
 import org.teddyx.samples.Samples;
 
 /**
@@ -52,6 +53,7 @@ final class FiguresCommand implements Command {
         if (dir == null) {
             throw new UsageException("name the output folder with -o DIR");
         }
+        AtomicFile.checkFolder(dir); // before drawing dozens of pictures
         try {
             if (stroke != null) {
                 report(out, StageFigures.write(StrokeInput.load(stroke, repair, -1), dir, ""));

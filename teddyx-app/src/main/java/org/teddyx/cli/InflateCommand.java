@@ -13,6 +13,7 @@ import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.io.AtomicFile;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjWriter;
 
@@ -84,6 +85,7 @@ final class InflateCommand implements Command {
         if (target == null) {
             throw new UsageException("name the output file with -o OUT.obj");
         }
+        AtomicFile.check(target); // before the work, which a refinement makes long
         PlanarFigure figure;
         try {
             figure = source.read(stroke);

@@ -5,6 +5,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import org.teddyx.Version;
+import org.teddyx.io.OutputFileException;
 
 /** The {@code ./teddyx} command line: the window by default, or one of the subcommands. */
 public final class Main {
@@ -49,7 +50,14 @@ public final class Main {
                     err.println("teddyx " + word + ": " + e.getMessage());
                     err.println("usage: teddyx " + c.synopsis());
                     return Command.BAD_INPUT;
+                } catch (OutputFileException e) {
+                    err.println("teddyx " + word + ": " + e.getMessage());
+                    return Command.BAD_INPUT;
                 } catch (Exception e) {
+                    err.println("teddyx " + word + ": " + describe(e));
+                    return Command.FAILURE;
+                } catch (UnsatisfiedLinkError e) {
+                    // The native library could not be extracted or loaded: its message says why, in one line.
                     err.println("teddyx " + word + ": " + describe(e));
                     return Command.FAILURE;
                 }

@@ -27,10 +27,6 @@ final class PlanarObjWriter {
         for (Triangle t : triangles) {
             out.append("f ").append(t.a() + 1).append(' ').append(t.b() + 1).append(' ').append(t.c() + 1).append('\n');
         }
-        java.nio.file.Path parent = target.toAbsolutePath().getParent();
-        if (parent != null) {
-            java.nio.file.Files.createDirectories(parent);
-        }
         StrokeFiles.writeAtomically(target, out.toString());
     }
 

@@ -13,6 +13,7 @@ import org.teddyx.geometry.halfedge.NonManifoldMeshException;
 import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.refine.SharpEdges;
+import org.teddyx.io.AtomicFile;
 import org.teddyx.mesh.Distribution;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
@@ -77,6 +78,7 @@ final class RefineCommand implements Command {
             err.println("teddyx refine: " + in + ": no such file");
             return BAD_INPUT;
         }
+        AtomicFile.check(target); // before the refinement, not after it
         TriangleMesh mesh;
         HalfEdgeMesh half;
         try {

@@ -11,6 +11,7 @@ import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.Triangulation;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.geometry.triangulation.Triangulator;
+import org.teddyx.io.AtomicFile;
 
 /**
  * {@code ./teddyx triangulate STROKE [--method thesis|exact] [--stage cdt|pruned] [--no-repair]
@@ -35,6 +36,7 @@ final class TriangulateCommand implements Command {
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
         Options o = Options.parse(args);
+        AtomicFile.check(o.output);
         try {
             Stroke polygon = StrokeInput.load(o.stroke, o.repair, o.minDistance);
             Triangulation cdt = Triangulator.triangulateValid(polygon, o.method);

@@ -67,6 +67,10 @@ public final class DevicePreference {
     public void save(DeviceKind kind) throws IOException {
         Properties p = new Properties();
         p.setProperty(KEY, kind.word());
+        Path dir = file.toAbsolutePath().getParent();
+        if (dir != null) {
+            Files.createDirectories(dir); // the configuration folder is ours to make; a user's output folder is not
+        }
         AtomicFile.write(file, out -> p.store(out, "TeddyX: the haptic device chosen last (falcon, simulated, spacemouse, mouse)"));
     }
 }

@@ -19,6 +19,7 @@ import org.teddyx.geometry.inflation.Inflation;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.inflation.Smoothing;
+import org.teddyx.io.AtomicFile;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.render.OffscreenRenderer;
 
@@ -60,8 +61,9 @@ public final class InflationIllustrations {
         }
         files.add(save(grid(humps, labels, 2), dir, "illustration-20-humps.png"));
         Path table = dir.resolve("illustration-20-humps.txt");
-        Files.writeString(table, "# roughness of the chordal heights along the axis (see docs/inflation.md)\n"
-                + HumpsTable.format(HumpsTable.of(in.elongated(), base)), StandardCharsets.UTF_8);
+        String numbers = "# roughness of the chordal heights along the axis (see docs/inflation.md)\n"
+                + HumpsTable.format(HumpsTable.of(in.elongated(), base));
+        AtomicFile.write(table, out -> out.write(numbers.getBytes(StandardCharsets.UTF_8)));
         files.add(table);
 
         files.addAll(beforeAfter(in.igarashi(), dir, 21, "igarashi"));
@@ -155,13 +157,11 @@ public final class InflationIllustrations {
 
     private static Path save(BufferedImage image, Path dir, String name) throws IOException {
         Path file = dir.resolve(name);
-        Path tmp = Files.createTempFile(dir, "." + name, ".tmp");
-        try {
-            ImageIO.write(image, "png", tmp.toFile());
-            Files.move(tmp, file, java.nio.file.StandardCopyOption.REPLACE_EXISTING, java.nio.file.StandardCopyOption.ATOMIC_MOVE);
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        AtomicFile.write(file, out -> {
+            if (!ImageIO.write(image, "png", out)) {
+                throw new IOException("no PNG writer available");
+            }
+        });
         return file;
     }
 }
