@@ -98,6 +98,27 @@ class FeelCommandTest {
         assertTrue(r[2].contains("unknown device 'joystick'"), r[2]);
     }
 
+    /** The whole session would be lost if the recording were refused only at its end. */
+    @Test
+    void aRecordingThatCannotBeWritten_isRefusedInOneLineBeforeTheSessionStarts(@TempDir Path dir) throws Exception {
+        Path mesh = dir.resolve("ball.obj");
+        ObjWriter.write(Icosphere.create(2, 1.0), new LinkedHashMap<>(), mesh);
+        Path folder = Files.createDirectory(dir.resolve("folder.csv"));
+        Path readOnly = Files.writeString(dir.resolve("kept.csv"), "an earlier session");
+        Files.setPosixFilePermissions(readOnly, java.nio.file.attribute.PosixFilePermissions.fromString("r--r--r--"));
+        Path noFolder = dir.resolve("no-such-folder").resolve("session.csv");
+        for (String[] c : List.of(new String[] {noFolder.toString(), noFolder.getParent() + ": no such directory"},
+                new String[] {folder.toString(), folder + ": is a directory, not a regular file"},
+                new String[] {readOnly.toString(), readOnly + ": the file is read-only"},
+                new String[] {"/dev/null", "/dev/null: is a device, not a regular file"})) {
+            String[] r = run("feel", mesh.toString(), "--device", "simulated", "--seconds", "0.5", "--record", c[0]);
+            assertEquals("2", r[0], r[2]);
+            assertEquals("teddyx feel: " + c[1] + System.lineSeparator(), r[2]);
+            assertEquals("", r[1], "no session ran");
+        }
+        assertEquals("an earlier session", Files.readString(readOnly));
+    }
+
     @Test
     void aMissingFalcon_saysSoAndSuggestsTheSimulatedOne(@TempDir Path dir) throws Exception {
         Path mesh = dir.resolve("ball.obj");
