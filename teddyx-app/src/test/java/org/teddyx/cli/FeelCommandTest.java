@@ -109,8 +109,7 @@ class FeelCommandTest {
         Path noFolder = dir.resolve("no-such-folder").resolve("session.csv");
         for (String[] c : List.of(new String[] {noFolder.toString(), noFolder.getParent() + ": no such directory"},
                 new String[] {folder.toString(), folder + ": is a directory, not a regular file"},
-                new String[] {readOnly.toString(), readOnly + ": the file is read-only"},
-                new String[] {"/dev/null", "/dev/null: is a device, not a regular file"})) {
+                new String[] {readOnly.toString(), readOnly + ": the file is read-only"})) {
             String[] r = run("feel", mesh.toString(), "--device", "simulated", "--seconds", "0.5", "--record", c[0]);
             assertEquals("2", r[0], r[2]);
             assertEquals("teddyx feel: " + c[1] + System.lineSeparator(), r[2]);

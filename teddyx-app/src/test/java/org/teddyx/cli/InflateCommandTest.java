@@ -2,6 +2,7 @@ package org.teddyx.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.ByteArrayOutputStream;
@@ -15,6 +16,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.teddyx.geometry.inflation.TestFigures;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.io.OutputFileException;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;
 import org.teddyx.testing.MeshChecker;
@@ -99,5 +101,22 @@ class InflateCommandTest {
             assertTrue(raw > previous && smoothed < raw, lines[k]);
             previous = raw;
         }
+    }
+
+    /** A refinement can take long: an output that cannot be written is refused before any of it. */
+    @Test
+    void anOutputThatCannotBeWritten_isRefusedBeforeTheStrokeIsEvenRead(@TempDir Path dir) {
+        int[] reads = {0};
+        InflateCommand counting = new InflateCommand(file -> {
+            reads[0]++;
+            return TestFigures.sleeveOfAbout(60);
+        });
+        Path target = dir.resolve("no-such-folder").resolve("out.obj");
+        OutputFileException e = assertThrows(OutputFileException.class,
+                () -> counting.run(new ArrayList<>(List.of("sleeve.dat", "--refine", "-o", target.toString())),
+                        new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8),
+                        new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8)));
+        assertEquals(target.getParent() + ": no such directory", e.getMessage());
+        assertEquals(0, reads[0], "the stroke was not read");
     }
 }

@@ -29,6 +29,15 @@ class AtomicFileTest {
         AtomicFile.write(target, out -> out.write(text.getBytes(StandardCharsets.UTF_8)));
     }
 
+    /** Runs a command; whether it ran and succeeded. */
+    private static boolean run(String... command) throws InterruptedException {
+        try {
+            return new ProcessBuilder(command).inheritIO().start().waitFor() == 0;
+        } catch (IOException e) {
+            return false;
+        }
+    }
+
     private List<Path> temporaries() throws IOException {
         try (Stream<Path> files = Files.list(dir)) {
             return files.filter(f -> f.getFileName().toString().startsWith(".teddyx-")).toList();
@@ -58,14 +67,7 @@ class AtomicFileTest {
     @Test
     void aFifoIsRefusedInOneLine_andStaysAFifo() throws Exception {
         Path fifo = dir.resolve("fifo");
-        Process mkfifo;
-        try {
-            mkfifo = new ProcessBuilder("mkfifo", fifo.toString()).inheritIO().start();
-        } catch (IOException e) {
-            assumeTrue(false, "no mkfifo here: " + e.getMessage());
-            return;
-        }
-        assertEquals(0, mkfifo.waitFor());
+        assumeTrue(run("mkfifo", fifo.toString()), "no mkfifo here");
         OutputFileException e = assertThrows(OutputFileException.class, () -> write(fifo, "x"));
         assertEquals(fifo + ": is a FIFO, not a regular file", e.getMessage());
         assertFalse(Files.isRegularFile(fifo), "still the FIFO");
@@ -73,13 +75,27 @@ class AtomicFileTest {
         assertTrue(temporaries().isEmpty());
     }
 
+    /**
+     * On a device node of its own (a copy of /dev/null's, made in the test folder): were the
+     * refusal broken, a write to the real /dev/null as root would replace the machine's.
+     */
     @Test
-    void aDeviceIsRefusedInOneLine() {
+    void aDeviceIsRefusedInOneLine_andStaysADevice() throws Exception {
+        Path device = dir.resolve("null");
+        assumeTrue(run("mknod", device.toString(), "c", "1", "3"), "cannot make a device node here (not root?)");
+        OutputFileException e = assertThrows(OutputFileException.class, () -> write(device, "x"));
+        assertEquals(device + ": is a device, not a regular file", e.getMessage());
+        assertFalse(Files.isRegularFile(device), "still the device");
+        assertTrue(Files.exists(device, LinkOption.NOFOLLOW_LINKS));
+        assertTrue(temporaries().isEmpty());
+    }
+
+    @Test
+    void devNullIsRefusedAsAnOutput() {
         Path devNull = Path.of("/dev/null");
         assumeTrue(Files.exists(devNull) && !Files.isRegularFile(devNull));
-        OutputFileException e = assertThrows(OutputFileException.class, () -> write(devNull, "x"));
+        OutputFileException e = assertThrows(OutputFileException.class, () -> AtomicFile.check(devNull));
         assertEquals("/dev/null: is a device, not a regular file", e.getMessage());
-        assertFalse(Files.isRegularFile(devNull));
     }
 
     @Test
