@@ -14,6 +14,15 @@ final class ChildJvm {
 
     private ChildJvm() {}
 
+    /** The packaged application jar the build made. */
+    static Path appJar() {
+        Path jar = Path.of(System.getProperty("teddyx.appJar"));
+        if (!java.nio.file.Files.isRegularFile(jar)) {
+            throw new AssertionError("app jar not built: " + jar);
+        }
+        return jar;
+    }
+
     static Result run(List<String> jvmAndMainArgs, Map<String, String> env, long timeoutSeconds)
             throws IOException, InterruptedException {
         List<String> cmd = new ArrayList<>();

@@ -4,8 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -14,15 +12,9 @@ import org.junit.jupiter.api.Test;
 /** The packaged application jar, run as a user runs it. */
 class CommandLineTest {
 
-    private static Path appJar() {
-        Path jar = Path.of(System.getProperty("teddyx.appJar"));
-        assertTrue(Files.isRegularFile(jar), "app jar not built: " + jar);
-        return jar;
-    }
-
     @Test
     void versionPrintsTheProductVersion() throws Exception {
-        ChildJvm.Result r = ChildJvm.run(List.of("-jar", appJar().toString(), "--version"), Map.of(), 60);
+        ChildJvm.Result r = ChildJvm.run(List.of("-jar", ChildJvm.appJar().toString(), "--version"), Map.of(), 60);
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().matches("teddyx \\d+\\.\\d+\\.\\d+\\R?"), r.out());
     }
@@ -31,7 +23,7 @@ class CommandLineTest {
     void withoutADisplayTheWindowCommandExplainsAndPrintsUsageWithoutAStackTrace() throws Exception {
         Map<String, String> env = new HashMap<>();
         env.put("DISPLAY", "");
-        ChildJvm.Result r = ChildJvm.run(List.of("-jar", appJar().toString()), env, 60);
+        ChildJvm.Result r = ChildJvm.run(List.of("-jar", ChildJvm.appJar().toString()), env, 60);
         assertEquals(1, r.status());
         assertTrue(r.err().contains("no display"), r.err());
         assertTrue(r.err().contains("usage: teddyx"), r.err());
@@ -41,7 +33,7 @@ class CommandLineTest {
 
     @Test
     void anUnknownCommandIsABadInputWithUsage() throws Exception {
-        ChildJvm.Result r = ChildJvm.run(List.of("-jar", appJar().toString(), "frobnicate"), Map.of(), 60);
+        ChildJvm.Result r = ChildJvm.run(List.of("-jar", ChildJvm.appJar().toString(), "frobnicate"), Map.of(), 60);
         assertEquals(2, r.status());
         assertTrue(r.err().contains("unknown command 'frobnicate'"), r.err());
     }

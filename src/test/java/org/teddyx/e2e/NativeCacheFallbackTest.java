@@ -22,19 +22,13 @@ class NativeCacheFallbackTest {
     @TempDir
     Path tmp;
 
-    private static Path appJar() {
-        Path jar = Path.of(System.getProperty("teddyx.appJar"));
-        assertTrue(Files.isRegularFile(jar), "app jar not built: " + jar);
-        return jar;
-    }
-
     @Test
     void anUnwritableCacheFallsBackToTheTemporaryFolder_sayingSoInOneLine() throws Exception {
         Path notAFolder = Files.writeString(tmp.resolve("home-is-a-file"), "");
         Path tmpdir = Files.createDirectory(tmp.resolve("tmpdir"));
         Path stroke = circle();
         ChildJvm.Result r = ChildJvm.run(List.of("-Duser.home=" + notAFolder, "-Dteddyx.falcon.cache=" + notAFolder.resolve("cache"),
-                "-Djava.io.tmpdir=" + tmpdir, "-jar", appJar().toString(), "feel", stroke.toString(), "--device", "simulated",
+                "-Djava.io.tmpdir=" + tmpdir, "-jar", ChildJvm.appJar().toString(), "feel", stroke.toString(), "--device", "simulated",
                 "--seconds", "0.5"), Map.of("HOME", notAFolder.toString()), 120);
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().contains("servo ticks"), r.out());
@@ -52,7 +46,7 @@ class NativeCacheFallbackTest {
     void withNoWritableFolderAtAll_loadingFailsInOneLine() throws Exception {
         Path notAFolder = Files.writeString(tmp.resolve("not-a-folder"), "");
         ChildJvm.Result r = ChildJvm.run(List.of("-Duser.home=" + notAFolder, "-Dteddyx.falcon.cache=" + notAFolder.resolve("cache"),
-                "-Djava.io.tmpdir=" + notAFolder, "-jar", appJar().toString(), "devices"), Map.of("HOME", notAFolder.toString()), 60);
+                "-Djava.io.tmpdir=" + notAFolder, "-jar", ChildJvm.appJar().toString(), "devices"), Map.of("HOME", notAFolder.toString()), 60);
         assertEquals(1, r.status(), r.err());
         List<String> lines = r.err().lines().toList();
         assertEquals(1, lines.size(), r.err());

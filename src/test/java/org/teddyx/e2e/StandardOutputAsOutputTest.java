@@ -24,7 +24,7 @@ class StandardOutputAsOutputTest {
         Path stroke = Files.writeString(tmp.resolve("square.dat"), "0 0\n10 0\n10 10\n0 10\n");
         Path redirected = tmp.resolve("redirected.obj"), errors = tmp.resolve("errors.txt");
         Process p = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-jar",
-                System.getProperty("teddyx.appJar"), "triangulate", stroke.toString(), "-o", "/dev/stdout")
+                ChildJvm.appJar().toString(), "triangulate", stroke.toString(), "-o", "/dev/stdout")
                 .redirectOutput(redirected.toFile()).redirectError(errors.toFile()).start();
         assertTrue(p.waitFor(60, TimeUnit.SECONDS), "the command did not end");
         String err = Files.readString(errors, StandardCharsets.UTF_8);
