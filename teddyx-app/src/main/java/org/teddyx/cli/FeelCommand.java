@@ -161,6 +161,7 @@ final class FeelCommand implements Command {
                     }
                     total = path.seconds();
                     track = Files.createTempFile("teddyx-feel-path", ".txt");
+                    track.toFile().deleteOnExit(); // also when Ctrl-C ends the session
                     path.writeTrajectory(track);
                 }
                 SessionRecording recording = record == null ? null : new SessionRecording((int) Math.ceil((total + 2) * 1100));

@@ -51,6 +51,9 @@ record OutputPath(Path given, Path file, Set<PosixFilePermission> mode) {
         if (!Files.isDirectory(dir)) {
             throw new OutputFileException(shownDir, Files.exists(dir) ? "not a directory" : "no such directory");
         }
+        if (!Files.isWritable(dir)) {
+            throw new OutputFileException(shownDir, isReadOnlyFileSystem(dir) ? "read-only file system" : "permission denied");
+        }
         Set<PosixFilePermission> mode = null;
         if (kind != null) {
             mode = permissions(given, file);
@@ -59,9 +62,6 @@ record OutputPath(Path given, Path file, Set<PosixFilePermission> mode) {
             if (!Files.isWritable(file) || (mode != null && mode.stream().noneMatch(WRITE_BITS::contains))) {
                 throw new OutputFileException(given, "the file is read-only");
             }
-        }
-        if (!Files.isWritable(dir)) {
-            throw new OutputFileException(shownDir, "permission denied");
         }
         return new OutputPath(given, file, mode);
     }
@@ -77,7 +77,7 @@ record OutputPath(Path given, Path file, Set<PosixFilePermission> mode) {
             throw new OutputFileException(shown, "not a directory");
         }
         if (!Files.isWritable(existing)) {
-            throw new OutputFileException(shown, "permission denied");
+            throw new OutputFileException(shown, isReadOnlyFileSystem(existing) ? "read-only file system" : "permission denied");
         }
     }
 
@@ -117,6 +117,14 @@ record OutputPath(Path given, Path file, Set<PosixFilePermission> mode) {
             }
         }
         return p;
+    }
+
+    private static boolean isReadOnlyFileSystem(Path dir) {
+        try {
+            return Files.getFileStore(dir).isReadOnly();
+        } catch (IOException e) {
+            return false;
+        }
     }
 
     private static Set<PosixFilePermission> permissions(Path given, Path file) throws OutputFileException {
