@@ -19,6 +19,7 @@ import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.ViewTransform;
+import org.teddyx.io.AtomicFile;
 import org.teddyx.io.InputLimits;
 import org.teddyx.io.Quoted;
 import org.teddyx.mesh.TriangleMesh;
@@ -97,6 +98,9 @@ final class FeelCommand implements Command {
         if (unhomed && kind != DeviceKind.SIMULATED) {
             throw new UsageException("--unhomed is for the simulated Falcon (a real one says itself whether it is homed)");
         }
+        if (record != null) {
+            AtomicFile.check(record); // now, not after the session: a recording that cannot be written is refused before it is made
+        }
         TriangleMesh mesh;
         try {
             if (input.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj")) {
@@ -115,13 +119,6 @@ final class FeelCommand implements Command {
         if (mesh.triangleCount() == 0) {
             err.println("teddyx feel: " + input + ": the mesh has no triangles to feel");
             return BAD_INPUT;
-        }
-        if (record != null) {
-            Path dir = record.toAbsolutePath().getParent();
-            if (dir == null || !Files.isDirectory(dir)) {
-                err.println("teddyx feel: --record " + record + ": no such folder " + dir);
-                return BAD_INPUT;
-            }
         }
         return new Run(mesh, input, kind, seconds, record, model, unhomed, out, err).go();
     }
@@ -148,6 +145,7 @@ final class FeelCommand implements Command {
                     }
                     total = path.seconds();
                     track = Files.createTempFile("teddyx-feel-path", ".txt");
+                    track.toFile().deleteOnExit(); // also when Ctrl-C ends the session
                     path.writeTrajectory(track);
                 }
                 SessionRecording recording = record == null ? null : new SessionRecording((int) Math.ceil((total + 2) * 1100));

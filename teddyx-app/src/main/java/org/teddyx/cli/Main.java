@@ -7,6 +7,7 @@ import java.util.List;
 import org.teddyx.Version;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.io.InputFileException;
+import org.teddyx.io.OutputFileException;
 import org.teddyx.io.Quoted;
 import org.teddyx.mesh.io.ObjFormatException;
 
@@ -57,10 +58,14 @@ public final class Main {
                 } catch (UsageException e) {
                     report(err, word, e.getMessage() + " (see teddyx " + word + " --help)");
                     return Command.BAD_INPUT;
-                } catch (InputFileException | ObjFormatException | InvalidStrokeException e) {
+                } catch (InputFileException | OutputFileException | ObjFormatException | InvalidStrokeException e) {
                     report(err, word, e.getMessage()); // already names the file and where
                     return Command.BAD_INPUT;
                 } catch (Exception e) {
+                    report(err, word, describe(e));
+                    return Command.FAILURE;
+                } catch (UnsatisfiedLinkError e) {
+                    // The native library could not be extracted or loaded: its message says why, in one line.
                     report(err, word, describe(e));
                     return Command.FAILURE;
                 }

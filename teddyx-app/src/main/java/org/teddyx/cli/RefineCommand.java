@@ -11,6 +11,7 @@ import org.teddyx.geometry.halfedge.NonManifoldMeshException;
 import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.refine.SharpEdges;
+import org.teddyx.io.AtomicFile;
 import org.teddyx.io.InputLimits;
 import org.teddyx.io.Quoted;
 import org.teddyx.mesh.Distribution;
@@ -63,6 +64,7 @@ final class RefineCommand implements Command {
         if (in == null || target == null) {
             throw new UsageException(in == null ? "name the input mesh" : "name the output with -o OUT.obj");
         }
+        AtomicFile.check(target); // before the refinement, not after it
         TriangleMesh mesh;
         HalfEdgeMesh half;
         try {
