@@ -20,14 +20,24 @@ final class VirtualProxy {
     /** Steps along a path are at most this fraction of the radius, so no surface slips between two. */
     static final double STEP = 0.5;
     private static final int MAX_PLANES = 32;
-    private static final int MAX_MOVES = 4;
+    /**
+     * Moves per tick, each to the projection for the planes around the proxy where it stands: on a
+     * curved surface the proxy walks across faces, one or two a tick, more after the device jumps.
+     */
+    private static final int MAX_MOVES = 16;
+    /** The proxy has settled once a move is below this fraction of the radius. */
+    private static final double SETTLED = 1e-6;
     private static final int BISECTIONS = 12;
 
     private final Contacts contacts;
     private final double[] ux = new double[MAX_PLANES], uy = new double[MAX_PLANES], uz = new double[MAX_PLANES];
     private final double[] gap = new double[MAX_PLANES];
     private final double[] move = new double[3];
+    private final int[] active = new int[3];
+    private final double[] gram = new double[9], rhs = new double[3];
     private int planes;
+    /** How far a gap may be missed by rounding, mesh units. */
+    private double slack;
     private boolean placed;
     private double px, py, pz;
 
@@ -79,6 +89,7 @@ final class VirtualProxy {
             return true;
         }
         double tiny = 1e-9 * radius;
+        slack = SETTLED * radius; // the planes come from GIMPACT, in floats
         for (int m = 0; m < MAX_MOVES; m++) {
             double dx = gx - px, dy = gy - py, dz = gz - pz;
             if (dx * dx + dy * dy + dz * dz <= tiny * tiny) {
@@ -87,7 +98,7 @@ final class VirtualProxy {
             gatherPlanes(model, radius);
             constrain(dx, dy, dz);
             double len = Math.sqrt(move[0] * move[0] + move[1] * move[1] + move[2] * move[2]);
-            if (len <= tiny) {
+            if (len <= SETTLED * radius) {
                 break;
             }
             double t = freeFraction(model, radius, len);
@@ -100,9 +111,6 @@ final class VirtualProxy {
             px += t * move[0];
             py += t * move[1];
             pz += t * move[2];
-            if (t == 1) {
-                break; // went as far as these constraints allow
-            }
         }
         return true;
     }
@@ -133,56 +141,112 @@ final class VirtualProxy {
 
     /**
      * The motion closest to (dx, dy, dz) that keeps every plane's gap non-negative (u . m >= -gap):
-     * the god-object's projection onto the most violated plane, then onto the line where it meets
-     * the next violated one, and no motion when a third is still violated (a corner).
+     * the Euclidean projection onto the polyhedral set the planes bound, found as the first set of
+     * one, two or three planes whose projection (m = d + sum lambda_i u_i on those planes) pushes
+     * outward only (every lambda_i >= 0) and keeps every other plane's gap (the KKT conditions, so
+     * it is the projection). Taking the most violated plane first and giving up at a third is not
+     * enough: the faces around a vertex of a smooth mesh are three or more nearly coplanar planes,
+     * and a long step (the device jumping ahead after a stall) stopped the proxy there while the
+     * device went on, tilting the spring along the slide. No motion when no set qualifies.
      */
     private void constrain(double dx, double dy, double dz) {
         move[0] = dx;
         move[1] = dy;
         move[2] = dz;
-        int a = mostViolated(-1, -1);
-        if (a < 0) {
+        if (feasible()) {
             return;
         }
-        double s = ux[a] * dx + uy[a] * dy + uz[a] * dz + gap[a];
-        move[0] = dx - s * ux[a];
-        move[1] = dy - s * uy[a];
-        move[2] = dz - s * uz[a];
-        int b = mostViolated(a, -1);
-        if (b < 0) {
-            return;
+        for (int a = 0; a < planes; a++) {
+            if (project(dx, dy, dz, a, -1, -1)) {
+                return;
+            }
         }
-        // On both planes: m = d + alpha u_a + beta u_b with u_a . m = -gap_a and u_b . m = -gap_b.
-        double c = ux[a] * ux[b] + uy[a] * uy[b] + uz[a] * uz[b];
-        double det = 1 - c * c;
-        if (det < 1e-9) {
-            return; // parallel planes: the first projection satisfies both up to their gaps
+        for (int a = 0; a < planes; a++) {
+            for (int b = a + 1; b < planes; b++) {
+                if (project(dx, dy, dz, a, b, -1)) {
+                    return;
+                }
+            }
         }
-        double ra = -gap[a] - (ux[a] * dx + uy[a] * dy + uz[a] * dz);
-        double rb = -gap[b] - (ux[b] * dx + uy[b] * dy + uz[b] * dz);
-        double alpha = (ra - c * rb) / det, beta = (rb - c * ra) / det;
-        move[0] = dx + alpha * ux[a] + beta * ux[b];
-        move[1] = dy + alpha * uy[a] + beta * uy[b];
-        move[2] = dz + alpha * uz[a] + beta * uz[b];
-        if (mostViolated(a, b) >= 0) {
-            move[0] = move[1] = move[2] = 0;
+        for (int a = 0; a < planes; a++) {
+            for (int b = a + 1; b < planes; b++) {
+                for (int c = b + 1; c < planes; c++) {
+                    if (project(dx, dy, dz, a, b, c)) {
+                        return;
+                    }
+                }
+            }
         }
+        move[0] = move[1] = move[2] = 0;
     }
 
-    private int mostViolated(int skipA, int skipB) {
-        int worst = -1;
-        double worstValue = 0;
-        for (int k = 0; k < planes; k++) {
-            if (k == skipA || k == skipB) {
-                continue;
-            }
-            double v = ux[k] * move[0] + uy[k] * move[1] + uz[k] * move[2] + gap[k];
-            if (v < worstValue - 1e-12) {
-                worstValue = v;
-                worst = k;
+    /**
+     * Projects d onto the planes a, b and c (b, c = -1 when fewer) into {@link #move}; true when the
+     * projection pushes outward on each and keeps every gap, false (move undefined) otherwise.
+     */
+    private boolean project(double dx, double dy, double dz, int a, int b, int c) {
+        int[] set = active;
+        set[0] = a;
+        set[1] = b;
+        set[2] = c;
+        int n = c >= 0 ? 3 : b >= 0 ? 2 : 1;
+        // Gram system G lambda = r, r_i = -gap_i - u_i . d.
+        double[] g = gram, r = rhs;
+        for (int i = 0; i < n; i++) {
+            int p = set[i];
+            r[i] = -gap[p] - (ux[p] * dx + uy[p] * dy + uz[p] * dz);
+            for (int j = 0; j < n; j++) {
+                int q = set[j];
+                g[3 * i + j] = ux[p] * ux[q] + uy[p] * uy[q] + uz[p] * uz[q];
             }
         }
-        return worst;
+        double l0, l1 = 0, l2 = 0;
+        if (n == 1) {
+            l0 = r[0];
+        } else if (n == 2) {
+            double det = g[0] * g[4] - g[1] * g[3];
+            if (det < 1e-9) {
+                return false; // parallel planes: a single one of them covers both
+            }
+            l0 = (r[0] * g[4] - g[1] * r[1]) / det;
+            l1 = (g[0] * r[1] - g[3] * r[0]) / det;
+        } else {
+            double c00 = g[4] * g[8] - g[5] * g[7], c01 = g[5] * g[6] - g[3] * g[8], c02 = g[3] * g[7] - g[4] * g[6];
+            double det = g[0] * c00 + g[1] * c01 + g[2] * c02;
+            if (det < 1e-9) {
+                return false; // the three normals lie in one plane: a pair of them covers the three
+            }
+            l0 = (r[0] * c00 + r[1] * (g[2] * g[7] - g[1] * g[8]) + r[2] * (g[1] * g[5] - g[2] * g[4])) / det;
+            l1 = (r[0] * c01 + r[1] * (g[0] * g[8] - g[2] * g[6]) + r[2] * (g[2] * g[3] - g[0] * g[5])) / det;
+            l2 = (r[0] * c02 + r[1] * (g[1] * g[6] - g[0] * g[7]) + r[2] * (g[0] * g[4] - g[1] * g[3])) / det;
+        }
+        if (l0 < 0 || l1 < 0 || l2 < 0) {
+            return false;
+        }
+        move[0] = dx + l0 * ux[a];
+        move[1] = dy + l0 * uy[a];
+        move[2] = dz + l0 * uz[a];
+        if (n > 1) {
+            move[0] += l1 * ux[b];
+            move[1] += l1 * uy[b];
+            move[2] += l1 * uz[b];
+        }
+        if (n > 2) {
+            move[0] += l2 * ux[c];
+            move[1] += l2 * uy[c];
+            move[2] += l2 * uz[c];
+        }
+        return feasible();
+    }
+
+    /** Whether {@link #move} keeps every plane's gap, up to rounding. */
+    private boolean feasible() {
+        for (int k = 0; k < planes; k++) {
+            if (ux[k] * move[0] + uy[k] * move[1] + uz[k] * move[2] + gap[k] < -slack) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** How much of {@link #move} the sphere can travel before it first overlaps the mesh: 1 when all of it. */

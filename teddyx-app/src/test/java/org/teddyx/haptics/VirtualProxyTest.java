@@ -100,4 +100,30 @@ class VirtualProxyTest {
         assertEquals(-R, p[2], 2 * VirtualProxy.TOUCH * R, "proxy touches the floor from below");
         assertTrue(servo.force[2] < 0, "pulled back down: " + servo.force[2]);
     }
+
+    @Test
+    void slidingOverASphere_theForceStaysAlongItsNormal_evenRightAfterTheDeviceJumpsAheadInAStall() {
+        // A hand pressed 3 mm into a 4 cm sphere slides over its top at 13 cm/s, one tick per
+        // millisecond; every 50 ticks the servo thread stalls and the next tick finds the device 5
+        // ticks further on. Oracle: the sphere's normal is the radial direction; its faces (under 4
+        // degrees apart) tilt the force less than that off it.
+        double sphere = 0.04, depth = 0.6 * R, along = sphere + R - depth;
+        Servo servo = new Servo(ForceModel.PROXY, CollisionModel.prepare(Icosphere.create(4, sphere))).armAt(0, 0, sphere + 2 * R);
+        servo.settle(0, 0, sphere + 2 * R, 0, 0, along);
+        double perTick = 0.13 / along / 1000, angle = 0;
+        int jumps = 0;
+        for (int i = 0; i < 300; i++) {
+            boolean jump = i % 50 == 25;
+            angle += jump ? 5 * perTick : perTick;
+            jumps += jump ? 1 : 0;
+            double x = along * Math.sin(angle), z = along * Math.cos(angle);
+            double[] f = servo.tick(x, 0, z);
+            double off = Math.toDegrees(Math.acos(Math.min(1, (f[0] * x + f[2] * z) / (Servo.norm(f) * along))));
+            assertTrue(Servo.norm(f) > 1, "tick " + i + " in contact: " + Servo.norm(f) + " N");
+            assertTrue(off < 4, "tick " + i + ": " + off + " degrees off the normal"
+                    + (i % 50 >= 25 ? ", " + (i % 50 - 25) + " ticks after a jump" : ""));
+        }
+        assertEquals(6, jumps);
+        assertEquals(0, servo.collider.faultCount());
+    }
 }
