@@ -12,9 +12,11 @@ import org.teddyx.falcon.ServoOp;
 import org.teddyx.falcon.ServoStats;
 
 /**
- * {@code ./teddyx bench servo [--seconds N]}: the cost of the JNI upcall to {@code doIt()} beside
- * a plain Java-to-native call, and the native 1 kHz servo loop's tick-period jitter and missed
- * ticks over N seconds (default 60), first idle, then under a garbage-heavy Java load.
+ * {@code ./teddyx bench servo [--seconds N | --ticks N]}: the cost of the JNI upcall to
+ * {@code doIt()} beside a plain Java-to-native call, and the native 1 kHz servo loop's tick-period
+ * jitter and missed ticks over N seconds (default 60), or until the loop has run N ticks, first
+ * idle, then under a garbage-heavy Java load. A phase of N ticks lasts however long the machine
+ * takes to run them (a short one is a smoke run of the bench, not a measurement).
  */
 final class ServoBench implements BenchCommand.Bench {
     private static final int DEFAULT_SECONDS = 60;
@@ -27,7 +29,7 @@ final class ServoBench implements BenchCommand.Bench {
 
     @Override
     public String summary() {
-        return "JNI upcall cost and servo-loop jitter, idle and under GC load [--seconds N]";
+        return "JNI upcall cost and servo-loop jitter, idle and under GC load [--seconds N | --ticks N]";
     }
 
     /** The servo op the loop runs: an empty doIt(), so what is measured is the loop and the upcall. */
@@ -40,12 +42,12 @@ final class ServoBench implements BenchCommand.Bench {
 
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        int seconds = parseSeconds(args);
+        Length length = parseLength(args);
         List<String> collectors = new ArrayList<>();
         for (var gc : java.lang.management.ManagementFactory.getGarbageCollectorMXBeans()) {
             collectors.add(gc.getName());
         }
-        out.printf("servo bench: %d s per phase, %d cores, collectors %s%n", seconds,
+        out.printf("servo bench: %s per phase, %d cores, collectors %s%n", length,
                 Runtime.getRuntime().availableProcessors(), String.join(", ", collectors));
 
         double upcall = bestNanosPerCall(() -> HdalExtensions.callDoIt(new Empty(), UPCALL_BATCH));
@@ -64,9 +66,9 @@ final class ServoBench implements BenchCommand.Bench {
             out.printf("servo thread real-time (SCHED_FIFO): %s%n", HdalExtensions.servoRealtime() ? "yes" : "no");
             out.printf("%-8s %8s %7s %9s %9s %9s %12s%n", "phase", "ticks", "missed", "p50 us", "p99 us", "max us",
                     "ns/doIt()");
-            ServoStats idle = phase(seconds, false);
+            ServoStats idle = phase(length, false);
             print(out, "idle", idle);
-            ServoStats loaded = phase(seconds, true);
+            ServoStats loaded = phase(length, true);
             print(out, "garbage", loaded);
             out.printf("p99 jitter loaded/idle: %.2f; upcall on the servo thread loaded/idle: %.2f%n",
                     ratio(loaded.p99JitterNanos(), idle.p99JitterNanos()),
@@ -75,29 +77,40 @@ final class ServoBench implements BenchCommand.Bench {
         return Command.OK;
     }
 
-    private static int parseSeconds(List<String> args) throws UsageException {
-        int seconds = DEFAULT_SECONDS;
+    /** How long a phase lasts: whole seconds, or a count of the loop's ticks (seconds 0 then). */
+    private record Length(int seconds, long ticks) {
+        @Override
+        public String toString() {
+            return seconds > 0 ? seconds + " s" : ticks + " ticks";
+        }
+    }
+
+    private static Length parseLength(List<String> args) throws UsageException {
+        Length length = new Length(DEFAULT_SECONDS, 0);
         for (int i = 0; i < args.size(); i++) {
             String a = args.get(i);
-            if (a.equals("--seconds") && i + 1 < args.size()) {
+            if ((a.equals("--seconds") || a.equals("--ticks")) && i + 1 < args.size()) {
                 String v = args.get(++i);
+                boolean seconds = a.equals("--seconds");
+                int n;
                 try {
-                    seconds = Integer.parseInt(v);
+                    n = Integer.parseInt(v);
                 } catch (NumberFormatException e) {
-                    throw new UsageException("--seconds " + v + ": expected a whole number of seconds");
+                    throw new UsageException(a + " " + v + ": expected a whole number of " + (seconds ? "seconds" : "ticks"));
                 }
-                if (seconds < 1) {
-                    throw new UsageException("--seconds " + v + ": must be at least 1");
+                if (n < 1) {
+                    throw new UsageException(a + " " + v + ": must be at least 1");
                 }
+                length = seconds ? new Length(n, 0) : new Length(0, n);
             } else {
-                throw new UsageException("servo: unknown argument '" + a + "' (expected --seconds N)");
+                throw new UsageException("servo: unknown argument '" + a + "' (expected --seconds N or --ticks N)");
             }
         }
-        return seconds;
+        return length;
     }
 
     /** Runs the loop for a phase, with or without the garbage load, and returns its statistics. */
-    private static ServoStats phase(int seconds, boolean garbage) throws InterruptedException {
+    private static ServoStats phase(Length length, boolean garbage) throws InterruptedException {
         AtomicBoolean stop = new AtomicBoolean();
         List<Thread> load = new ArrayList<>();
         if (garbage) {
@@ -108,15 +121,30 @@ final class ServoBench implements BenchCommand.Bench {
                 t.start();
             }
         }
-        Thread.sleep(500); // warm up (and let the load reach its steady state)
-        HdalExtensions.resetServoStats();
-        Thread.sleep(seconds * 1000L);
+        // Warm up (and let the load reach its steady state), then measure.
+        if (length.seconds() > 0) {
+            Thread.sleep(500);
+            HdalExtensions.resetServoStats();
+            Thread.sleep(length.seconds() * 1000L);
+        } else {
+            HdalExtensions.resetServoStats();
+            awaitTicks(length.ticks());
+            HdalExtensions.resetServoStats();
+            awaitTicks(length.ticks());
+        }
         ServoStats stats = HdalExtensions.servoStats();
         stop.set(true);
         for (Thread t : load) {
             t.join();
         }
         return stats;
+    }
+
+    /** Waits until the loop has counted {@code ticks} since its statistics were reset. */
+    private static void awaitTicks(long ticks) throws InterruptedException {
+        while (HdalExtensions.servoStats().ticks() < ticks) {
+            Thread.sleep(1);
+        }
     }
 
     /**
