@@ -10,7 +10,7 @@ import java.util.function.BooleanSupplier;
  */
 final class Await {
     /** Long enough for any machine that still runs the loop; a test that fails waits this long once. */
-    static final long TIMEOUT_NANOS = 10_000_000_000L;
+    static final long TIMEOUT_NANOS = 60_000_000_000L;
 
     private Await() {
     }

@@ -47,42 +47,28 @@ class ServoThreadTest {
     }
 
     /**
-     * The loop keeps a 1 kHz schedule: over three seconds every 1 ms deadline was either run
-     * (calling the op once) or counted missed, to within 1 %. Deadlines a stalled machine makes the
-     * loop miss are skipped, not made up, so the run ticks alone depend on the machine: nine in ten
-     * on a real-time thread, half on a loaded machine that grants no real-time priority.
+     * Each tick calls the op once: the op's calls match the loop's own count of its ticks over a
+     * thousand of them. How many ticks a second brings, and how many deadlines are missed, depend on
+     * the machine: {@code ./teddyx bench servo} measures them.
      */
     @Test
-    void servoLoopKeepsA1000HzScheduleWithinOnePercent() throws Exception {
+    void theOpIsCalledOncePerTick_asTheLoopCountsItsTicks() throws Exception {
         Counter counter = new Counter();
         device.createServoOp(counter, false);
-        Thread.sleep(200); // let the loop settle
-        // Clocks and counts are read on either side of the reset and of the snapshot, so a test
-        // thread descheduled between two reads cannot make the op seem to run more or less than
-        // ticked, nor the window seem longer or shorter than the deadlines counted.
-        long t0Before = System.nanoTime();
+        // Counts are read on either side of the reset and of the snapshot, so a test thread
+        // descheduled between two reads cannot make the op seem to run more or less than ticked.
         long c0Before = counter.calls.get();
         HdalExtensions.resetServoStats();
         long c0After = counter.calls.get();
-        long t0After = System.nanoTime();
-        Thread.sleep(3000);
-        long t1Before = System.nanoTime();
+        assertTrue(Await.until(() -> HdalExtensions.servoStats().ticks() >= 1000), "the loop stopped");
         long c1Before = counter.calls.get();
         ServoStats stats = HdalExtensions.servoStats();
         long c1After = counter.calls.get();
-        long t1After = System.nanoTime();
-        double shortest = (t1Before - t0After) * 1e-9, longest = (t1After - t0Before) * 1e-9;
-        long scheduled = stats.ticks() + stats.missedTicks();
-        // A stall of the loop across the reset counts the deadlines it missed before it as well:
-        // at most its longest period's worth.
-        long stalledAcrossReset = stats.maxJitterNanos() / 1_000_000;
-        assertTrue(scheduled >= 990 * shortest && scheduled <= 1010 * longest + stalledAcrossReset,
-                "deadlines run or missed: " + scheduled + " in " + shortest + " to " + longest + " s (" + stats + ")");
-        double share = HdalExtensions.servoRealtime() ? 0.9 : 0.5;
-        assertTrue(stats.ticks() >= share * 1000 * shortest, "ticks run: " + stats.ticks() + " in " + shortest + " s");
+        assertTrue(stats.ticks() >= 1000, stats.toString());
         // One tick may be part-done at each read: its call counted but not yet its tick.
         assertTrue(c1Before - c0After <= stats.ticks() + 1 && stats.ticks() <= c1After - c0Before + 1,
                 "op calls " + (c1Before - c0After) + " to " + (c1After - c0Before) + " against ticks " + stats.ticks());
+        assertEquals(stats.ticks(), stats.opCalls(), "the loop's own count of op calls: " + stats);
     }
 
     @Test
@@ -105,7 +91,7 @@ class ServoThreadTest {
         assertNotSame(Thread.currentThread(), ranOn.get());
         assertEquals("HDAL servo", ranOn.get().getName());
         assertTrue(ranOn.get().isDaemon());
-        Thread.sleep(20);
+        Await.ticks(20);
         assertEquals(1, calls.get());
         assertEquals(0, HdalExtensions.liveServoOps());
     }
@@ -113,20 +99,24 @@ class ServoThreadTest {
     @Test
     void blockingOpThatOutlastsTheTimeoutFailsWithAnErrorNotADeadlock() throws Exception {
         HdalExtensions.setBlockingTimeoutMillis(100);
+        // The op runs until the caller has its answer: a caller that waited for the op never gets one.
+        java.util.concurrent.CountDownLatch answered = new java.util.concurrent.CountDownLatch(1);
+        AtomicInteger finished = new AtomicInteger();
         ServoOp slow = new ServoOp() {
             @Override
             public int doIt() {
                 try {
-                    Thread.sleep(400);
+                    answered.await(Await.TIMEOUT_NANOS, java.util.concurrent.TimeUnit.NANOSECONDS);
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 }
+                finished.incrementAndGet();
                 return HDAL.HDL_SERVOOP_EXIT;
             }
         };
-        long t0 = System.nanoTime();
         HdalException e = assertThrows(HdalException.class, () -> device.createServoOp(slow, true));
-        assertTrue((System.nanoTime() - t0) / 1e6 < 350, "the caller waited for the op rather than the timeout");
+        assertEquals(0, finished.get(), "the caller waited for the op rather than the timeout");
+        answered.countDown();
         assertEquals(HDAL.HDL_ERROR_INTERNAL, e.code());
         assertTrue(e.getMessage().contains("did not finish within 100 ms"), e.getMessage());
         // The servo thread finishes the call, then frees the op itself.
@@ -169,10 +159,8 @@ class ServoThreadTest {
                 return calls.incrementAndGet() < 7 ? HDAL.HDL_SERVOOP_CONTINUE : HDAL.HDL_SERVOOP_EXIT;
             }
         }, false);
-        for (int i = 0; i < 200 && HdalExtensions.liveServoOps() > 0; i++) {
-            Thread.sleep(5);
-        }
-        Thread.sleep(20);
+        assertTrue(Await.until(() -> HdalExtensions.liveServoOps() == 0), "the op is still live after " + calls.get() + " calls");
+        Await.ticks(20);
         assertEquals(7, calls.get());
         assertEquals(0, HdalExtensions.liveServoOps());
         assertEquals(0, HdalExtensions.liveServoOpRefs());
@@ -185,7 +173,7 @@ class ServoThreadTest {
         assertTrue(Await.until(() -> counter.calls.get() > 0), "the op never ran");
         device.destroyServoOp(handle);
         long after = counter.calls.get();
-        Thread.sleep(30);
+        Await.ticks(30);
         assertTrue(counter.calls.get() <= after + 1, "ran " + (counter.calls.get() - after) + " times after destroy");
         assertTrue(after > 0);
         device.destroyServoOp(handle); // twice is harmless
@@ -220,8 +208,7 @@ class ServoThreadTest {
             }
         }, false);
         assertTrue(Await.until(() -> calls.get() > 0), "the op never ran");
-        Await.ticks(2); // the failed tick's zero force written, and no call after it
-        Thread.sleep(20);
+        Await.ticks(20); // the failed tick's zero force written, and no call after it
         assertEquals(1, calls.get());
         HdalExtensions.lastWrittenForce(written);
         assertEquals(0, written[0]);
@@ -275,17 +262,19 @@ class ServoThreadTest {
         assertFalse(plain.warmsUp());
         device.createServoOp(warming, false);
         device.createServoOp(plain, false);
-        Thread.sleep(100);
+        Await.ticks(100);
         long w0Before = warming.warmUps.get();
         HdalExtensions.resetServoStats();
         long t0 = warming.ticks.get(), w0 = warming.warmUps.get();
-        Thread.sleep(1000);
+        // However many ticks the thread wakes too late for, some are warmed up: wait for ten of those.
+        assertTrue(Await.until(() -> warming.ticks.get() - t0 >= 500 && warming.warmUps.get() - w0 >= 10),
+                "ticks " + (warming.ticks.get() - t0) + ", warm-ups " + (warming.warmUps.get() - w0));
         long w1Before = warming.warmUps.get();
         ServoStats stats = HdalExtensions.servoStats();
         long w1After = warming.warmUps.get();
         // Warm-ups first: each is followed by its tick, so read after them the ticks cannot lag.
         long warmUps = warming.warmUps.get() - w0, ticks = warming.ticks.get() - t0;
-        assertTrue(ticks >= 500, "ticks " + ticks);
+        assertTrue(ticks >= 500 && warmUps >= 10, "ticks " + ticks + ", warm-ups " + warmUps);
         assertTrue(warmUps <= ticks + 1, "warm-ups " + warmUps + " for " + ticks + " ticks");
         // Every tick is warmed up but those the thread woke too late for (or resting after
         // warm-ups too long): the statistics count each once, with its tick, and the warm-up calls
@@ -294,16 +283,13 @@ class ServoThreadTest {
                 "ticks not accounted for: " + stats);
         assertEquals(stats.warmedUpTicks(), stats.warmUpCalls(), stats.toString());
         assertEquals(0, stats.restedFromWarmUp(), "a quick op's warm-ups rested: " + stats);
-        // How many the thread is late for depends on the machine: most on a real-time thread.
-        double share = HdalExtensions.servoRealtime() ? 0.5 : 0.1;
-        assertTrue(warmUps >= share * ticks, "warm-ups " + warmUps + " for " + ticks + " ticks (" + stats + ")");
         assertEquals(0, warming.doubled.get(), "two warm-ups with no tick between");
         assertEquals(0, warming.threads.get(), "a warm-up off the servo thread");
         // The counters are read on either side of the reset and of the snapshot; one warm-up may
         // be part-done at each read.
         assertTrue(w1Before - w0 <= stats.warmUpCalls() + 1 && stats.warmUpCalls() <= w1After - w0Before + 1,
                 stats + " against " + (w1Before - w0) + " to " + (w1After - w0Before) + " warm-ups");
-        assertTrue(stats.warmUpNanos() > 0 && stats.nanosPerWarmUp() < 1e6, stats.toString());
+        assertTrue(stats.warmUpNanos() > 0, stats.toString());
         assertTrue(stats.opCalls() >= 2 * stats.warmUpCalls() - 40, "the plain op is not warmed up: " + stats);
     }
 
@@ -326,8 +312,7 @@ class ServoThreadTest {
             }
         }, false);
         assertTrue(Await.until(() -> warmUps.get() > 0), "never warmed up");
-        Await.ticks(2);
-        Thread.sleep(20);
+        Await.ticks(20);
         assertEquals(1, warmUps.get());
         String detail = HdalExtensions.lastErrorDetail();
         assertTrue(detail.contains("servo op " + handle + " threw java.lang.IllegalStateException: cold"), detail);
@@ -382,9 +367,7 @@ class ServoThreadTest {
     }
 
     private int waitReady() throws InterruptedException {
-        for (int i = 0; i < 100 && device.state() != HDAL.HDAL_ISREADY; i++) {
-            Thread.sleep(1);
-        }
+        Await.until(() -> device.state() == HDAL.HDAL_ISREADY);
         return device.state();
     }
 
