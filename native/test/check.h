@@ -36,10 +36,13 @@ static inline void sleep_ms(int ms) {
         for (int waited_ = 0; !(cond) && waited_ < (ms); waited_ += 5) sleep_ms(5); \
     } while (0)
 
-/* Waits up to 10 s for cond, then checks it. */
+/* How long AWAIT waits: only a loop that stopped takes this long. */
+#define AWAIT_MS 60000
+
+/* Waits up to AWAIT_MS for cond, then checks it. */
 #define AWAIT(cond)              \
     do {                         \
-        WAIT_FOR(cond, 10000);   \
+        WAIT_FOR(cond, AWAIT_MS); \
         CHECK(cond);             \
     } while (0)
 

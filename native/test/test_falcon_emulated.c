@@ -165,7 +165,14 @@ static int open_and_home(force_op *op) {
     return h;
 }
 
-static void firmware_loads_homing_then_ten_seconds_of_forces_at_1khz(void) {
+/* The loop's count of its ticks since its statistics were reset. */
+static uint64_t loop_ticks(void) {
+    hdal_servo_summary s;
+    hdal_servo_stats(&s);
+    return s.ticks;
+}
+
+static void firmware_loads_homing_then_two_thousand_ticks_of_forces(void) {
     static force_op op = {.kind = OP_SPRING};
     int h = open_and_home(&op);
     if (h == HDL_INVALID_HANDLE) return;
@@ -179,10 +186,12 @@ static void firmware_loads_homing_then_ten_seconds_of_forces_at_1khz(void) {
     uint64_t before_reset = emu_commands();
     hdal_reset_servo_stats();
     uint64_t before = emu_commands();
-    /* Sample ten seconds: each second, the force the device felt matches what the op asked for. */
+    /* Sample ten times, every 200 ticks of the loop's own count: the force the device felt
+     * matches what the op asked for. */
     double worst_force = 0, worst_position = 0;
     for (int s = 0; s < 10; s++) {
-        sleep_ms(1000);
+        uint64_t until = (uint64_t)(s + 1) * 200;
+        AWAIT(loop_ticks() >= until);
         falcon_model *m = falcon_emulator_lock(emu);
         double felt[3], pos[3];
         memcpy(felt, m->last_force, sizeof felt);
@@ -200,14 +209,14 @@ static void firmware_loads_homing_then_ten_seconds_of_forces_at_1khz(void) {
     hdal_servo_summary sum;
     hdal_servo_stats(&sum);
     uint64_t most_packets = emu_commands() - before_reset;
-    printf("10 s at 1 kHz: %llu packets reached the device, %llu ticks, %llu missed, %lu URBs reaped, "
+    printf("2000 ticks: %llu packets reached the device, %llu ticks, %llu missed, %lu URBs reaped, "
            "worst force gap %.3f N, worst position gap %.3f mm\n",
            (unsigned long long)packets, (unsigned long long)sum.ticks, (unsigned long long)sum.missed,
            stats1.reaped - stats0.reaped, worst_force, worst_position * 1000);
     /* One packet out per servo tick (and the device answers each with one back), within the
      * packets in flight. */
     CHECK(most_packets + 20 >= sum.ticks && packets <= sum.ticks + 20);
-    CHECK(sum.ticks > 1000);
+    CHECK(sum.ticks >= 2000);
     CHECK(worst_force < 0.2);
     CHECK(worst_position < 0.0005);
     falcon_model *m = falcon_emulator_lock(emu);
@@ -228,12 +237,12 @@ static void partial_packets_are_reassembled_and_the_maximum_force_holds(void) {
     if (h == HDL_INVALID_HANDLE) return;
     falcon_emulator_split(emu, 5); /* every report straddles three or four transfers */
     uint64_t before = emu_commands();
-    sleep_ms(1500);
+    AWAIT(emu_commands() - before > 100);
     falcon_model *m = falcon_emulator_lock(emu);
     uint64_t packets = m->commands - before;
     double max_force = m->max_force;
     falcon_emulator_unlock(emu);
-    printf("split reports: %llu packets in 1.5 s, largest force felt %.3f N\n", (unsigned long long)packets, max_force);
+    printf("split reports: %llu packets, largest force felt %.3f N\n", (unsigned long long)packets, max_force);
     CHECK(packets > 100);
     /* Asked for 37 N; the Falcon felt its 8 N maximum (within the commands' truncation). */
     CHECK(max_force <= 8.0 + 0.05);
@@ -330,7 +339,7 @@ int main(void) {
     without_firmware_the_error_says_how_to_give_it();
     a_bad_echo_fails_the_load_naming_the_block();
     a_busy_falcon_is_reported_as_busy();
-    firmware_loads_homing_then_ten_seconds_of_forces_at_1khz();
+    firmware_loads_homing_then_two_thousand_ticks_of_forces();
     partial_packets_are_reassembled_and_the_maximum_force_holds();
     faults_zero_the_force_and_keep_the_loop_running();
     after_an_unplug_the_falcon_reconnects();
