@@ -103,7 +103,10 @@ class SimulatedDeviceSculptingTest {
         double carved = SculptureTest.volume(s.toTriangleMesh());
         // The tool sat 0.4 radii deep: a quarter of the clay it displaced is a lower bound for what went.
         assertTrue(v0 - carved > 0.25 * cap(toolRadius, 0.4 * toolRadius), "volume " + v0 + " -> " + carved);
-        assertTrue(models.get() > 20, models.get() + " haptic models swapped in");
+        // How many depends on how long each refit took on this machine (the session spaces them by
+        // four times that): every one the session counted reached the Collider, and at least one did.
+        assertTrue(models.get() >= 1, "no haptic model swapped in");
+        assertEquals(session.stats().hapticSwaps(), models.get(), "haptic models swapped in");
         assertEquals(s.toTriangleMesh(), newest.get().mesh(), "the Collider feels the figure as sculpted");
         double pole = 2;
         for (int v = 0; v < s.mesh().vertexSlots(); v++) {
