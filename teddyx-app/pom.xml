@@ -118,6 +118,42 @@
           </execution>
         </executions>
       </plugin>
+      <!-- Two test JVMs side by side for what needs no display; each has its own HDAL and servo
+           thread, and its own native-library cache. What drives or captures the X display runs
+           after them in one JVM: two robots would fight over the keyboard focus. -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <forkCount>2</forkCount>
+          <reuseForks>true</reuseForks>
+          <systemPropertyVariables>
+            <teddyx.falcon.cache>${project.build.directory}/native-cache-${surefire.forkNumber}</teddyx.falcon.cache>
+          </systemPropertyVariables>
+          <excludes>
+            <exclude>org/teddyx/ui/**</exclude>
+            <exclude>org/teddyx/render/**</exclude>
+            <exclude>**/RenderBenchTest.java</exclude>
+            <exclude>**/LiveGraphicsTest.java</exclude>
+          </excludes>
+        </configuration>
+        <executions>
+          <execution>
+            <id>display-tests</id>
+            <goals><goal>test</goal></goals>
+            <configuration>
+              <forkCount>1</forkCount>
+              <excludes combine.self="override"/>
+              <includes>
+                <include>org/teddyx/ui/**/*Test.java</include>
+                <include>org/teddyx/render/**/*Test.java</include>
+                <include>**/RenderBenchTest.java</include>
+                <include>**/LiveGraphicsTest.java</include>
+              </includes>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
     </plugins>
   </build>
 </project>
