@@ -104,9 +104,10 @@ class SimulatedDeviceSculptingTest {
         // The tool sat 0.4 radii deep: a quarter of the clay it displaced is a lower bound for what went.
         assertTrue(v0 - carved > 0.25 * cap(toolRadius, 0.4 * toolRadius), "volume " + v0 + " -> " + carved);
         // How many depends on how long each refit took on this machine (the session spaces them by
-        // four times that): every one the session counted reached the Collider, and at least one did.
-        assertTrue(models.get() >= 1, "no haptic model swapped in");
-        assertEquals(session.stats().hapticSwaps(), models.get(), "haptic models swapped in");
+        // four times that): the first model, then every one the session counted as swapped in
+        // reached the Collider, and at least one was.
+        assertTrue(session.stats().hapticSwaps() >= 1, "no haptic model swapped in");
+        assertEquals(1 + session.stats().hapticSwaps(), models.get(), "haptic models handed to the Collider");
         assertEquals(s.toTriangleMesh(), newest.get().mesh(), "the Collider feels the figure as sculpted");
         double pole = 2;
         for (int v = 0; v < s.mesh().vertexSlots(); v++) {
