@@ -21,10 +21,11 @@ final class VirtualProxy {
     static final double STEP = 0.5;
     private static final int MAX_PLANES = 32;
     /**
-     * Moves per tick, each to the projection for the planes around the proxy where it stands: on a
-     * curved surface the proxy walks across faces, one or two a tick, more after the device jumps.
+     * At most this many moves per tick, each to the projection for the planes around the proxy where it stands: on a
+     * curved surface the proxy walks on across faces after a move the planes allowed whole, until
+     * settled or out of moves (each costs collision searches the tick has to afford).
      */
-    private static final int MAX_MOVES = 16;
+    private static final int MAX_MOVES = 4;
     /** The proxy has settled once a move is below this fraction of the radius. */
     private static final double SETTLED = 1e-6;
     private static final int BISECTIONS = 12;
