@@ -410,7 +410,7 @@ static warm_up_report warm_up_ops(servo_timer *timer) {
         last_warm_up_ns = 0;
     }
     int64_t from = servo_monotonic_now(NULL), now = from;
-    if (timer->deadline_ns > from && spent + (timer->deadline_ns - from) + last_ops_ns <= HDAL_SERVO_PERIOD_NS / 2) {
+    if (hdal_warm_up_gap_spins(spent, timer->deadline_ns - from, last_ops_ns)) {
         while ((now = servo_monotonic_now(NULL)) < timer->deadline_ns) {
 #if defined(__x86_64__) || defined(__i386__)
             __builtin_ia32_pause(); /* a spin-wait hint: kinder to the sibling hyperthread */

@@ -32,6 +32,16 @@
 #define HDAL_WARM_UP_REST_PERIODS 1000
 #define HDAL_WARM_UPS_TOO_LONG_TO_REST 3
 
+/*
+ * Whether the servo thread waits out the gap between a warm-up and its tick on the processor
+ * (nonzero) or sleeps through it: it spins only while warm-up, wait and the last tick's ops keep
+ * it busy for at most half a period, so that real-time throttling never stops it. A pure rule of
+ * its three durations, so that it is tested without a clock.
+ */
+static inline int hdal_warm_up_gap_spins(int64_t warm_up_ns, int64_t gap_ns, int64_t last_ops_ns) {
+    return gap_ns > 0 && warm_up_ns + gap_ns + last_ops_ns <= HDAL_SERVO_PERIOD_NS / 2;
+}
+
 typedef struct {
     /* Runs the op once on the servo thread: HDL_SERVOOP_EXIT, HDL_SERVOOP_CONTINUE or HDAL_OP_FAILED. */
     int (*run)(void *payload, int handle);

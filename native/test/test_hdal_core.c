@@ -229,24 +229,30 @@ static void a_warming_op_is_warmed_up_well_before_each_tick(void) {
     CHECK(atomic_load(&warming.released) == 1 && atomic_load(&plain.released) == 1);
 }
 
-static void an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_on_the_processor(void) {
+static void the_gap_is_waited_out_on_the_processor_only_while_the_thread_stays_busy_under_half_a_period(void) {
+    /* The rule itself, without a clock: warm-up, gap and the last tick's ops against half a period. */
+    CHECK(hdal_warm_up_gap_spins(20000, HDAL_WARM_UP_GAP_NS, 30000));   /* 200 us of 1000: spins */
+    CHECK(hdal_warm_up_gap_spins(20000, 30000, 450000));                /* exactly half: spins */
+    CHECK(!hdal_warm_up_gap_spins(20000, 31000, 450000));               /* 1 us past half: sleeps */
+    CHECK(!hdal_warm_up_gap_spins(20000, HDAL_WARM_UP_GAP_NS, 450000)); /* a busy op's gap: sleeps */
+    CHECK(!hdal_warm_up_gap_spins(400000, HDAL_WARM_UP_GAP_NS, 0));     /* a long warm-up's: sleeps */
+    CHECK(!hdal_warm_up_gap_spins(20000, 0, 0));                        /* the deadline is here */
+    CHECK(!hdal_warm_up_gap_spins(20000, -5000, 0));                    /* or past */
+}
+
+static void an_op_that_keeps_the_thread_busy_half_the_period_is_still_warmed_up(void) {
     static test_op slow = {.warm_up_busy_us = 20, .tick_busy_us = 450};
     int h = hdal_create_servo_op(&slow, HDAL_OP_WARMS);
-    sleep_ms(50);
+    AWAIT(atomic_load(&slow.calls) >= 1);
     hdal_reset_servo_stats();
-    /* 200 ms, and longer on a machine so loaded that the busy ticks often run past their warm-ups. */
+    /* However late a loaded machine wakes the thread, some ticks are warmed up: wait for twenty.
+     * (How much of their gaps is waited out on the processor is the rule above; how long it
+     * takes is the machine's, measured by ./teddyx bench sculpt.) */
     hdal_servo_summary s;
-    for (int i = 0; i < 10000; i++) {
-        sleep_ms(1);
-        hdal_servo_stats(&s);
-        if (i >= 200 && s.warm_up_calls > 20) break;
-    }
+    AWAIT((hdal_servo_stats(&s), s.warm_up_calls > 20));
     hdal_destroy_servo_op(h);
     AWAIT(atomic_load(&slow.released) > 0);
-    /* 20 us of warm-up and 450 us of tick leave no room under half the period for the gap:
-     * warmed up every tick, it sleeps through it, and waits on the processor at most the 30 us
-     * left when the thread woke so late for the warm-up that less than that remained. */
-    CHECK(s.warm_up_calls > 20 && s.warm_up_wait_ns <= (int64_t)s.warm_up_calls * 30000);
+    CHECK(s.warmed_up_ticks + s.late_for_warm_up + s.rested_from_warm_up == s.ticks);
     CHECK(atomic_load(&slow.released) == 1);
 }
 
@@ -324,7 +330,8 @@ int main(void) {
     start_stop_cycles_attach_and_detach_once_each();
     state_and_errors_follow_hdal();
     a_warming_op_is_warmed_up_well_before_each_tick();
-    an_op_that_keeps_the_thread_busy_half_the_period_is_not_waited_for_on_the_processor();
+    the_gap_is_waited_out_on_the_processor_only_while_the_thread_stays_busy_under_half_a_period();
+    an_op_that_keeps_the_thread_busy_half_the_period_is_still_warmed_up();
     warm_ups_too_long_to_end_a_gap_before_the_tick_rest();
     one_long_warm_up_does_not_stop_the_next();
     a_failing_warm_up_removes_its_op();
