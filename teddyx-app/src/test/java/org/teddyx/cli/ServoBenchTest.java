@@ -19,10 +19,10 @@ class ServoBenchTest {
     void badSecondsOrTicksAreUsageErrorsNamingTheValue() {
         String[] r = run("bench", "servo", "--seconds", "soon");
         assertEquals("2", r[0]);
-        assertTrue(r[2].contains("--seconds soon: expected a whole number of seconds"), r[2]);
+        assertTrue(r[2].contains("--seconds 'soon': expected a whole number of seconds"), r[2]);
         r = run("bench", "servo", "--ticks", "0");
         assertEquals("2", r[0]);
-        assertTrue(r[2].contains("--ticks 0: must be at least 1"), r[2]);
+        assertTrue(r[2].contains("--ticks '0': must be at least 1"), r[2]);
     }
 
     @Test
