@@ -27,7 +27,11 @@ class InterruptedWriteTest {
     @ValueSource(strings = {"TERM", "INT"})
     void aSignalMidWriteLeavesNoTemporary_andTheOldFileWhole(String signal) throws Exception {
         Path target = Files.writeString(dir.resolve("figure.obj"), "the old figure");
-        Process child = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+        // Through env --default-signal: a test run started in the background (as CI may start it)
+        // inherits SIGINT ignored, as a shell without job control leaves it for background jobs,
+        // and the JVM keeps an ignored SIGINT ignored. A user's Ctrl-C reaches a process whose
+        // SIGINT is not ignored: the child starts as such a one.
+        Process child = new ProcessBuilder("env", "--default-signal=INT,TERM", Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                 "-cp", System.getProperty("java.class.path"), SlowWriteMain.class.getName(), target.toString())
                 .redirectError(ProcessBuilder.Redirect.INHERIT).start();
         try {
