@@ -1,0 +1,125 @@
+package org.teddyx.bench;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.function.UnaryOperator;
+import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.geometry.inflation.FlatFigures;
+import org.teddyx.geometry.inflation.Inflation;
+import org.teddyx.geometry.inflation.InflationOptions;
+import org.teddyx.geometry.inflation.PlanarFigure;
+import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
+import org.teddyx.mesh.MeshQuality;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.testing.FigureStrokes;
+
+/**
+ * The figure-quality table: every sample, test stroke, corpus polygon and a set of seeded random
+ * blobs through the pipeline at default options in both elevation modes, with the quality
+ * figures of each figure as inflated and after each extra route given, then the range of each
+ * figure per stroke family, and a circle stroke's largest radial error against a sphere.
+ * Runs on the test classpath: {@code java -cp ... org.teddyx.bench.FigureQualityBench [SHARED_DIR]}
+ * (the shared folder defaults to the system property {@code teddyx.shared}, then {@code ../shared}).
+ */
+public final class FigureQualityBench {
+    /** A way from the inflated figure to the one measured. */
+    public record Route(String name, UnaryOperator<TriangleMesh> apply) {}
+
+    private FigureQualityBench() {}
+
+    public static void main(String[] args) throws Exception {
+        Path shared = Path.of(args.length > 0 ? args[0] : System.getProperty("teddyx.shared", "../shared"));
+        run(shared, List.of(new Route("inflated", m -> m)));
+    }
+
+    /** Measures every stroke family on every route and prints the tables. */
+    public static void run(Path shared, List<Route> routes) throws Exception {
+        List<FigureStrokes.Named> strokes = new ArrayList<>();
+        strokes.addAll(FigureStrokes.samples());
+        strokes.addAll(FigureStrokes.testStrokes());
+        strokes.addAll(FigureStrokes.corpus(shared, 2000));
+        strokes.addAll(FigureStrokes.blobs(1, 30));
+        Map<String, List<MeshQuality>> byFamily = new LinkedHashMap<>();
+        System.out.printf(Locale.ROOT, "%-12s %-34s %-7s %-10s %s%n", "family", "stroke", "mode", "route", MeshQuality.header());
+        for (FigureStrokes.Named s : strokes) {
+            PlanarFigure figure;
+            try {
+                figure = FlatFigures.of(s.stroke(), TriangulationMethod.EXACT, true);
+            } catch (InvalidStrokeException e) {
+                System.out.printf(Locale.ROOT, "%-12s %-34s refused: %s%n", s.family(), s.name(), e.getMessage());
+                continue;
+            }
+            for (ElevationMode mode : ElevationMode.values()) {
+                TriangleMesh inflated = Inflation.inflate(figure, InflationOptions.DEFAULT.withMode(mode)).mesh();
+                double volume = MeshQuality.volume(inflated);
+                for (Route r : routes) {
+                    MeshQuality q = MeshQuality.of(r.apply().apply(inflated));
+                    System.out.printf(Locale.ROOT, "%-12s %-34s %-7s %-10s %s%n", s.family(), s.name(), mode.word(), r.name(),
+                            q.row(volume));
+                    byFamily.computeIfAbsent(r.name() + " | " + s.family() + " | " + mode.word(), k -> new ArrayList<>()).add(q);
+                }
+            }
+        }
+        System.out.println();
+        System.out.println("| route | family | mode | strokes | smallest angle p5 | dihedral p95 | dihedral p99 | dihedral max | edge spread | triangles | zero-area / inverted / not closed genus 0 |");
+        System.out.println("|---|---|---|---|---|---|---|---|---|---|---|");
+        for (Map.Entry<String, List<MeshQuality>> e : byFamily.entrySet()) {
+            List<MeshQuality> qs = e.getValue();
+            int bad = 0, zero = 0, inverted = 0;
+            for (MeshQuality q : qs) {
+                zero += q.zeroAreaFaces();
+                inverted += q.invertedFaces();
+                bad += q.closed() && q.manifold() && q.genus() == 0 ? 0 : 1;
+            }
+            System.out.printf(Locale.ROOT, "| %s | %d | %s | %s | %s | %s | %s | %s | %d / %d / %d |%n", e.getKey(), qs.size(),
+                    range(qs, MeshQuality::minAngleP5, "%.1f"), range(qs, MeshQuality::dihedralP95, "%.1f"),
+                    range(qs, MeshQuality::dihedralP99, "%.1f"), range(qs, MeshQuality::dihedralMax, "%.1f"),
+                    range(qs, MeshQuality::edgeSpread, "%.2f"), range(qs, q -> q.triangles(), "%.0f"), zero, inverted, bad);
+        }
+        System.out.println();
+        for (ElevationMode mode : ElevationMode.values()) {
+            TriangleMesh inflated = Inflation.inflate(FlatFigures.of(circle(120, 100), TriangulationMethod.EXACT, true),
+                    InflationOptions.DEFAULT.withMode(mode)).mesh();
+            for (Route r : routes) {
+                System.out.printf(Locale.ROOT, "circle stroke, %s mode, %s: largest radial error %.2f %%%n", mode.word(), r.name(),
+                        100 * radialError(r.apply().apply(inflated), 100));
+            }
+        }
+    }
+
+    /** A circle of {@code n} points, radius {@code r}, centred on the origin, slightly perturbed off cocircularity. */
+    public static Stroke circle(int n, double r) {
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) {
+            double a = 2 * Math.PI * i / n + 0.001 * Math.sin(7.0 * i);
+            x[i] = r * Math.cos(a);
+            y[i] = r * Math.sin(a);
+        }
+        return Stroke.of(x, y, null);
+    }
+
+    /** The largest |distance to the origin - r| / r over the vertices. */
+    public static double radialError(TriangleMesh mesh, double r) {
+        double worst = 0;
+        for (int v = 0; v < mesh.vertexCount(); v++) {
+            double d = Math.sqrt(mesh.x(v) * mesh.x(v) + mesh.y(v) * mesh.y(v) + mesh.z(v) * mesh.z(v));
+            worst = Math.max(worst, Math.abs(d - r) / r);
+        }
+        return worst;
+    }
+
+    private static String range(List<MeshQuality> qs, java.util.function.ToDoubleFunction<MeshQuality> f, String number) {
+        double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+        for (MeshQuality q : qs) {
+            lo = Math.min(lo, f.applyAsDouble(q));
+            hi = Math.max(hi, f.applyAsDouble(q));
+        }
+        return String.format(Locale.ROOT, number + " - " + number, lo, hi);
+    }
+}
