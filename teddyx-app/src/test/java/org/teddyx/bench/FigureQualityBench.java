@@ -12,6 +12,8 @@ import org.teddyx.geometry.inflation.FlatFigures;
 import org.teddyx.geometry.inflation.Inflation;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
+import org.teddyx.geometry.remesh.IsotropicRemesher;
+import org.teddyx.geometry.remesh.RemeshOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
@@ -35,7 +37,8 @@ public final class FigureQualityBench {
 
     public static void main(String[] args) throws Exception {
         Path shared = Path.of(args.length > 0 ? args[0] : System.getProperty("teddyx.shared", "../shared"));
-        run(shared, List.of(new Route("inflated", m -> m)));
+        run(shared, List.of(new Route("inflated", m -> m),
+                new Route("remeshed", m -> IsotropicRemesher.remesh(m, RemeshOptions.DEFAULT))));
     }
 
     /** Measures every stroke family on every route and prints the tables. */

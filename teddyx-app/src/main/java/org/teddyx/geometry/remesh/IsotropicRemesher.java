@@ -1,0 +1,389 @@
+package org.teddyx.geometry.remesh;
+
+import java.util.Arrays;
+import org.teddyx.geometry.halfedge.HalfEdgeMesh;
+import org.teddyx.mesh.MeshQuality;
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * Isotropic remeshing of an inflated figure (Botsch and Kobbelt 2004, "A remeshing approach to
+ * multiresolution modeling"): for a target edge length L, split edges longer than 4/3 L, collapse
+ * edges shorter than 4/5 L, flip edges to bring valences towards 6, relax every vertex towards the
+ * area-weighted centroid of its triangles within its tangent plane, and project it back onto the
+ * figure it started from; a few rounds, then {@link VolumeFairing}.
+ *
+ * <p>The silhouette is the stroke: vertices on the rim (z = 0) stay on the rim polyline, rim
+ * edges are split on it and collapsed only along it, and no other edge may join two rim vertices,
+ * so the rim stays one closed loop of edges. Every operation is checked first: the half-edge
+ * mesh's {@code isCollapseOk} / {@code isFlipOk} keep it a closed manifold of the same genus, and
+ * the geometric checks here refuse a collapse that would make an edge longer than 4/3 L or turn
+ * a triangle over, and a flip across a crease. The rounds are counted, never run to convergence.
+ * See docs/inflation.md for the measurements.
+ */
+public final class IsotropicRemesher {
+    /** Triangles the derived target length aims at for a whole figure. */
+    static final int TARGET_TRIANGLES = 8000;
+
+    private final HalfEdgeMesh mesh;
+    private final NearestSurface surface;
+    private final Silhouette silhouette;
+    private final double length, high2, low2;
+    private final int maxVertices;
+    private boolean[] rim;
+
+    private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
+
+    private IsotropicRemesher(TriangleMesh input, double length) {
+        this.mesh = HalfEdgeMesh.of(input);
+        this.length = length;
+        this.high2 = sq(4.0 / 3 * length);
+        this.low2 = sq(4.0 / 5 * length);
+        this.surface = new NearestSurface(input, length);
+        this.silhouette = Silhouette.of(input, length);
+        this.rim = new boolean[mesh.vertexSlots()];
+        for (int v = 0; v < rim.length; v++) {
+            rim[v] = silhouette.isRimVertex(v);
+        }
+        // A guard against runaway splitting: far more vertices than the surface needs at this length.
+        this.maxVertices = Math.max(4 * input.vertexCount(), (int) (8 * area(input) / (0.433 * length * length)));
+    }
+
+    /**
+     * The figure remeshed with {@code options}: closed, manifold and of the same genus as
+     * {@code figure}, its rim on the figure's rim.
+     */
+    public static TriangleMesh remesh(TriangleMesh figure, RemeshOptions options) {
+        double length = options.edgeLength() > 0 ? options.edgeLength() : targetEdgeLength(figure);
+        IsotropicRemesher r = new IsotropicRemesher(figure, length);
+        for (int i = 0; i < options.iterations(); i++) {
+            r.splitLongEdges();
+            r.collapseShortEdges();
+            r.equalizeValences();
+            r.relaxAndProject();
+        }
+        VolumeFairing.fair(r.mesh, r.rim, options.fairingSteps(), MeshQuality.volume(figure));
+        return r.mesh.toTriangleMesh();
+    }
+
+    /**
+     * The edge length at which a figure of this surface area gets about {@link #TARGET_TRIANGLES}
+     * equilateral triangles (each of area sqrt(3) / 4 L^2): the size follows the figure, not the
+     * density of the stroke's points.
+     */
+    public static double targetEdgeLength(TriangleMesh figure) {
+        return Math.sqrt(area(figure) / (Math.sqrt(3) / 4 * TARGET_TRIANGLES));
+    }
+
+    // ---------------------------------------------------------------- split
+
+    private void splitLongEdges() {
+        for (int pass = 0; pass < 8; pass++) {
+            boolean any = false;
+            int edges = mesh.halfEdgeSlots() / 2;
+            for (int e = 0; e < edges; e++) {
+                int h = 2 * e;
+                if (mesh.isHalfEdgeDeleted(h) || length2(h) <= high2) {
+                    continue;
+                }
+                if (mesh.vertexCount() >= maxVertices) {
+                    return;
+                }
+                int a = mesh.origin(h), b = mesh.target(h);
+                int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(h ^ 1));
+                boolean onRim = rim[a] && rim[b];
+                if (onRim && (rim[c] || rim[d])) {
+                    continue; // the new spokes would join two rim vertices off the rim
+                }
+                double[] m = {(mesh.x(a) + mesh.x(b)) / 2, (mesh.y(a) + mesh.y(b)) / 2, (mesh.z(a) + mesh.z(b)) / 2};
+                if (onRim) {
+                    silhouette.project(m, 0);
+                }
+                int v = mesh.split(h, m[0], m[1], m[2]);
+                if (v >= rim.length) {
+                    rim = Arrays.copyOf(rim, Math.max(v + 1, 2 * rim.length));
+                }
+                rim[v] = onRim;
+                any = true;
+            }
+            if (!any) {
+                return;
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------- collapse
+
+    private void collapseShortEdges() {
+        int edges = mesh.halfEdgeSlots() / 2;
+        double[] to = new double[3];
+        for (int e = 0; e < edges; e++) {
+            int h = 2 * e;
+            if (mesh.isHalfEdgeDeleted(h) || length2(h) >= low2) {
+                continue;
+            }
+            // A rim vertex never leaves the rim: collapse the other end into it.
+            int g = rim[mesh.origin(h)] && !rim[mesh.target(h)] ? h ^ 1 : h;
+            if (!collapseOk(g, to) && !(rim[mesh.origin(g)] == rim[mesh.target(g)] && collapseOk(g ^= 1, to))) {
+                continue;
+            }
+            int b = mesh.collapse(g);
+            mesh.setPosition(b, to[0], to[1], to[2]);
+        }
+    }
+
+    /** Whether collapsing g (a into b) is safe; writes where b goes into {@code to}. */
+    private boolean collapseOk(int g, double[] to) {
+        int a = mesh.origin(g), b = mesh.target(g);
+        if (rim[a] && !rim[b] || !mesh.isCollapseOk(g)) {
+            return false;
+        }
+        if (rim[b]) {
+            to[0] = mesh.x(b);
+            to[1] = mesh.y(b);
+            to[2] = mesh.z(b);
+        } else {
+            to[0] = (mesh.x(a) + mesh.x(b)) / 2;
+            to[1] = (mesh.y(a) + mesh.y(b)) / 2;
+            to[2] = (mesh.z(a) + mesh.z(b)) / 2;
+        }
+        int c = mesh.target(mesh.next(g)), d = mesh.target(mesh.next(g ^ 1));
+        for (int end = 0; end < 2; end++) {
+            int v = end == 0 ? a : b;
+            int h0 = mesh.halfEdge(v), h = h0;
+            do {
+                int w = mesh.target(h);
+                if (w != a && w != b) {
+                    if (sq(mesh.x(w) - to[0]) + sq(mesh.y(w) - to[1]) + sq(mesh.z(w) - to[2]) > high2) {
+                        return false; // the collapse would make a long edge
+                    }
+                    if (end == 0 && rim[w] && rim[b] && !rim[a] && w != c && w != d && mesh.findHalfEdge(b, w) < 0) {
+                        return false; // a new edge between two rim vertices off the rim
+                    }
+                }
+                // Face (v, w, p) with v moved to `to`; the two faces on the collapsed edge vanish.
+                int p = mesh.target(mesh.next(h)), other = end == 0 ? b : a;
+                if (w != other && p != other && turnsOver(v, w, p, to)) {
+                    return false;
+                }
+                h = mesh.rotate(h);
+            } while (h != h0);
+        }
+        if (rim[a]) {
+            // Along the rim the chord from b to a's other rim neighbour replaces a: keep it close.
+            int h0 = mesh.halfEdge(a), h = h0;
+            do {
+                int w = mesh.target(h);
+                if (w != b && rim[w] && distanceToSegment(a, b, w) > 0.3 * length) {
+                    return false;
+                }
+                h = mesh.rotate(h);
+            } while (h != h0);
+        }
+        return true;
+    }
+
+    /** Whether triangle (v, w, p), with v moved to {@code to}, keeps within 60 degrees of its normal and a positive area. */
+    private boolean turnsOver(int v, int w, int p, double[] to) {
+        cross(mesh.x(v), mesh.y(v), mesh.z(v), w, p, n0);
+        cross(to[0], to[1], to[2], w, p, n1);
+        double dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
+        double l0 = norm(n0), l1 = norm(n1);
+        return !(l1 > 0 && dot > 0.5 * l0 * l1);
+    }
+
+    // ---------------------------------------------------------------- flip
+
+    private void equalizeValences() {
+        int edges = mesh.halfEdgeSlots() / 2;
+        for (int e = 0; e < edges; e++) {
+            int h = 2 * e;
+            if (mesh.isHalfEdgeDeleted(h)) {
+                continue;
+            }
+            int a = mesh.origin(h), b = mesh.target(h);
+            int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(h ^ 1));
+            if (rim[a] && rim[b] || rim[c] && rim[d]) {
+                continue; // a rim edge stays; a new edge must not join two rim vertices
+            }
+            int va = mesh.valence(a), vb = mesh.valence(b), vc = mesh.valence(c), vd = mesh.valence(d);
+            int before = sq(va - 6) + sq(vb - 6) + sq(vc - 6) + sq(vd - 6);
+            int after = sq(va - 7) + sq(vb - 7) + sq(vc - 5) + sq(vd - 5);
+            if (after < before && mesh.isFlipOk(h) && flipKeepsShape(a, b, c, d)) {
+                mesh.flip(h);
+            }
+        }
+    }
+
+    /**
+     * Whether replacing a-b by c-d (triangles (a, b, c), (b, a, d) becoming (a, d, c), (b, c, d))
+     * is safe: the two triangles lie nearly in one plane (no flip across a crease) and the new
+     * ones face the same way with positive area.
+     */
+    private boolean flipKeepsShape(int a, int b, int c, int d) {
+        cross(a, b, c, n0);
+        cross(b, a, d, n1);
+        cross(a, d, c, m0);
+        cross(b, c, d, m1);
+        double l0 = norm(n0), l1 = norm(n1), k0 = norm(m0), k1 = norm(m1);
+        if (!(l0 > 0 && l1 > 0 && k0 > 0 && k1 > 0)) {
+            return false;
+        }
+        double sx = n0[0] / l0 + n1[0] / l1, sy = n0[1] / l0 + n1[1] / l1, sz = n0[2] / l0 + n1[2] / l1;
+        double crease = (n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2]) / (l0 * l1);
+        return crease > Math.cos(Math.toRadians(30))
+                && (m0[0] * sx + m0[1] * sy + m0[2] * sz) > 0 && (m1[0] * sx + m1[1] * sy + m1[2] * sz) > 0;
+    }
+
+    // ---------------------------------------------------------------- relax and project
+
+    private void relaxAndProject() {
+        int slots = mesh.vertexSlots();
+        double[] target = new double[3 * slots];
+        double[] normal = new double[3];
+        for (int v = 0; v < slots; v++) {
+            if (mesh.isVertexDeleted(v)) {
+                continue;
+            }
+            if (rim[v]) {
+                rimTarget(v, target);
+            } else {
+                tangentialTarget(v, target, normal);
+            }
+        }
+        for (int v = 0; v < slots; v++) {
+            if (mesh.isVertexDeleted(v)) {
+                continue;
+            }
+            if (rim[v]) {
+                silhouette.project(target, 3 * v);
+            } else {
+                surface.project(target, 3 * v);
+            }
+            if (movePreservesFaces(v, target, 3 * v)) {
+                mesh.setPosition(v, target[3 * v], target[3 * v + 1], target[3 * v + 2]);
+            }
+        }
+    }
+
+    /** The area-weighted centroid of v's triangles, moved into v's tangent plane. */
+    private void tangentialTarget(int v, double[] out, double[] normal) {
+        double cx = 0, cy = 0, cz = 0, total = 0;
+        normal[0] = normal[1] = normal[2] = 0;
+        int h0 = mesh.halfEdge(v), h = h0;
+        do {
+            int w = mesh.target(h), p = mesh.target(mesh.next(h));
+            cross(v, w, p, n0);
+            double area = norm(n0);
+            cx += area * (mesh.x(v) + mesh.x(w) + mesh.x(p)) / 3;
+            cy += area * (mesh.y(v) + mesh.y(w) + mesh.y(p)) / 3;
+            cz += area * (mesh.z(v) + mesh.z(w) + mesh.z(p)) / 3;
+            total += area;
+            normal[0] += n0[0];
+            normal[1] += n0[1];
+            normal[2] += n0[2];
+            h = mesh.rotate(h);
+        } while (h != h0);
+        double x = mesh.x(v), y = mesh.y(v), z = mesh.z(v);
+        double len = norm(normal);
+        if (!(total > 0) || !(len > 0)) {
+            out[3 * v] = x;
+            out[3 * v + 1] = y;
+            out[3 * v + 2] = z;
+            return;
+        }
+        double dx = cx / total - x, dy = cy / total - y, dz = cz / total - z;
+        double nx = normal[0] / len, ny = normal[1] / len, nz = normal[2] / len;
+        double along = dx * nx + dy * ny + dz * nz;
+        out[3 * v] = x + dx - along * nx;
+        out[3 * v + 1] = y + dy - along * ny;
+        out[3 * v + 2] = z + dz - along * nz;
+    }
+
+    /** Half-way towards the midpoint of v's two rim neighbours (projected onto the rim afterwards). */
+    private void rimTarget(int v, double[] out) {
+        double sx = 0, sy = 0;
+        int count = 0;
+        int h0 = mesh.halfEdge(v), h = h0;
+        do {
+            int w = mesh.target(h);
+            if (rim[w]) {
+                sx += mesh.x(w);
+                sy += mesh.y(w);
+                count++;
+            }
+            h = mesh.rotate(h);
+        } while (h != h0);
+        double x = mesh.x(v), y = mesh.y(v);
+        out[3 * v] = count == 2 ? (x + sx / 2) / 2 : x;
+        out[3 * v + 1] = count == 2 ? (y + sy / 2) / 2 : y;
+        out[3 * v + 2] = 0;
+    }
+
+    /** Whether moving v to {@code xyz[at..]} keeps every triangle around it within 60 degrees of its normal. */
+    private boolean movePreservesFaces(int v, double[] xyz, int at) {
+        double[] to = {xyz[at], xyz[at + 1], xyz[at + 2]};
+        int h0 = mesh.halfEdge(v), h = h0;
+        do {
+            int w = mesh.target(h), p = mesh.target(mesh.next(h));
+            if (turnsOver(v, w, p, to)) {
+                return false;
+            }
+            h = mesh.rotate(h);
+        } while (h != h0);
+        return true;
+    }
+
+    // ---------------------------------------------------------------- small geometry
+
+    private double length2(int h) {
+        int a = mesh.origin(h), b = mesh.target(h);
+        return sq(mesh.x(a) - mesh.x(b)) + sq(mesh.y(a) - mesh.y(b)) + sq(mesh.z(a) - mesh.z(b));
+    }
+
+    /** The distance from vertex a to the segment b-w. */
+    private double distanceToSegment(int a, int b, int w) {
+        double[] p = {mesh.x(b), mesh.y(b), mesh.z(b), mesh.x(w), mesh.y(w), mesh.z(w)};
+        double[] out = new double[3];
+        return Math.sqrt(Segments.closest(p, 0, 3, new double[] {mesh.x(a), mesh.y(a), mesh.z(a)}, out));
+    }
+
+    private void cross(int a, int b, int c, double[] out) {
+        cross(mesh.x(a), mesh.y(a), mesh.z(a), b, c, out);
+    }
+
+    /** (b - a) x (c - a) with a given by its coordinates. */
+    private void cross(double ax, double ay, double az, int b, int c, double[] out) {
+        double ux = mesh.x(b) - ax, uy = mesh.y(b) - ay, uz = mesh.z(b) - az;
+        double vx = mesh.x(c) - ax, vy = mesh.y(c) - ay, vz = mesh.z(c) - az;
+        out[0] = uy * vz - uz * vy;
+        out[1] = uz * vx - ux * vz;
+        out[2] = ux * vy - uy * vx;
+    }
+
+    private static double norm(double[] v) {
+        return Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    }
+
+    private static double sq(double x) {
+        return x * x;
+    }
+
+    private static int sq(int x) {
+        return x * x;
+    }
+
+    private static double area(TriangleMesh m) {
+        double sum = 0;
+        double[] n = new double[3];
+        for (int t = 0; t < m.triangleCount(); t++) {
+            int a = m.corner(t, 0), b = m.corner(t, 1), c = m.corner(t, 2);
+            double ux = m.x(b) - m.x(a), uy = m.y(b) - m.y(a), uz = m.z(b) - m.z(a);
+            double vx = m.x(c) - m.x(a), vy = m.y(c) - m.y(a), vz = m.z(c) - m.z(a);
+            n[0] = uy * vz - uz * vy;
+            n[1] = uz * vx - ux * vz;
+            n[2] = ux * vy - uy * vx;
+            sum += norm(n) / 2;
+        }
+        return sum;
+    }
+}

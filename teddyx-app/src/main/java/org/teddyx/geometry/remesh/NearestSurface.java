@@ -1,0 +1,93 @@
+package org.teddyx.geometry.remesh;
+
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * The nearest point of a fixed triangle mesh to a query point, over a uniform grid of its
+ * triangles: the remesher's projection back onto the figure it started from.
+ */
+final class NearestSurface {
+    private final double[] p;
+    private final int[] f;
+    private final UniformGrid grid;
+    private final double[] q = new double[3];
+    private final double[] scratch = new double[3];
+    private final double[] found = new double[3];
+
+    /** @param cell the grid's cell side, about the length of the edges that will be projected */
+    NearestSurface(TriangleMesh mesh, double cell) {
+        this.p = mesh.positions();
+        this.f = mesh.triangles();
+        double[] boxes = new double[2 * f.length];
+        for (int t = 0; t < f.length / 3; t++) {
+            for (int k = 0; k < 3; k++) {
+                double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+                for (int c = 0; c < 3; c++) {
+                    double v = p[3 * f[3 * t + c] + k];
+                    lo = Math.min(lo, v);
+                    hi = Math.max(hi, v);
+                }
+                boxes[6 * t + k] = lo;
+                boxes[6 * t + 3 + k] = hi;
+            }
+        }
+        this.grid = new UniformGrid(boxes, cell);
+    }
+
+    /** Moves {@code xyz[at..at + 3)} onto the nearest point of the surface. */
+    void project(double[] xyz, int at) {
+        q[0] = xyz[at];
+        q[1] = xyz[at + 1];
+        q[2] = xyz[at + 2];
+        int t = grid.nearest(q[0], q[1], q[2], this::squaredDistance);
+        if (t >= 0) {
+            closest(t, q, found);
+            xyz[at] = found[0];
+            xyz[at + 1] = found[1];
+            xyz[at + 2] = found[2];
+        }
+    }
+
+    private double squaredDistance(int t) {
+        closest(t, q, scratch);
+        double dx = scratch[0] - q[0], dy = scratch[1] - q[1], dz = scratch[2] - q[2];
+        return dx * dx + dy * dy + dz * dz;
+    }
+
+    /**
+     * The point of triangle t nearest to x: its projection onto the plane when that falls inside
+     * the triangle, otherwise the nearest point of its three sides (the nearest point of a convex
+     * set to a point outside it lies on its boundary).
+     */
+    private void closest(int t, double[] x, double[] out) {
+        int a = 3 * f[3 * t], b = 3 * f[3 * t + 1], c = 3 * f[3 * t + 2];
+        double ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
+        double vx = p[c] - p[a], vy = p[c + 1] - p[a + 1], vz = p[c + 2] - p[a + 2];
+        double wx = x[0] - p[a], wy = x[1] - p[a + 1], wz = x[2] - p[a + 2];
+        double uu = ux * ux + uy * uy + uz * uz, uv = ux * vx + uy * vy + uz * vz, vv = vx * vx + vy * vy + vz * vz;
+        double wu = wx * ux + wy * uy + wz * uz, wv = wx * vx + wy * vy + wz * vz;
+        double det = uu * vv - uv * uv;
+        if (det > 1e-14 * uu * vv) {
+            double s = (vv * wu - uv * wv) / det, r = (uu * wv - uv * wu) / det;
+            if (s >= 0 && r >= 0 && s + r <= 1) {
+                out[0] = p[a] + s * ux + r * vx;
+                out[1] = p[a + 1] + s * uy + r * vy;
+                out[2] = p[a + 2] + s * uz + r * vz;
+                return;
+            }
+        }
+        double best = Double.POSITIVE_INFINITY;
+        for (int e = 0; e < 3; e++) {
+            int from = e == 0 ? a : e == 1 ? b : c, to = e == 0 ? b : e == 1 ? c : a;
+            double d = Segments.closest(p, from, to, x, scratchEdge);
+            if (d < best) {
+                best = d;
+                out[0] = scratchEdge[0];
+                out[1] = scratchEdge[1];
+                out[2] = scratchEdge[2];
+            }
+        }
+    }
+
+    private final double[] scratchEdge = new double[3];
+}
