@@ -173,7 +173,7 @@ public final class IsotropicRemesher {
             int h0 = mesh.halfEdge(a), h = h0;
             do {
                 int w = mesh.target(h);
-                if (w != b && rim[w] && distanceToSegment(a, b, w) > 0.3 * length) {
+                if (w != b && rim[w] && distanceToSegment(a, b, w) > 0.15 * length) {
                     return false;
                 }
                 h = mesh.rotate(h);

@@ -8,8 +8,8 @@ package org.teddyx.geometry.remesh;
  * @param fairingSteps rounds of volume-keeping Taubin smoothing after the last round
  */
 public record RemeshOptions(double edgeLength, int iterations, int fairingSteps) {
-    /** A target derived from the figure, 8 rounds, 3 fairing steps. */
-    public static final RemeshOptions DEFAULT = new RemeshOptions(0, 8, 3);
+    /** A target derived from the figure, 8 rounds, 10 fairing steps (enough to smooth the inflation's ribs away, see docs/inflation.md). */
+    public static final RemeshOptions DEFAULT = new RemeshOptions(0, 8, 10);
 
     public RemeshOptions {
         if (!(edgeLength >= 0) || !Double.isFinite(edgeLength)) {
