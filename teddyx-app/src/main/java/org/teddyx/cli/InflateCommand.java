@@ -11,10 +11,13 @@ import org.teddyx.geometry.inflation.Inflation;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.refine.QuadricRefiner;
+import org.teddyx.geometry.remesh.IsotropicRemesher;
+import org.teddyx.geometry.remesh.RemeshOptions;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.io.InputLimits;
 import org.teddyx.io.Quoted;
+import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjWriter;
 
@@ -37,7 +40,7 @@ final class InflateCommand implements Command {
     @Override
     public String synopsis() {
         return "inflate STROKE [--elevation F] [--elevation-mode thesis|teddy] [--roundness N] "
-                + "[--smooth none|bspline] [--iterations K] [--refine] [--refine-iterations K] [--report] -o OUT.obj";
+                + "[--smooth none|bspline] [--iterations K] [--beautify] [--refine] [--refine-iterations K] [--report] -o OUT.obj";
     }
 
     @Override
@@ -51,6 +54,7 @@ final class InflateCommand implements Command {
         Path stroke = null, target = null;
         boolean report = false;
         boolean refine = false;
+        boolean beautify = false;
         int refineIterations = RefineOptions.defaults().iterations();
         List<String> rest = parsed.rest;
         for (int i = 0; i < rest.size(); i++) {
@@ -59,6 +63,8 @@ final class InflateCommand implements Command {
                 target = Path.of(OptionValues.value(rest, ++i, arg));
             } else if (arg.equals("--report")) {
                 report = true;
+            } else if (arg.equals("--beautify")) {
+                beautify = true;
             } else if (arg.equals("--refine")) {
                 refine = true;
             } else if (arg.equals("--refine-iterations")) {
@@ -94,6 +100,11 @@ final class InflateCommand implements Command {
         header.put("roughness", format(inflated.roughness()));
         header.put("sleeve roughness", format(inflated.sleeveRoughness()));
         TriangleMesh mesh = inflated.mesh();
+        if (beautify) {
+            // After the B-splines: isotropic remeshing onto the inflated surface, then volume-keeping fairing.
+            mesh = IsotropicRemesher.remesh(mesh, RemeshOptions.DEFAULT);
+            header.put("beautify", "isotropic remeshing, edge length " + format(IsotropicRemesher.targetEdgeLength(inflated.mesh())));
+        }
         if (refine) {
             // Thesis Section III: B-splines give the starting mesh, then the quadric-surface refinement.
             mesh = QuadricRefiner.refine(mesh, RefineOptions.defaults().withIterations(refineIterations));
@@ -106,6 +117,7 @@ final class InflateCommand implements Command {
             out.println("roughness " + format(inflated.roughness()));
             out.println("sleeve roughness " + format(inflated.sleeveRoughness()));
             out.println("chordal points kept in plane " + inflated.pointsKeptInPlane());
+            out.println("quality: " + MeshQuality.of(mesh).describe());
         }
         return OK;
     }

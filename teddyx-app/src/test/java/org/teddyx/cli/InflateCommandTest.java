@@ -66,6 +66,25 @@ class InflateCommandTest {
     }
 
     @Test
+    void beautifyRemeshesTheFigureAndTheReportGivesItsQuality(@TempDir Path dir) throws Exception {
+        Path plain = dir.resolve("plain.obj"), beautified = dir.resolve("beautified.obj");
+        Result r0 = run(new InflateCommand(HAND_MADE), "arms.json", "--report", "-o", plain.toString());
+        Result r1 = run(new InflateCommand(HAND_MADE), "arms.json", "--beautify", "--report", "-o", beautified.toString());
+        assertEquals(0, r1.status(), r1.err());
+        ObjModel model = ObjReader.read(beautified);
+        MeshChecker.assertWellFormed(model.mesh(), "the beautified figure");
+        assertTrue(Files.readString(beautified).contains("# beautify = isotropic remeshing"));
+        assertFalse(Files.readString(plain).contains("# beautify"));
+        String quality = r1.out().lines().filter(l -> l.startsWith("quality: ")).findFirst().orElseThrow();
+        assertTrue(quality.contains("triangles " + model.mesh().triangleCount() + ","), quality);
+        assertTrue(quality.contains("closed manifold, genus 0, zero-area faces 0"), quality);
+        double p5 = Double.parseDouble(quality.replaceAll(".*smallest angle min [0-9.]+ p5 ([0-9.]+) deg.*", "$1"));
+        double plainP5 = Double.parseDouble(r0.out().lines().filter(l -> l.startsWith("quality: ")).findFirst().orElseThrow()
+                .replaceAll(".*smallest angle min [0-9.]+ p5 ([0-9.]+) deg.*", "$1"));
+        assertTrue(p5 >= 25 && p5 > plainP5, "smallest angle p5 " + plainP5 + " -> " + p5);
+    }
+
+    @Test
     void anInvalidStrokeExitsWithStatusTwoAndOneLineSayingWhere(@TempDir Path dir) throws Exception {
         Path obj = dir.resolve("out.obj");
         Result r = run(new InflateCommand(HAND_MADE), "bad.json", "-o", obj.toString());
