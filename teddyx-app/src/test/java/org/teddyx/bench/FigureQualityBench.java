@@ -15,11 +15,11 @@ import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.remesh.IsotropicRemesher;
 import org.teddyx.geometry.remesh.RemeshOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
-import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.testing.FigureStrokes;
+import org.teddyx.testing.TestFigures;
 
 /**
  * The figure-quality table: every sample, test stroke, corpus polygon and a set of seeded random
@@ -87,34 +87,13 @@ public final class FigureQualityBench {
         }
         System.out.println();
         for (ElevationMode mode : ElevationMode.values()) {
-            TriangleMesh inflated = Inflation.inflate(FlatFigures.of(circle(120, 100), TriangulationMethod.EXACT, true),
+            TriangleMesh inflated = Inflation.inflate(FlatFigures.of(FigureStrokes.circle(120, 100), TriangulationMethod.EXACT, true),
                     InflationOptions.DEFAULT.withMode(mode)).mesh();
             for (Route r : routes) {
                 System.out.printf(Locale.ROOT, "circle stroke, %s mode, %s: largest radial error %.2f %%%n", mode.word(), r.name(),
-                        100 * radialError(r.apply().apply(inflated), 100));
+                        100 * TestFigures.radialError(r.apply().apply(inflated), 100));
             }
         }
-    }
-
-    /** A circle of {@code n} points, radius {@code r}, centred on the origin, slightly perturbed off cocircularity. */
-    public static Stroke circle(int n, double r) {
-        double[] x = new double[n], y = new double[n];
-        for (int i = 0; i < n; i++) {
-            double a = 2 * Math.PI * i / n + 0.001 * Math.sin(7.0 * i);
-            x[i] = r * Math.cos(a);
-            y[i] = r * Math.sin(a);
-        }
-        return Stroke.of(x, y, null);
-    }
-
-    /** The largest |distance to the origin - r| / r over the vertices. */
-    public static double radialError(TriangleMesh mesh, double r) {
-        double worst = 0;
-        for (int v = 0; v < mesh.vertexCount(); v++) {
-            double d = Math.sqrt(mesh.x(v) * mesh.x(v) + mesh.y(v) * mesh.y(v) + mesh.z(v) * mesh.z(v));
-            worst = Math.max(worst, Math.abs(d - r) / r);
-        }
-        return worst;
     }
 
     private static String range(List<MeshQuality> qs, java.util.function.ToDoubleFunction<MeshQuality> f, String number) {

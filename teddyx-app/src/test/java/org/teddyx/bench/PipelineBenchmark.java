@@ -59,17 +59,13 @@ public class PipelineBenchmark {
 
     @Setup
     public void setup() {
-        Random rnd = new Random(7);
         int n = 2 * points;
+        raw = penBlob(n, new Random(7));
         double[] x = new double[n], y = new double[n];
-        double p1 = rnd.nextDouble() * 6, p2 = rnd.nextDouble() * 6;
         for (int i = 0; i < n; i++) {
-            double a = 2 * Math.PI * i / n;
-            double r = 1 + 0.3 * Math.sin(3 * a + p1) + 0.12 * Math.cos(7 * a + p2) + 0.002 * (rnd.nextDouble() - 0.5);
-            x[i] = 400 + 200 * r * Math.cos(a);
-            y[i] = 300 + 150 * r * Math.sin(a);
+            x[i] = raw.x(i);
+            y[i] = raw.y(i);
         }
-        raw = Stroke.of(x, y, null);
         // Half the raw spacing, so that the filter keeps about every other point.
         double perimeter = 0;
         for (int i = 0; i < n; i++) {
@@ -86,6 +82,19 @@ public class PipelineBenchmark {
         }
         ring[polygon.size()] = ring[0].copy();
         jtsPolygon = new GeometryFactory().createPolygon(ring);
+    }
+
+    /** A wobbly blob of {@code n} points as a pen draws it (an oval with two harmonics and a little noise). */
+    static Stroke penBlob(int n, Random rnd) {
+        double[] x = new double[n], y = new double[n];
+        double p1 = rnd.nextDouble() * 6, p2 = rnd.nextDouble() * 6;
+        for (int i = 0; i < n; i++) {
+            double a = 2 * Math.PI * i / n;
+            double r = 1 + 0.3 * Math.sin(3 * a + p1) + 0.12 * Math.cos(7 * a + p2) + 0.002 * (rnd.nextDouble() - 0.5);
+            x[i] = 400 + 200 * r * Math.cos(a);
+            y[i] = 300 + 150 * r * Math.sin(a);
+        }
+        return Stroke.of(x, y, null);
     }
 
     @Benchmark

@@ -24,7 +24,7 @@ public final class RemeshTimingBench {
     public static void main(String[] args) {
         int runs = args.length > 0 ? Integer.parseInt(args[0]) : 9;
         for (int points : new int[] {300, 3000}) {
-            Stroke stroke = blob(points, new Random(7));
+            Stroke stroke = PipelineBenchmark.penBlob(points, new Random(7));
             double[] thesis = new double[runs], remesh = new double[runs];
             int triangles = 0;
             for (int r = -2; r < runs; r++) {
@@ -52,16 +52,4 @@ public final class RemeshTimingBench {
                 s[(int) Math.ceil(0.9 * s.length) - 1], tail);
     }
 
-    /** A wobbly blob as a pen draws it, like the pipeline benchmark's. */
-    static Stroke blob(int n, Random rnd) {
-        double[] x = new double[n], y = new double[n];
-        double p1 = rnd.nextDouble() * 6, p2 = rnd.nextDouble() * 6;
-        for (int i = 0; i < n; i++) {
-            double a = 2 * Math.PI * i / n;
-            double r = 1 + 0.3 * Math.sin(3 * a + p1) + 0.12 * Math.cos(7 * a + p2) + 0.002 * (rnd.nextDouble() - 0.5);
-            x[i] = 400 + 200 * r * Math.cos(a);
-            y[i] = 300 + 150 * r * Math.sin(a);
-        }
-        return Stroke.of(x, y, null);
-    }
 }

@@ -66,6 +66,17 @@ public final class FigureStrokes {
         return out;
     }
 
+    /** A circle of {@code n} points, radius {@code r}, centred on the origin, slightly perturbed off cocircularity. */
+    public static Stroke circle(int n, double r) {
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) {
+            double a = 2 * Math.PI * i / n + 0.001 * Math.sin(7.0 * i);
+            x[i] = r * Math.cos(a);
+            y[i] = r * Math.sin(a);
+        }
+        return Stroke.of(x, y, null);
+    }
+
     private static List<Named> read(String family, Path dir, String suffix, int maxPoints) throws IOException {
         List<Named> out = new ArrayList<>();
         try (Stream<Path> files = Files.list(dir)) {

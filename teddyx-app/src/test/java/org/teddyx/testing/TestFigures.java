@@ -115,4 +115,14 @@ public final class TestFigures {
         }
         return new TriangleMesh(p, m.triangles());
     }
+
+    /** The largest |distance to the origin - r| / r over the vertices of {@code mesh}: how far it is from the sphere of radius r. */
+    public static double radialError(TriangleMesh mesh, double r) {
+        double worst = 0;
+        for (int v = 0; v < mesh.vertexCount(); v++) {
+            double d = Math.sqrt(mesh.x(v) * mesh.x(v) + mesh.y(v) * mesh.y(v) + mesh.z(v) * mesh.z(v));
+            worst = Math.max(worst, Math.abs(d - r) / r);
+        }
+        return worst;
+    }
 }

@@ -44,7 +44,8 @@ public final class IsotropicRemesher {
         for (int v = 0; v < rim.length; v++) {
             rim[v] = silhouette.isRimVertex(v);
         }
-        // A guard against runaway splitting: far more vertices than the surface needs at this length.
+        // A guard against runaway splitting: far more vertices than the surface needs at this length (bounded,
+        // since the derived length never asks for more than MAX_TRIANGLES).
         this.maxVertices = Math.max(4 * input.vertexCount(), (int) (8 * area(input) / (0.433 * length * length)));
     }
 
@@ -66,13 +67,34 @@ public final class IsotropicRemesher {
     }
 
     /**
-     * The edge length at which a figure of this surface area gets about {@link #TARGET_TRIANGLES}
-     * equilateral triangles (each of area sqrt(3) / 4 L^2): the size follows the figure, not the
-     * density of the stroke's points.
+     * The edge length at which the figure gets about {@link #TARGET_TRIANGLES} equilateral
+     * triangles (each of area sqrt(3) / 4 L^2) if its surface is {@link #SURFACE_PER_PLANAR_AREA}
+     * times the area the stroke encloses (2 for a flat figure, 4 for a sphere). The enclosed area,
+     * not the surface's, sets the size: the upper half is a height field over the stroke, so its
+     * projected signed area is the stroke's area however much the inflation crumpled it, while a
+     * crumpled surface's own area grows without bound and would make the target far too long.
      */
     public static double targetEdgeLength(TriangleMesh figure) {
-        return Math.sqrt(area(figure) / (Math.sqrt(3) / 4 * TARGET_TRIANGLES));
+        double planar = 0;
+        for (int t = 0; t < figure.triangleCount(); t++) {
+            int a = figure.corner(t, 0), b = figure.corner(t, 1), c = figure.corner(t, 2);
+            if (figure.z(a) + figure.z(b) + figure.z(c) > 0) {
+                planar += ((figure.x(b) - figure.x(a)) * (figure.y(c) - figure.y(a))
+                        - (figure.y(b) - figure.y(a)) * (figure.x(c) - figure.x(a))) / 2;
+            }
+        }
+        double fromStroke = Math.sqrt(SURFACE_PER_PLANAR_AREA * Math.abs(planar) / (Math.sqrt(3) / 4 * TARGET_TRIANGLES));
+        // Never so short that the surface as it is would take more than MAX_TRIANGLES (a sliver of
+        // a stroke encloses next to no area).
+        double fromSurface = Math.sqrt(area(figure) / (Math.sqrt(3) / 4 * MAX_TRIANGLES));
+        return Math.max(fromStroke, fromSurface);
     }
+
+    /** The most triangles the derived target length allows the surface as inflated. */
+    static final int MAX_TRIANGLES = 14_000;
+
+    /** The assumed ratio of a figure's surface to the area its stroke encloses. */
+    static final double SURFACE_PER_PLANAR_AREA = 3;
 
     // ---------------------------------------------------------------- split
 
