@@ -44,7 +44,10 @@ if(UMOCKDEV_FOUND AND UMOCKDEV_WRAPPER AND NOT TEDDYX_SANITIZE)
   target_compile_definitions(test_falcon_emulated PRIVATE _POSIX_C_SOURCE=200809L)
   target_link_libraries(test_falcon_emulated PRIVATE falcon_emulator teddyx_core)
   add_test(NAME test_falcon_emulated COMMAND ${UMOCKDEV_WRAPPER} $<TARGET_FILE:test_falcon_emulated>)
-  set_tests_properties(test_falcon_emulated PROPERTIES TIMEOUT 120)
+  # Each of its awaits may take up to 60 s on a loaded machine (closing the device goes through the
+  # emulator's ioctl handler thread, which load can starve for tens of seconds), so the whole test
+  # gets room for several of them rather than a bound tighter than its own parts.
+  set_tests_properties(test_falcon_emulated PROPERTIES TIMEOUT 600)
 
   # Runs a program (the JVM of the end-to-end test) against the emulated Falcon.
   add_executable(falcon-emulator-run falcon_emulator/falcon_emulator_run.c)
