@@ -14,8 +14,8 @@ import org.teddyx.feel.FeelSession;
 import org.teddyx.feel.FeelSnapshot;
 import org.teddyx.feel.SessionRecording;
 import org.teddyx.feel.TouchPath;
-import org.teddyx.geometry.inflation.Inflation;
-import org.teddyx.geometry.inflation.InflationOptions;
+import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.ViewTransform;
@@ -106,8 +106,8 @@ final class FeelCommand implements Command {
             if (input.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj")) {
                 mesh = ObjReader.read(input).mesh();
             } else {
-                // A stroke: the 2D pipeline and the inflation make its figure, with the default parameters.
-                mesh = Inflation.inflate(new StrokeFigureSource().read(input), InflationOptions.DEFAULT).mesh();
+                // A stroke: the whole pipeline makes its figure, with the default parameters.
+                mesh = TeddyPipeline.shape(new StrokeFigureSource().read(input), FigureOptions.DEFAULT).mesh();
             }
         } catch (InvalidStrokeException e) {
             err.println("teddyx feel: " + e.getMessage());

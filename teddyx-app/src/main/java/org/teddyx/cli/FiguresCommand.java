@@ -5,11 +5,10 @@ import java.nio.file.Path;
 import java.util.List;
 import org.teddyx.figures.InflationIllustrations;
 import org.teddyx.figures.StageFigures;
-import org.teddyx.geometry.inflation.FlatFigures;
 import org.teddyx.geometry.inflation.PlanarFigure;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.geometry.stroke.Stroke;
-import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.io.AtomicFile;
 import org.teddyx.io.Quoted;
 import org.teddyx.samples.Samples;
@@ -75,7 +74,7 @@ final class FiguresCommand implements Command {
     }
 
     private static PlanarFigure flat(String sample, boolean repair) {
-        return FlatFigures.ofValid(StrokeInput.prepare(Samples.stroke(sample), -1, repair, sample), TriangulationMethod.EXACT);
+        return TeddyPipeline.flat(StrokeInput.prepare(Samples.stroke(sample), -1, repair, sample));
     }
 
     private static void report(PrintStream out, List<Path> files) {

@@ -16,6 +16,7 @@ import org.teddyx.io.InputFileException;
 import org.teddyx.io.Quoted;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.samples.SampleFigure;
+import org.teddyx.ui.FigureParameters;
 import org.teddyx.ui.JsonStrokeFiles;
 import org.teddyx.ui.SketchedStroke;
 import org.teddyx.ui.StrokeToFigure;
@@ -30,18 +31,21 @@ final class GuiCommand implements Command {
 
     @Override
     public String synopsis() {
-        return "gui [--device falcon|simulated|spacemouse|mouse] [--firmware FILE]";
+        return "gui [--faithful] [--device falcon|simulated|spacemouse|mouse] [--firmware FILE]";
     }
 
     @Override
     public String summary() {
-        return "open the TeddyX window (the default); --device: feel the figure with that device (remembered; otherwise"
+        return "open the TeddyX window (the default); --faithful: the thesis's figure (no beautification); --device: feel the figure with that device (remembered; otherwise"
                 + " the last one chosen, or a Falcon when one is plugged in); --firmware FILE for a Falcon";
     }
 
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        String deviceName = deviceName(args);
+        List<String> rest = new java.util.ArrayList<>(args);
+        boolean faithful = rest.remove("--faithful");
+        FigureParameters parameters = faithful ? FigureParameters.thesis() : FigureParameters.defaults();
+        String deviceName = deviceName(rest);
         DeviceKind asked;
         try {
             asked = deviceName == null ? null : DeviceKind.parse(deviceName);
@@ -57,10 +61,11 @@ final class GuiCommand implements Command {
             return FAILURE;
         }
         CountDownLatch closed = new CountDownLatch(1);
-        TriangleMesh opening = SampleFigure.mesh(); // off the Event Dispatch Thread
+        TriangleMesh opening = SampleFigure.mesh(parameters.figureOptions()); // off the Event Dispatch Thread
         try {
             SwingUtilities.invokeAndWait(() -> {
                 TeddyWindow window = new TeddyWindow(new StrokeToFigure(), new JsonStrokeFiles(), opening);
+                window.parameterPanel().setParameters(parameters);
                 DevicePreference preference = DevicePreference.user();
                 if (asked != null) {
                     try {

@@ -7,12 +7,10 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.teddyx.geometry.inflation.InflatedFigure;
-import org.teddyx.geometry.inflation.Inflation;
-import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
-import org.teddyx.geometry.refine.QuadricRefiner;
-import org.teddyx.geometry.remesh.IsotropicRemesher;
-import org.teddyx.geometry.remesh.RemeshOptions;
+import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.Route;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.io.AtomicFile;
@@ -23,8 +21,9 @@ import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjWriter;
 
 /**
- * {@code ./teddyx inflate STROKE [options] -o OUT.obj}: the stroke through the whole pipeline to a
- * closed 3D figure (thesis Section II), written as OBJ with the parameters in its header.
+ * {@code ./teddyx inflate STROKE [options] -o OUT.obj}: the stroke through the whole pipeline
+ * ({@link TeddyPipeline}) to a closed 3D figure (thesis Sections II and III), beautified unless
+ * {@code --faithful}, written as OBJ with the parameters in its header.
  */
 final class InflateCommand implements Command {
     private final FlatFigureSource source;
@@ -41,12 +40,13 @@ final class InflateCommand implements Command {
     @Override
     public String synopsis() {
         return "inflate STROKE [--elevation F] [--elevation-mode thesis|teddy] [--roundness N] "
-                + "[--smooth none|bspline] [--iterations K] [--beautify] [--refine] [--refine-iterations K] [--report] -o OUT.obj";
+                + "[--smooth none|bspline] [--iterations K] [--faithful] [--refine] [--refine-iterations K] [--report] -o OUT.obj";
     }
 
     @Override
     public String summary() {
-        return "inflate a stroke into a closed 3D figure (OBJ); --report prints counts and hump roughness";
+        return "inflate a stroke into a closed 3D figure (OBJ), beautified unless --faithful (the thesis's figure exactly);"
+                + " --report prints counts, hump roughness and the mesh's quality";
     }
 
     @Override
@@ -55,7 +55,7 @@ final class InflateCommand implements Command {
         Path stroke = null, target = null;
         boolean report = false;
         boolean refine = false;
-        boolean beautify = false;
+        boolean faithful = false;
         int refineIterations = RefineOptions.defaults().iterations();
         List<String> rest = parsed.rest;
         for (int i = 0; i < rest.size(); i++) {
@@ -64,8 +64,8 @@ final class InflateCommand implements Command {
                 target = Path.of(OptionValues.value(rest, ++i, arg));
             } else if (arg.equals("--report")) {
                 report = true;
-            } else if (arg.equals("--beautify")) {
-                beautify = true;
+            } else if (arg.equals("--faithful")) {
+                faithful = true;
             } else if (arg.equals("--refine")) {
                 refine = true;
             } else if (arg.equals("--refine-iterations")) {
@@ -93,25 +93,17 @@ final class InflateCommand implements Command {
             err.println("teddyx inflate: " + e.getMessage());
             return BAD_INPUT;
         }
-        InflationOptions options = parsed.options;
-        InflatedFigure inflated = Inflation.inflate(figure, options);
+        FigureOptions options = FigureOptions.DEFAULT.withInflation(parsed.options).withRoute(faithful ? Route.FAITHFUL : Route.BEAUTIFIED)
+                .withRefinement(refine).withRefineIterations(refineIterations);
+        TeddyPipeline.Shaped shaped = TeddyPipeline.shape(figure, options);
+        InflatedFigure inflated = shaped.inflated();
+        TriangleMesh mesh = shaped.mesh();
         Map<String, String> header = new LinkedHashMap<>();
         header.put("generator", "teddyx inflate");
         header.put("stroke", String.valueOf(stroke.getFileName()));
         header.putAll(options.describe());
         header.put("roughness", format(inflated.roughness()));
         header.put("sleeve roughness", format(inflated.sleeveRoughness()));
-        TriangleMesh mesh = inflated.mesh();
-        if (beautify) {
-            // After the B-splines: isotropic remeshing onto the inflated surface, then volume-keeping fairing.
-            mesh = IsotropicRemesher.remesh(mesh, RemeshOptions.DEFAULT);
-            header.put("beautify", "isotropic remeshing, edge length " + format(IsotropicRemesher.targetEdgeLength(inflated.mesh())));
-        }
-        if (refine) {
-            // Thesis Section III: B-splines give the starting mesh, then the quadric-surface refinement.
-            mesh = QuadricRefiner.refine(mesh, RefineOptions.defaults().withIterations(refineIterations));
-            header.put("refinement", "quadric, " + refineIterations + " iterations");
-        }
         ObjWriter.write(mesh, header, target);
         if (report) {
             out.println("vertices " + mesh.vertexCount());

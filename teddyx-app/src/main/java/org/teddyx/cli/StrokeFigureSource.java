@@ -2,9 +2,8 @@ package org.teddyx.cli;
 
 import java.io.IOException;
 import java.nio.file.Path;
-import org.teddyx.geometry.inflation.FlatFigures;
 import org.teddyx.geometry.inflation.PlanarFigure;
-import org.teddyx.geometry.triangulation.TriangulationMethod;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
 
 /**
  * Stroke files (the app's JSON or poly2tri's .dat) through the 2D pipeline exactly as
@@ -14,6 +13,6 @@ import org.teddyx.geometry.triangulation.TriangulationMethod;
 final class StrokeFigureSource implements FlatFigureSource {
     @Override
     public PlanarFigure read(Path file) throws IOException {
-        return FlatFigures.ofValid(StrokeInput.load(file, true, -1), TriangulationMethod.EXACT);
+        return TeddyPipeline.flat(StrokeInput.load(file, true, -1));
     }
 }

@@ -1,19 +1,14 @@
 package org.teddyx.samples;
 
-import org.teddyx.geometry.inflation.FlatFigures;
-import org.teddyx.geometry.inflation.Inflation;
-import org.teddyx.geometry.inflation.InflationOptions;
-import org.teddyx.geometry.refine.QuadricRefiner;
-import org.teddyx.geometry.refine.RefineOptions;
+import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.Stroke;
-import org.teddyx.geometry.stroke.StrokePreparation;
-import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
  * The figure a first-time user sees when TeddyX opens with nothing given: the built-in teddy-bear
  * stroke through the whole pipeline with the default parameters (inflated, B-spline smoothed,
- * refined on quadrics).
+ * beautified).
  */
 public final class SampleFigure {
     /** The sample stroke the window opens on. */
@@ -26,11 +21,13 @@ public final class SampleFigure {
         return Samples.stroke(SAMPLE);
     }
 
-    /** The sample's figure. */
+    /** The sample's figure with the product's defaults (beautified). */
     public static TriangleMesh mesh() {
-        Stroke polygon = StrokePreparation.prepare(stroke(), -1, true);
-        TriangleMesh inflated = Inflation.inflate(FlatFigures.ofValid(polygon, TriangulationMethod.EXACT),
-                InflationOptions.DEFAULT).mesh();
-        return QuadricRefiner.refine(inflated, RefineOptions.defaults());
+        return mesh(FigureOptions.DEFAULT);
+    }
+
+    /** The sample's figure with {@code options}. */
+    public static TriangleMesh mesh(FigureOptions options) {
+        return TeddyPipeline.build(stroke(), -1, true, options).mesh();
     }
 }

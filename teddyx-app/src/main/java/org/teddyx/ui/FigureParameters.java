@@ -5,15 +5,18 @@ import java.util.Map;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.Smoothing;
+import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.Route;
 
 /**
  * The knobs that shape the figure (thesis Section III, "Polygonal mesh construction" and
  * "Smoothing"): the elevation (how far chordal points rise, in units of their mean edge length),
  * which elevation rule to use, the roundness (subdivisions of each sleeve arc), the smoothing of
- * the chordal axis and its iteration count, and whether the pruned triangulation is refined.
+ * the chordal axis and its iteration count, whether the figure is refined on quadrics, and
+ * whether it keeps to the thesis's route (no beautification, {@link Route#FAITHFUL}).
  */
 public record FigureParameters(double elevation, ElevationMode elevationMode, int roundness, Smoothing smoothing,
-                               int iterations, boolean refinement) {
+                               int iterations, boolean refinement, boolean faithful) {
     public static final double MIN_ELEVATION = 0.1;
     public static final double MAX_ELEVATION = 5;
     public static final int MAX_ROUNDNESS = 32;
@@ -34,41 +37,62 @@ public record FigureParameters(double elevation, ElevationMode elevationMode, in
         }
     }
 
+    /** Beautified ({@link #faithful} false) unless said otherwise. */
+    public FigureParameters(double elevation, ElevationMode elevationMode, int roundness, Smoothing smoothing, int iterations,
+            boolean refinement) {
+        this(elevation, elevationMode, roundness, smoothing, iterations, refinement, false);
+    }
+
     /**
      * The defaults: the inflation's own ({@link InflationOptions#DEFAULT}: the thesis's elevation
-     * rule at factor 1, round sleeves, B-spline smoothing), then the quadric refinement the thesis
-     * runs after the B-splines (Section III).
+     * rule at factor 1, round sleeves, B-spline smoothing), then the beautification, which makes
+     * the refinement unnecessary (it is off).
      */
     public static FigureParameters defaults() {
         InflationOptions d = InflationOptions.DEFAULT;
-        return new FigureParameters(d.elevation(), d.mode(), d.roundness(), d.smoothing(), d.iterations(), true);
+        return new FigureParameters(d.elevation(), d.mode(), d.roundness(), d.smoothing(), d.iterations(), false, false);
+    }
+
+    /** The thesis's route exactly: the defaults without beautification, with the quadric refinement it runs after the B-splines (Section III). */
+    public static FigureParameters thesis() {
+        return defaults().withFaithful(true).withRefinement(true);
     }
 
     public FigureParameters withElevation(double e) {
-        return new FigureParameters(e, elevationMode, roundness, smoothing, iterations, refinement);
+        return new FigureParameters(e, elevationMode, roundness, smoothing, iterations, refinement, faithful);
     }
 
     public FigureParameters withElevationMode(ElevationMode m) {
-        return new FigureParameters(elevation, m, roundness, smoothing, iterations, refinement);
+        return new FigureParameters(elevation, m, roundness, smoothing, iterations, refinement, faithful);
     }
 
     public FigureParameters withRoundness(int r) {
-        return new FigureParameters(elevation, elevationMode, r, smoothing, iterations, refinement);
+        return new FigureParameters(elevation, elevationMode, r, smoothing, iterations, refinement, faithful);
     }
 
     public FigureParameters withSmoothing(Smoothing s) {
-        return new FigureParameters(elevation, elevationMode, roundness, s, iterations, refinement);
+        return new FigureParameters(elevation, elevationMode, roundness, s, iterations, refinement, faithful);
     }
 
     public FigureParameters withIterations(int i) {
-        return new FigureParameters(elevation, elevationMode, roundness, smoothing, i, refinement);
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, i, refinement, faithful);
     }
 
     public FigureParameters withRefinement(boolean r) {
-        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, r);
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, r, faithful);
     }
 
-    /** The inflation these parameters ask for (everything but the refinement). */
+    public FigureParameters withFaithful(boolean f) {
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, refinement, f);
+    }
+
+    /** The pipeline's options for these parameters, keeping the thesis's 2D stages for the overlays. */
+    public FigureOptions figureOptions() {
+        return FigureOptions.DEFAULT.withInflation(inflationOptions()).withRoute(faithful ? Route.FAITHFUL : Route.BEAUTIFIED)
+                .withRefinement(refinement).withThesisStages(true);
+    }
+
+    /** The inflation these parameters ask for (everything but the route and the refinement). */
     public InflationOptions inflationOptions() {
         return new InflationOptions(elevation, elevationMode, roundness, smoothing, iterations);
     }
@@ -82,6 +106,7 @@ public record FigureParameters(double elevation, ElevationMode elevationMode, in
         m.put("smoothing", smoothing.word());
         m.put("iterations", Integer.toString(iterations));
         m.put("refinement", refinement ? "on" : "off");
+        m.put("route", faithful ? Route.FAITHFUL.word() : Route.BEAUTIFIED.word());
         return m;
     }
 }

@@ -13,7 +13,7 @@ import org.teddyx.geometry.inflation.Smoothing;
 
 /**
  * The figure's parameters as controls: elevation, elevation mode, roundness, smoothing with its
- * iterations, and refinement. Every change is reported at once; the window previews it.
+ * iterations, refinement, and the thesis's route. Every change is reported at once; the window previews it.
  */
 public final class ParameterPanel extends JPanel {
     private static final long serialVersionUID = 1L;
@@ -24,6 +24,7 @@ public final class ParameterPanel extends JPanel {
     private final JComboBox<Smoothing> smoothing = new JComboBox<>(Smoothing.values());
     private final JSpinner iterations;
     private final JCheckBox refinement = new JCheckBox("Refinement");
+    private final JCheckBox faithful = new JCheckBox("Thesis route");
     private transient Runnable onChange = () -> { };
     private boolean updating;
 
@@ -41,12 +42,15 @@ public final class ParameterPanel extends JPanel {
         smoothing.setName("smoothing");
         iterations.setName("iterations");
         refinement.setName("refinement");
+        faithful.setName("faithful");
         elevation.setToolTipText("How far chordal points rise from the drawing plane, in mean edge lengths (thesis: 1)");
         mode.setToolTipText("thesis: mean length of the edges at a chordal point; teddy: Igarashi's mean distance to the boundary");
         roundness.setToolTipText("Subdivisions of each sleeve arc: 0 is crystalline, more is plush");
         smoothing.setToolTipText("B-spline fitting of the chordal axis between junctions (thesis Section III)");
         iterations.setToolTipText("How many times the B-spline fitting is repeated");
-        refinement.setToolTipText("Refine the pruned triangulation before inflating");
+        refinement.setToolTipText("Refine the figure on local quadric surfaces last (thesis Section III)");
+        faithful.setToolTipText("The thesis's figure exactly, as inflated and B-spline smoothed (with its refinement);"
+                + " unticked, the figure is remeshed into even, well-shaped triangles and faired");
 
         add(label("Elevation", elevation));
         add(elevation);
@@ -59,6 +63,7 @@ public final class ParameterPanel extends JPanel {
         add(label("Iterations", iterations));
         add(iterations);
         add(refinement);
+        add(faithful);
         setParameters(initial);
 
         elevation.addChangeListener(e -> changed());
@@ -67,6 +72,13 @@ public final class ParameterPanel extends JPanel {
         mode.addActionListener(e -> changed());
         smoothing.addActionListener(e -> changed());
         refinement.addActionListener(e -> changed());
+        faithful.addActionListener(e -> {
+            // The thesis's route includes the refinement after the B-splines; the beautified one does without.
+            updating = true;
+            refinement.setSelected(faithful.isSelected());
+            updating = false;
+            changed();
+        });
     }
 
     private static JLabel label(String text, java.awt.Component target) {
@@ -84,7 +96,7 @@ public final class ParameterPanel extends JPanel {
     public FigureParameters parameters() {
         return new FigureParameters(((Number) elevation.getValue()).doubleValue(), (ElevationMode) mode.getSelectedItem(),
                 ((Number) roundness.getValue()).intValue(), (Smoothing) smoothing.getSelectedItem(),
-                ((Number) iterations.getValue()).intValue(), refinement.isSelected());
+                ((Number) iterations.getValue()).intValue(), refinement.isSelected(), faithful.isSelected());
     }
 
     /** Shows {@code p} in the controls without reporting a change. */
@@ -97,6 +109,7 @@ public final class ParameterPanel extends JPanel {
             smoothing.setSelectedItem(p.smoothing());
             iterations.setValue(p.iterations());
             refinement.setSelected(p.refinement());
+            faithful.setSelected(p.faithful());
             iterations.setEnabled(p.smoothing() != Smoothing.NONE);
         } finally {
             updating = false;

@@ -7,23 +7,19 @@ import org.teddyx.geometry.chordal.AxisEdge;
 import org.teddyx.geometry.chordal.ChordalAxis;
 import org.teddyx.geometry.chordal.ChordalTriangulation;
 import org.teddyx.geometry.chordal.Pruning;
-import org.teddyx.geometry.inflation.FlatFigures;
-import org.teddyx.geometry.inflation.Inflation;
-import org.teddyx.geometry.refine.QuadricRefiner;
-import org.teddyx.geometry.refine.RefineOptions;
+import org.teddyx.geometry.pipeline.Figure;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.Stroke;
-import org.teddyx.geometry.stroke.StrokePreparation;
 import org.teddyx.geometry.triangulation.Triangle;
 import org.teddyx.geometry.triangulation.Triangulation;
-import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.geometry.triangulation.Triangulator;
-import org.teddyx.mesh.TriangleMesh;
 
 /**
- * The whole pipeline behind the sketchpad: the stroke is filtered, repaired and validated, split
- * into convex pieces and triangulated (thesis Section II), its chordal axis pruned and fanned, and
- * the result inflated, smoothed and (when asked) refined on quadrics (Section III). Every 2D stage
- * comes back as an overlay in the pad's coordinates.
+ * The whole pipeline behind the sketchpad, {@link TeddyPipeline} with the thesis's 2D stages kept:
+ * the stroke is filtered, repaired and validated, split into convex pieces and triangulated
+ * (thesis Section II), its chordal axis pruned and fanned, and the result inflated, smoothed,
+ * beautified (unless faithful to the thesis) and refined when asked (Section III), each stage once.
+ * Every 2D stage comes back as an overlay in the pad's coordinates.
  */
 public final class StrokeToFigure implements FigurePipeline {
     private static final String INVALID = "invalid stroke: ";
@@ -40,31 +36,27 @@ public final class StrokeToFigure implements FigurePipeline {
 
     @Override
     public FigureResult build(SketchedStroke sketched, FigureParameters parameters) throws InvalidStrokeException {
-        Stroke polygon;
+        Figure figure;
         try {
-            polygon = StrokePreparation.prepare(toStroke(sketched), -1, repair);
+            figure = TeddyPipeline.build(toStroke(sketched), -1, repair, parameters.figureOptions());
         } catch (org.teddyx.geometry.stroke.InvalidStrokeException e) {
             double[] where = e.where().map(p -> new double[] {p.x(), p.y()}).orElse(null);
             // The window says "invalid stroke:" itself, as the thesis's message does.
             String reason = e.getMessage().startsWith(INVALID) ? e.getMessage().substring(INVALID.length()) : e.getMessage();
             throw new InvalidStrokeException(reason, where);
         }
-        Triangulator.Stages stages = Triangulator.stages(polygon);
-        Triangulation cdt = Triangulator.triangulateValid(polygon, TriangulationMethod.EXACT);
-        ChordalTriangulation pruned = Pruning.of(cdt).triangulation();
+        Stroke polygon = figure.polygon();
+        Triangulation cdt = figure.cdt();
+        ChordalTriangulation pruned = figure.pruned();
+        List<int[]> diagonals = figure.thesisStages().map(Triangulator.Stages::diagonals).orElse(List.of());
 
         List<StageOverlay> overlays = new ArrayList<>();
         overlays.add(StageOverlay.ofSegments(StageOverlay.Stage.POLYGON, outline(polygon)));
-        overlays.add(StageOverlay.ofSegments(StageOverlay.Stage.CONVEX_SPLITS, diagonals(polygon, stages.diagonals())));
+        overlays.add(StageOverlay.ofSegments(StageOverlay.Stage.CONVEX_SPLITS, diagonals(polygon, diagonals)));
         overlays.add(StageOverlay.ofTriangles(StageOverlay.Stage.CDT, triangles(cdt.points(), cdt.triangles())));
         overlays.add(StageOverlay.ofSegments(StageOverlay.Stage.CHORDAL_AXIS, axis(ChordalAxis.of(cdt))));
         overlays.add(StageOverlay.ofTriangles(StageOverlay.Stage.PRUNED_TRIANGULATION, triangles(pruned.points(), pruned.triangles())));
-
-        TriangleMesh mesh = Inflation.inflate(FlatFigures.of(pruned), parameters.inflationOptions()).mesh();
-        if (parameters.refinement()) {
-            mesh = QuadricRefiner.refine(mesh, RefineOptions.defaults());
-        }
-        return new FigureResult(overlays, mesh);
+        return new FigureResult(overlays, figure.mesh());
     }
 
     static Stroke toStroke(SketchedStroke s) {

@@ -68,15 +68,17 @@ class InflateCommandTest {
     }
 
     @Test
-    void beautifyRemeshesTheFigureAndTheReportGivesItsQuality(@TempDir Path dir) throws Exception {
+    void theFigureIsBeautifiedUnlessFaithfulAndTheReportGivesItsQuality(@TempDir Path dir) throws Exception {
         Path plain = dir.resolve("plain.obj"), beautified = dir.resolve("beautified.obj");
-        Result r0 = run(new InflateCommand(HAND_MADE), "arms.json", "--report", "-o", plain.toString());
-        Result r1 = run(new InflateCommand(HAND_MADE), "arms.json", "--beautify", "--report", "-o", beautified.toString());
+        Result r0 = run(new InflateCommand(HAND_MADE), "arms.json", "--faithful", "--report", "-o", plain.toString());
+        Result r1 = run(new InflateCommand(HAND_MADE), "arms.json", "--report", "-o", beautified.toString());
         assertEquals(0, r1.status(), r1.err());
         ObjModel model = ObjReader.read(beautified);
         MeshChecker.assertWellFormed(model.mesh(), "the beautified figure");
-        assertTrue(Files.readString(beautified).contains("# beautify = isotropic remeshing"));
-        assertFalse(Files.readString(plain).contains("# beautify"));
+        assertTrue(Files.readString(beautified).contains("# route = beautified"));
+        assertTrue(Files.readString(beautified).contains("# remeshing = isotropic"));
+        assertTrue(Files.readString(plain).contains("# route = faithful"));
+        assertFalse(Files.readString(plain).contains("# remeshing"));
         String quality = r1.out().lines().filter(l -> l.startsWith("quality: ")).findFirst().orElseThrow();
         assertTrue(quality.contains("triangles " + model.mesh().triangleCount() + ","), quality);
         assertTrue(quality.contains("closed manifold, genus 0, zero-area faces 0"), quality);

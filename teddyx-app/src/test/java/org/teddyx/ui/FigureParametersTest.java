@@ -1,6 +1,7 @@
 package org.teddyx.ui;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -8,6 +9,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.Smoothing;
+import org.teddyx.geometry.pipeline.Route;
 
 class FigureParametersTest {
     @Test
@@ -31,8 +33,24 @@ class FigureParametersTest {
     @Test
     void theObjHeaderRecordsEveryParameterInAFixedOrder() {
         FigureParameters p = new FigureParameters(1.5, ElevationMode.TEDDY, 3, Smoothing.NONE, 0, false);
-        assertEquals(List.of("elevation", "elevation mode", "roundness", "smoothing", "iterations", "refinement"),
+        assertEquals(List.of("elevation", "elevation mode", "roundness", "smoothing", "iterations", "refinement", "route"),
                 List.copyOf(p.asHeader().keySet()));
-        assertEquals(List.of("1.5", "teddy", "3", "none", "0", "off"), List.copyOf(p.asHeader().values()));
+        assertEquals(List.of("1.5", "teddy", "3", "none", "0", "off", "beautified"), List.copyOf(p.asHeader().values()));
+        assertEquals("faithful", p.withFaithful(true).asHeader().get("route"));
+    }
+
+    @Test
+    void theDefaultFigureIsBeautifiedAndTheThesisRouteIsTheFaithfulOneWithItsRefinement() {
+        FigureParameters d = FigureParameters.defaults();
+        assertFalse(d.faithful());
+        assertFalse(d.refinement());
+        assertEquals(Route.BEAUTIFIED, d.figureOptions().route());
+        FigureParameters thesis = FigureParameters.thesis();
+        assertTrue(thesis.faithful() && thesis.refinement());
+        assertEquals(Route.FAITHFUL, thesis.figureOptions().route());
+        assertTrue(thesis.figureOptions().refine());
+        assertEquals(d.inflationOptions(), thesis.inflationOptions(), "the same inflation on both routes");
+        // The window shows the thesis's 2D stages whichever the route.
+        assertTrue(d.figureOptions().thesisStages() && thesis.figureOptions().thesisStages());
     }
 }

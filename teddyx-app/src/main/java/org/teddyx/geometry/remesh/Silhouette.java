@@ -81,7 +81,7 @@ final class Silhouette {
         }
     }
 
-    private double squaredDistance(int s) {
+    private double squaredDistance(int s, double bound) {
         return Segments.closest(p, 3 * segments[2 * s], 3 * segments[2 * s + 1], q, scratch);
     }
 }

@@ -10,7 +10,11 @@ import java.util.Arrays;
 final class UniformGrid {
     /** The squared distance from a query point to item {@code i}. */
     interface Distance {
-        double squared(int item);
+        /**
+         * The squared distance to item {@code i}, or any value of at least {@code bound} when it
+         * is at least that far (so a cheap test can spare the exact one).
+         */
+        double squared(int item, double bound);
     }
 
     private final double x0, y0, z0, cell;
@@ -106,7 +110,7 @@ final class UniformGrid {
                             int item = items[s];
                             if (seen[item] != query) {
                                 seen[item] = query;
-                                double d = distance.squared(item);
+                                double d = distance.squared(item, bestSquared);
                                 if (d < bestSquared) {
                                     bestSquared = d;
                                     best = item;

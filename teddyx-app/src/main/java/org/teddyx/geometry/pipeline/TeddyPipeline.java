@@ -1,0 +1,72 @@
+package org.teddyx.geometry.pipeline;
+
+import java.util.Optional;
+import org.teddyx.geometry.chordal.ChordalTriangulation;
+import org.teddyx.geometry.chordal.Pruning;
+import org.teddyx.geometry.inflation.FlatFigures;
+import org.teddyx.geometry.inflation.InflatedFigure;
+import org.teddyx.geometry.inflation.Inflation;
+import org.teddyx.geometry.inflation.PlanarFigure;
+import org.teddyx.geometry.refine.QuadricRefiner;
+import org.teddyx.geometry.refine.RefineOptions;
+import org.teddyx.geometry.remesh.IsotropicRemesher;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.stroke.StrokePreparation;
+import org.teddyx.geometry.triangulation.Triangulation;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
+import org.teddyx.geometry.triangulation.Triangulator;
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * The one way from a stroke to its figure, for the window, the commands and the samples alike:
+ * preparation (filter, repair, validation; thesis Section II), the exact CDT, the chordal axis
+ * pruned and fanned, the inflation with its elevation and roundness and the B-spline smoothing
+ * (Section III), then, on the default route, isotropic remeshing and fairing, and the quadric
+ * refinement when asked.
+ */
+public final class TeddyPipeline {
+    private TeddyPipeline() {}
+
+    /**
+     * The figure of a stroke as drawn or read: filtered to {@code minDistance} (negative for the
+     * default, relative to the stroke's size), repaired unless {@code repair} is false, validated.
+     *
+     * @throws org.teddyx.geometry.stroke.InvalidStrokeException naming the first problem and where
+     */
+    public static Figure build(Stroke raw, double minDistance, boolean repair, FigureOptions options) {
+        return ofPolygon(StrokePreparation.prepare(raw, minDistance, repair), options);
+    }
+
+    /** The figure of a polygon its caller has prepared ({@link StrokePreparation}). */
+    public static Figure ofPolygon(Stroke polygon, FigureOptions options) {
+        Optional<Triangulator.Stages> stages = options.thesisStages() ? Optional.of(Triangulator.stages(polygon)) : Optional.empty();
+        Triangulation cdt = stages.map(Triangulator.Stages::flipped)
+                .orElseGet(() -> Triangulator.triangulateValid(polygon, TriangulationMethod.EXACT));
+        ChordalTriangulation pruned = Pruning.of(cdt).triangulation();
+        PlanarFigure planar = FlatFigures.of(pruned);
+        Shaped shaped = shape(planar, options);
+        return new Figure(polygon, stages, cdt, pruned, planar, shaped.inflated(), shaped.mesh(), options);
+    }
+
+    /** The 2D half alone: the flat figure of a prepared polygon (exact CDT, axis pruned and fanned, y up). */
+    public static PlanarFigure flat(Stroke polygon) {
+        return FlatFigures.of(Pruning.of(Triangulator.triangulateValid(polygon, TriangulationMethod.EXACT)).triangulation());
+    }
+
+    /** The inflated figure and the final mesh of a flat figure. */
+    public record Shaped(InflatedFigure inflated, TriangleMesh mesh) { }
+
+    /** The 3D half of the pipeline: a flat figure inflated, smoothed, beautified and refined as the options say. */
+    public static Shaped shape(PlanarFigure planar, FigureOptions options) {
+        InflatedFigure inflated = Inflation.inflate(planar, options.inflation());
+        TriangleMesh mesh = inflated.mesh();
+        if (options.route() == Route.BEAUTIFIED) {
+            mesh = IsotropicRemesher.remesh(mesh, options.remesh());
+        }
+        if (options.refine()) {
+            // Thesis Section III: the quadric-surface refinement runs last, on the smoothed mesh.
+            mesh = QuadricRefiner.refine(mesh, RefineOptions.defaults().withIterations(options.refineIterations()));
+        }
+        return new Shaped(inflated, mesh);
+    }
+}
