@@ -46,7 +46,15 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
     private long lastWarmUp, lastLate, lastTicks;
     private int warmUpRest, warmUpsTooLong;
 
+    private final LoopClock clock;
+
     public MouseServoLoop() {
+        this(LoopClock.SYSTEM);
+    }
+
+    /** A loop timed by {@code clock}: the system's, or a test's that the scheduler cannot disturb. */
+    MouseServoLoop(LoopClock clock) {
+        this.clock = clock;
         thread = new Thread(this::loop, "mouse servo");
         thread.setDaemon(true);
         thread.setPriority(Thread.MAX_PRIORITY);
@@ -54,7 +62,7 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
     }
 
     private void loop() {
-        long deadline = System.nanoTime();
+        long deadline = clock.nanoTime();
         double[] forceCopy = new double[3];
         while (running) {
             deadline += PERIOD_NANOS;
@@ -63,10 +71,10 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
             }
             long wait = parkUntil(deadline);
             if (-wait > 10 * PERIOD_NANOS) {
-                deadline = System.nanoTime(); // far behind (a pause): skip the missed ticks, keep the period
+                deadline = clock.nanoTime(); // far behind (a pause): skip the missed ticks, keep the period
             }
             reading = tool.get();
-            long ticksStarted = System.nanoTime();
+            long ticksStarted = clock.nanoTime();
             for (ServoOp op : ops) {
                 int status;
                 try {
@@ -82,7 +90,7 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
                     }
                 }
             }
-            lastTicks = System.nanoTime() - ticksStarted;
+            lastTicks = clock.nanoTime() - ticksStarted;
             // What a Falcon would have been sent; the mouse has no motors. Copied out only when it changed.
             double[] last = lastForce.get();
             if (last[0] != force[0] || last[1] != force[1] || last[2] != force[2]) {
@@ -107,11 +115,11 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
             return;
         }
         long at = deadline - Math.min(PERIOD_NANOS / 2, lastWarmUp + lastLate + WARM_UP_GAP_NANOS);
-        if (System.nanoTime() >= at) {
+        if (clock.nanoTime() >= at) {
             return;
         }
         parkUntil(at);
-        long started = System.nanoTime();
+        long started = clock.nanoTime();
         lastLate = Math.min(WARM_UP_GAP_NANOS, started - at);
         if (started > at + WARM_UP_GAP_NANOS) {
             return; // overslept by the whole gap: this tick goes without
@@ -126,7 +134,7 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
                 }
             }
         }
-        long finished = System.nanoTime();
+        long finished = clock.nanoTime();
         lastWarmUp = finished - started;
         if (lastWarmUp + WARM_UP_GAP_NANOS <= PERIOD_NANOS / 2) {
             warmUpsTooLong = 0;
@@ -136,19 +144,47 @@ public final class MouseServoLoop implements ServoLoop, AutoCloseable {
             lastWarmUp = 0;
         }
         if (warmUpRest == 0 && lastWarmUp + (deadline - finished) + lastTicks <= PERIOD_NANOS / 2) {
-            while (System.nanoTime() < deadline) {
-                Thread.onSpinWait();
-            }
+            clock.spinUntil(deadline);
         }
     }
 
-    /** Parks until {@code deadline} (System.nanoTime); returns how far past it (negative) it woke. */
-    private static long parkUntil(long deadline) {
-        long wait;
-        while ((wait = deadline - System.nanoTime()) > 0) {
-            LockSupport.parkNanos(wait);
-        }
-        return wait;
+    /** Parks until {@code deadline}; returns how far past it (negative) it woke. */
+    private long parkUntil(long deadline) {
+        clock.parkUntil(deadline);
+        return deadline - clock.nanoTime();
+    }
+
+    /** The loop's time and waits: {@link #SYSTEM}'s, or a test's. */
+    interface LoopClock {
+        long nanoTime();
+
+        /** Returns at {@code deadline} or later. */
+        void parkUntil(long deadline);
+
+        /** Waits on the processor until {@code deadline}. */
+        void spinUntil(long deadline);
+
+        LoopClock SYSTEM = new LoopClock() {
+            @Override
+            public long nanoTime() {
+                return System.nanoTime();
+            }
+
+            @Override
+            public void parkUntil(long deadline) {
+                long wait;
+                while ((wait = deadline - System.nanoTime()) > 0) {
+                    LockSupport.parkNanos(wait);
+                }
+            }
+
+            @Override
+            public void spinUntil(long deadline) {
+                while (System.nanoTime() < deadline) {
+                    Thread.onSpinWait();
+                }
+            }
+        };
     }
 
     private boolean warmingOps() {

@@ -206,25 +206,70 @@ class FeelPiecesTest {
         }
     }
 
+    /**
+     * On a machine's own clock, how many ticks a thread that is not real-time wakes too late for
+     * depends on the load (the sculpt bench's figure); what holds whatever the load: no tick is
+     * warmed up twice, and there are no more warm-ups than ticks.
+     */
     @Test
-    void theMouseLoop_warmsUpAnOpThatWarmsUpBeforeEachTickAheadOfTheDeadline() throws Exception {
-        // How many ticks a thread that is not real-time wakes too late for (and so gets no warm-up,
-        // or less than the gap) depends on the machine's load, and is the sculpt bench's figure:
-        // here some are warmed up 100 us or more ahead, none twice, and no more than the ticks.
-        long[] counts = runMouseLoopWithAWarmingOp();
-        assertTrue(counts[1] > 0, counts[0] + " warm-ups of 300 ticks, none 100 us or more ahead");
+    void theMouseLoop_neverWarmsUpATickTwiceOnTheSystemClock() throws Exception {
+        long[] counts = runMouseLoopWithAWarmingOp(MouseServoLoop.LoopClock.SYSTEM);
+        assertTrue(counts[0] <= 300, counts[0] + " warm-ups of 300 ticks");
+    }
+
+    /** A clock that wakes each park {@code oversleep} late and is never preempted. */
+    private static final class FakeClock implements MouseServoLoop.LoopClock {
+        private final long oversleep;
+        private long now;
+
+        FakeClock(long oversleep) {
+            this.oversleep = oversleep;
+        }
+
+        @Override
+        public long nanoTime() {
+            return now;
+        }
+
+        @Override
+        public void parkUntil(long deadline) {
+            now = Math.max(now, deadline) + oversleep;
+        }
+
+        @Override
+        public void spinUntil(long deadline) {
+            now = Math.max(now, deadline);
+        }
+    }
+
+    /** A loop that wakes on time warms every tick up 150 us ahead of it (the gap), once. */
+    @Test
+    void theMouseLoop_warmsUpEveryTickTheGapAheadWhenItWakesOnTime() throws Exception {
+        long[] counts = runMouseLoopWithAWarmingOp(new FakeClock(0));
+        assertEquals(300, counts[0], "warm-ups");
+        assertEquals(300, counts[1], "warm-ups 100 us or more ahead of their tick");
+    }
+
+    /** A loop whose park oversleeps the whole gap warms nothing up: a late warm-up would delay the tick. */
+    @Test
+    void theMouseLoop_skipsTheWarmUpOfATickItWokeTooLateFor() throws Exception {
+        long[] counts = runMouseLoopWithAWarmingOp(new FakeClock(200_000));
+        assertEquals(0, counts[0], "warm-ups");
     }
 
     /** 300 ticks of an op that warms up on a mouse loop: its warm-ups, and those 100 us or more ahead of their tick. */
-    private static long[] runMouseLoopWithAWarmingOp() throws Exception {
-        try (MouseServoLoop mouse = new MouseServoLoop()) {
+    private static long[] runMouseLoopWithAWarmingOp(MouseServoLoop.LoopClock clock) throws Exception {
+        try (MouseServoLoop mouse = new MouseServoLoop(clock)) {
             AtomicLong ticks = new AtomicLong(), warmUps = new AtomicLong(), doubled = new AtomicLong(), gapsOver100us = new AtomicLong();
             mouse.createServoOp(new ServoOp() {
                 private long warmedAt = -1;
 
                 @Override
                 public int doIt() {
-                    if (warmedAt >= 0 && System.nanoTime() - warmedAt >= 100_000) {
+                    if (ticks.get() >= 300) {
+                        return HDAL.HDL_SERVOOP_EXIT;
+                    }
+                    if (warmedAt >= 0 && clock.nanoTime() - warmedAt >= 100_000) {
                         gapsOver100us.incrementAndGet();
                     }
                     warmedAt = -1;
@@ -233,11 +278,14 @@ class FeelPiecesTest {
 
                 @Override
                 public void warmUp() {
+                    if (ticks.get() >= 300) {
+                        return;
+                    }
                     warmUps.incrementAndGet();
                     if (warmedAt >= 0) {
                         doubled.incrementAndGet();
                     }
-                    warmedAt = System.nanoTime();
+                    warmedAt = clock.nanoTime();
                 }
             }, false);
             long deadline = System.nanoTime() + 60_000_000_000L;
@@ -246,7 +294,6 @@ class FeelPiecesTest {
             }
             assertEquals(300, ticks.get());
             assertEquals(0, doubled.get(), "two warm-ups with no tick between");
-            assertTrue(warmUps.get() > 0 && warmUps.get() <= 300, "warm-ups " + warmUps.get());
             return new long[] {warmUps.get(), gapsOver100us.get()};
         }
     }
