@@ -23,7 +23,7 @@ final class BenchCommand implements Command {
 
     private static Map<String, Bench> benches() {
         Map<String, Bench> all = new TreeMap<>();
-        for (Bench b : List.<Bench>of(new RenderBench(), new ServoBench(), new HapticsBench(), new SculptBench())) {
+        for (Bench b : List.<Bench>of(new RenderBench(), new ServoBench(), new HapticsBench(), new SculptBench(), new FigureBench())) {
             all.put(b.name(), b);
         }
         return all;

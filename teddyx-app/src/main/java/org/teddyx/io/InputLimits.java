@@ -81,4 +81,8 @@ public final class InputLimits {
     public static final Range MIN_DISTANCE = new Range(0, MAX_COORDINATE);
     /** {@code feel --seconds}: how long the haptic session runs. */
     public static final Range FEEL_SECONDS = new Range(0.5, 3600);
+    /** {@code bench figure --runs}: timed runs of each route and size. */
+    public static final Range BENCH_RUNS = new Range(1, 10_000);
+    /** {@code bench figure --warm-ups}: untimed runs before them. */
+    public static final Range BENCH_WARM_UPS = new Range(0, 10_000);
 }

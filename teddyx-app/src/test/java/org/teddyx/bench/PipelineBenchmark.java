@@ -30,6 +30,7 @@ import org.teddyx.geometry.triangulation.Triangulation;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.geometry.triangulation.Triangulator;
 import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.samples.PenBlobs;
 
 /**
  * A drawn stroke of {@code points} points to the final smoothed mesh (default options, no
@@ -84,17 +85,9 @@ public class PipelineBenchmark {
         jtsPolygon = new GeometryFactory().createPolygon(ring);
     }
 
-    /** A wobbly blob of {@code n} points as a pen draws it (an oval with two harmonics and a little noise). */
+    /** A wobbly blob of {@code n} points as a pen draws it ({@link PenBlobs}). */
     static Stroke penBlob(int n, Random rnd) {
-        double[] x = new double[n], y = new double[n];
-        double p1 = rnd.nextDouble() * 6, p2 = rnd.nextDouble() * 6;
-        for (int i = 0; i < n; i++) {
-            double a = 2 * Math.PI * i / n;
-            double r = 1 + 0.3 * Math.sin(3 * a + p1) + 0.12 * Math.cos(7 * a + p2) + 0.002 * (rnd.nextDouble() - 0.5);
-            x[i] = 400 + 200 * r * Math.cos(a);
-            y[i] = 300 + 150 * r * Math.sin(a);
-        }
-        return Stroke.of(x, y, null);
+        return PenBlobs.of(n, rnd);
     }
 
     @Benchmark

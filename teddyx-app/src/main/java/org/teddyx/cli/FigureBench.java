@@ -1,0 +1,88 @@
+package org.teddyx.cli;
+
+import java.io.PrintStream;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.Random;
+import org.teddyx.geometry.pipeline.Figure;
+import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.io.InputLimits;
+import org.teddyx.io.Quoted;
+import org.teddyx.mesh.MeshQuality;
+import org.teddyx.samples.PenBlobs;
+import org.teddyx.ui.FigureParameters;
+
+/**
+ * {@code ./teddyx bench figure [--runs N] [--warm-ups N]}: the time from pen-up to figure, as the window spends
+ * it ({@link TeddyPipeline} with the thesis's 2D stages kept for the overlays), for generated pen
+ * blobs of 300 and 3,000 points, on the thesis's route (with and without the refinement it runs
+ * after the B-splines) and on the beautified one, side by side in one run: the routes take turns
+ * on every run, so a machine that slows down slows them all. One line per route and size, with
+ * the median and the 90th percentile, then each route's figure's quality.
+ */
+final class FigureBench implements BenchCommand.Bench {
+    static final int WARM_UPS = 3;
+
+    @Override
+    public String name() {
+        return "figure";
+    }
+
+    @Override
+    public String summary() {
+        return "pen-up to figure for 300- and 3,000-point strokes, thesis route beside the beautified one [--runs N] [--warm-ups N]";
+    }
+
+    private record Route(String name, FigureOptions options) { }
+
+    @Override
+    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
+        int runs = 15;
+        int warmUps = WARM_UPS;
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            if (a.equals("--runs")) {
+                runs = OptionValues.integer(args, ++i, a, InputLimits.BENCH_RUNS);
+            } else if (a.equals("--warm-ups")) {
+                warmUps = OptionValues.integer(args, ++i, a, InputLimits.BENCH_WARM_UPS);
+            } else {
+                throw new UsageException("unknown option " + Quoted.of(a) + " (expected --runs N, --warm-ups N)");
+            }
+        }
+        List<Route> routes = List.of(new Route("faithful", FigureParameters.thesis().withRefinement(false).figureOptions()),
+                new Route("faithful, refined", FigureParameters.thesis().figureOptions()),
+                new Route("beautified", FigureParameters.defaults().figureOptions()));
+        List<String> quality = new ArrayList<>();
+        for (int points : new int[] {300, 3000}) {
+            Stroke stroke = PenBlobs.of(points, new Random(7));
+            double[][] ms = new double[routes.size()][runs];
+            Figure[] last = new Figure[routes.size()];
+            for (int r = -warmUps; r < runs; r++) {
+                for (int k = 0; k < routes.size(); k++) {
+                    long t0 = System.nanoTime();
+                    last[k] = TeddyPipeline.build(stroke, -1, true, routes.get(k).options());
+                    long t1 = System.nanoTime();
+                    if (r >= 0) {
+                        ms[k][r] = (t1 - t0) / 1e6;
+                    }
+                }
+            }
+            for (int k = 0; k < routes.size(); k++) {
+                double[] s = ms[k].clone();
+                Arrays.sort(s);
+                out.printf(Locale.ROOT, "%s %d points: median %.1f ms, p90 %.1f ms (%d points after the filter, %d triangles)%n",
+                        routes.get(k).name(), points, s[s.length / 2], s[(int) Math.ceil(0.9 * s.length) - 1],
+                        last[k].polygon().size(), last[k].mesh().triangleCount());
+                quality.add(String.format(Locale.ROOT, "%s %d points: %s", routes.get(k).name(), points,
+                        MeshQuality.of(last[k].mesh()).describe()));
+            }
+        }
+        out.printf(Locale.ROOT, "%d runs after %d warm-ups, the routes in turn on each; quality of the last figure:%n", runs, warmUps);
+        quality.forEach(out::println);
+        return Command.OK;
+    }
+}
