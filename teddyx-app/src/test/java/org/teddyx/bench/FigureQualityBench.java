@@ -6,15 +6,16 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import java.util.function.UnaryOperator;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.FlatFigures;
 import org.teddyx.geometry.inflation.Inflation;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
-import org.teddyx.geometry.remesh.IsotropicRemesher;
-import org.teddyx.geometry.remesh.RemeshOptions;
+import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.stroke.StrokePreparation;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
@@ -31,14 +32,13 @@ import org.teddyx.testing.TestFigures;
  */
 public final class FigureQualityBench {
     /** A way from the inflated figure to the one measured. */
-    public record Route(String name, UnaryOperator<TriangleMesh> apply) {}
+    public record Route(String name, FigureOptions options) {}
 
     private FigureQualityBench() {}
 
     public static void main(String[] args) throws Exception {
         Path shared = Path.of(args.length > 0 ? args[0] : System.getProperty("teddyx.shared", "../shared"));
-        run(shared, List.of(new Route("inflated", m -> m),
-                new Route("remeshed", m -> IsotropicRemesher.remesh(m, RemeshOptions.DEFAULT))));
+        run(shared, List.of(new Route("faithful", FigureOptions.DEFAULT.faithful()), new Route("beautified", FigureOptions.DEFAULT)));
     }
 
     /** Measures every stroke family on every route and prints the tables. */
@@ -51,18 +51,20 @@ public final class FigureQualityBench {
         Map<String, List<MeshQuality>> byFamily = new LinkedHashMap<>();
         System.out.printf(Locale.ROOT, "%-12s %-34s %-7s %-10s %s%n", "family", "stroke", "mode", "route", MeshQuality.header());
         for (FigureStrokes.Named s : strokes) {
-            PlanarFigure figure;
+            Stroke polygon;
             try {
-                figure = FlatFigures.of(s.stroke(), TriangulationMethod.EXACT, true);
+                // As the window and the commands prepare a stroke: the default filter, repaired, validated.
+                polygon = StrokePreparation.prepare(s.stroke(), -1, true);
             } catch (InvalidStrokeException e) {
                 System.out.printf(Locale.ROOT, "%-12s %-34s refused: %s%n", s.family(), s.name(), e.getMessage());
                 continue;
             }
+            PlanarFigure figure = TeddyPipeline.flat(polygon);
             for (ElevationMode mode : ElevationMode.values()) {
-                TriangleMesh inflated = Inflation.inflate(figure, InflationOptions.DEFAULT.withMode(mode)).mesh();
-                double volume = MeshQuality.volume(inflated);
+                double volume = MeshQuality.volume(Inflation.inflate(figure, InflationOptions.DEFAULT.withMode(mode)).mesh());
                 for (Route r : routes) {
-                    MeshQuality q = MeshQuality.of(r.apply().apply(inflated));
+                    TriangleMesh mesh = TeddyPipeline.shape(figure, r.options().withInflation(InflationOptions.DEFAULT.withMode(mode))).mesh();
+                    MeshQuality q = MeshQuality.of(mesh);
                     System.out.printf(Locale.ROOT, "%-12s %-34s %-7s %-10s %s%n", s.family(), s.name(), mode.word(), r.name(),
                             q.row(volume));
                     byFamily.computeIfAbsent(r.name() + " | " + s.family() + " | " + mode.word(), k -> new ArrayList<>()).add(q);
@@ -86,12 +88,12 @@ public final class FigureQualityBench {
                     range(qs, MeshQuality::edgeSpread, "%.2f"), range(qs, q -> q.triangles(), "%.0f"), zero, inverted, bad);
         }
         System.out.println();
+        PlanarFigure circle = FlatFigures.of(FigureStrokes.circle(120, 100), TriangulationMethod.EXACT, true);
         for (ElevationMode mode : ElevationMode.values()) {
-            TriangleMesh inflated = Inflation.inflate(FlatFigures.of(FigureStrokes.circle(120, 100), TriangulationMethod.EXACT, true),
-                    InflationOptions.DEFAULT.withMode(mode)).mesh();
             for (Route r : routes) {
+                TriangleMesh mesh = TeddyPipeline.shape(circle, r.options().withInflation(InflationOptions.DEFAULT.withMode(mode))).mesh();
                 System.out.printf(Locale.ROOT, "circle stroke, %s mode, %s: largest radial error %.2f %%%n", mode.word(), r.name(),
-                        100 * TestFigures.radialError(r.apply().apply(inflated), 100));
+                        100 * TestFigures.radialError(mesh, 100));
             }
         }
     }

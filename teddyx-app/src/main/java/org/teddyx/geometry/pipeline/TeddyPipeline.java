@@ -6,6 +6,8 @@ import org.teddyx.geometry.chordal.Pruning;
 import org.teddyx.geometry.inflation.FlatFigures;
 import org.teddyx.geometry.inflation.InflatedFigure;
 import org.teddyx.geometry.inflation.Inflation;
+import org.teddyx.geometry.inflation.InflationOptions;
+import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
@@ -56,9 +58,21 @@ public final class TeddyPipeline {
     /** The inflated figure and the final mesh of a flat figure. */
     public record Shaped(InflatedFigure inflated, TriangleMesh mesh) { }
 
+    /**
+     * The fewest points in each sleeve arc the beautified route inflates with (unless the arcs are
+     * straight, roundness 0). The remeshing projects onto the inflated surface, so it copies its
+     * kinks: with the default 4 points an arc turns 18 degrees at each, and the remeshed figure
+     * kept a crease of about that along the rim; with 16 they are finer arcs of the same ellipses.
+     */
+    public static final int BEAUTIFIED_MIN_ROUNDNESS = 16;
+
     /** The 3D half of the pipeline: a flat figure inflated, smoothed, beautified and refined as the options say. */
     public static Shaped shape(PlanarFigure planar, FigureOptions options) {
-        InflatedFigure inflated = Inflation.inflate(planar, options.inflation());
+        InflationOptions inflation = options.inflation();
+        if (options.route() == Route.BEAUTIFIED && inflation.roundness() > 0) {
+            inflation = inflation.withRoundness(Math.max(BEAUTIFIED_MIN_ROUNDNESS, inflation.roundness()));
+        }
+        InflatedFigure inflated = Inflation.inflate(planar, inflation);
         TriangleMesh mesh = inflated.mesh();
         if (options.route() == Route.BEAUTIFIED) {
             mesh = IsotropicRemesher.remesh(mesh, options.remesh());

@@ -6,8 +6,9 @@ import org.teddyx.geometry.halfedge.HalfEdgeMesh;
  * Light fairing that keeps the figure's volume and silhouette: Taubin's lambda/mu smoothing
  * (Taubin 1995, "A signal processing approach to fair surface design": a shrinking step with the
  * uniform Laplacian, then an inflating one, which damps the short waves of ribs and ripples while
- * leaving the long ones of the shape), the rim held still, then every other vertex moved along its
- * normal by the one distance that gives back the volume the figure had.
+ * leaving the long ones of the shape), the rim held still and the rings next to it eased in
+ * ({@link #RIM_RINGS}), then every other vertex moved along its normal by the one distance that
+ * gives back the volume the figure had.
  */
 final class VolumeFairing {
     static final double LAMBDA = 0.5;
@@ -20,14 +21,15 @@ final class VolumeFairing {
         if (steps == 0) {
             return;
         }
+        double[] taper = rimTaper(mesh, rim, RIM_RINGS);
         for (int s = 0; s < steps; s++) {
-            laplacianStep(mesh, rim, LAMBDA);
-            laplacianStep(mesh, rim, MU);
+            laplacianStep(mesh, rim, LAMBDA, taper);
+            laplacianStep(mesh, rim, MU, taper);
         }
         restoreVolume(mesh, rim, volume);
     }
 
-    private static void laplacianStep(HalfEdgeMesh mesh, boolean[] rim, double factor) {
+    private static void laplacianStep(HalfEdgeMesh mesh, boolean[] rim, double lambda, double[] taper) {
         int slots = mesh.vertexSlots();
         double[] p = mesh.copyPositions();
         double[] out = p.clone();
@@ -46,6 +48,7 @@ final class VolumeFairing {
                 n++;
                 h = mesh.rotate(h);
             } while (h != h0);
+            double factor = lambda * taper[v];
             out[3 * v] += factor * (sx / n - p[3 * v]);
             out[3 * v + 1] += factor * (sy / n - p[3 * v + 1]);
             out[3 * v + 2] += factor * (sz / n - p[3 * v + 2]);
@@ -54,8 +57,54 @@ final class VolumeFairing {
     }
 
     /**
-     * Moves the free vertices along their area-weighted normals by (V0 - V) / A, A the area
-     * around them: to first order the volume gained is that distance times the area swept.
+     * Rings of vertices from the rim over which the smoothing and the volume's offset grow from
+     * nothing to their full strength. The rim is held on the stroke, where the upper half meets
+     * its mirror with a vertical tangent; a full-strength Laplacian on the rings next to it pulls
+     * them down and in towards the held rim, so the two halves meet at a crease (a dihedral angle
+     * across the rim edges of 25 degrees on the teddy bear, against 17 without the fairing), and a
+     * full offset would push them past it into a lip.
+     */
+    static final int RIM_RINGS = 2;
+
+    /** Each vertex's weight: 0 on the rim, k / {@code rings} on the k-th ring of vertices from it, 1 beyond. */
+    static double[] rimTaper(HalfEdgeMesh mesh, boolean[] rim, int rings) {
+        int slots = mesh.vertexSlots();
+        int[] ring = new int[slots];
+        java.util.Arrays.fill(ring, Integer.MAX_VALUE);
+        int[] queue = new int[slots];
+        int head = 0, tail = 0;
+        for (int v = 0; v < slots; v++) {
+            if (!mesh.isVertexDeleted(v) && rim[v]) {
+                ring[v] = 0;
+                queue[tail++] = v;
+            }
+        }
+        while (head < tail) {
+            int v = queue[head++];
+            if (ring[v] >= rings) {
+                continue;
+            }
+            int h0 = mesh.halfEdge(v), h = h0;
+            do {
+                int w = mesh.target(h);
+                if (ring[w] == Integer.MAX_VALUE) {
+                    ring[w] = ring[v] + 1;
+                    queue[tail++] = w;
+                }
+                h = mesh.rotate(h);
+            } while (h != h0);
+        }
+        double[] weight = new double[slots];
+        for (int v = 0; v < slots; v++) {
+            weight[v] = Math.min(1.0, ring[v] / (double) rings);
+        }
+        return weight;
+    }
+
+    /**
+     * Moves the free vertices along their area-weighted normals by w (V0 - V) / A, A the area
+     * around them weighted by w ({@link #rimTaper}): to first order the volume gained is that
+     * distance times the area swept.
      */
     private static void restoreVolume(HalfEdgeMesh mesh, boolean[] rim, double volume) {
         int slots = mesh.vertexSlots();
@@ -86,7 +135,23 @@ final class VolumeFairing {
         if (!(freeArea > 0)) {
             return;
         }
-        double offset = (volume - now) / freeArea;
+        double[] weight = rimTaper(mesh, rim, RIM_RINGS);
+        double weightedArea = 0;
+        for (int f = 0; f < mesh.faceSlots(); f++) {
+            if (mesh.isFaceDeleted(f)) {
+                continue;
+            }
+            mesh.faceCross(f, p, cross);
+            int h = mesh.faceHalfEdge(f);
+            double area = Math.sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]) / 2;
+            for (int v : new int[] {mesh.origin(h), mesh.target(h), mesh.target(mesh.next(h))}) {
+                weightedArea += weight[v] * area / 3;
+            }
+        }
+        if (!(weightedArea > 0)) {
+            return;
+        }
+        double offset = (volume - now) / weightedArea;
         for (int v = 0; v < slots; v++) {
             if (mesh.isVertexDeleted(v) || rim[v]) {
                 continue;
@@ -94,7 +159,7 @@ final class VolumeFairing {
             double len = Math.sqrt(normal[3 * v] * normal[3 * v] + normal[3 * v + 1] * normal[3 * v + 1] + normal[3 * v + 2] * normal[3 * v + 2]);
             if (len > 0) {
                 for (int k = 0; k < 3; k++) {
-                    p[3 * v + k] += offset * normal[3 * v + k] / len;
+                    p[3 * v + k] += weight[v] * offset * normal[3 * v + k] / len;
                 }
             }
         }

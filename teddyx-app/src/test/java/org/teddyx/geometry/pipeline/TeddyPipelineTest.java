@@ -75,10 +75,15 @@ class TeddyPipelineTest {
         assertTrue(b.minAngleP5() >= 25 && b.minAngleP5() > f.minAngleP5(), b + " against " + f);
         assertTrue(b.dihedralP95() < f.dihedralP95() && b.dihedralMax() < f.dihedralMax(), b + " against " + f);
         assertTrue(b.edgeSpread() <= 0.35 && b.edgeSpread() < f.edgeSpread(), b + " against " + f);
-        assertEquals(f.volume(), b.volume(), 0.01 * f.volume(), "the fairing keeps the volume");
-        // The stages before the 3D half are the same on both routes.
+        double inflatedVolume = MeshQuality.volume(beautified.inflated().mesh());
+        assertEquals(inflatedVolume, b.volume(), 0.002 * inflatedVolume, "the fairing keeps the volume of the surface it remeshed");
+        // ... which has finer arcs of the same ellipses than the thesis's 4 points, so a little more volume.
+        assertTrue(inflatedVolume > f.volume() && inflatedVolume < 1.03 * f.volume(), inflatedVolume + " against " + f.volume());
+        // The stages before the 3D half are the same on both routes; the beautified one inflates with finer arcs.
         assertArrayEquals(faithful.planar().xy(), beautified.planar().xy(), 0);
-        assertArrayEquals(faithful.inflated().mesh().positions(), beautified.inflated().mesh().positions(), 0);
+        TriangleMesh fineArcs = Inflation.inflate(faithful.planar(),
+                InflationOptions.DEFAULT.withRoundness(TeddyPipeline.BEAUTIFIED_MIN_ROUNDNESS)).mesh();
+        assertArrayEquals(fineArcs.positions(), beautified.inflated().mesh().positions(), 0);
     }
 
     @Test
