@@ -99,6 +99,8 @@ final class RefineCommand implements Command {
                     MeshQuality.aspectRatios(refined), "%7.3f");
             double v0 = MeshQuality.volume(mesh), v1 = MeshQuality.volume(refined);
             out.printf(Locale.ROOT, "volume: before %.6g, after %.6g, change %+.4f%%%n", v0, v1, 100 * (v1 - v0) / v0);
+            out.println("quality before: " + MeshQuality.of(mesh).describe());
+            out.println("quality after: " + MeshQuality.of(refined).describe());
         }
         return OK;
     }

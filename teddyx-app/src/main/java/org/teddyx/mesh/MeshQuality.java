@@ -56,6 +56,12 @@ public record MeshQuality(int triangles, boolean closed, boolean manifold, int e
     }
 
     /** One line naming each figure, as {@code --report} prints it. */
+    /** The figures a status bar has room for: smallest angle p5, dihedral p95 / p99 / max, edge-length spread. */
+    public String brief() {
+        return String.format(Locale.ROOT, "smallest angle p5 %.0f deg, dihedral p95 %.0f / p99 %.0f / max %.0f deg, edge spread %.2f",
+                minAngleP5, dihedralP95, dihedralP99, dihedralMax, edgeSpread);
+    }
+
     public String describe() {
         return String.format(Locale.ROOT,
                 "triangles %d, %s, genus %d, zero-area faces %d, inverted faces %d, smallest angle min %.2f p5 %.2f deg, "

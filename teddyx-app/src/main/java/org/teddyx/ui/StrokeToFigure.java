@@ -13,6 +13,7 @@ import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.Triangle;
 import org.teddyx.geometry.triangulation.Triangulation;
 import org.teddyx.geometry.triangulation.Triangulator;
+import org.teddyx.mesh.MeshQuality;
 
 /**
  * The whole pipeline behind the sketchpad, {@link TeddyPipeline} with the thesis's 2D stages kept:
@@ -56,7 +57,7 @@ public final class StrokeToFigure implements FigurePipeline {
         overlays.add(StageOverlay.ofTriangles(StageOverlay.Stage.CDT, triangles(cdt.points(), cdt.triangles())));
         overlays.add(StageOverlay.ofSegments(StageOverlay.Stage.CHORDAL_AXIS, axis(ChordalAxis.of(cdt))));
         overlays.add(StageOverlay.ofTriangles(StageOverlay.Stage.PRUNED_TRIANGULATION, triangles(pruned.points(), pruned.triangles())));
-        return new FigureResult(overlays, figure.mesh());
+        return new FigureResult(overlays, figure.mesh(), MeshQuality.of(figure.mesh()).brief());
     }
 
     static Stroke toStroke(SketchedStroke s) {

@@ -339,8 +339,10 @@ public final class TeddyWindow extends JFrame {
             if (b.result().mesh().isPresent()) {
                 TriangleMesh m = b.result().mesh().get();
                 show(new ShownFigure(m, null, "the figure of the stroke"), MeshBuffers.of(m));
-                setStatus("Figure of " + m.triangleCount() + " triangles (elevation " + b.parameters().elevation()
-                        + ", roundness " + b.parameters().roundness() + "). Triangulate > Export to OBJ saves it.");
+                // The quality first: the status bar cuts a long line at its end.
+                setStatus("Figure of " + m.triangleCount() + " triangles" + b.result().qualityFigures().map(q -> ": " + q).orElse("")
+                        + " (elevation " + b.parameters().elevation() + ", roundness " + b.parameters().roundness()
+                        + (b.parameters().faithful() ? ", thesis route" : "") + "). Triangulate > Export to OBJ saves it.");
             } else {
                 setStatus("Stroke triangulated; this build cannot inflate it into a figure yet.");
             }

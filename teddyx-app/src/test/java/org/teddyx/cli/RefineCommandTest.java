@@ -44,6 +44,9 @@ class RefineCommandTest {
         assertTrue(r.out().contains("minimum angle (degrees):"), r.out());
         assertTrue(r.out().contains("aspect ratio"), r.out());
         assertTrue(r.out().contains("volume: before"), r.out());
+        assertTrue(r.out().contains("quality before: triangles " + in.triangleCount() + ", closed manifold"), r.out());
+        assertTrue(r.out().matches("(?s).*quality after: .*smallest angle min [0-9.]+ p5 [0-9.]+ deg, dihedral p95 [0-9.]+ p99 [0-9.]+ "
+                + "max [0-9.]+ deg, edge-length spread [0-9.]+, volume .*"), r.out());
         assertTrue(Files.readString(dst).contains("# iterations = 3"));
     }
 

@@ -11,6 +11,7 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.samples.SampleFigure;
 import org.teddyx.testing.MeshChecker;
@@ -46,6 +47,10 @@ class StrokeToFigureTest {
         assertEquals(300, b[3] - b[0], 300 * 0.02, "width");
         assertEquals(160, b[4] - b[1], 160 * 0.02, "height");
         assertTrue(b[5] - b[2] > 40, "the figure has depth: " + (b[5] - b[2]));
+        // The status bar's quality figures, measured on the figure shown.
+        assertEquals(MeshQuality.of(m).brief(), r.qualityFigures().orElseThrow());
+        assertTrue(r.qualityFigures().get().matches("smallest angle p5 \\d+ deg, dihedral p95 \\d+ / p99 \\d+ / max \\d+ deg, "
+                + "edge spread [0-9.]+"), r.qualityFigures().get());
     }
 
     @Test
