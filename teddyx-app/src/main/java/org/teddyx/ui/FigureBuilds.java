@@ -13,7 +13,7 @@ import javax.swing.SwingWorker;
  */
 final class FigureBuilds {
     /** How a build ended. */
-    sealed interface Outcome permits Built, Rejected, Unavailable, Failed {
+    sealed interface Outcome permits Built, Rejected, Failed {
         SketchedStroke stroke();
 
         FigureParameters parameters();
@@ -22,8 +22,6 @@ final class FigureBuilds {
     record Built(SketchedStroke stroke, FigureParameters parameters, FigureResult result) implements Outcome { }
 
     record Rejected(SketchedStroke stroke, FigureParameters parameters, InvalidStrokeException reason) implements Outcome { }
-
-    record Unavailable(SketchedStroke stroke, FigureParameters parameters, String message) implements Outcome { }
 
     record Failed(SketchedStroke stroke, FigureParameters parameters, Throwable error) implements Outcome { }
 
@@ -73,8 +71,6 @@ final class FigureBuilds {
             return new Built(stroke, parameters, pipeline.build(stroke, parameters));
         } catch (InvalidStrokeException e) {
             return new Rejected(stroke, parameters, e);
-        } catch (PipelineUnavailableException e) {
-            return new Unavailable(stroke, parameters, e.getMessage());
         } catch (RuntimeException | Error e) {
             return new Failed(stroke, parameters, e);
         }

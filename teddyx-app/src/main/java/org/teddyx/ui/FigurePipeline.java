@@ -12,15 +12,6 @@ public interface FigurePipeline {
      * Builds the overlays and the figure for {@code stroke}.
      *
      * @throws InvalidStrokeException the stroke cannot be a figure's outline; the message says why
-     * @throws PipelineUnavailableException this build cannot triangulate or inflate strokes
      */
-    FigureResult build(SketchedStroke stroke, FigureParameters parameters)
-            throws InvalidStrokeException, PipelineUnavailableException;
-
-    /** The pipeline of a build whose geometry stages have not been wired in: it says so for every stroke. */
-    static FigurePipeline unavailable() {
-        return (stroke, parameters) -> {
-            throw new PipelineUnavailableException("the stroke-to-figure pipeline is not available yet in this build");
-        };
-    }
+    FigureResult build(SketchedStroke stroke, FigureParameters parameters) throws InvalidStrokeException;
 }

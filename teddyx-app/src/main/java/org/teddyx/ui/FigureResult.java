@@ -7,28 +7,26 @@ import java.util.Optional;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
- * What the pipeline made of a stroke: the overlays of its 2D stages and, once inflation has run,
- * the 3D figure and its quality figures (measured on the worker thread that built it). A pipeline
- * that has only its 2D half gives overlays and no figure.
+ * What the pipeline made of a stroke: the overlays of its 2D stages, the 3D figure, and its
+ * quality figures (measured on the worker thread that built it; none from a pipeline that does
+ * not measure them).
  */
-public record FigureResult(List<StageOverlay> overlays, TriangleMesh figure, String quality) {
+public record FigureResult(List<StageOverlay> overlays, TriangleMesh mesh, String quality) {
     public FigureResult {
         overlays = List.copyOf(overlays);
+        if (mesh == null) {
+            throw new IllegalArgumentException("a figure result has a figure");
+        }
     }
 
     /** A result whose figure's quality was not measured. */
-    public FigureResult(List<StageOverlay> overlays, TriangleMesh figure) {
-        this(overlays, figure, null);
+    public FigureResult(List<StageOverlay> overlays, TriangleMesh mesh) {
+        this(overlays, mesh, null);
     }
 
     /** The figure's quality in brief ({@code MeshQuality.brief}), when measured. */
     public Optional<String> qualityFigures() {
         return Optional.ofNullable(quality);
-    }
-
-    /** The figure, when the pipeline got as far as inflating it. */
-    public Optional<TriangleMesh> mesh() {
-        return Optional.ofNullable(figure);
     }
 
     /** The overlays by stage; a stage given twice keeps the last. */

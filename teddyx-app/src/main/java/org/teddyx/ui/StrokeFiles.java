@@ -13,24 +13,4 @@ public interface StrokeFiles {
 
     /** Reads the stroke in {@code file}; a malformed file is an error naming the line and what is wrong. */
     SketchedStroke open(Path file) throws IOException;
-
-    /** The stroke files of a build whose stroke format has not been wired in: every call says so. */
-    static StrokeFiles unavailable() {
-        return new StrokeFiles() {
-            @Override
-            public String extension() {
-                return "json";
-            }
-
-            @Override
-            public void save(SketchedStroke stroke, Path file) throws IOException {
-                throw new IOException("stroke files are not available yet in this build");
-            }
-
-            @Override
-            public SketchedStroke open(Path file) throws IOException {
-                throw new IOException("stroke files are not available yet in this build");
-            }
-        };
-    }
 }

@@ -336,22 +336,16 @@ public final class TeddyWindow extends JFrame {
         if (outcome instanceof FigureBuilds.Built b) {
             lastBuilt = b;
             sketchpad.showOverlays(b.result().overlays());
-            if (b.result().mesh().isPresent()) {
-                TriangleMesh m = b.result().mesh().get();
-                show(new ShownFigure(m, null, "the figure of the stroke"), MeshBuffers.of(m));
-                // The quality first: the status bar cuts a long line at its end.
-                setStatus("Figure of " + m.triangleCount() + " triangles" + b.result().qualityFigures().map(q -> ": " + q).orElse("")
-                        + " (elevation " + b.parameters().elevation() + ", roundness " + b.parameters().roundness()
-                        + (b.parameters().faithful() ? ", thesis route" : "") + "). Triangulate > Export to OBJ saves it.");
-            } else {
-                setStatus("Stroke triangulated; this build cannot inflate it into a figure yet.");
-            }
+            TriangleMesh m = b.result().mesh();
+            show(new ShownFigure(m, null, "the figure of the stroke"), MeshBuffers.of(m));
+            // The quality first: the status bar cuts a long line at its end.
+            setStatus("Figure of " + m.triangleCount() + " triangles" + b.result().qualityFigures().map(q -> ": " + q).orElse("")
+                    + " (elevation " + b.parameters().elevation() + ", roundness " + b.parameters().roundness()
+                    + (b.parameters().faithful() ? ", thesis route" : "") + "). Triangulate > Export to OBJ saves it.");
         } else if (outcome instanceof FigureBuilds.Rejected r) {
             lastBuilt = null;
             sketchpad.rejectStroke(r.reason().getMessage(), r.reason().where());
             setError("invalid stroke: " + r.reason().getMessage() + ". Draw another.");
-        } else if (outcome instanceof FigureBuilds.Unavailable u) {
-            setStatus("Stroke of " + u.stroke().pointCount() + " points recorded, but " + u.message() + ".");
         } else if (outcome instanceof FigureBuilds.Failed f) {
             lastBuilt = null;
             f.error().printStackTrace();
@@ -380,8 +374,8 @@ public final class TeddyWindow extends JFrame {
             @Override
             protected FigureBuilds.Outcome doInBackground() throws IOException {
                 FigureBuilds.Outcome o = reuse != null ? reuse : FigureBuilds.run(pipeline, s, p);
-                if (o instanceof FigureBuilds.Built b && b.result().mesh().isPresent()) {
-                    TriangleMesh m = b.result().mesh().get();
+                if (o instanceof FigureBuilds.Built b) {
+                    TriangleMesh m = b.result().mesh();
                     Map<String, String> header = new LinkedHashMap<>(p.asHeader());
                     header.put("stroke points", Integer.toString(s.pointCount()));
                     ObjWriter.write(m, header, target);
@@ -402,16 +396,11 @@ public final class TeddyWindow extends JFrame {
                 if (o instanceof FigureBuilds.Built b && buffers != null) {
                     lastBuilt = b;
                     sketchpad.showOverlays(b.result().overlays());
-                    TriangleMesh m = b.result().mesh().get();
+                    TriangleMesh m = b.result().mesh();
                     show(new ShownFigure(m, null, target.getFileName().toString()), buffers);
                     setStatus("Exported " + m.triangleCount() + " triangles to " + target + ".");
-                } else if (o instanceof FigureBuilds.Built) {
-                    reportFileError("Could not export to " + target, new IOException("this build makes no 3D figure yet"));
                 } else {
                     buildFinished(o);
-                    if (o instanceof FigureBuilds.Unavailable u) {
-                        reportFileError("Could not export to " + target, new IOException(u.message()));
-                    }
                 }
             }
         }.execute();

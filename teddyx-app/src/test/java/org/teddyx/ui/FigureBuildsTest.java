@@ -59,7 +59,7 @@ class FigureBuildsTest {
         FigureBuilds.Outcome o = outcomes.poll(10, TimeUnit.SECONDS);
         FigureBuilds.Built built = assertInstanceOf(FigureBuilds.Built.class, o);
         assertEquals(3.0, built.parameters().elevation());
-        org.teddyx.mesh.TriangleMesh m = built.result().mesh().orElseThrow();
+        org.teddyx.mesh.TriangleMesh m = built.result().mesh();
         assertEquals(3.0, Math.sqrt(m.x(0) * m.x(0) + m.y(0) * m.y(0) + m.z(0) * m.z(0)), 1e-12, "the figure of the newest request");
         assertEquals(List.of(1.0, 3.0), pipeline.elevations, "the middle request was never built");
         assertEquals(List.of(false, false), pipeline.onEdt, "the pipeline never runs on the Event Dispatch Thread");
@@ -70,7 +70,7 @@ class FigureBuildsTest {
     }
 
     @Test
-    void aRejectedStrokeAndAMissingPipelineAreOutcomesNotCrashes() throws Exception {
+    void aRejectedStrokeIsAnOutcomeNotACrash() throws Exception {
         GatedPipeline pipeline = new GatedPipeline();
         pipeline.release.countDown();
         LinkedBlockingQueue<FigureBuilds.Outcome> outcomes = new LinkedBlockingQueue<>();
@@ -78,10 +78,6 @@ class FigureBuildsTest {
                 .request(STROKE, FigureParameters.defaults().withElevation(4)));
         FigureBuilds.Rejected r = assertInstanceOf(FigureBuilds.Rejected.class, outcomes.poll(10, TimeUnit.SECONDS));
         assertTrue(r.reason().getMessage().contains("elevation four"));
-        SwingUtilities.invokeAndWait(() -> new FigureBuilds(FigurePipeline.unavailable(), outcomes::add)
-                .request(STROKE, FigureParameters.defaults()));
-        FigureBuilds.Unavailable u = assertInstanceOf(FigureBuilds.Unavailable.class, outcomes.poll(10, TimeUnit.SECONDS));
-        assertTrue(u.message().contains("not available"), u.message());
     }
 
     @Test

@@ -16,10 +16,10 @@ final class RecordingPipeline implements FigurePipeline {
 
     @Override
     public FigureResult build(SketchedStroke stroke, FigureParameters parameters)
-            throws InvalidStrokeException, PipelineUnavailableException {
+            throws InvalidStrokeException {
         calls.add(parameters);
         FigureResult r = real.build(stroke, parameters);
-        r.mesh().ifPresent(m -> lastFigure = m);
+        lastFigure = r.mesh();
         return r;
     }
 }

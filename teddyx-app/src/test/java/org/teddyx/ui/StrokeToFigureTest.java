@@ -40,7 +40,7 @@ class StrokeToFigureTest {
         assertTrue(stages.get(StageOverlay.Stage.CHORDAL_AXIS).segmentCount() > 0);
         assertTrue(stages.get(StageOverlay.Stage.PRUNED_TRIANGULATION).triangleCount() > 0);
 
-        TriangleMesh m = r.mesh().orElseThrow();
+        TriangleMesh m = r.mesh();
         MeshChecker.assertWellFormed(m, "figure of an ellipse");
         double[] b = m.bounds();
         // The stroke's extent survives (y is negated to stand the figure up); depth comes from elevation.
@@ -57,10 +57,10 @@ class StrokeToFigureTest {
     void higherElevationMakesADeeperFigureAndTheModesDiffer() throws Exception {
         SketchedStroke s = ellipse(240, 200, 150, 80, 90);
         FigureParameters p = FigureParameters.defaults().withRefinement(false);
-        double d1 = depth(pipeline.build(s, p).mesh().orElseThrow());
-        double d2 = depth(pipeline.build(s, p.withElevation(2)).mesh().orElseThrow());
+        double d1 = depth(pipeline.build(s, p).mesh());
+        double d2 = depth(pipeline.build(s, p.withElevation(2)).mesh());
         assertEquals(2 * d1, d2, 0.02 * d2, "heights scale with the elevation factor");
-        double teddy = depth(pipeline.build(s, p.withElevationMode(ElevationMode.TEDDY)).mesh().orElseThrow());
+        double teddy = depth(pipeline.build(s, p.withElevationMode(ElevationMode.TEDDY)).mesh());
         assertFalse(Math.abs(teddy - d1) < 1e-9, "the two elevation rules give different figures");
     }
 

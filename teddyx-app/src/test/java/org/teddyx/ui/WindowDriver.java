@@ -21,7 +21,13 @@ import javax.swing.SwingUtilities;
 
 /** Drives the real window as a person would: the mouse and the keyboard through java.awt.Robot. */
 final class WindowDriver {
-    private static final long TIMEOUT_MS = 20_000;
+    /**
+     * How long a condition may take before the test fails: only a bound for a window that is
+     * stuck, never a measure of speed, so as long as the native tests' awaits. On a loaded 2-core
+     * machine a build of the beautified figure, its upload and the frames after it took more
+     * than the 20 s this once was.
+     */
+    private static final long TIMEOUT_MS = 60_000;
 
     final Robot robot;
 

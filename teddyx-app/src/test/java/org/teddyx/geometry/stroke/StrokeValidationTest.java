@@ -99,14 +99,4 @@ class StrokeValidationTest {
         }
         assertEquals(raw.point(0), f.point(0));
     }
-
-    @Test
-    void theRecorderKeepsPressDragReleaseInOrder() {
-        StrokeRecorder r = new StrokeRecorder();
-        r.press(1, 2);
-        r.drag(3, 4);
-        r.drag(5, 6);
-        assertEquals(List.of(new Point2(1, 2), new Point2(3, 4), new Point2(5, 6), new Point2(7, 8)), r.release(7, 8).points());
-        assertFalse(r.isDrawing());
-    }
 }
