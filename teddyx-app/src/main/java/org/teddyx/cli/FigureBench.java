@@ -12,6 +12,7 @@ import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.io.InputLimits;
 import org.teddyx.io.Quoted;
+import org.teddyx.mesh.Distribution;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.samples.PenBlobs;
 import org.teddyx.ui.FigureParameters;
@@ -75,7 +76,7 @@ final class FigureBench implements BenchCommand.Bench {
                 double[] s = ms[k].clone();
                 Arrays.sort(s);
                 out.printf(Locale.ROOT, "%s %d points: median %.1f ms, p90 %.1f ms (%d points after the filter, %d triangles)%n",
-                        routes.get(k).name(), points, s[s.length / 2], s[(int) Math.ceil(0.9 * s.length) - 1],
+                        routes.get(k).name(), points, Distribution.rank(s, 0.5), Distribution.rank(s, 0.9),
                         last[k].polygon().size(), last[k].mesh().triangleCount());
                 quality.add(String.format(Locale.ROOT, "%s %d points: %s", routes.get(k).name(), points,
                         MeshQuality.of(last[k].mesh()).describe()));

@@ -17,6 +17,7 @@ import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.HapticSettings;
 import org.teddyx.haptics.ViewTransform;
 import org.teddyx.haptics.SlidePath;
+import org.teddyx.mesh.Distribution;
 import org.teddyx.mesh.Icosphere;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjReader;
@@ -172,7 +173,7 @@ final class HapticsBench implements BenchCommand.Bench {
         }
         allocated = THREADS.getThreadAllocatedBytes(id) - allocated;
         Arrays.sort(times);
-        out.printf(Locale.ROOT, "%s %-28s %9.1f %9.1f %9.1f %9.1f %10d%n", label, measure, times[ticks / 2] / 1e3,
-                times[(int) (ticks * 0.99)] / 1e3, times[ticks - 1] / 1e3, (double) contacts / ticks, allocated / ticks);
+        out.printf(Locale.ROOT, "%s %-28s %9.1f %9.1f %9.1f %9.1f %10d%n", label, measure, Distribution.rank(times, 0.5) / 1e3,
+                Distribution.rank(times, 0.99) / 1e3, times[ticks - 1] / 1e3, (double) contacts / ticks, allocated / ticks);
     }
 }

@@ -22,6 +22,7 @@ import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.HapticSettings;
 import org.teddyx.haptics.ViewTransform;
 import org.teddyx.haptics.SlidePath;
+import org.teddyx.mesh.Distribution;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.sculpt.SculptOptions;
 import org.teddyx.sculpt.SculptServoOp;
@@ -274,7 +275,7 @@ final class SculptBench implements BenchCommand.Bench {
     }
 
     private static long p(long[] sorted, double q) {
-        return sorted[Math.min(sorted.length - 1, (int) (q * sorted.length))];
+        return Distribution.rank(sorted, q);
     }
 
     private static String collectors() {

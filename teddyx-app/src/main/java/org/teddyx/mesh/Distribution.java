@@ -32,6 +32,12 @@ public record Distribution(int count, double min, double p5, double p25, double 
         return sorted[Math.max(0, Math.min(sorted.length - 1, i))];
     }
 
+    /** {@link #rank(double[], double)} of times or counts: the one percentile every benchmark prints. */
+    public static long rank(long[] sorted, double p) {
+        int i = (int) Math.ceil(p * sorted.length) - 1;
+        return sorted[Math.max(0, Math.min(sorted.length - 1, i))];
+    }
+
     /** One line: "min 12.3  p5 ...  mean ...". */
     public String format(String number) {
         return String.format(Locale.ROOT, "min " + number + "  p5 " + number + "  p25 " + number + "  median " + number
