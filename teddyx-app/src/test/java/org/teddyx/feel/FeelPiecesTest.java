@@ -242,12 +242,16 @@ class FeelPiecesTest {
         }
     }
 
-    /** A loop that wakes on time warms every tick up 150 us ahead of it (the gap), once. */
+    /**
+     * A loop that wakes on time warms every tick up 150 us ahead of it (the gap), once. Every tick
+     * but the first: the op may be added between the loop's warm-ups and its tick, and then its
+     * first tick comes without one.
+     */
     @Test
     void theMouseLoop_warmsUpEveryTickTheGapAheadWhenItWakesOnTime() throws Exception {
         long[] counts = runMouseLoopWithAWarmingOp(new FakeClock(0));
-        assertEquals(300, counts[0], "warm-ups");
-        assertEquals(300, counts[1], "warm-ups 100 us or more ahead of their tick");
+        assertTrue(counts[0] == 300 || counts[0] == 299, "warm-ups " + counts[0]);
+        assertEquals(counts[0], counts[1], "warm-ups 100 us or more ahead of their tick");
     }
 
     /** A loop whose park oversleeps the whole gap warms nothing up: a late warm-up would delay the tick. */
