@@ -1,5 +1,6 @@
 package org.teddyx.geometry.remesh;
 
+import java.util.Arrays;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 
 /**
@@ -26,7 +27,7 @@ final class VolumeFairing {
             laplacianStep(mesh, rim, LAMBDA, taper);
             laplacianStep(mesh, rim, MU, taper);
         }
-        restoreVolume(mesh, rim, volume);
+        restoreVolume(mesh, rim, taper, volume);
     }
 
     private static void laplacianStep(HalfEdgeMesh mesh, boolean[] rim, double lambda, double[] taper) {
@@ -70,7 +71,7 @@ final class VolumeFairing {
     static double[] rimTaper(HalfEdgeMesh mesh, boolean[] rim, int rings) {
         int slots = mesh.vertexSlots();
         int[] ring = new int[slots];
-        java.util.Arrays.fill(ring, Integer.MAX_VALUE);
+        Arrays.fill(ring, Integer.MAX_VALUE);
         int[] queue = new int[slots];
         int head = 0, tail = 0;
         for (int v = 0; v < slots; v++) {
@@ -106,12 +107,12 @@ final class VolumeFairing {
      * around them weighted by w ({@link #rimTaper}): to first order the volume gained is that
      * distance times the area swept.
      */
-    private static void restoreVolume(HalfEdgeMesh mesh, boolean[] rim, double volume) {
+    private static void restoreVolume(HalfEdgeMesh mesh, boolean[] rim, double[] weight, double volume) {
         int slots = mesh.vertexSlots();
         double[] p = mesh.copyPositions();
         double[] normal = new double[3 * slots];
         double[] cross = new double[3];
-        double now = 0, freeArea = 0;
+        double now = 0, weightedArea = 0;
         for (int f = 0; f < mesh.faceSlots(); f++) {
             if (mesh.isFaceDeleted(f)) {
                 continue;
@@ -127,24 +128,6 @@ final class VolumeFairing {
                 for (int k = 0; k < 3; k++) {
                     normal[3 * v + k] += cross[k];
                 }
-                if (!rim[v]) {
-                    freeArea += area / 3;
-                }
-            }
-        }
-        if (!(freeArea > 0)) {
-            return;
-        }
-        double[] weight = rimTaper(mesh, rim, RIM_RINGS);
-        double weightedArea = 0;
-        for (int f = 0; f < mesh.faceSlots(); f++) {
-            if (mesh.isFaceDeleted(f)) {
-                continue;
-            }
-            mesh.faceCross(f, p, cross);
-            int h = mesh.faceHalfEdge(f);
-            double area = Math.sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]) / 2;
-            for (int v : new int[] {mesh.origin(h), mesh.target(h), mesh.target(mesh.next(h))}) {
                 weightedArea += weight[v] * area / 3;
             }
         }
