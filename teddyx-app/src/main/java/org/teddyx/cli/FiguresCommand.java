@@ -3,8 +3,11 @@ package org.teddyx.cli;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.List;
+import org.teddyx.figures.DelaunayIllustrations;
 import org.teddyx.figures.InflationIllustrations;
 import org.teddyx.figures.StageFigures;
+import org.teddyx.figures.VertexAlignmentDrawings;
+import org.teddyx.geometry.pipeline.FigureOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
@@ -30,7 +33,7 @@ final class FiguresCommand implements Command {
 
     @Override
     public String summary() {
-        return "write PNGs of each 2D stage for a stroke, or of every thesis illustration (1-26) from the built-in samples";
+        return "write PNGs of each 2D stage for a stroke, or of every thesis illustration (1-26) and drawing (1, 2) from the built-in samples";
     }
 
     @Override
@@ -59,9 +62,18 @@ final class FiguresCommand implements Command {
                 report(out, StageFigures.write(StrokeInput.load(stroke, repair, -1), dir, ""));
             } else {
                 for (String name : Samples.names()) {
-                    Stroke sample = StrokeInput.prepare(Samples.stroke(name), 0, repair, name);
-                    report(out, StageFigures.write(sample, dir, name + "-"));
+                    report(out, StageFigures.write(unfiltered(name, repair), dir, name + "-"));
                 }
+                Stroke tenPoint = unfiltered("ten-point", repair), teddy = unfiltered("teddy", repair);
+                // Illustrations 1-4 and 15-18: the strokes, their splits and the Teddy outline's later stages.
+                report(out, StageFigures.illustrations(tenPoint, teddy, dir));
+                // Illustrations 5-14: divide and conquer on the largest convex piece of the Teddy outline,
+                // as the thesis shows it, and on the 10-point shape's.
+                report(out, DelaunayIllustrations.write(teddy, dir, ""));
+                report(out, DelaunayIllustrations.write(tenPoint, dir, "ten-point-"));
+                // Drawings 1 and 2: the quadric's points on an optimal mesh and on a straight sleeve.
+                report(out, VertexAlignmentDrawings.write(
+                        TeddyPipeline.ofPolygon(sample("elongated", repair), FigureOptions.DEFAULT.faithful()).mesh(), dir));
                 // Illustrations 19-26: the 3D construction, the humps and their B-spline cure.
                 report(out, InflationIllustrations.write(new InflationIllustrations.Inputs(
                         flat("ten-point", repair), flat("elongated", repair), flat("teddy", repair), flat("bean", repair)), dir));
@@ -74,7 +86,16 @@ final class FiguresCommand implements Command {
     }
 
     private static PlanarFigure flat(String sample, boolean repair) {
-        return TeddyPipeline.flat(StrokeInput.prepare(Samples.stroke(sample), -1, repair, sample));
+        return TeddyPipeline.flat(sample(sample, repair));
+    }
+
+    private static Stroke sample(String name, boolean repair) {
+        return StrokeInput.prepare(Samples.stroke(name), -1, repair, name);
+    }
+
+    /** A sample with every point it was drawn with: the 2D pictures show the stroke as it is. */
+    private static Stroke unfiltered(String name, boolean repair) {
+        return StrokeInput.prepare(Samples.stroke(name), 0, repair, name);
     }
 
     private static void report(PrintStream out, List<Path> files) {

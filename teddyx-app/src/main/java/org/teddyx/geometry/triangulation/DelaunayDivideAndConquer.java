@@ -1,6 +1,7 @@
 package org.teddyx.geometry.triangulation;
 
 import java.util.Arrays;
+import java.util.List;
 import org.teddyx.geometry.predicates.Predicates;
 
 /**
@@ -27,6 +28,8 @@ final class DelaunayDivideAndConquer {
     private int[] oprev = new int[64];
     private int edges;
     private int free = -1;
+    /** Where the steps go when a trace is asked for (thesis Illustrations 5-14); null otherwise. */
+    private List<DelaunayStep> trace;
 
     /**
      * Appends the Delaunay triangles of the given points to {@code out}, three vertex indices per
@@ -34,11 +37,35 @@ final class DelaunayDivideAndConquer {
      * distinct; collinear points give no triangle.
      */
     void triangulate(double[] xs, double[] ys, int[] vertices, IntList out) {
+        triangulate(xs, ys, vertices, out, null);
+    }
+
+    /**
+     * The same, recording every step into {@code steps} when it is not null; returns the points
+     * in the order the algorithm sorted them.
+     */
+    int[] triangulate(double[] xs, double[] ys, int[] vertices, IntList out, List<DelaunayStep> steps) {
+        trace = steps;
+        try {
+            return run(xs, ys, vertices, out);
+        } finally {
+            trace = null;
+        }
+    }
+
+    private int[] run(double[] xs, double[] ys, int[] vertices, IntList out) {
         int n = vertices.length;
         if (n < 3) {
-            return;
+            return vertices.clone();
         }
         if (n == 3) {
+            if (trace != null) {
+                points = vertices.clone();
+                x = xs;
+                y = ys;
+                sortByXThenY(points);
+                trace.add(new DelaunayStep.Joined(0, 3, new int[] {vertices[0], vertices[1], vertices[1], vertices[2], vertices[2], vertices[0]}));
+            }
             int o = Predicates.orient2d(xs[vertices[0]], ys[vertices[0]], xs[vertices[1]], ys[vertices[1]],
                     xs[vertices[2]], ys[vertices[2]]);
             if (o != 0) {
@@ -46,7 +73,7 @@ final class DelaunayDivideAndConquer {
                 out.add(o > 0 ? vertices[1] : vertices[2]);
                 out.add(o > 0 ? vertices[2] : vertices[1]);
             }
-            return;
+            return trace != null ? points.clone() : vertices.clone();
         }
         x = xs;
         y = ys;
@@ -57,6 +84,7 @@ final class DelaunayDivideAndConquer {
         ensure(6 * n + 8);
         build(0, n);
         collectTriangles(out);
+        return points.clone();
     }
 
     // ---- recursion ------------------------------------------------------------------------
@@ -66,30 +94,49 @@ final class DelaunayDivideAndConquer {
         int n = hi - lo;
         if (n == 2) {
             int a = makeEdge(points[lo], points[lo + 1]);
+            if (trace != null) {
+                trace.add(new DelaunayStep.Joined(lo, hi, liveEdges()));
+            }
             return pack(a, a ^ 1);
         }
         if (n == 3) {
-            int s1 = points[lo], s2 = points[lo + 1], s3 = points[lo + 2];
-            int a = makeEdge(s1, s2);
-            int b = makeEdge(s2, s3);
-            splice(a ^ 1, b);
-            int o = orient(s1, s2, s3);
-            if (o > 0) {
-                connect(b, a);
-                return pack(a, b ^ 1);
-            } else if (o < 0) {
-                int c = connect(b, a);
-                return pack(c ^ 1, c);
+            long hull = triangle(lo);
+            if (trace != null) {
+                trace.add(new DelaunayStep.Joined(lo, hi, liveEdges()));
             }
-            return pack(a, b ^ 1);
+            return hull;
         }
         int mid = lo + (n + 1) / 2;  // the odd point goes to the left subset
+        if (trace != null) {
+            trace.add(new DelaunayStep.Divided(lo, mid, hi, liveEdges()));
+        }
         long left = build(lo, mid);
         long right = build(mid, hi);
-        return merge(first(left), second(left), first(right), second(right));
+        long hull = merge(first(left), second(left), first(right), second(right), lo, mid, hi);
+        if (trace != null) {
+            trace.add(new DelaunayStep.Merged(lo, mid, hi, liveEdges()));
+        }
+        return hull;
     }
 
-    private long merge(int ldo, int ldi, int rdi, int rdo) {
+    /** Joins points[lo, lo + 3) into a triangle (or a chain when they are collinear). */
+    private long triangle(int lo) {
+        int s1 = points[lo], s2 = points[lo + 1], s3 = points[lo + 2];
+        int a = makeEdge(s1, s2);
+        int b = makeEdge(s2, s3);
+        splice(a ^ 1, b);
+        int o = orient(s1, s2, s3);
+        if (o > 0) {
+            connect(b, a);
+            return pack(a, b ^ 1);
+        } else if (o < 0) {
+            int c = connect(b, a);
+            return pack(c ^ 1, c);
+        }
+        return pack(a, b ^ 1);
+    }
+
+    private long merge(int ldo, int ldi, int rdi, int rdo, int lo, int mid, int hi) {
         // Lower common tangent of the two hulls.
         while (true) {
             if (leftOf(org(rdi), ldi)) {
@@ -100,6 +147,7 @@ final class DelaunayDivideAndConquer {
                 break;
             }
         }
+        // basel runs from the right base point to the left one.
         int basel = connect(rdi ^ 1, ldi);
         if (org(ldi) == org(ldo)) {
             ldo = basel ^ 1;
@@ -108,36 +156,100 @@ final class DelaunayDivideAndConquer {
             rdo = basel;
         }
         while (true) {
+            if (trace != null) {
+                trace.add(new DelaunayStep.BaseEdge(lo, mid, hi, dest(basel), org(basel), candidates(onext[basel ^ 1], basel, true),
+                        candidates(oprev[basel], basel, false), liveEdges()));
+            }
             int lcand = onext[basel ^ 1];
             if (valid(lcand, basel)) {
-                while (Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
-                        x[dest(lcand)], y[dest(lcand)], x[dest(onext[lcand])], y[dest(onext[lcand])]) > 0) {
-                    int t = onext[lcand];
+                while (true) {
+                    int next = onext[lcand];
+                    boolean inside = Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
+                            x[dest(lcand)], y[dest(lcand)], x[dest(next)], y[dest(next)]) > 0;
+                    if (trace != null) {
+                        trace.add(new DelaunayStep.CircumcircleTest(dest(basel), org(basel), true, dest(lcand), dest(next), inside,
+                                liveEdges()));
+                    }
+                    if (!inside) {
+                        break;
+                    }
+                    int from = org(lcand), to = dest(lcand);
                     deleteEdge(lcand);
-                    lcand = t;
+                    if (trace != null) {
+                        trace.add(new DelaunayStep.EdgeDeleted(from, to, true, liveEdges()));
+                    }
+                    lcand = next;
                 }
             }
             int rcand = oprev[basel];
             if (valid(rcand, basel)) {
-                while (Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
-                        x[dest(rcand)], y[dest(rcand)], x[dest(oprev[rcand])], y[dest(oprev[rcand])]) > 0) {
-                    int t = oprev[rcand];
+                while (true) {
+                    int next = oprev[rcand];
+                    boolean inside = Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
+                            x[dest(rcand)], y[dest(rcand)], x[dest(next)], y[dest(next)]) > 0;
+                    if (trace != null) {
+                        trace.add(new DelaunayStep.CircumcircleTest(dest(basel), org(basel), false, dest(rcand), dest(next), inside,
+                                liveEdges()));
+                    }
+                    if (!inside) {
+                        break;
+                    }
+                    int from = org(rcand), to = dest(rcand);
                     deleteEdge(rcand);
-                    rcand = t;
+                    if (trace != null) {
+                        trace.add(new DelaunayStep.EdgeDeleted(from, to, false, liveEdges()));
+                    }
+                    rcand = next;
                 }
             }
             boolean lValid = valid(lcand, basel), rValid = valid(rcand, basel);
             if (!lValid && !rValid) {
                 break;
             }
-            if (!lValid || (rValid && Predicates.incircle(x[dest(lcand)], y[dest(lcand)], x[org(lcand)],
-                    y[org(lcand)], x[org(rcand)], y[org(rcand)], x[dest(rcand)], y[dest(rcand)]) > 0)) {
+            int leftBase = dest(basel), rightBase = org(basel);
+            boolean takeRight = !lValid || (rValid && Predicates.incircle(x[dest(lcand)], y[dest(lcand)], x[org(lcand)],
+                    y[org(lcand)], x[org(rcand)], y[org(rcand)], x[dest(rcand)], y[dest(rcand)]) > 0);
+            if (takeRight) {
                 basel = connect(rcand, basel ^ 1);
             } else {
                 basel = connect(basel ^ 1, lcand ^ 1);
             }
+            if (trace != null) {
+                trace.add(new DelaunayStep.NewBase(leftBase, rightBase, lValid ? dest(lcand) : -1, rValid ? dest(rcand) : -1,
+                        !takeRight, liveEdges()));
+            }
         }
         return pack(ldo, rdo);
+    }
+
+    /**
+     * The candidates of one side for the trace, in the order of their angle with the base edge:
+     * the far ends of the edges about that side's base point, turning away from the base edge
+     * while they lie above it.
+     */
+    private int[] candidates(int first, int basel, boolean left) {
+        IntList found = new IntList(8);
+        int e = first;
+        while (valid(e, basel) && found.size() < edges) {
+            found.add(dest(e));
+            e = left ? onext[e] : oprev[e];
+            if (e == first) {
+                break;
+            }
+        }
+        return found.toArray();
+    }
+
+    /** Every edge alive now, two vertex indices each, for the trace. */
+    private int[] liveEdges() {
+        IntList out = new IntList(edges);
+        for (int e = 0; e < edges; e += 2) {
+            if (origin[e] >= 0) {
+                out.add(origin[e]);
+                out.add(origin[e + 1]);
+            }
+        }
+        return out.toArray();
     }
 
     /** A candidate is valid when its far end lies strictly above (to the right of) the base edge. */

@@ -1,5 +1,6 @@
 package org.teddyx.geometry.triangulation;
 
+import java.util.ArrayList;
 import java.util.List;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.stroke.StrokeOrientation;
@@ -56,6 +57,18 @@ public final class Triangulator {
         Triangulation approximate = Triangulation.of(x, y, tris);
         int flips = LawsonFlips.run(x, y, tris, TriangleAdjacency.neighbors(tris));
         return new Stages(polygon, split.pieces(), split.diagonals(), approximate, Triangulation.of(x, y, tris), flips);
+    }
+
+    /**
+     * The divide-and-conquer Delaunay triangulation of one convex piece of a stroke (a list of
+     * its vertex indices, as {@link Stages#convexPieces()} gives them), recorded step by step by
+     * the same code that triangulates every stroke.
+     */
+    public static DelaunayTrace delaunayTrace(Stroke polygon, int[] piece) {
+        List<DelaunayStep> steps = new ArrayList<>();
+        IntList out = new IntList(3 * piece.length);
+        int[] sorted = new DelaunayDivideAndConquer().triangulate(polygon.xs(), polygon.ys(), piece, out, steps);
+        return new DelaunayTrace(sorted, steps, out.toArray());
     }
 
     private static ConvexSplit.Result split(Stroke polygon, double[] x, double[] y) {
