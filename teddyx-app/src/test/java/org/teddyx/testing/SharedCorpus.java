@@ -2,6 +2,7 @@ package org.teddyx.testing;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Optional;
 import org.junit.jupiter.api.Assumptions;
 
 /** The shared corpus of others' polygons and meshes, beside the project; tests skip without it. */
@@ -14,5 +15,12 @@ public final class SharedCorpus {
         Path dir = shared == null ? null : Path.of(shared, "corpus", sub);
         Assumptions.assumeTrue(dir != null && Files.isDirectory(dir), "shared corpus absent: " + dir);
         return dir;
+    }
+
+    /** The corpus folder {@code sub} when it is there; for tests that check more with it and less without. */
+    public static Optional<Path> find(String sub) {
+        String shared = System.getProperty("teddyx.shared");
+        Path dir = shared == null ? null : Path.of(shared, "corpus", sub);
+        return dir != null && Files.isDirectory(dir) ? Optional.of(dir) : Optional.empty();
     }
 }
