@@ -21,6 +21,8 @@ final class ConstrainedDelaunay {
     private final double[] x;
     private final double[] y;
     private final int n;
+    /** The polygon's points are the first m; the rest are points inside it (Steiner points). */
+    private final int m;
     private final int[] tri;
     private final int[] nbr;
     private final int[] vertexTriangle;
@@ -31,10 +33,11 @@ final class ConstrainedDelaunay {
     private final IntList right = new IntList(16);
     private final IntList fresh = new IntList(48);
 
-    private ConstrainedDelaunay(double[] x, double[] y) {
+    private ConstrainedDelaunay(double[] x, double[] y, int polygonPoints) {
         this.x = x;
         this.y = y;
         this.n = x.length;
+        this.m = polygonPoints;
         IntList all = new IntList(6 * n);
         int[] everyPoint = new int[n];
         for (int i = 0; i < n; i++) {
@@ -58,9 +61,17 @@ final class ConstrainedDelaunay {
      * @return counter-clockwise triangles, three point indices each
      */
     static int[] triangulate(double[] x, double[] y, int convexSign) {
-        ConstrainedDelaunay cdt = new ConstrainedDelaunay(x, y);
-        for (int i = 0; i < cdt.n; i++) {
-            cdt.recover(i, (i + 1) % cdt.n);
+        return triangulate(x, y, x.length, convexSign);
+    }
+
+    /**
+     * The CDT of the simple polygon whose vertices are the first {@code polygonPoints} points, in
+     * order, with the remaining points (strictly inside it, distinct) as vertices too.
+     */
+    static int[] triangulate(double[] x, double[] y, int polygonPoints, int convexSign) {
+        ConstrainedDelaunay cdt = new ConstrainedDelaunay(x, y, polygonPoints);
+        for (int i = 0; i < cdt.m; i++) {
+            cdt.recover(i, (i + 1) % cdt.m);
         }
         return cdt.interior(convexSign);
     }
@@ -234,7 +245,7 @@ final class ConstrainedDelaunay {
         for (int c = 0; c < tri.length; c++) {
             int u = tri[c], v = tri[TriangleAdjacency.next(c)];
             // With the polygon counter-clockwise its inside is left of each edge i -> i + 1.
-            boolean innerSide = convexSign > 0 ? v == (u + 1) % n : u == (v + 1) % n;
+            boolean innerSide = u < m && v < m && (convexSign > 0 ? v == (u + 1) % m : u == (v + 1) % m);
             if (innerSide && !in[c / 3]) {
                 in[c / 3] = true;
                 work.add(c / 3);
@@ -251,7 +262,7 @@ final class ConstrainedDelaunay {
                 }
             }
         }
-        IntList out = new IntList(3 * (n - 2));
+        IntList out = new IntList(3 * n);
         for (int t = 0; t < triangles; t++) {
             if (in[t]) {
                 out.add(tri[3 * t]);
@@ -263,7 +274,7 @@ final class ConstrainedDelaunay {
     }
 
     private boolean isPolygonEdge(int u, int v) {
-        return v == (u + 1) % n || u == (v + 1) % n;
+        return u < m && v < m && (v == (u + 1) % m || u == (v + 1) % m);
     }
 
     private int cornerOf(int t, int v) {

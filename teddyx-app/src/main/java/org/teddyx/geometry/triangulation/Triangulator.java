@@ -1,6 +1,7 @@
 package org.teddyx.geometry.triangulation;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.stroke.StrokeOrientation;
@@ -47,6 +48,19 @@ public final class Triangulator {
             case EXACT -> ConstrainedDelaunay.triangulate(x, y, StrokeOrientation.of(polygon).determinantSign());
         };
         return Triangulation.of(x, y, tris);
+    }
+
+    /**
+     * The exact CDT of a validated stroke with more vertices inside it (Steiner points: each
+     * strictly inside the polygon, none repeated). The triangulation's points are the stroke's,
+     * then the inner ones, in the order given.
+     */
+    public static Triangulation triangulateWithInnerPoints(Stroke polygon, double[] innerX, double[] innerY) {
+        int m = polygon.size(), k = innerX.length;
+        double[] x = Arrays.copyOf(polygon.xs(), m + k), y = Arrays.copyOf(polygon.ys(), m + k);
+        System.arraycopy(innerX, 0, x, m, k);
+        System.arraycopy(innerY, 0, y, m, k);
+        return Triangulation.of(x, y, ConstrainedDelaunay.triangulate(x, y, m, StrokeOrientation.of(polygon).determinantSign()));
     }
 
     /** Every stage of a stroke the caller has validated. */
