@@ -38,14 +38,14 @@ final class ConstrainedDelaunay {
         this.y = y;
         this.n = x.length;
         this.m = polygonPoints;
-        IntList all = new IntList(6 * n);
+        IntList all = new IntList(6 * n), across = new IntList(6 * n);
         int[] everyPoint = new int[n];
         for (int i = 0; i < n; i++) {
             everyPoint[i] = i;
         }
-        new DelaunayDivideAndConquer().triangulate(x, y, everyPoint, all);
+        new DelaunayDivideAndConquer().triangulateWithNeighbors(x, y, everyPoint, all, across);
         tri = all.toArray();
-        nbr = TriangleAdjacency.neighbors(tri);
+        nbr = across.toArray();
         vertexTriangle = new int[n];
         for (int c = 0; c < tri.length; c++) {
             vertexTriangle[tri[c]] = c / 3;

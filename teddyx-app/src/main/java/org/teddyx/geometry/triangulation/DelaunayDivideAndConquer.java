@@ -334,6 +334,20 @@ final class DelaunayDivideAndConquer {
     }
 
     private void collectTriangles(IntList out) {
+        collectTriangles(out, null);
+    }
+
+    /**
+     * Appends the triangles to {@code out}; when {@code neighbors} is not null, also the triangle
+     * across each of their edges ({@link TriangleAdjacency}'s layout, -1 on the hull), read off the
+     * edge structure instead of being searched for again.
+     */
+    private void collectTriangles(IntList out, IntList neighbors) {
+        int first = out.size() / 3;
+        int[] face = neighbors == null ? null : new int[edges];
+        if (face != null) {
+            Arrays.fill(face, -1);
+        }
         boolean[] seen = new boolean[edges];
         for (int e = 0; e < edges; e++) {
             if (seen[e] || origin[e] < 0) {
@@ -344,6 +358,10 @@ final class DelaunayDivideAndConquer {
                 seen[e] = seen[e1] = seen[e2] = true;
                 int a = org(e), b = org(e1), c = org(e2);
                 if (orient(a, b, c) > 0) {
+                    if (face != null) {
+                        int t = out.size() / 3;
+                        face[e] = face[e1] = face[e2] = t;
+                    }
                     out.add(a);
                     out.add(b);
                     out.add(c);
@@ -357,6 +375,46 @@ final class DelaunayDivideAndConquer {
                 } while (f != e);
             }
         }
+        if (face != null) {
+            // Corner i's edge of triangle t runs from corner i to corner i + 1: half-edge e, lnext(e), lnext(lnext(e)).
+            int[] edgeOf = new int[3 * (out.size() / 3 - first)];
+            for (int e = 0; e < edges; e++) {
+                if (face[e] >= 0) {
+                    int t = face[e] - first;
+                    int corner = org(e) == out.get(3 * face[e]) ? 0 : org(e) == out.get(3 * face[e] + 1) ? 1 : 2;
+                    edgeOf[3 * t + corner] = e;
+                }
+            }
+            for (int k = 0; k < edgeOf.length; k++) {
+                neighbors.add(face[edgeOf[k] ^ 1]);
+            }
+        }
+    }
+
+    /**
+     * The Delaunay triangles of all the given points (distinct) into {@code out} as
+     * {@link #triangulate(double[], double[], int[], IntList)} does, and their neighbours into
+     * {@code neighbors}, one per corner.
+     */
+    void triangulateWithNeighbors(double[] xs, double[] ys, int[] vertices, IntList out, IntList neighbors) {
+        int n = vertices.length;
+        if (n <= 3) {
+            triangulate(xs, ys, vertices, out);
+            int[] t = out.toArray();
+            for (int v : TriangleAdjacency.neighbors(t)) {
+                neighbors.add(v);
+            }
+            return;
+        }
+        x = xs;
+        y = ys;
+        points = vertices.clone();
+        sortByXThenY(points);
+        edges = 0;
+        free = -1;
+        ensure(6 * n + 8);
+        build(0, n);
+        collectTriangles(out, neighbors);
     }
 
     private void ensure(int size) {
