@@ -12,6 +12,7 @@
 
 #include "handle_map.h"
 #include "hdl_constants.h"
+#include "version.h"
 
 /* ---- devices ------------------------------------------------------------------------------ */
 
@@ -263,6 +264,34 @@ int hdal_device_failure(char *buffer, size_t size) {
 
 int hdal_set_tool_force(const double force[3]) {
     WITH_CURRENT_DEVICE("hdlSetToolForce", memcpy(slot->force, force, sizeof slot->force));
+}
+
+int hdal_get_version(int request, long *info) {
+    switch (request) {
+    case HDL_HDAL:
+        *info = hdal_library_version_info();
+        break;
+    case HDL_DEVICE:
+    case HDL_DEVICE_SDK:
+    case HDL_DEVICE_COMMS:
+    case HDL_DEVICE_OS:
+    case HDL_GRIP: {
+        /* The current device's: the simulated one (the one whose buttons are pressed by hand, as
+         * hdal_simulate_buttons tells it) has no hardware, firmware or grip to have a version; a
+         * real device has them, but its driver does not read their versions. */
+        pthread_mutex_lock(&io_lock);
+        device_slot *slot = current_slot();
+        *info = slot == NULL                          ? HDL_VERSION_INVALID
+                : slot->dev->ops->set_buttons != NULL ? HDL_VERSION_NOT_APPLICABLE
+                                                      : HDL_VERSION_UNAVAILABLE;
+        pthread_mutex_unlock(&io_lock);
+        break;
+    }
+    default:
+        *info = HDL_VERSION_INVALID;
+        break;
+    }
+    return *info >= 0;
 }
 
 int hdal_last_written_force(double out[3]) {

@@ -82,6 +82,11 @@ int hdal_tool_buttons(int *out);
 /* 1 and the reason when the current device has failed (see device_ops.failure), 0 if it works, -1 if none. */
 int hdal_device_failure(char *buffer, size_t size);
 int hdal_set_tool_force(const double force[3]);
+/*
+ * hdlGetVersion: writes the version info (version.h) for request (HDL_HDAL, HDL_DEVICE, ...) and
+ * returns 1, or writes an HDL_VERSION_* answer and returns 0. Reports no error, as HDAL's.
+ */
+int hdal_get_version(int request, long *info);
 int hdal_last_written_force(double out[3]);
 int hdal_simulate_buttons(int buttons);
 

@@ -345,26 +345,26 @@ JNIEXPORT jboolean JNICALL Java_org_teddyx_falcon_HDAL_hdlGetVersion(JNIEnv *env
                                                                       jlongArray out) {
     (void)cls;
     if (!check_array(env, out, 1, "hdlGetVersion", "long")) return JNI_FALSE;
-    unsigned major = 0, minor = 0, patch = 0;
-    jlong version;
-    switch (request) {
-    case HDL_HDAL:
-        sscanf(teddyx_library_version(), "%u.%u.%u", &major, &minor, &patch);
-        version = (jlong)major * 1000000 + (jlong)minor * 1000 + patch; /* 0.1.0 -> 1000 */
-        break;
-    case HDL_DEVICE:
-    case HDL_DEVICE_SDK:
-    case HDL_DEVICE_COMMS:
-    case HDL_DEVICE_OS:
-    case HDL_GRIP:
-        version = HDL_VERSION_NOT_APPLICABLE; /* the simulated device has no firmware or grip */
-        break;
-    default:
-        version = HDL_VERSION_INVALID;
-        break;
-    }
-    (*env)->SetLongArrayRegion(env, out, 0, 1, &version);
-    return version >= 0 ? JNI_TRUE : JNI_FALSE;
+    long info;
+    int ok = hdal_get_version(request, &info);
+    jlong value = info;
+    (*env)->SetLongArrayRegion(env, out, 0, 1, &value);
+    return ok ? JNI_TRUE : JNI_FALSE;
+}
+
+JNIEXPORT jint JNICALL Java_org_teddyx_falcon_HDAL_HDL_1MAJOR_1VERSION(JNIEnv *env, jclass cls, jlong info) {
+    (void)env, (void)cls;
+    return hdal_major_version((long)info);
+}
+
+JNIEXPORT jint JNICALL Java_org_teddyx_falcon_HDAL_HDL_1MINOR_1VERSION(JNIEnv *env, jclass cls, jlong info) {
+    (void)env, (void)cls;
+    return hdal_minor_version((long)info);
+}
+
+JNIEXPORT jlong JNICALL Java_org_teddyx_falcon_HDAL_HDL_1BUILD_1VERSION(JNIEnv *env, jclass cls, jlong info) {
+    (void)env, (void)cls;
+    return hdal_build_version((long)info);
 }
 
 JNIEXPORT jdouble JNICALL Java_org_teddyx_falcon_HDAL_hdluGetSystemTime(JNIEnv *env, jclass cls) {

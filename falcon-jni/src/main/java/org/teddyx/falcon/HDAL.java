@@ -135,8 +135,25 @@ public final class HDAL {
     /** Removes a servo op: after this returns it is never started again (a call in progress finishes). */
     public static native void hdlDestroyServoOp(int handle);
 
-    /** A version number in {@code version[0]} (major * 1000000 + minor * 1000 + patch), or an {@code HDL_VERSION_*} code; false for those. */
-    public static native boolean hdlGetVersion(int request, long[] version);
+    /**
+     * The version info for {@code request} ({@link #HDL_HDAL}: this HDAL; {@link #HDL_DEVICE} and
+     * the other device requests: the current device's) in {@code versionInfo[0]}, and true; or an
+     * {@code HDL_VERSION_*} answer there, and false: {@link #HDL_VERSION_NOT_APPLICABLE} for the
+     * simulated device, {@link #HDL_VERSION_UNAVAILABLE} for a real one (its driver does not read
+     * them), {@link #HDL_VERSION_INVALID} without a device or for an unknown request. As in HDAL,
+     * the info is opaque: take it apart with {@link #HDL_MAJOR_VERSION}, {@link #HDL_MINOR_VERSION}
+     * and {@link #HDL_BUILD_VERSION}.
+     */
+    public static native boolean hdlGetVersion(int request, long[] versionInfo);
+
+    /** The major component of an {@link #hdlGetVersion} info; of an {@code HDL_VERSION_*} answer, that answer. */
+    public static native int HDL_MAJOR_VERSION(long versionInfo);
+
+    /** The minor component of an {@link #hdlGetVersion} info; of an {@code HDL_VERSION_*} answer, that answer. */
+    public static native int HDL_MINOR_VERSION(long versionInfo);
+
+    /** The build component of an {@link #hdlGetVersion} info; of an {@code HDL_VERSION_*} answer, that answer. */
+    public static native long HDL_BUILD_VERSION(long versionInfo);
 
     /** Seconds on a monotonic clock, the clock the servo thread ticks on. */
     public static native double hdluGetSystemTime();

@@ -83,6 +83,13 @@ final class JniExercise {
                 }
             }, 1000);
             HdalExtensions.servoStats();
+            long[] info = new long[1];
+            for (int request : new int[] {HDAL.HDL_HDAL, HDAL.HDL_DEVICE, HDAL.HDL_GRIP}) {
+                HDAL.hdlGetVersion(request, info);
+                HDAL.HDL_MAJOR_VERSION(info[0]);
+                HDAL.HDL_MINOR_VERSION(info[0]);
+                HDAL.HDL_BUILD_VERSION(info[0]);
+            }
             device.destroyServoOp(handle);
             try {
                 HapticDevice.open("simulated:replay=/nonexistent/track.txt").close();

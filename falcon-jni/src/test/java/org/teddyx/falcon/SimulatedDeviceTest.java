@@ -169,15 +169,60 @@ class SimulatedDeviceTest {
     }
 
     @Test
-    void versionsAndOrientationFollowHdal() throws HdalException {
+    void theHdalVersionComesApartIntoTheLibrarysMajorMinorAndBuild() {
+        drainErrors();
+        long[] info = new long[1];
+        assertTrue(HDAL.hdlGetVersion(HDAL.HDL_HDAL, info));
+        // The oracle: the version Maven wrote into the jar's properties, e.g. "0.1.0".
+        String[] parts = NativeLibrary.version().split("[.-]");
+        assertEquals(Integer.parseInt(parts[0]), HDAL.HDL_MAJOR_VERSION(info[0]));
+        assertEquals(Integer.parseInt(parts[1]), HDAL.HDL_MINOR_VERSION(info[0]));
+        assertEquals(Long.parseLong(parts[2]), HDAL.HDL_BUILD_VERSION(info[0]));
+        assertEquals(HDAL.HDL_NO_ERROR, HDAL.hdlGetError());
+    }
+
+    @Test
+    void anHdlVersionAnswerIsThatAnswerInEveryField() {
+        for (long answer : new long[] {HDAL.HDL_VERSION_INVALID, HDAL.HDL_VERSION_NOT_APPLICABLE, HDAL.HDL_VERSION_UNAVAILABLE}) {
+            assertEquals(answer, HDAL.HDL_MAJOR_VERSION(answer));
+            assertEquals(answer, HDAL.HDL_MINOR_VERSION(answer));
+            assertEquals(answer, HDAL.HDL_BUILD_VERSION(answer));
+        }
+        assertEquals(HDAL.HDL_VERSION_INVALID, HDAL.HDL_MAJOR_VERSION(Long.MAX_VALUE));
+        assertEquals(HDAL.HDL_VERSION_INVALID, HDAL.HDL_BUILD_VERSION(-4));
+    }
+
+    @Test
+    void deviceVersionsAreTheCurrentDevicesAndTheSimulatedOneHasNone() throws HdalException {
+        int[] requests = {HDAL.HDL_DEVICE, HDAL.HDL_DEVICE_SDK, HDAL.HDL_DEVICE_COMMS, HDAL.HDL_DEVICE_OS, HDAL.HDL_GRIP};
+        long[] info = new long[1];
+        drainErrors();
+        for (int request : requests) {
+            assertFalse(HDAL.hdlGetVersion(request, info)); // no device: no current device context
+            assertEquals(HDAL.HDL_VERSION_INVALID, info[0]);
+        }
         try (HapticDevice device = HapticDevice.open("simulated")) {
-            long[] version = new long[1];
-            assertTrue(HDAL.hdlGetVersion(HDAL.HDL_HDAL, version));
-            String[] parts = NativeLibrary.version().split("[.-]");
-            assertEquals(Long.parseLong(parts[0]) * 1_000_000 + Long.parseLong(parts[1]) * 1000
-                    + Long.parseLong(parts[2]), version[0]);
-            assertFalse(HDAL.hdlGetVersion(HDAL.HDL_GRIP, version));
-            assertEquals(HDAL.HDL_VERSION_NOT_APPLICABLE, version[0]);
+            for (int request : requests) {
+                assertFalse(HDAL.hdlGetVersion(request, info));
+                assertEquals(HDAL.HDL_VERSION_NOT_APPLICABLE, info[0], "request 0x" + Integer.toHexString(request));
+            }
+            assertFalse(HDAL.hdlGetVersion(0x99, info));
+            assertEquals(HDAL.HDL_VERSION_INVALID, info[0]);
+            assertEquals(HDAL.HDL_NO_ERROR, HDAL.hdlGetError());
+            assertTrue(device.handle() >= 0);
+        }
+    }
+
+    /** Empties the HDAL's error stack, which earlier tests may have left errors on. */
+    private static void drainErrors() {
+        while (HDAL.hdlGetError() != HDAL.HDL_NO_ERROR) {
+            // popped
+        }
+    }
+
+    @Test
+    void orientationTimeAndModelFollowHdal() throws HdalException {
+        try (HapticDevice device = HapticDevice.open("simulated")) {
             double[] orientation = new double[16];
             HDAL.hdlToolOrientation_SQ(orientation);
             assertArrayEquals(new double[] {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, orientation);
