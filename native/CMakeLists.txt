@@ -82,3 +82,4 @@ endif()
 
 enable_testing()
 add_subdirectory(test)
+add_subdirectory(examples)
