@@ -41,16 +41,22 @@ public final class CdtBench {
     private CdtBench() {}
 
     public static void main(String[] args) throws Exception {
-        int runs = 7, warmUps = 3, jtsMax = 100_000;
+        run(args, System.out);
+    }
+
+    /** The bench, its lines to {@code out}. */
+    static void run(String[] args, java.io.PrintStream out) throws Exception {
+        int runs = 7, warmUps = 3, jtsMax = 100_000, jitRounds = JIT_ROUNDS;
         int[] sizes = {1_000, 10_000, 100_000, 1_000_000};
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
                 case "--runs" -> runs = positive(args, ++i);
                 case "--warm-ups" -> warmUps = Integer.parseInt(value(args, ++i));
                 case "--jts-max" -> jtsMax = Integer.parseInt(value(args, ++i));
+                case "--jit-rounds" -> jitRounds = Integer.parseInt(value(args, ++i));
                 case "--sizes" -> sizes = Arrays.stream(value(args, ++i).split(",")).mapToInt(Integer::parseInt).toArray();
                 default -> {
-                    System.err.println("teddyx bench cdt: unknown option '" + args[i] + "' (--runs N, --warm-ups N, --sizes N,N, --jts-max N)");
+                    System.err.println("teddyx bench cdt: unknown option '" + args[i] + "' (--runs N, --warm-ups N, --sizes N,N, --jts-max N, --jit-rounds N)");
                     System.exit(2);
                 }
             }
@@ -63,15 +69,15 @@ public final class CdtBench {
             double[][] xy = polygon(family, 10_000, new Random(1));
             Stroke s = StrokeValidator.validate(Stroke.of(xy[0], xy[1], null));
             Polygon p = jts(xy);
-            for (int i = 0; i < JIT_ROUNDS; i++) {
+            for (int i = 0; i < jitRounds; i++) {
                 Triangulator.triangulateValid(s, TriangulationMethod.EXACT);
                 if (i % 10 == 0) {
                     ConstrainedDelaunayTriangulator.triangulate(p);
                 }
             }
         }
-        System.out.printf(Locale.ROOT, "%d runs after %d warm-ups (and %d rounds of 10,000 points for the JIT); ratio = ours / peer (median)%n",
-                runs, warmUps, JIT_ROUNDS);
+        out.printf(Locale.ROOT, "%d runs after %d warm-ups (and %d rounds of 10,000 points for the JIT); ratio = ours / peer (median)%n",
+                runs, warmUps, jitRounds);
         for (String family : new String[] {"blob", "near-circle"}) {
             for (int n : sizes) {
                 double[][] xy = polygon(family, n, new Random(2024 + n));
@@ -104,16 +110,14 @@ public final class CdtBench {
                 } else {
                     line.append(" | JTS skipped above --jts-max ").append(jtsMax);
                 }
-                if (triangle) {
-                    double[] peer = triangle(script, xy, warmUps, runs);
-                    if (peer == null) {
-                        triangle = false;
-                        line.append(" | Triangle skipped: the Python packages numpy and triangle are not installed (pip install triangle)");
-                    } else {
-                        line.append(String.format(Locale.ROOT, " | Triangle %s, ratio %.2f", figures(peer), median(ours) / median(peer)));
-                    }
+                double[] peer = triangle ? triangle(script, xy, warmUps, runs) : null;
+                if (peer == null) {
+                    triangle = false;
+                    line.append(" | Triangle skipped: the Python packages numpy and triangle are not installed (pip install triangle)");
+                } else {
+                    line.append(String.format(Locale.ROOT, " | Triangle %s, ratio %.2f", figures(peer), median(ours) / median(peer)));
                 }
-                System.out.println(line);
+                out.println(line);
             }
         }
     }
