@@ -4,8 +4,9 @@ package org.teddyx.geometry.predicates;
  * Exact arithmetic on floating-point expansions: a value is the exact sum of non-overlapping
  * doubles, smallest magnitude first (J. R. Shewchuk, "Adaptive Precision Floating-Point
  * Arithmetic and Fast Robust Geometric Predicates", 1997, Sections 2.4 to 2.8). Only the
- * predicates' slow path uses it, so clarity wins over speed: every operation returns a new
- * array holding exactly the non-zero components.
+ * predicates' slow path uses it; every operation returns a new array holding exactly the non-zero
+ * components. Sums merge their two operands in one pass (Fast-Expansion-Sum), so a product of
+ * expansions costs a sum of scaled copies, not a grow per component.
  */
 final class Expansion {
     /** 2^ceil(53 / 2) + 1: splits a double into two halves of 26 bits each (Dekker). */
@@ -32,13 +33,86 @@ final class Expansion {
         return sum;
     }
 
-    /** The exact sum e + f. */
+    /**
+     * The exact sum e + f: Shewchuk's Fast-Expansion-Sum with zero elimination, merging the
+     * components by magnitude and carrying the sum upward (exact for the nonoverlapping
+     * expansions every operation here makes, under round-to-nearest-even, which Java's double
+     * arithmetic is).
+     */
     static double[] add(double[] e, double[] f) {
-        double[] h = e;
-        for (double component : f) {
-            h = grow(h, component);
+        if (e.length == 0) {
+            return f;
         }
-        return h;
+        if (f.length == 0) {
+            return e;
+        }
+        double[] h = new double[e.length + f.length];
+        int ei = 0, fi = 0, n = 0;
+        double enow = e[0], fnow = f[0], q;
+        if ((fnow > enow) == (fnow > -enow)) {
+            q = enow;
+            ei++;
+        } else {
+            q = fnow;
+            fi++;
+        }
+        if (ei < e.length && fi < f.length) {
+            enow = e[ei];
+            fnow = f[fi];
+            double x, tail;
+            if ((fnow > enow) == (fnow > -enow)) {
+                x = enow + q;
+                tail = q - (x - enow);
+                ei++;
+            } else {
+                x = fnow + q;
+                tail = q - (x - fnow);
+                fi++;
+            }
+            q = x;
+            if (tail != 0) {
+                h[n++] = tail;
+            }
+            while (ei < e.length && fi < f.length) {
+                enow = e[ei];
+                fnow = f[fi];
+                double b;
+                if ((fnow > enow) == (fnow > -enow)) {
+                    b = enow;
+                    ei++;
+                } else {
+                    b = fnow;
+                    fi++;
+                }
+                x = q + b;
+                double bv = x - q;
+                tail = (q - (x - bv)) + (b - bv);
+                q = x;
+                if (tail != 0) {
+                    h[n++] = tail;
+                }
+            }
+        }
+        while (ei < e.length) {
+            double b = e[ei++];
+            double x = q + b, bv = x - q, tail = (q - (x - bv)) + (b - bv);
+            q = x;
+            if (tail != 0) {
+                h[n++] = tail;
+            }
+        }
+        while (fi < f.length) {
+            double b = f[fi++];
+            double x = q + b, bv = x - q, tail = (q - (x - bv)) + (b - bv);
+            q = x;
+            if (tail != 0) {
+                h[n++] = tail;
+            }
+        }
+        if (q != 0) {
+            h[n++] = q;
+        }
+        return n == h.length ? h : java.util.Arrays.copyOf(h, n);
     }
 
     /** The exact difference e - f. */
@@ -53,27 +127,6 @@ final class Expansion {
     /** -1, 0 or +1: the sign of the largest component, which is the sign of the whole sum. */
     static int sign(double[] e) {
         return e.length == 0 ? 0 : (int) Math.signum(e[e.length - 1]);
-    }
-
-    /** Shewchuk's Grow-Expansion with zero elimination: e + b. */
-    private static double[] grow(double[] e, double b) {
-        double[] h = new double[e.length + 1];
-        int n = 0;
-        double q = b;
-        for (double component : e) {
-            double x = q + component;
-            double bv = x - q;
-            double av = x - bv;
-            double tail = (q - av) + (component - bv);
-            q = x;
-            if (tail != 0) {
-                h[n++] = tail;
-            }
-        }
-        if (q != 0) {
-            h[n++] = q;
-        }
-        return java.util.Arrays.copyOf(h, n);
     }
 
     /** Shewchuk's Scale-Expansion with zero elimination: e * b. */
