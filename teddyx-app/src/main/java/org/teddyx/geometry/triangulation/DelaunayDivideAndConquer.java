@@ -343,8 +343,10 @@ final class DelaunayDivideAndConquer {
      * edge structure instead of being searched for again.
      */
     private void collectTriangles(IntList out, IntList neighbors) {
-        int first = out.size() / 3;
         int[] face = neighbors == null ? null : new int[edges];
+        // The half-edges of each triangle found, in corner order: corner i's edge runs from
+        // corner i to corner i + 1, which is where its neighbour lies.
+        IntList sides = neighbors == null ? null : new IntList(edges);
         if (face != null) {
             Arrays.fill(face, -1);
         }
@@ -361,6 +363,9 @@ final class DelaunayDivideAndConquer {
                     if (face != null) {
                         int t = out.size() / 3;
                         face[e] = face[e1] = face[e2] = t;
+                        sides.add(e);
+                        sides.add(e1);
+                        sides.add(e2);
                     }
                     out.add(a);
                     out.add(b);
@@ -376,17 +381,8 @@ final class DelaunayDivideAndConquer {
             }
         }
         if (face != null) {
-            // Corner i's edge of triangle t runs from corner i to corner i + 1: half-edge e, lnext(e), lnext(lnext(e)).
-            int[] edgeOf = new int[3 * (out.size() / 3 - first)];
-            for (int e = 0; e < edges; e++) {
-                if (face[e] >= 0) {
-                    int t = face[e] - first;
-                    int corner = org(e) == out.get(3 * face[e]) ? 0 : org(e) == out.get(3 * face[e] + 1) ? 1 : 2;
-                    edgeOf[3 * t + corner] = e;
-                }
-            }
-            for (int k = 0; k < edgeOf.length; k++) {
-                neighbors.add(face[edgeOf[k] ^ 1]);
+            for (int k = 0; k < sides.size(); k++) {
+                neighbors.add(face[sides.get(k) ^ 1]);
             }
         }
     }
