@@ -4,7 +4,8 @@ package org.teddyx.geometry.predicates;
  * The robust geometric predicates every stage of the 2D pipeline decides with. Each first
  * evaluates in floating point and returns at once when the result exceeds Shewchuk's proven
  * forward error bound (Shewchuk 1997, Section 4: {@code ccwerrboundA}, {@code iccerrboundA});
- * otherwise it recomputes exactly with floating-point expansions ({@link Expansion}). The answer
+ * otherwise Shewchuk's stage B decides from the rounded differences ({@link AdaptiveStages}),
+ * and failing that it recomputes exactly with floating-point expansions ({@link Expansion}). The answer
  * is therefore always the sign of the exact determinant of the given doubles: no epsilon, no
  * tolerance, and no algorithm built on these ever sees an inconsistent answer.
  *
@@ -46,7 +47,8 @@ public final class Predicates {
         if (det >= bound || -det >= bound) {
             return sign(det);
         }
-        return exactOrient2d(ax, ay, bx, by, cx, cy);
+        int staged = AdaptiveStages.orient2d(ax, ay, bx, by, cx, cy);
+        return staged != AdaptiveStages.UNDECIDED ? staged : exactOrient2d(ax, ay, bx, by, cx, cy);
     }
 
     /**
@@ -73,7 +75,8 @@ public final class Predicates {
         if (det > bound || -det > bound) {
             return sign(det);
         }
-        return exactIncircle(ax, ay, bx, by, cx, cy, dx, dy);
+        int staged = AdaptiveStages.incircle(ax, ay, bx, by, cx, cy, dx, dy, permanent);
+        return staged != AdaptiveStages.UNDECIDED ? staged : exactIncircle(ax, ay, bx, by, cx, cy, dx, dy);
     }
 
     /**

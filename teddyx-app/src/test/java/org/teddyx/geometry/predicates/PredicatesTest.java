@@ -72,6 +72,20 @@ class PredicatesTest {
             p[6] = rnd.nextBoolean() ? Math.nextUp(p[6]) : Math.nextDown(p[6]);
             assertEquals(exactIncircle(p), Predicates.incircle(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]), "incircle at " + k);
         }
+        // Centred on the origin, so differences cross zero and binades and round (the adaptive
+        // stage's bound, then the exact fallback), or far from it, where they are exact.
+        for (int k = 0; k < 5000; k++) {
+            double cx = k % 2 == 0 ? 0 : 1e6, r = 1e-3 + rnd.nextDouble() * 1e3;
+            double[] p = new double[8];
+            double base = rnd.nextDouble();
+            for (int i = 0; i < 4; i++) {
+                double a = base + i * (1.3 + 0.2 * rnd.nextDouble());
+                p[2 * i] = cx + r * Math.cos(a);
+                p[2 * i + 1] = cx + r * Math.sin(a);
+            }
+            p[7] = rnd.nextBoolean() ? Math.nextUp(p[7]) : Math.nextDown(p[7]);
+            assertEquals(exactIncircle(p), Predicates.incircle(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]), "incircle at " + k);
+        }
         // 3-4-5 points on the circle of radius 5: exactly cocircular.
         assertEquals(0, Predicates.incircle(5, 0, 3, 4, -4, 3, 0, -5));
         assertEquals(1, Predicates.incircle(5, 0, 3, 4, -4, 3, 0, -4.999999999999999));
