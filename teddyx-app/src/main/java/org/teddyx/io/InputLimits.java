@@ -17,8 +17,8 @@ public final class InputLimits {
     }
 
     /**
-     * A stroke file (JSON or {@code .dat}): 64 MiB, about 2 million points' worth of text, far more
-     * than {@link #MAX_STROKE_POINTS}. One line may take the whole file (a minified JSON stroke).
+     * A stroke file (JSON or {@code .dat}): 64 MiB, a million points at full precision in either
+     * format ({@link #MAX_STROKE_POINTS}). One line may take the whole file (a minified JSON stroke).
      */
     public static final FileLimit STROKE_FILE = new FileLimit("a stroke file", 64L << 20, 64 << 20);
 
@@ -40,10 +40,19 @@ public final class InputLimits {
     }
 
     /**
-     * Points in one stroke: a sketched stroke has a few hundred to a few thousand; the 2D pipeline
-     * and the inflation take memory in proportion (a million points would take gigabytes).
+     * Points in one stroke as read or drawn: a sketched stroke has a few hundred to a few thousand,
+     * a traced scan or a GIS boundary up to a million. The stroke filter thins it first (its
+     * default spacing, 1.5 % of the stroke's diagonal, leaves a few hundred points of any smooth
+     * outline), so only {@link #MAX_FIGURE_POINTS} need fit the later stages.
      */
-    public static final int MAX_STROKE_POINTS = 100_000;
+    public static final int MAX_STROKE_POINTS = 1_000_000;
+
+    /**
+     * Points left after the filter that a figure is made from: the triangulation and the
+     * inflation take memory in proportion (the arcs of a million points would take gigabytes), so
+     * a stroke that keeps more is refused before they start.
+     */
+    public static final int MAX_FIGURE_POINTS = 100_000;
 
     /**
      * The largest magnitude of a coordinate in a stroke or an OBJ mesh. With |x| at most 1e9 a

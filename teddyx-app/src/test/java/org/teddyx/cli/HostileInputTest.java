@@ -98,8 +98,10 @@ class HostileInputTest {
                 List.of("huge.obj:4: vertex coordinate '1e300' is outside -1e9..1e9")));
         cases.add(new Case("a NaN normal", () -> refine(write("nan.obj", "vn 0 NaN 1\n" + TETRAHEDRON_OBJ)),
                 List.of("nan.obj:1: normal component is not finite: 'NaN'")));
-        cases.add(new Case("too many points", () -> triangulate(write("many.dat", manyPoints(100_001))),
-                List.of("many.dat: line 100001: more than 100000 points, the most a stroke may have")));
+        cases.add(new Case("too many points", () -> triangulate(write("many.dat", manyPoints(1_000_001))),
+                List.of("many.dat: line 1000001: more than 1000000 points, the most a stroke may have")));
+        cases.add(new Case("too many points left by the filter", () -> triangulate(write("dense.dat", manyPoints(100_001))),
+                List.of("dense.dat: invalid stroke: 100001 of its 100001 points remain after the filter, more than the 100000")));
         for (String[] option : new String[][] {
                 {"inflate", "--elevation", "1e308", "--elevation needs a number from 0.01 to 100, got '1e308'"},
                 {"inflate", "--elevation", "NaN", "--elevation needs a number from 0.01 to 100, got 'NaN'"},
