@@ -1,7 +1,12 @@
 package org.teddyx.geometry.poisson;
 
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import org.teddyx.geometry.Point2;
+import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.Triangle;
 import org.teddyx.geometry.triangulation.Triangulation;
@@ -28,11 +33,67 @@ public final class PoissonInflation {
     }
 
     /**
+     * The figure of a flat figure's rim (its boundary points, in the flat figure's y-up frame,
+     * where the figure keeps them): the same mesh the stroke would give, for callers that hold
+     * the flat figure, as the pipeline's 3D half does.
+     */
+    public static TriangleMesh inflate(PlanarFigure figure, double elevation) {
+        Stroke rim = rim(figure);
+        return inflate(rim, elevation, spacing(rim), false);
+    }
+
+    /**
+     * The rim of a flat figure as a polygon, walked along its rim edges (an edge between two
+     * boundary points that only one triangle has), in the flat figure's frame.
+     */
+    static Stroke rim(PlanarFigure figure) {
+        int n = figure.pointCount();
+        Map<Long, Integer> count = new HashMap<>();
+        for (int t = 0; t < figure.triangleCount(); t++) {
+            for (int i = 0; i < 3; i++) {
+                int u = figure.corner(t, i), v = figure.corner(t, (i + 1) % 3);
+                count.merge(key(Math.min(u, v), Math.max(u, v)), 1, Integer::sum);
+            }
+        }
+        int[] next = new int[n];
+        Arrays.fill(next, -1);
+        int start = -1;
+        for (int t = 0; t < figure.triangleCount(); t++) {
+            for (int i = 0; i < 3; i++) {
+                int u = figure.corner(t, i), v = figure.corner(t, (i + 1) % 3);
+                if (!figure.isChordal(u) && !figure.isChordal(v) && count.get(key(Math.min(u, v), Math.max(u, v))) == 1) {
+                    next[u] = v;
+                    start = start < 0 ? u : Math.min(start, u);
+                }
+            }
+        }
+        List<Point2> points = new ArrayList<>();
+        int p = start;
+        do {
+            points.add(new Point2(figure.x(p), figure.y(p)));
+            p = next[p];
+        } while (p != start && p >= 0 && points.size() <= n);
+        if (p != start) {
+            throw new IllegalArgumentException("the flat figure's rim is not one closed loop");
+        }
+        return Stroke.of(points);
+    }
+
+    private static long key(int a, int b) {
+        return ((long) a << 32) | b;
+    }
+
+    /**
      * The figure of a validated stroke with its inside meshed at the given spacing.
      *
      * @throws IllegalArgumentException when the elevation or the spacing is not positive and finite
      */
     public static TriangleMesh inflate(Stroke polygon, double elevation, double spacing) {
+        return inflate(polygon, elevation, spacing, true);
+    }
+
+    /** The figure, the polygon's y negated (sketchpad coordinates) or kept (a y-up frame already). */
+    private static TriangleMesh inflate(Stroke polygon, double elevation, double spacing, boolean negateY) {
         if (!(elevation > 0) || !Double.isFinite(elevation)) {
             throw new IllegalArgumentException("the elevation must be positive and finite, got " + elevation);
         }
@@ -45,25 +106,25 @@ public final class PoissonInflation {
         List<Point2> pts = t.points();
         for (int i = 0; i < n; i++) {
             double h = i < m ? 0 : elevation * Math.sqrt(Math.max(0, f[i]));
-            put(xyz, i, pts.get(i), h);
+            put(xyz, i, pts.get(i), h, negateY);
             if (i >= m) {
-                put(xyz, i + inner, pts.get(i), -h);
+                put(xyz, i + inner, pts.get(i), -h, negateY);
             }
         }
         List<Triangle> tris = t.triangles();
         int[] out = new int[6 * tris.size()];
         int k = 0;
+        // The CDT's triangles are counter-clockwise in the polygon's frame; once y is negated they
+        // turn clockwise. The upper half faces +z, the lower half -z.
         for (Triangle tri : tris) {
-            // Counter-clockwise in the stroke's y-down plane is clockwise once y is negated: the
-            // upper half takes the triangle reversed to face +z, the lower half as it is.
             out[k++] = tri.a();
-            out[k++] = tri.c();
-            out[k++] = tri.b();
+            out[k++] = negateY ? tri.c() : tri.b();
+            out[k++] = negateY ? tri.b() : tri.c();
         }
         for (Triangle tri : tris) {
             out[k++] = below(tri.a(), m, inner);
-            out[k++] = below(tri.b(), m, inner);
-            out[k++] = below(tri.c(), m, inner);
+            out[k++] = below(negateY ? tri.b() : tri.c(), m, inner);
+            out[k++] = below(negateY ? tri.c() : tri.b(), m, inner);
         }
         return new TriangleMesh(xyz, out);
     }
@@ -90,9 +151,9 @@ public final class PoissonInflation {
         return v < m ? v : v + inner;
     }
 
-    private static void put(double[] xyz, int v, Point2 p, double z) {
+    private static void put(double[] xyz, int v, Point2 p, double z, boolean negateY) {
         xyz[3 * v] = p.x();
-        xyz[3 * v + 1] = -p.y();
+        xyz[3 * v + 1] = negateY ? -p.y() : p.y();
         xyz[3 * v + 2] = z;
     }
 }

@@ -110,6 +110,22 @@ class PoissonInflationTest {
         }
     }
 
+    @Test
+    void theFlatFiguresRimGivesTheStrokesFigure_inTheFlatFiguresFrame() {
+        for (FigureStrokes.Named s : FigureStrokes.samples()) {
+            Stroke polygon = StrokePreparation.prepare(s.stroke(), -1, true);
+            TriangleMesh fromStroke = PoissonInflation.inflate(polygon, 1);
+            TriangleMesh fromFlat = PoissonInflation.inflate(org.teddyx.geometry.pipeline.TeddyPipeline.flat(polygon), 1);
+            MeshChecker.assertWellFormed(fromFlat, s.name());
+            double a = org.teddyx.mesh.MeshQuality.volume(fromStroke), b = org.teddyx.mesh.MeshQuality.volume(fromFlat);
+            assertEquals(a, b, 0.01 * a, s.name() + ": the same figure (the lattice rows may fall differently)");
+            double[] ba = fromStroke.bounds(), bb = fromFlat.bounds();
+            for (int k = 0; k < 6; k++) {
+                assertEquals(ba[k], bb[k], 0.01 * (ba[3] - ba[0]), s.name() + ": bounds " + k);
+            }
+        }
+    }
+
     private static List<FigureStrokes.Named> strokes() {
         List<FigureStrokes.Named> all = new ArrayList<>(FigureStrokes.samples());
         try {
