@@ -12,7 +12,8 @@ import org.teddyx.mesh.TriangleMesh;
 /**
  * A stroke's figure and every stage on the way, each computed once: the polygon (filtered,
  * repaired, validated; sketchpad coordinates), the thesis's 2D stages when they were asked for,
- * the exact CDT, the pruned and fanned triangulation, the flat figure the inflation lifts (y up),
+ * the CDT the figure is made from (the exact one, or the thesis's approximate one as the options'
+ * method says), the pruned and fanned triangulation, the flat figure the inflation lifts (y up),
  * the inflated and B-spline smoothed figure, and the final mesh (beautified and refined as the
  * options said).
  */

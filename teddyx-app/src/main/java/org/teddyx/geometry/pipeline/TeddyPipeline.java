@@ -7,7 +7,6 @@ import org.teddyx.geometry.inflation.FlatFigures;
 import org.teddyx.geometry.inflation.InflatedFigure;
 import org.teddyx.geometry.inflation.Inflation;
 import org.teddyx.geometry.inflation.InflationOptions;
-import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
@@ -21,10 +20,10 @@ import org.teddyx.mesh.TriangleMesh;
 
 /**
  * The one way from a stroke to its figure, for the window, the commands and the samples alike:
- * preparation (filter, repair, validation; thesis Section II), the exact CDT, the chordal axis
- * pruned and fanned, the inflation with its elevation and roundness and the B-spline smoothing
- * (Section III), then, on the default route, isotropic remeshing and fairing, and the quadric
- * refinement when asked.
+ * preparation (filter, repair, validation; thesis Section II), the CDT (exact, or the thesis's
+ * approximate one when the options say so), the chordal axis pruned and fanned, the inflation
+ * with its elevation and roundness and the B-spline smoothing (Section III), then, on the default
+ * route, isotropic remeshing and fairing, and the quadric refinement when asked.
  */
 public final class TeddyPipeline {
     private TeddyPipeline() {}
@@ -42,8 +41,8 @@ public final class TeddyPipeline {
     /** The figure of a polygon its caller has prepared ({@link StrokePreparation}). */
     public static Figure ofPolygon(Stroke polygon, FigureOptions options) {
         Optional<Triangulator.Stages> stages = options.thesisStages() ? Optional.of(Triangulator.stages(polygon)) : Optional.empty();
-        Triangulation cdt = stages.map(Triangulator.Stages::flipped)
-                .orElseGet(() -> Triangulator.triangulateValid(polygon, TriangulationMethod.EXACT));
+        Triangulation cdt = stages.map(s -> options.method() == TriangulationMethod.THESIS ? s.approximate() : s.flipped())
+                .orElseGet(() -> Triangulator.triangulateValid(polygon, options.method()));
         ChordalTriangulation pruned = Pruning.of(cdt).triangulation();
         PlanarFigure planar = FlatFigures.of(pruned);
         Shaped shaped = shape(planar, options);
@@ -52,7 +51,12 @@ public final class TeddyPipeline {
 
     /** The 2D half alone: the flat figure of a prepared polygon (exact CDT, axis pruned and fanned, y up). */
     public static PlanarFigure flat(Stroke polygon) {
-        return FlatFigures.of(Pruning.of(Triangulator.triangulateValid(polygon, TriangulationMethod.EXACT)).triangulation());
+        return flat(polygon, TriangulationMethod.EXACT);
+    }
+
+    /** The flat figure of a prepared polygon made from the CDT {@code method} computes. */
+    public static PlanarFigure flat(Stroke polygon, TriangulationMethod method) {
+        return FlatFigures.ofValid(polygon, method);
     }
 
     /** The inflated figure and the final mesh of a flat figure. */

@@ -27,4 +27,10 @@ public enum TriangulationMethod {
     public String cliName() {
         return name().toLowerCase(Locale.ROOT);
     }
+
+    /** The name, as the window's menus and the command line show it. */
+    @Override
+    public String toString() {
+        return cliName();
+    }
 }
