@@ -17,6 +17,7 @@ import org.teddyx.feel.TouchPath;
 import org.teddyx.geometry.pipeline.FigureOptions;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.ViewTransform;
 import org.teddyx.io.AtomicFile;
@@ -28,7 +29,8 @@ import org.teddyx.mesh.io.ObjReader;
 
 /**
  * {@code ./teddyx feel MESH|STROKE --device simulated [--seconds N] [--record FILE.csv]}: the
- * app's haptic loop without a window, on an OBJ mesh or a stroke's inflated figure. The simulated
+ * app's haptic loop without a window, on an OBJ mesh or a stroke's inflated figure (made from the
+ * exact CDT or, with {@code --method thesis}, the thesis's approximate one). The simulated
  * Falcon replays a path that touches the figure
  * (approach along -z, press in, slide across, retract); a real device is moved by the user's hand.
  * Prints the achieved servo rate and the force statistics; {@code --record} keeps every tick.
@@ -45,13 +47,13 @@ final class FeelCommand implements Command {
     @Override
     public String synopsis() {
         return "feel MESH.obj|STROKE [--device simulated|falcon|spacemouse] [--seconds N] [--record FILE.csv]"
-                + " [--model thesis|naive|proxy] [--unhomed]";
+                + " [--model thesis|naive|proxy] [--unhomed] [--method thesis|exact]";
     }
 
     @Override
     public String summary() {
         return "feel a figure without a window: the servo loop drives the device along a path that touches it;"
-                + " prints the rate and the force statistics";
+                + " prints the rate and the force statistics; --method: the triangulation a STROKE's figure is made from";
     }
 
     @Override
@@ -61,6 +63,7 @@ final class FeelCommand implements Command {
         double seconds = 5;
         ForceModel model = ForceModel.THESIS;
         boolean unhomed = false;
+        TriangulationMethod method = null;
         for (int i = 0; i < args.size(); i++) {
             String a = args.get(i);
             switch (a) {
@@ -81,6 +84,7 @@ final class FeelCommand implements Command {
                     }
                 }
                 case "--unhomed" -> unhomed = true;
+                case "--method" -> method = OptionValues.word(args, ++i, a, TriangulationMethod::parse);
                 default -> {
                     if (a.startsWith("-") || input != null) {
                         throw new UsageException("unexpected argument " + Quoted.of(a));
@@ -98,16 +102,21 @@ final class FeelCommand implements Command {
         if (unhomed && kind != DeviceKind.SIMULATED) {
             throw new UsageException("--unhomed is for the simulated Falcon (a real one says itself whether it is homed)");
         }
+        boolean obj = input.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj");
+        if (obj && method != null) {
+            throw new UsageException("--method is for a stroke: a mesh is felt as it is");
+        }
         if (record != null) {
             AtomicFile.check(record); // now, not after the session: a recording that cannot be written is refused before it is made
         }
         TriangleMesh mesh;
         try {
-            if (input.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj")) {
+            if (obj) {
                 mesh = ObjReader.read(input).mesh();
             } else {
-                // A stroke: the whole pipeline makes its figure, with the default parameters.
-                mesh = TeddyPipeline.shape(new StrokeFigureSource().read(input), FigureOptions.DEFAULT).mesh();
+                // A stroke: the whole pipeline makes its figure, with the default parameters but the triangulation.
+                FigureOptions options = FigureOptions.DEFAULT.withMethod(method == null ? TriangulationMethod.EXACT : method);
+                mesh = TeddyPipeline.shape(new StrokeFigureSource().read(input, options.method()), options).mesh();
             }
         } catch (InvalidStrokeException e) {
             err.println("teddyx feel: " + e.getMessage());

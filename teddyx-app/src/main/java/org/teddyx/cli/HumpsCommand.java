@@ -26,12 +26,13 @@ final class HumpsCommand implements Command {
 
     @Override
     public String synopsis() {
-        return "humps STROKE [--elevation-mode thesis|teddy] [--roundness N] [--iterations K]";
+        return "humps STROKE [--method thesis|exact] [--elevation-mode thesis|teddy] [--roundness N] [--iterations K]";
     }
 
     @Override
     public String summary() {
-        return "roughness of the chordal heights for elevation factors 1-4, without and with B-spline smoothing";
+        return "roughness of the chordal heights for elevation factors 1-4, without and with B-spline smoothing;"
+                + " --method thesis measures the figure of the thesis's approximate CDT (default: exact)";
     }
 
     @Override
@@ -43,7 +44,7 @@ final class HumpsCommand implements Command {
         }
         PlanarFigure figure;
         try {
-            figure = source.read(Path.of(parsed.rest.get(0)));
+            figure = source.read(Path.of(parsed.rest.get(0)), parsed.method);
         } catch (InvalidStrokeException e) {
             err.println("teddyx humps: " + e.getMessage());
             return BAD_INPUT;

@@ -22,8 +22,9 @@ import org.teddyx.mesh.io.ObjWriter;
 
 /**
  * {@code ./teddyx inflate STROKE [options] -o OUT.obj}: the stroke through the whole pipeline
- * ({@link TeddyPipeline}) to a closed 3D figure (thesis Sections II and III), beautified unless
- * {@code --faithful}, written as OBJ with the parameters in its header.
+ * ({@link TeddyPipeline}) to a closed 3D figure (thesis Sections II and III), from the exact CDT or,
+ * with {@code --method thesis}, the thesis's approximate one, beautified unless {@code --faithful},
+ * written as OBJ with the parameters in its header.
  */
 final class InflateCommand implements Command {
     private final FlatFigureSource source;
@@ -39,14 +40,15 @@ final class InflateCommand implements Command {
 
     @Override
     public String synopsis() {
-        return "inflate STROKE [--elevation F] [--elevation-mode thesis|teddy] [--roundness N] "
+        return "inflate STROKE [--method thesis|exact] [--elevation F] [--elevation-mode thesis|teddy] [--roundness N] "
                 + "[--smooth none|bspline] [--iterations K] [--faithful] [--refine] [--refine-iterations K] [--report] -o OUT.obj";
     }
 
     @Override
     public String summary() {
         return "inflate a stroke into a closed 3D figure (OBJ), beautified unless --faithful (the thesis's figure exactly);"
-                + " --report prints counts, hump roughness and the mesh's quality";
+                + " --method thesis inflates the thesis's approximate CDT (default: exact); --report prints counts, hump roughness"
+                + " and the mesh's quality";
     }
 
     @Override
@@ -88,13 +90,13 @@ final class InflateCommand implements Command {
         AtomicFile.check(target); // before the work, which a refinement makes long
         PlanarFigure figure;
         try {
-            figure = source.read(stroke);
+            figure = source.read(stroke, parsed.method);
         } catch (InvalidStrokeException e) {
             err.println("teddyx inflate: " + e.getMessage());
             return BAD_INPUT;
         }
-        FigureOptions options = FigureOptions.DEFAULT.withInflation(parsed.options).withRoute(faithful ? Route.FAITHFUL : Route.BEAUTIFIED)
-                .withRefinement(refine).withRefineIterations(refineIterations);
+        FigureOptions options = FigureOptions.DEFAULT.withMethod(parsed.method).withInflation(parsed.options)
+                .withRoute(faithful ? Route.FAITHFUL : Route.BEAUTIFIED).withRefinement(refine).withRefineIterations(refineIterations);
         TeddyPipeline.Shaped shaped = TeddyPipeline.shape(figure, options);
         InflatedFigure inflated = shaped.inflated();
         TriangleMesh mesh = shaped.mesh();

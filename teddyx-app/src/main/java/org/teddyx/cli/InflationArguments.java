@@ -5,10 +5,15 @@ import java.util.List;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.Smoothing;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.io.InputLimits;
 
-/** Parses the inflation options shared by {@code inflate} and {@code humps}; leaves the rest to the command. */
+/**
+ * Parses the options shared by {@code inflate} and {@code humps}: the triangulation the figure is
+ * made from and the inflation's; leaves the rest to the command.
+ */
 final class InflationArguments {
+    TriangulationMethod method = TriangulationMethod.EXACT;
     InflationOptions options = InflationOptions.DEFAULT;
     final List<String> rest = new ArrayList<>();
 
@@ -18,6 +23,7 @@ final class InflationArguments {
             String arg = args.get(i);
             try {
                 switch (arg) {
+                    case "--method" -> a.method = OptionValues.word(args, ++i, arg, TriangulationMethod::parse);
                     case "--elevation" -> a.options = a.options.withElevation(
                             OptionValues.number(args, ++i, arg, InputLimits.ELEVATION));
                     case "--elevation-mode" -> a.options = a.options.withMode(

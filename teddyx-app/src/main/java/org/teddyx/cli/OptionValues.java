@@ -22,6 +22,19 @@ final class OptionValues {
         return args.get(i);
     }
 
+    /**
+     * The value after {@code option} at {@code args[i]}, one of a fixed set of words: {@code parse}
+     * names the choices in the {@link IllegalArgumentException} it throws for any other word.
+     */
+    static <T> T word(List<String> args, int i, String option, Function<String, T> parse) throws UsageException {
+        String v = value(args, i, option);
+        try {
+            return parse.apply(v);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException(e.getMessage());
+        }
+    }
+
     /** {@code value} as a positive integer, for {@code option}. */
     static int positiveInt(String option, String value) throws UsageException {
         try {

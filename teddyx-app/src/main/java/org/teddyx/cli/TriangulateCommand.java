@@ -76,13 +76,7 @@ final class TriangulateCommand implements Command {
             for (int i = 0; i < args.size(); i++) {
                 String a = args.get(i);
                 switch (a) {
-                    case "--method" -> {
-                        try {
-                            method = TriangulationMethod.parse(OptionValues.value(args, ++i, a));
-                        } catch (IllegalArgumentException e) {
-                            throw new UsageException(e.getMessage());
-                        }
-                    }
+                    case "--method" -> method = OptionValues.word(args, ++i, a, TriangulationMethod::parse);
                     case "--stage" -> {
                         stage = OptionValues.value(args, ++i, a);
                         if (!stage.equals("cdt") && !stage.equals("pruned")) {

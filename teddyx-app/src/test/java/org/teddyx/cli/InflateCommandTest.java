@@ -23,7 +23,7 @@ import org.teddyx.testing.MeshChecker;
 
 /** The command around the inflation, with the 2D pipeline replaced by hand-made figures. */
 class InflateCommandTest {
-    private static final FlatFigureSource HAND_MADE = file -> {
+    private static final FlatFigureSource HAND_MADE = (file, method) -> {
         String name = file.getFileName().toString();
         if (name.startsWith("bad")) {
             throw new InvalidStrokeException(name + ": segments 1 and 3 cross at (2.0, 1.5)");
@@ -129,7 +129,7 @@ class InflateCommandTest {
     @Test
     void anOutputThatCannotBeWritten_isRefusedBeforeTheStrokeIsEvenRead(@TempDir Path dir) {
         int[] reads = {0};
-        InflateCommand counting = new InflateCommand(file -> {
+        InflateCommand counting = new InflateCommand((file, method) -> {
             reads[0]++;
             return TestFigures.sleeveOfAbout(60);
         });
