@@ -2,6 +2,7 @@ package org.teddyx.ui;
 
 import java.awt.FlowLayout;
 import javax.swing.BorderFactory;
+import javax.swing.BoxLayout;
 import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
 import javax.swing.JLabel;
@@ -10,10 +11,13 @@ import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.Smoothing;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
 
 /**
  * The figure's parameters as controls: elevation, elevation mode, roundness, smoothing with its
- * iterations, refinement, and the thesis's route. Every change is reported at once; the window previews it.
+ * iterations, refinement and the thesis's route on one row; on the next, the 2D step's choices
+ * (the triangulation, exact or the thesis's approximate CDT, and whether strokes are repaired).
+ * Every change is reported at once; the window previews it.
  */
 public final class ParameterPanel extends JPanel {
     private static final long serialVersionUID = 1L;
@@ -25,11 +29,13 @@ public final class ParameterPanel extends JPanel {
     private final JSpinner iterations;
     private final JCheckBox refinement = new JCheckBox("Refinement");
     private final JCheckBox faithful = new JCheckBox("Thesis route");
+    private final JComboBox<TriangulationMethod> method = new JComboBox<>(TriangulationMethod.values());
+    private final JCheckBox repair = new JCheckBox("Repair strokes");
     private transient Runnable onChange = () -> { };
     private boolean updating;
 
     public ParameterPanel(FigureParameters initial) {
-        super(new FlowLayout(FlowLayout.LEFT, 8, 2));
+        setLayout(new BoxLayout(this, BoxLayout.Y_AXIS));
         setBorder(BorderFactory.createTitledBorder("Figure parameters"));
         elevation = new JSpinner(new SpinnerNumberModel(initial.elevation(), FigureParameters.MIN_ELEVATION,
                 FigureParameters.MAX_ELEVATION, 0.1));
@@ -43,6 +49,8 @@ public final class ParameterPanel extends JPanel {
         iterations.setName("iterations");
         refinement.setName("refinement");
         faithful.setName("faithful");
+        method.setName("triangulation");
+        repair.setName("repair");
         elevation.setToolTipText("How far chordal points rise from the drawing plane, in mean edge lengths (thesis: 1)");
         mode.setToolTipText("thesis: mean length of the edges at a chordal point; teddy: Igarashi's mean distance to the boundary");
         roundness.setToolTipText("Subdivisions of each sleeve arc: 0 is crystalline, more is plush");
@@ -51,19 +59,15 @@ public final class ParameterPanel extends JPanel {
         refinement.setToolTipText("Refine the figure on local quadric surfaces last (thesis Section III)");
         faithful.setToolTipText("The thesis's figure exactly, as inflated and B-spline smoothed (with its refinement);"
                 + " unticked, the figure is remeshed into even, well-shaped triangles and faired");
+        method.setToolTipText("exact: the constrained Delaunay triangulation; thesis: the thesis's approximate one"
+                + " (each convex piece triangulated on its own, joined, no flips), as the thesis inflated it (Section II)");
+        repair.setToolTipText("Trim a pen's seam overshoot and tiny corner loops; unticked, a stroke that crosses itself"
+                + " is refused, as the thesis does");
 
-        add(label("Elevation", elevation));
-        add(elevation);
-        add(label("Mode", mode));
-        add(mode);
-        add(label("Roundness", roundness));
-        add(roundness);
-        add(label("Smoothing", smoothing));
-        add(smoothing);
-        add(label("Iterations", iterations));
-        add(iterations);
-        add(refinement);
-        add(faithful);
+        // Two rows: one would make the window far wider than its two panes.
+        add(row(label("Elevation", elevation), elevation, label("Mode", mode), mode, label("Roundness", roundness), roundness,
+                label("Smoothing", smoothing), smoothing, label("Iterations", iterations), iterations, refinement, faithful));
+        add(row(label("Triangulation", method), method, repair));
         setParameters(initial);
 
         elevation.addChangeListener(e -> changed());
@@ -72,6 +76,8 @@ public final class ParameterPanel extends JPanel {
         mode.addActionListener(e -> changed());
         smoothing.addActionListener(e -> changed());
         refinement.addActionListener(e -> changed());
+        method.addActionListener(e -> changed());
+        repair.addActionListener(e -> changed());
         faithful.addActionListener(e -> {
             // The thesis's route includes the refinement after the B-splines; the beautified one does without.
             updating = true;
@@ -79,6 +85,14 @@ public final class ParameterPanel extends JPanel {
             updating = false;
             changed();
         });
+    }
+
+    private static JPanel row(java.awt.Component... controls) {
+        JPanel row = new JPanel(new FlowLayout(FlowLayout.LEFT, 8, 2));
+        for (java.awt.Component c : controls) {
+            row.add(c);
+        }
+        return row;
     }
 
     private static JLabel label(String text, java.awt.Component target) {
@@ -96,7 +110,8 @@ public final class ParameterPanel extends JPanel {
     public FigureParameters parameters() {
         return new FigureParameters(((Number) elevation.getValue()).doubleValue(), (ElevationMode) mode.getSelectedItem(),
                 ((Number) roundness.getValue()).intValue(), (Smoothing) smoothing.getSelectedItem(),
-                ((Number) iterations.getValue()).intValue(), refinement.isSelected(), faithful.isSelected());
+                ((Number) iterations.getValue()).intValue(), refinement.isSelected(), faithful.isSelected(),
+                (TriangulationMethod) method.getSelectedItem(), repair.isSelected());
     }
 
     /** Shows {@code p} in the controls without reporting a change. */
@@ -110,6 +125,8 @@ public final class ParameterPanel extends JPanel {
             iterations.setValue(p.iterations());
             refinement.setSelected(p.refinement());
             faithful.setSelected(p.faithful());
+            method.setSelectedItem(p.method());
+            repair.setSelected(p.repair());
             iterations.setEnabled(p.smoothing() != Smoothing.NONE);
         } finally {
             updating = false;

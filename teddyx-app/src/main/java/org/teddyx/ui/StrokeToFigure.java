@@ -17,29 +17,20 @@ import org.teddyx.mesh.MeshQuality;
 
 /**
  * The whole pipeline behind the sketchpad, {@link TeddyPipeline} with the thesis's 2D stages kept:
- * the stroke is filtered, repaired and validated, split into convex pieces and triangulated
- * (thesis Section II), its chordal axis pruned and fanned, and the result inflated, smoothed,
- * beautified (unless faithful to the thesis) and refined when asked (Section III), each stage once.
- * Every 2D stage comes back as an overlay in the pad's coordinates.
+ * the stroke is filtered, repaired (unless the parameters say to refuse a self-crossing stroke, as
+ * the thesis does) and validated, split into convex pieces and triangulated (thesis Section II;
+ * the exact CDT, or the approximate one when asked), its chordal axis pruned and fanned, and the
+ * result inflated, smoothed, beautified (unless faithful to the thesis) and refined when asked
+ * (Section III), each stage once. Every 2D stage comes back as an overlay in the pad's coordinates.
  */
 public final class StrokeToFigure implements FigurePipeline {
     private static final String INVALID = "invalid stroke: ";
-    private final boolean repair;
-
-    /** @param repair trim seam overshoots and tiny corner loops first (the default); false is the thesis's behaviour */
-    public StrokeToFigure(boolean repair) {
-        this.repair = repair;
-    }
-
-    public StrokeToFigure() {
-        this(true);
-    }
 
     @Override
     public FigureResult build(SketchedStroke sketched, FigureParameters parameters) throws InvalidStrokeException {
         Figure figure;
         try {
-            figure = TeddyPipeline.build(toStroke(sketched), -1, repair, parameters.figureOptions());
+            figure = TeddyPipeline.build(toStroke(sketched), -1, parameters.repair(), parameters.figureOptions());
         } catch (org.teddyx.geometry.stroke.InvalidStrokeException e) {
             double[] where = e.where().map(p -> new double[] {p.x(), p.y()}).orElse(null);
             // The window says "invalid stroke:" itself, as the thesis's message does.

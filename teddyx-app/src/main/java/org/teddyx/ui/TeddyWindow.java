@@ -35,6 +35,7 @@ import javax.swing.WindowConstants;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import org.teddyx.Version;
 import org.teddyx.geometry.halfedge.NonManifoldMeshException;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.io.AtomicFile;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
@@ -341,7 +342,9 @@ public final class TeddyWindow extends JFrame {
             // The quality first: the status bar cuts a long line at its end.
             setStatus("Figure of " + m.triangleCount() + " triangles" + b.result().qualityFigures().map(q -> ": " + q).orElse("")
                     + " (elevation " + b.parameters().elevation() + ", roundness " + b.parameters().roundness()
-                    + (b.parameters().faithful() ? ", thesis route" : "") + "). Triangulate > Export to OBJ saves it.");
+                    + (b.parameters().faithful() ? ", thesis route" : "")
+                    + (b.parameters().method() == TriangulationMethod.THESIS ? ", thesis triangulation" : "")
+                    + "). Triangulate > Export to OBJ saves it.");
         } else if (outcome instanceof FigureBuilds.Rejected r) {
             lastBuilt = null;
             sketchpad.rejectStroke(r.reason().getMessage(), r.reason().where());

@@ -9,7 +9,9 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.Smoothing;
+import org.teddyx.geometry.pipeline.FigureOptions;
 import org.teddyx.geometry.pipeline.Route;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
 
 class FigureParametersTest {
     @Test
@@ -33,10 +35,12 @@ class FigureParametersTest {
     @Test
     void theObjHeaderRecordsEveryParameterInAFixedOrder() {
         FigureParameters p = new FigureParameters(1.5, ElevationMode.TEDDY, 3, Smoothing.NONE, 0, false);
-        assertEquals(List.of("elevation", "elevation mode", "roundness", "smoothing", "iterations", "refinement", "route"),
-                List.copyOf(p.asHeader().keySet()));
-        assertEquals(List.of("1.5", "teddy", "3", "none", "0", "off", "beautified"), List.copyOf(p.asHeader().values()));
+        assertEquals(List.of("elevation", "elevation mode", "roundness", "smoothing", "iterations", "refinement", "route",
+                "triangulation", "stroke repair"), List.copyOf(p.asHeader().keySet()));
+        assertEquals(List.of("1.5", "teddy", "3", "none", "0", "off", "beautified", "exact", "on"), List.copyOf(p.asHeader().values()));
         assertEquals("faithful", p.withFaithful(true).asHeader().get("route"));
+        assertEquals("thesis", p.withMethod(TriangulationMethod.THESIS).asHeader().get("triangulation"));
+        assertEquals("off", p.withRepair(false).asHeader().get("stroke repair"));
     }
 
     @Test
@@ -52,5 +56,23 @@ class FigureParametersTest {
         assertEquals(d.inflationOptions(), thesis.inflationOptions(), "the same inflation on both routes");
         // The window shows the thesis's 2D stages whichever the route.
         assertTrue(d.figureOptions().thesisStages() && thesis.figureOptions().thesisStages());
+    }
+
+    /** The triangulation and the stroke repair are the window's own choices, not the thesis route's. */
+    @Test
+    void strokesAreRepairedAndTriangulatedExactlyUnlessAskedAndTheRouteLeavesBothAlone() {
+        FigureParameters d = FigureParameters.defaults();
+        assertTrue(d.repair());
+        assertEquals(TriangulationMethod.EXACT, d.method());
+        assertEquals(TriangulationMethod.EXACT, d.figureOptions().method());
+        assertEquals(FigureOptions.DEFAULT.withThesisStages(true), d.figureOptions(), "the window's default figure is the product's");
+        FigureParameters thesis = FigureParameters.thesis();
+        assertTrue(thesis.repair());
+        assertEquals(TriangulationMethod.EXACT, thesis.method());
+        FigureParameters chosen = thesis.withMethod(TriangulationMethod.THESIS).withRepair(false);
+        assertEquals(TriangulationMethod.THESIS, chosen.figureOptions().method());
+        assertFalse(chosen.repair());
+        assertEquals(chosen, chosen.withElevation(2).withRoundness(3).withElevation(chosen.elevation()).withRoundness(chosen.roundness()),
+                "every other change keeps both choices");
     }
 }

@@ -1,16 +1,20 @@
 package org.teddyx.ui;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Path;
+import java.util.Arrays;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.samples.SampleFigure;
@@ -80,6 +84,35 @@ class StrokeToFigureTest {
         assertNotNull(where, "the crossing is given");
         assertEquals(240, where[0], 3, "a figure eight crosses at its middle");
         assertEquals(200, where[1], 3);
+    }
+
+    /** The thesis rejects every self-crossing stroke; the window repairs a pen's overshoot unless told not to. */
+    @Test
+    void withoutRepairAnOvershootingPenStrokeIsRefusedAtItsCrossingAsTheThesisDoes() throws Exception {
+        SketchedStroke overshoot = testStroke("overshoot");
+        MeshChecker.assertWellFormed(pipeline.build(overshoot, FigureParameters.defaults()).mesh(), "the repaired overshoot");
+        InvalidStrokeException e = assertThrows(InvalidStrokeException.class,
+                () -> pipeline.build(overshoot, FigureParameters.defaults().withRepair(false)));
+        assertTrue(e.getMessage().startsWith("it crosses itself"), e.getMessage());
+        assertNotNull(e.where(), "the crossing is given");
+    }
+
+    @Test
+    void theThesisTriangulationIsWhatThePadShowsAndWhatIsInflated() throws Exception {
+        SketchedStroke blob = testStroke("blob");
+        FigureResult exact = pipeline.build(blob, FigureParameters.defaults().withFaithful(true));
+        FigureResult thesis = pipeline.build(blob, FigureParameters.defaults().withFaithful(true).withMethod(TriangulationMethod.THESIS));
+        StageOverlay exactCdt = exact.byStage().get(StageOverlay.Stage.CDT), thesisCdt = thesis.byStage().get(StageOverlay.Stage.CDT);
+        assertEquals(exactCdt.triangleCount(), thesisCdt.triangleCount(), "both triangulate the same polygon");
+        assertFalse(Arrays.equals(exactCdt.triangles(), thesisCdt.triangles()), "the pad shows the approximate CDT");
+        assertArrayEquals(exact.byStage().get(StageOverlay.Stage.CONVEX_SPLITS).segments(),
+                thesis.byStage().get(StageOverlay.Stage.CONVEX_SPLITS).segments(), "from the same convex pieces");
+        MeshChecker.assertWellFormed(thesis.mesh(), "the figure of the approximate CDT");
+        assertNotEquals(exact.mesh(), thesis.mesh());
+    }
+
+    private static SketchedStroke testStroke(String name) throws Exception {
+        return new JsonStrokeFiles().open(Path.of(StrokeToFigureTest.class.getResource("/strokes/" + name + ".json").toURI()));
     }
 
     @Test

@@ -2,6 +2,8 @@ package org.teddyx.ui;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertSame;
@@ -10,19 +12,24 @@ import static org.teddyx.ui.WindowDriver.await;
 import static org.teddyx.ui.WindowDriver.onEdt;
 
 import java.awt.Component;
+import java.awt.Container;
 import java.awt.event.KeyEvent;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Arrays;
 import java.util.List;
 import javax.imageio.ImageIO;
 import javax.swing.JButton;
+import javax.swing.JCheckBox;
+import javax.swing.JComboBox;
 import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInfo;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;
@@ -215,6 +222,103 @@ class TeddyWindowTest {
         iou = viewerIou(written.mesh());
         assertTrue(iou > 0.95, "after export the viewer shows the exported figure: IoU " + iou);
         screenshot("window-after-export");
+    }
+
+    /** A peanut: its waist is concave, so its approximate CDT needs Lawson's flips and differs from the exact one. */
+    private double[] peanut(double rx, double ry, int points) throws Exception {
+        int w = onEdt(() -> window.sketchpad().getWidth()), h = onEdt(() -> window.sketchpad().getHeight());
+        double[] xy = new double[2 * points];
+        for (int i = 0; i < points; i++) {
+            double a = 2 * Math.PI * i / points * 0.97, waist = 1 - 0.7 * Math.sin(a) * Math.sin(a);
+            xy[2 * i] = Math.round(w / 2.0 + rx * Math.cos(a));
+            xy[2 * i + 1] = Math.round(h / 2.0 + ry * waist * Math.sin(a));
+        }
+        return xy;
+    }
+
+    /**
+     * An oval whose end overshoots its start, the way a pen does: it runs outside the start and
+     * back across it, leaving a tiny loop that the repair cuts off and the thesis rejects.
+     */
+    private double[] overshootingOval(double rx, double ry, int points) throws Exception {
+        int w = onEdt(() -> window.sketchpad().getWidth()), h = onEdt(() -> window.sketchpad().getHeight());
+        double over = 0.35;
+        double[] xy = new double[2 * points];
+        for (int i = 0; i < points; i++) {
+            double a = (2 * Math.PI + over) * i / (points - 1);
+            double past = a - (2 * Math.PI - over);
+            double r = past <= 0 ? 1 : 1 + 0.12 * Math.sin(Math.PI * past / (2 * over)) - (past > over ? 0.24 * (past - over) / over : 0);
+            xy[2 * i] = Math.round(w / 2.0 + r * rx * Math.cos(a));
+            xy[2 * i + 1] = Math.round(h / 2.0 + r * ry * Math.sin(a));
+        }
+        return xy;
+    }
+
+    @Test
+    void theTriangulationChoiceRebuildsTheFigureAndWithoutRepairASelfCrossingStrokeIsRefused() throws Exception {
+        ParameterPanel panel = window.parameterPanel();
+        JComboBox<?> method = onEdt(() -> (JComboBox<?>) named(panel, "triangulation"));
+        JCheckBox repair = onEdt(() -> (JCheckBox) named(panel, "repair"));
+        assertEquals(TriangulationMethod.EXACT, panel.parameters().method());
+        assertTrue(panel.parameters().repair());
+
+        drawFigure(peanut(170, 110, 72));
+        SketchedStroke s = window.sketchpad().stroke().orElseThrow();
+        TriangleMesh exact = window.viewer().mesh();
+        StageOverlay exactCdt = padOverlay(StageOverlay.Stage.CDT);
+
+        int calls = pipeline.calls.size();
+        driver.choose(method, TriangulationMethod.THESIS);
+        await("the figure of the approximate CDT", () -> pipeline.calls.size() > calls && !window.building()
+                && window.viewer().mesh() == pipeline.lastFigure);
+        FigureParameters asked = pipeline.calls.get(pipeline.calls.size() - 1);
+        assertEquals(TriangulationMethod.THESIS, asked.method());
+        assertEquals(FigureParameters.defaults().withMethod(TriangulationMethod.THESIS), asked,
+                "only the triangulation changed");
+        FigureResult expected = new StrokeToFigure().build(s, asked);
+        assertEquals(expected.mesh(), window.viewer().mesh(), "the viewer shows the figure of the approximate CDT");
+        assertNotEquals(exact, window.viewer().mesh(), "which is not the exact CDT's figure");
+        StageOverlay thesisCdt = padOverlay(StageOverlay.Stage.CDT);
+        assertArrayEquals(expected.byStage().get(StageOverlay.Stage.CDT).triangles(), thesisCdt.triangles(), 0);
+        assertFalse(Arrays.equals(exactCdt.triangles(), thesisCdt.triangles()), "the pad shows the approximate CDT");
+        assertTrue(window.statusText().contains("thesis triangulation"), window.statusText());
+
+        // Repair off: the stroke on the pad crosses nowhere and is built again; an overshooting one is refused.
+        int before = pipeline.calls.size();
+        driver.click(repair);
+        await("the figure without repair", () -> pipeline.calls.size() > before && !window.building()
+                && window.viewer().mesh() == pipeline.lastFigure);
+        assertFalse(pipeline.calls.get(pipeline.calls.size() - 1).repair());
+        screenshot("panel-with-triangulation-and-repair");
+        hover();
+        driver.ctrl(KeyEvent.VK_N, false);
+        await("the pad to clear", () -> window.sketchpad().stroke().isEmpty());
+        TriangleMesh shown = window.viewer().mesh();
+        double[] overshoot = overshootingOval(150, 100, 80);
+        driver.drag(window.sketchpad(), overshoot);
+        await("the stroke to be refused", () -> window.sketchpad().rejection() != null && !window.building());
+        assertTrue(window.sketchpad().rejection().startsWith("it crosses itself"), window.sketchpad().rejection());
+        assertTrue(window.statusText().startsWith("invalid stroke: it crosses itself"), window.statusText());
+        assertSame(shown, window.viewer().mesh(), "a refused stroke leaves the figure on screen");
+        screenshot("refused-without-repair");
+
+        // Repair on again: the same pen stroke is repaired and becomes a figure.
+        driver.click(repair);
+        await("repair on", () -> panel.parameters().repair());
+        hover();
+        driver.ctrl(KeyEvent.VK_N, false);
+        await("the pad to clear", () -> window.sketchpad().stroke().isEmpty());
+        drawFigure(overshoot);
+        assertNull(window.sketchpad().rejection());
+        assertTrue(pipeline.calls.get(pipeline.calls.size() - 1).repair());
+    }
+
+    private StageOverlay padOverlay(StageOverlay.Stage stage) throws Exception {
+        return onEdt(() -> window.sketchpad().overlays().stream().filter(o -> o.stage() == stage).findFirst().orElseThrow());
+    }
+
+    private static Component named(Container root, String name) {
+        return WindowDriver.find(root, Component.class).stream().filter(c -> name.equals(c.getName())).findFirst().orElseThrow();
     }
 
     @Test

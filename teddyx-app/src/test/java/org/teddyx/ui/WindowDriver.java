@@ -14,10 +14,13 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.function.BooleanSupplier;
+import javax.swing.JComboBox;
 import javax.swing.JFileChooser;
+import javax.swing.JList;
 import javax.swing.JOptionPane;
 import javax.swing.JTextField;
 import javax.swing.SwingUtilities;
+import javax.swing.plaf.basic.ComboPopup;
 
 /** Drives the real window as a person would: the mouse and the keyboard through java.awt.Robot. */
 final class WindowDriver {
@@ -93,6 +96,27 @@ final class WindowDriver {
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
+    }
+
+    /** Opens {@code combo}'s list with a click and clicks {@code item} in it, as a person picks a choice. */
+    void choose(JComboBox<?> combo, Object item) throws Exception {
+        click(combo);
+        JList<?> list = onEdt(() -> ((ComboPopup) combo.getUI().getAccessibleChild(combo, 0)).getList());
+        await("the list of " + combo.getName(), () -> combo.isPopupVisible() && list.isShowing());
+        Rectangle cell = onEdt(() -> {
+            for (int i = 0; i < combo.getItemCount(); i++) {
+                if (combo.getItemAt(i).equals(item)) {
+                    return list.getCellBounds(i, i);
+                }
+            }
+            throw new AssertionError("no " + item + " in " + combo.getName());
+        });
+        Point p = onScreen(list, cell.getCenterX(), cell.getCenterY());
+        robot.mouseMove(p.x, p.y);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        await(combo.getName() + " showing " + item, () -> !combo.isPopupVisible() && item.equals(combo.getSelectedItem()));
     }
 
     /** Ctrl plus {@code key} (and Shift when asked): the window's accelerators. */
