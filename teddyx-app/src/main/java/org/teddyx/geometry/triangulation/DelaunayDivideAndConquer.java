@@ -388,12 +388,9 @@ final class DelaunayDivideAndConquer {
     }
 
     /**
-     * The Delaunay triangles of all the given points (distinct) into {@code out}, and their
-     * neighbours into {@code neighbors}, one per corner. Cut by alternating axes (Dwyer's
-     * variant, as Triangle does): the points are halved by x, each half by y, each quarter by x
-     * and so on, so the subsets stay compact and a merge's base edges stay short, where the
-     * thesis's vertical cuts make strips whose merges run long, thin triangles across the whole
-     * figure. The merge is the same; only which hull vertices it starts from changes with the axis.
+     * The Delaunay triangles of all the given points (distinct) into {@code out} as
+     * {@link #triangulate(double[], double[], int[], IntList)} does, and their neighbours into
+     * {@code neighbors}, one per corner.
      */
     void triangulateWithNeighbors(double[] xs, double[] ys, int[] vertices, IntList out, IntList neighbors) {
         int n = vertices.length;
@@ -408,167 +405,12 @@ final class DelaunayDivideAndConquer {
         x = xs;
         y = ys;
         points = vertices.clone();
+        sortByXThenY(points);
         edges = 0;
         free = -1;
         ensure(6 * n + 8);
-        buildAlternating(0, n, 0);
+        build(0, n);
         collectTriangles(out, neighbors);
-    }
-
-    /**
-     * Triangulates points[lo, hi) cutting along {@code axis} (0: by x then y; 1: by y then -x, the
-     * plane turned a quarter so that the same merge joins a lower subset to an upper one);
-     * returns a hull edge with the outer face on its left.
-     */
-    private int buildAlternating(int lo, int hi, int axis) {
-        int n = hi - lo;
-        if (n <= 3) {
-            insertionSort(lo, hi, axis);
-            if (n == 2) {
-                return makeEdge(points[lo], points[lo + 1]);
-            }
-            // (ccw out of the first, cw out of the last): the second has the outer face on its left.
-            return second(triangle(lo));
-        }
-        int mid = lo + (n + 1) / 2;
-        select(lo, hi, mid, axis);
-        int left = buildAlternating(lo, mid, 1 - axis);
-        int right = buildAlternating(mid, hi, 1 - axis);
-        // The merge starts from the clockwise hull edge out of the left subset's last vertex in
-        // this axis's order, and the counter-clockwise one out of the right subset's first.
-        int ldi = left, e = left;
-        do {
-            e = lnext(e);
-            if (after(org(e), org(ldi), axis)) {
-                ldi = e;
-            }
-        } while (e != left);
-        int before = right, first = lnext(right);
-        e = right;
-        do {
-            int following = lnext(e);
-            if (after(org(first), org(following), axis)) {
-                first = following;
-                before = e;
-            }
-            e = following;
-        } while (e != right);
-        return mergeAlternating(ldi, before ^ 1);
-    }
-
-    /** Whether point a comes after point b in the axis's order. */
-    private boolean after(int a, int b, int axis) {
-        return axis == 0 ? less(b, a) : y[b] < y[a] || (y[b] == y[a] && x[b] > x[a]);
-    }
-
-    private void insertionSort(int lo, int hi, int axis) {
-        for (int i = lo + 1; i < hi; i++) {
-            int v = points[i];
-            int j = i - 1;
-            while (j >= lo && after(points[j], v, axis)) {
-                points[j + 1] = points[j];
-                j--;
-            }
-            points[j + 1] = v;
-        }
-    }
-
-    /**
-     * Rearranges points[lo, hi) so that the first {@code mid - lo} are the smallest in the axis's
-     * order (Hoare's selection, the pivot the median of three: deterministic).
-     */
-    private void select(int lo, int hi, int mid, int axis) {
-        int l = lo, r = hi - 1, k = mid - 1;
-        while (r > l) {
-            int m = (l + r) >>> 1;
-            // Median of three into points[m].
-            if (after(points[l], points[m], axis)) {
-                swap(l, m);
-            }
-            if (after(points[m], points[r], axis)) {
-                swap(m, r);
-                if (after(points[l], points[m], axis)) {
-                    swap(l, m);
-                }
-            }
-            int pivot = points[m];
-            int i = l, j = r;
-            while (i <= j) {
-                while (after(pivot, points[i], axis)) {
-                    i++;
-                }
-                while (after(points[j], pivot, axis)) {
-                    j--;
-                }
-                if (i <= j) {
-                    swap(i, j);
-                    i++;
-                    j--;
-                }
-            }
-            if (k <= j) {
-                r = j;
-            } else if (k >= i) {
-                l = i;
-            } else {
-                return;
-            }
-        }
-    }
-
-    private void swap(int i, int j) {
-        int t = points[i];
-        points[i] = points[j];
-        points[j] = t;
-    }
-
-    /**
-     * The merge of {@link #merge} from its two starting edges (ldi clockwise out of the left
-     * subset's last vertex, rdi counter-clockwise out of the right one's first); returns the upper
-     * tangent's twin, which has the outer face on its left.
-     */
-    private int mergeAlternating(int ldi, int rdi) {
-        while (true) {
-            if (leftOf(org(rdi), ldi)) {
-                ldi = lnext(ldi);
-            } else if (rightOf(org(ldi), rdi)) {
-                rdi = rprev(rdi);
-            } else {
-                break;
-            }
-        }
-        int basel = connect(rdi ^ 1, ldi);
-        while (true) {
-            int lcand = onext[basel ^ 1];
-            if (valid(lcand, basel)) {
-                while (Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
-                        x[dest(lcand)], y[dest(lcand)], x[dest(onext[lcand])], y[dest(onext[lcand])]) > 0) {
-                    int t = onext[lcand];
-                    deleteEdge(lcand);
-                    lcand = t;
-                }
-            }
-            int rcand = oprev[basel];
-            if (valid(rcand, basel)) {
-                while (Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
-                        x[dest(rcand)], y[dest(rcand)], x[dest(oprev[rcand])], y[dest(oprev[rcand])]) > 0) {
-                    int t = oprev[rcand];
-                    deleteEdge(rcand);
-                    rcand = t;
-                }
-            }
-            boolean lValid = valid(lcand, basel), rValid = valid(rcand, basel);
-            if (!lValid && !rValid) {
-                break;
-            }
-            if (!lValid || (rValid && Predicates.incircle(x[dest(lcand)], y[dest(lcand)], x[org(lcand)],
-                    y[org(lcand)], x[org(rcand)], y[org(rcand)], x[dest(rcand)], y[dest(rcand)]) > 0)) {
-                basel = connect(rcand, basel ^ 1);
-            } else {
-                basel = connect(basel ^ 1, lcand ^ 1);
-            }
-        }
-        return basel ^ 1;
     }
 
     private void ensure(int size) {
