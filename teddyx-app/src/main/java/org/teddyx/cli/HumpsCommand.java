@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import java.util.List;
 import org.teddyx.geometry.inflation.HumpsTable;
 import org.teddyx.geometry.inflation.PlanarFigure;
+import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.io.Quoted;
 
@@ -38,6 +39,9 @@ final class HumpsCommand implements Command {
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
         InflationArguments parsed = InflationArguments.parse(args);
+        if (parsed.kind != InflationKind.CHORDAL) {
+            throw new UsageException("--inflation " + parsed.kind.word() + ": the humps are measured along the chordal axis, which only the chordal inflation has");
+        }
         if (parsed.rest.size() != 1 || parsed.rest.get(0).startsWith("-")) {
             throw new UsageException(parsed.rest.isEmpty() ? "name the stroke file"
                     : "unexpected " + Quoted.of(String.join(" ", parsed.rest)));

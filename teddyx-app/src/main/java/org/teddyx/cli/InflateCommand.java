@@ -9,6 +9,7 @@ import java.util.Map;
 import org.teddyx.geometry.inflation.InflatedFigure;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.pipeline.Route;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.refine.RefineOptions;
@@ -40,14 +41,15 @@ final class InflateCommand implements Command {
 
     @Override
     public String synopsis() {
-        return "inflate STROKE [--method thesis|exact] [--elevation F] [--elevation-mode thesis|teddy] [--roundness N] "
+        return "inflate STROKE [--method thesis|exact] [--inflation chordal|poisson] [--elevation F] [--elevation-mode thesis|teddy] [--roundness N] "
                 + "[--smooth none|bspline] [--iterations K] [--faithful] [--refine] [--refine-iterations K] [--report] -o OUT.obj";
     }
 
     @Override
     public String summary() {
         return "inflate a stroke into a closed 3D figure (OBJ), beautified unless --faithful (the thesis's figure exactly);"
-                + " --method thesis inflates the thesis's approximate CDT (default: exact); --report prints counts, hump roughness"
+                + " --method thesis inflates the thesis's approximate CDT (default: exact); --inflation poisson raises the stroke's"
+                + " inside by the Poisson equation instead of the chordal axis; --report prints counts, hump roughness"
                 + " and the mesh's quality";
     }
 
@@ -95,7 +97,7 @@ final class InflateCommand implements Command {
             err.println("teddyx inflate: " + e.getMessage());
             return BAD_INPUT;
         }
-        FigureOptions options = FigureOptions.DEFAULT.withMethod(parsed.method).withInflation(parsed.options)
+        FigureOptions options = FigureOptions.DEFAULT.withMethod(parsed.method).withInflationKind(parsed.kind).withInflation(parsed.options)
                 .withRoute(faithful ? Route.FAITHFUL : Route.BEAUTIFIED).withRefinement(refine).withRefineIterations(refineIterations);
         TeddyPipeline.Shaped shaped = TeddyPipeline.shape(figure, options);
         InflatedFigure inflated = shaped.inflated();
@@ -104,15 +106,20 @@ final class InflateCommand implements Command {
         header.put("generator", "teddyx inflate");
         header.put("stroke", String.valueOf(stroke.getFileName()));
         header.putAll(options.describe());
-        header.put("roughness", format(inflated.roughness()));
-        header.put("sleeve roughness", format(inflated.sleeveRoughness()));
+        boolean axis = parsed.kind == InflationKind.CHORDAL;  // the Poisson inflation has no axis to be rough along
+        if (axis) {
+            header.put("roughness", format(inflated.roughness()));
+            header.put("sleeve roughness", format(inflated.sleeveRoughness()));
+        }
         ObjWriter.write(mesh, header, target);
         if (report) {
             out.println("vertices " + mesh.vertexCount());
             out.println("faces " + mesh.triangleCount());
-            out.println("roughness " + format(inflated.roughness()));
-            out.println("sleeve roughness " + format(inflated.sleeveRoughness()));
-            out.println("chordal points kept in plane " + inflated.pointsKeptInPlane());
+            if (axis) {
+                out.println("roughness " + format(inflated.roughness()));
+                out.println("sleeve roughness " + format(inflated.sleeveRoughness()));
+                out.println("chordal points kept in plane " + inflated.pointsKeptInPlane());
+            }
             out.println("quality: " + MeshQuality.of(mesh).describe());
         }
         return OK;

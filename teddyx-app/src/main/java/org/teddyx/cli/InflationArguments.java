@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.InflationOptions;
+import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.inflation.Smoothing;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.io.InputLimits;
@@ -14,6 +15,7 @@ import org.teddyx.io.InputLimits;
  */
 final class InflationArguments {
     TriangulationMethod method = TriangulationMethod.EXACT;
+    InflationKind kind = InflationKind.CHORDAL;
     InflationOptions options = InflationOptions.DEFAULT;
     final List<String> rest = new ArrayList<>();
 
@@ -24,6 +26,7 @@ final class InflationArguments {
             try {
                 switch (arg) {
                     case "--method" -> a.method = OptionValues.word(args, ++i, arg, TriangulationMethod::parse);
+                    case "--inflation" -> a.kind = OptionValues.word(args, ++i, arg, InflationKind::of);
                     case "--elevation" -> a.options = a.options.withElevation(
                             OptionValues.number(args, ++i, arg, InputLimits.ELEVATION));
                     case "--elevation-mode" -> a.options = a.options.withMode(

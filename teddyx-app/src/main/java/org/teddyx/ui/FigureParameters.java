@@ -6,6 +6,7 @@ import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.Smoothing;
 import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.pipeline.Route;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 
@@ -16,11 +17,12 @@ import org.teddyx.geometry.triangulation.TriangulationMethod;
  * the chordal axis and its iteration count, whether the figure is refined on quadrics, whether it
  * keeps to the thesis's route (no beautification, {@link Route#FAITHFUL}); and before all that
  * (thesis Section II), the triangulation it is made from and whether a pen's self-crossing
- * artefacts are repaired or, as the thesis does, the stroke refused.
+ * artefacts are repaired or, as the thesis does, the stroke refused; and the inflation, the
+ * thesis's chordal one or the Poisson one beside it.
  */
 public record FigureParameters(double elevation, ElevationMode elevationMode, int roundness, Smoothing smoothing,
                                int iterations, boolean refinement, boolean faithful, TriangulationMethod method,
-                               boolean repair) {
+                               InflationKind inflation, boolean repair) {
     public static final double MIN_ELEVATION = 0.1;
     public static final double MAX_ELEVATION = 5;
     public static final int MAX_ROUNDNESS = 32;
@@ -36,15 +38,16 @@ public record FigureParameters(double elevation, ElevationMode elevationMode, in
         if (iterations < 0 || iterations > MAX_ITERATIONS) {
             throw new IllegalArgumentException("iterations " + iterations + " outside 0.." + MAX_ITERATIONS);
         }
-        if (elevationMode == null || smoothing == null || method == null) {
-            throw new IllegalArgumentException("elevation mode, smoothing and triangulation must be given");
+        if (elevationMode == null || smoothing == null || method == null || inflation == null) {
+            throw new IllegalArgumentException("elevation mode, smoothing, triangulation and inflation must be given");
         }
     }
 
     /** Beautified ({@link #faithful} false), from the exact CDT of the repaired stroke, unless said otherwise. */
     public FigureParameters(double elevation, ElevationMode elevationMode, int roundness, Smoothing smoothing, int iterations,
             boolean refinement) {
-        this(elevation, elevationMode, roundness, smoothing, iterations, refinement, false, TriangulationMethod.EXACT, true);
+        this(elevation, elevationMode, roundness, smoothing, iterations, refinement, false, TriangulationMethod.EXACT,
+                InflationKind.CHORDAL, true);
     }
 
     /**
@@ -63,44 +66,48 @@ public record FigureParameters(double elevation, ElevationMode elevationMode, in
     }
 
     public FigureParameters withElevation(double e) {
-        return new FigureParameters(e, elevationMode, roundness, smoothing, iterations, refinement, faithful, method, repair);
+        return new FigureParameters(e, elevationMode, roundness, smoothing, iterations, refinement, faithful, method, inflation, repair);
     }
 
     public FigureParameters withElevationMode(ElevationMode m) {
-        return new FigureParameters(elevation, m, roundness, smoothing, iterations, refinement, faithful, method, repair);
+        return new FigureParameters(elevation, m, roundness, smoothing, iterations, refinement, faithful, method, inflation, repair);
     }
 
     public FigureParameters withRoundness(int r) {
-        return new FigureParameters(elevation, elevationMode, r, smoothing, iterations, refinement, faithful, method, repair);
+        return new FigureParameters(elevation, elevationMode, r, smoothing, iterations, refinement, faithful, method, inflation, repair);
     }
 
     public FigureParameters withSmoothing(Smoothing s) {
-        return new FigureParameters(elevation, elevationMode, roundness, s, iterations, refinement, faithful, method, repair);
+        return new FigureParameters(elevation, elevationMode, roundness, s, iterations, refinement, faithful, method, inflation, repair);
     }
 
     public FigureParameters withIterations(int i) {
-        return new FigureParameters(elevation, elevationMode, roundness, smoothing, i, refinement, faithful, method, repair);
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, i, refinement, faithful, method, inflation, repair);
     }
 
     public FigureParameters withRefinement(boolean r) {
-        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, r, faithful, method, repair);
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, r, faithful, method, inflation, repair);
     }
 
     public FigureParameters withFaithful(boolean f) {
-        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, refinement, f, method, repair);
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, refinement, f, method, inflation, repair);
     }
 
     public FigureParameters withMethod(TriangulationMethod m) {
-        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, refinement, faithful, m, repair);
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, refinement, faithful, m, inflation, repair);
+    }
+
+    public FigureParameters withInflation(InflationKind k) {
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, refinement, faithful, method, k, repair);
     }
 
     public FigureParameters withRepair(boolean r) {
-        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, refinement, faithful, method, r);
+        return new FigureParameters(elevation, elevationMode, roundness, smoothing, iterations, refinement, faithful, method, inflation, r);
     }
 
     /** The pipeline's options for these parameters, keeping the thesis's 2D stages for the overlays. */
     public FigureOptions figureOptions() {
-        return FigureOptions.DEFAULT.withMethod(method).withInflation(inflationOptions())
+        return FigureOptions.DEFAULT.withMethod(method).withInflationKind(inflation).withInflation(inflationOptions())
                 .withRoute(faithful ? Route.FAITHFUL : Route.BEAUTIFIED).withRefinement(refinement).withThesisStages(true);
     }
 
@@ -120,6 +127,7 @@ public record FigureParameters(double elevation, ElevationMode elevationMode, in
         m.put("refinement", refinement ? "on" : "off");
         m.put("route", faithful ? Route.FAITHFUL.word() : Route.BEAUTIFIED.word());
         m.put("triangulation", method.cliName());
+        m.put("inflation", inflation.word());
         m.put("stroke repair", repair ? "on" : "off");
         return m;
     }

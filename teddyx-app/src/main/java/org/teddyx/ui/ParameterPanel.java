@@ -11,6 +11,7 @@ import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.Smoothing;
+import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 
 /**
@@ -31,6 +32,7 @@ public final class ParameterPanel extends JPanel {
     private final JCheckBox faithful = new JCheckBox("Thesis route");
     private final JComboBox<TriangulationMethod> method = new JComboBox<>(TriangulationMethod.values());
     private final JCheckBox repair = new JCheckBox("Repair strokes");
+    private final JComboBox<InflationKind> inflation = new JComboBox<>(InflationKind.values());
     private transient Runnable onChange = () -> { };
     private boolean updating;
 
@@ -51,6 +53,14 @@ public final class ParameterPanel extends JPanel {
         faithful.setName("faithful");
         method.setName("triangulation");
         repair.setName("repair");
+        inflation.setName("inflation");
+        inflation.setRenderer(new javax.swing.DefaultListCellRenderer() {
+            @Override
+            public java.awt.Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index,
+                    boolean selected, boolean focus) {
+                return super.getListCellRendererComponent(list, value instanceof InflationKind k ? k.word() : value, index, selected, focus);
+            }
+        });
         elevation.setToolTipText("How far chordal points rise from the drawing plane, in mean edge lengths (thesis: 1)");
         mode.setToolTipText("thesis: mean length of the edges at a chordal point; teddy: Igarashi's mean distance to the boundary");
         roundness.setToolTipText("Subdivisions of each sleeve arc: 0 is crystalline, more is plush");
@@ -61,13 +71,15 @@ public final class ParameterPanel extends JPanel {
                 + " unticked, the figure is remeshed into even, well-shaped triangles and faired");
         method.setToolTipText("exact: the constrained Delaunay triangulation; thesis: the thesis's approximate one"
                 + " (each convex piece triangulated on its own, joined, no flips), as the thesis inflated it (Section II)");
+        inflation.setToolTipText("chordal: the thesis's inflation along the pruned chordal axis; poisson: the stroke's inside"
+                + " raised by the Poisson equation (a circle gives a sphere); mode, roundness and smoothing are the chordal one's");
         repair.setToolTipText("Trim a pen's seam overshoot and tiny corner loops; unticked, a stroke that crosses itself"
                 + " is refused, as the thesis does");
 
         // Two rows: one would make the window far wider than its two panes.
         add(row(label("Elevation", elevation), elevation, label("Mode", mode), mode, label("Roundness", roundness), roundness,
                 label("Smoothing", smoothing), smoothing, label("Iterations", iterations), iterations, refinement, faithful));
-        add(row(label("Triangulation", method), method, repair));
+        add(row(label("Triangulation", method), method, label("Inflation", inflation), inflation, repair));
         setParameters(initial);
 
         elevation.addChangeListener(e -> changed());
@@ -78,6 +90,7 @@ public final class ParameterPanel extends JPanel {
         refinement.addActionListener(e -> changed());
         method.addActionListener(e -> changed());
         repair.addActionListener(e -> changed());
+        inflation.addActionListener(e -> changed());
         faithful.addActionListener(e -> {
             // The thesis's route includes the refinement after the B-splines; the beautified one does without.
             updating = true;
@@ -101,6 +114,15 @@ public final class ParameterPanel extends JPanel {
         return l;
     }
 
+    /** The elevation mode, roundness and smoothing shape the chordal inflation only. */
+    private void enableChordalControls(InflationKind kind, Smoothing s) {
+        boolean chordal = kind == InflationKind.CHORDAL;
+        mode.setEnabled(chordal);
+        roundness.setEnabled(chordal);
+        smoothing.setEnabled(chordal);
+        iterations.setEnabled(chordal && s != Smoothing.NONE);
+    }
+
     /** Called on every change of a control (not on {@link #setParameters}). */
     public void setOnChange(Runnable r) {
         this.onChange = r;
@@ -111,7 +133,7 @@ public final class ParameterPanel extends JPanel {
         return new FigureParameters(((Number) elevation.getValue()).doubleValue(), (ElevationMode) mode.getSelectedItem(),
                 ((Number) roundness.getValue()).intValue(), (Smoothing) smoothing.getSelectedItem(),
                 ((Number) iterations.getValue()).intValue(), refinement.isSelected(), faithful.isSelected(),
-                (TriangulationMethod) method.getSelectedItem(), repair.isSelected());
+                (TriangulationMethod) method.getSelectedItem(), (InflationKind) inflation.getSelectedItem(), repair.isSelected());
     }
 
     /** Shows {@code p} in the controls without reporting a change. */
@@ -127,14 +149,15 @@ public final class ParameterPanel extends JPanel {
             faithful.setSelected(p.faithful());
             method.setSelectedItem(p.method());
             repair.setSelected(p.repair());
-            iterations.setEnabled(p.smoothing() != Smoothing.NONE);
+            inflation.setSelectedItem(p.inflation());
+            enableChordalControls(p.inflation(), p.smoothing());
         } finally {
             updating = false;
         }
     }
 
     private void changed() {
-        iterations.setEnabled(smoothing.getSelectedItem() != Smoothing.NONE);
+        enableChordalControls((InflationKind) inflation.getSelectedItem(), (Smoothing) smoothing.getSelectedItem());
         if (!updating) {
             onChange.run();
         }

@@ -36,10 +36,11 @@ class FigureParametersTest {
     void theObjHeaderRecordsEveryParameterInAFixedOrder() {
         FigureParameters p = new FigureParameters(1.5, ElevationMode.TEDDY, 3, Smoothing.NONE, 0, false);
         assertEquals(List.of("elevation", "elevation mode", "roundness", "smoothing", "iterations", "refinement", "route",
-                "triangulation", "stroke repair"), List.copyOf(p.asHeader().keySet()));
-        assertEquals(List.of("1.5", "teddy", "3", "none", "0", "off", "beautified", "exact", "on"), List.copyOf(p.asHeader().values()));
+                "triangulation", "inflation", "stroke repair"), List.copyOf(p.asHeader().keySet()));
+        assertEquals(List.of("1.5", "teddy", "3", "none", "0", "off", "beautified", "exact", "chordal", "on"), List.copyOf(p.asHeader().values()));
         assertEquals("faithful", p.withFaithful(true).asHeader().get("route"));
         assertEquals("thesis", p.withMethod(TriangulationMethod.THESIS).asHeader().get("triangulation"));
+        assertEquals("poisson", p.withInflation(org.teddyx.geometry.pipeline.InflationKind.POISSON).asHeader().get("inflation"));
         assertEquals("off", p.withRepair(false).asHeader().get("stroke repair"));
     }
 

@@ -29,6 +29,7 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInfo;
+import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjModel;
@@ -311,6 +312,35 @@ class TeddyWindowTest {
         drawFigure(overshoot);
         assertNull(window.sketchpad().rejection());
         assertTrue(pipeline.calls.get(pipeline.calls.size() - 1).repair());
+    }
+
+    @Test
+    void theInflationChoiceRaisesTheFigureByThePoissonEquationAndGreysOutTheChordalControls() throws Exception {
+        ParameterPanel panel = window.parameterPanel();
+        JComboBox<?> inflation = onEdt(() -> (JComboBox<?>) named(panel, "inflation"));
+        Component roundness = onEdt(() -> named(panel, "roundness"));
+        assertEquals(InflationKind.CHORDAL, panel.parameters().inflation());
+        drawFigure(peanut(170, 110, 72));
+        SketchedStroke s = window.sketchpad().stroke().orElseThrow();
+        TriangleMesh chordal = window.viewer().mesh();
+        assertTrue(onEdt(roundness::isEnabled));
+
+        int calls = pipeline.calls.size();
+        driver.choose(inflation, InflationKind.POISSON);
+        await("the Poisson figure", () -> pipeline.calls.size() > calls && !window.building()
+                && window.viewer().mesh() == pipeline.lastFigure);
+        FigureParameters asked = pipeline.calls.get(pipeline.calls.size() - 1);
+        assertEquals(FigureParameters.defaults().withInflation(InflationKind.POISSON), asked, "only the inflation changed");
+        assertEquals(new StrokeToFigure().build(s, asked).mesh(), window.viewer().mesh(), "the viewer shows the Poisson figure");
+        assertNotEquals(chordal, window.viewer().mesh());
+        assertFalse(onEdt(roundness::isEnabled), "roundness shapes the chordal inflation only");
+        screenshot("panel-with-poisson-inflation");
+
+        driver.choose(inflation, InflationKind.CHORDAL);
+        await("the chordal figure again", () -> panel.parameters().inflation() == InflationKind.CHORDAL && !window.building()
+                && window.viewer().mesh() == pipeline.lastFigure);
+        assertEquals(chordal, window.viewer().mesh());
+        assertTrue(onEdt(roundness::isEnabled));
     }
 
     private StageOverlay padOverlay(StageOverlay.Stage stage) throws Exception {

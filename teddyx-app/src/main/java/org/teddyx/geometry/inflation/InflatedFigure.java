@@ -18,6 +18,14 @@ public record InflatedFigure(TriangleMesh mesh, double[] spine, List<AxisCurve> 
         curves = List.copyOf(curves);
     }
 
+    /**
+     * A figure raised without a chordal axis (the Poisson inflation): no spine, no axis curves,
+     * and no roughness along an axis (NaN).
+     */
+    public static InflatedFigure withoutAxis(TriangleMesh mesh) {
+        return new InflatedFigure(mesh, new double[0], List.of(), Double.NaN, Double.NaN, 0);
+    }
+
     @Override
     public double[] spine() {
         return spine.clone();

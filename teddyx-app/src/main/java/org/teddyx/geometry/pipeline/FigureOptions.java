@@ -15,7 +15,9 @@ import org.teddyx.geometry.triangulation.TriangulationMethod;
  * @param method the triangulation the figure is made from: the exact CDT (the default), or the
  *     thesis's approximate CDT as the thesis inflated it (thesis Section II: convex split and
  *     divide-and-conquer Delaunay per piece, no flips)
- * @param inflation elevation, roundness and smoothing (thesis Section III)
+ * @param inflationKind the thesis's chordal-axis inflation, or the Poisson one beside it
+ * @param inflation elevation, roundness and smoothing (thesis Section III; the Poisson inflation
+ *     takes only the elevation factor)
  * @param route the thesis's figure as it is, or beautified
  * @param remesh how the beautified route remeshes (unused on the faithful one)
  * @param refine whether the quadric-surface refinement runs after everything else
@@ -25,14 +27,14 @@ import org.teddyx.geometry.triangulation.TriangulationMethod;
  *     (thesis Section II) rather than from the faster exact route; the two give the same triangles.
  *     With {@link TriangulationMethod#THESIS} the figure is made from the stages' approximate CDT.
  */
-public record FigureOptions(TriangulationMethod method, InflationOptions inflation, Route route, RemeshOptions remesh,
+public record FigureOptions(TriangulationMethod method, InflationKind inflationKind, InflationOptions inflation, Route route, RemeshOptions remesh,
         boolean refine, int refineIterations, boolean thesisStages) {
     /** The product's defaults: the exact CDT, the thesis's inflation, beautified, no refinement. */
-    public static final FigureOptions DEFAULT = new FigureOptions(TriangulationMethod.EXACT, InflationOptions.DEFAULT,
+    public static final FigureOptions DEFAULT = new FigureOptions(TriangulationMethod.EXACT, InflationKind.CHORDAL, InflationOptions.DEFAULT,
             Route.BEAUTIFIED, RemeshOptions.DEFAULT, false, RefineOptions.defaults().iterations(), false);
 
     public FigureOptions {
-        if (method == null || inflation == null || route == null || remesh == null) {
+        if (method == null || inflationKind == null || inflation == null || route == null || remesh == null) {
             throw new IllegalArgumentException("triangulation, inflation, route and remeshing must be given");
         }
         if (refineIterations < 0 || refineIterations > 1000) {
@@ -46,38 +48,47 @@ public record FigureOptions(TriangulationMethod method, InflationOptions inflati
     }
 
     public FigureOptions withMethod(TriangulationMethod m) {
-        return new FigureOptions(m, inflation, route, remesh, refine, refineIterations, thesisStages);
+        return new FigureOptions(m, inflationKind, inflation, route, remesh, refine, refineIterations, thesisStages);
+    }
+
+    public FigureOptions withInflationKind(InflationKind k) {
+        return new FigureOptions(method, k, inflation, route, remesh, refine, refineIterations, thesisStages);
     }
 
     public FigureOptions withInflation(InflationOptions o) {
-        return new FigureOptions(method, o, route, remesh, refine, refineIterations, thesisStages);
+        return new FigureOptions(method, inflationKind, o, route, remesh, refine, refineIterations, thesisStages);
     }
 
     public FigureOptions withRoute(Route r) {
-        return new FigureOptions(method, inflation, r, remesh, refine, refineIterations, thesisStages);
+        return new FigureOptions(method, inflationKind, inflation, r, remesh, refine, refineIterations, thesisStages);
     }
 
     public FigureOptions withRemesh(RemeshOptions o) {
-        return new FigureOptions(method, inflation, route, o, refine, refineIterations, thesisStages);
+        return new FigureOptions(method, inflationKind, inflation, route, o, refine, refineIterations, thesisStages);
     }
 
     public FigureOptions withRefinement(boolean on) {
-        return new FigureOptions(method, inflation, route, remesh, on, refineIterations, thesisStages);
+        return new FigureOptions(method, inflationKind, inflation, route, remesh, on, refineIterations, thesisStages);
     }
 
     public FigureOptions withRefineIterations(int k) {
-        return new FigureOptions(method, inflation, route, remesh, refine, k, thesisStages);
+        return new FigureOptions(method, inflationKind, inflation, route, remesh, refine, k, thesisStages);
     }
 
     public FigureOptions withThesisStages(boolean keep) {
-        return new FigureOptions(method, inflation, route, remesh, refine, refineIterations, keep);
+        return new FigureOptions(method, inflationKind, inflation, route, remesh, refine, refineIterations, keep);
     }
 
     /** The options by name, in a fixed order, as the OBJ header records them: the triangulation first, always. */
     public Map<String, String> describe() {
         Map<String, String> m = new LinkedHashMap<>();
         m.put("triangulation", method.cliName());
-        m.putAll(inflation.describe());
+        m.put("inflation", inflationKind.word());
+        if (inflationKind == InflationKind.CHORDAL) {
+            m.putAll(inflation.describe());
+        } else {
+            m.put("elevation", Double.toString(inflation.elevation()));
+        }
         m.put("route", route.word());
         if (route == Route.BEAUTIFIED) {
             m.put("remeshing", String.format(Locale.ROOT, "isotropic, %d rounds, %d fairing steps%s", remesh.iterations(),

@@ -8,6 +8,7 @@ import org.teddyx.geometry.inflation.InflatedFigure;
 import org.teddyx.geometry.inflation.Inflation;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
+import org.teddyx.geometry.poisson.PoissonInflation;
 import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.remesh.IsotropicRemesher;
@@ -73,10 +74,15 @@ public final class TeddyPipeline {
     /** The 3D half of the pipeline: a flat figure inflated, smoothed, beautified and refined as the options say. */
     public static Shaped shape(PlanarFigure planar, FigureOptions options) {
         InflationOptions inflation = options.inflation();
-        if (options.route() == Route.BEAUTIFIED && inflation.roundness() > 0) {
-            inflation = inflation.withRoundness(Math.max(BEAUTIFIED_MIN_ROUNDNESS, inflation.roundness()));
+        InflatedFigure inflated;
+        if (options.inflationKind() == InflationKind.POISSON) {
+            inflated = InflatedFigure.withoutAxis(PoissonInflation.inflate(planar, inflation.elevation()));
+        } else {
+            if (options.route() == Route.BEAUTIFIED && inflation.roundness() > 0) {
+                inflation = inflation.withRoundness(Math.max(BEAUTIFIED_MIN_ROUNDNESS, inflation.roundness()));
+            }
+            inflated = Inflation.inflate(planar, inflation);
         }
-        InflatedFigure inflated = Inflation.inflate(planar, inflation);
         TriangleMesh mesh = inflated.mesh();
         if (options.route() == Route.BEAUTIFIED) {
             mesh = IsotropicRemesher.remesh(mesh, options.remesh());

@@ -40,11 +40,13 @@ public final class PoissonDomain {
             throw new IllegalArgumentException("the spacing must be positive and finite, got " + spacing);
         }
         Stroke rim = resample(polygon, spacing);
-        double[][] inner = lattice(rim, spacing);
+        double[][] lattice = lattice(rim, spacing);
+        double[][] rings = rimRings(rim, spacing);
+        double[][] inner = {concat(lattice[0], rings[0]), concat(lattice[1], rings[1])};
         Triangulation t = withoutRimTriangles(rim, inner);
-        // Even out the angles where the lattice meets the stroke: each inner point moved to the
-        // mean of its neighbours a few times, then the CDT again on the moved points.
-        inner = relaxed(t, rim.size());
+        // Even out the angles where the lattice meets the stroke: each lattice point moved to the
+        // mean of its neighbours a few times (the rim rings stay), then the CDT again.
+        inner = relaxed(t, rim.size(), lattice[0].length);
         t = withoutRimTriangles(rim, inner);
         return new PoissonDomain(t, rim.size());
     }
@@ -68,8 +70,11 @@ public final class PoissonDomain {
         throw new IllegalStateException("chords remain after " + CHORD_ROUNDS + " rounds of splitting");
     }
 
-    /** The inner points after the relaxation rounds, a point kept where moving it would turn a triangle over. */
-    private static double[][] relaxed(Triangulation t, int boundary) {
+    /**
+     * The inner points after the relaxation rounds: the first {@code movable} after the boundary
+     * move, the rest stay; a point is kept where moving it would turn a triangle over.
+     */
+    private static double[][] relaxed(Triangulation t, int boundary, int movable) {
         List<Point2> pts = t.points();
         int n = pts.size();
         double[] x = new double[n], y = new double[n];
@@ -91,7 +96,7 @@ public final class PoissonDomain {
                 count[v]++;
             }
             double[] nx = x.clone(), ny = y.clone();
-            for (int i = boundary; i < n; i++) {
+            for (int i = boundary; i < boundary + movable; i++) {
                 nx[i] = sx[i] / count[i];
                 ny[i] = sy[i] / count[i];
             }
@@ -194,6 +199,64 @@ public final class PoissonDomain {
         return out;
     }
 
+    /** Rings of points between the stroke and the lattice's clearance, beside each stroke point. */
+    private static final int RIM_RINGS = 3;
+
+    /**
+     * Points along the inward normal of each stroke point at (k / RIM_RINGS)^2 of the lattice's
+     * clearance, k = 1 .. RIM_RINGS - 1. The height sqrt(f) rises like the square root of the
+     * distance from the stroke, so a lattice alone leaves one steep step at the rim, a long facet
+     * that a remeshing projects onto as a flat band; with these rings the rim rises in even steps
+     * of height. A ring point is left out where it would lie outside or nearer another part of the
+     * stroke than its own (a narrow neck, a sharp corner).
+     */
+    static double[][] rimRings(Stroke rim, double spacing) {
+        int n = rim.size();
+        double twice = 0;
+        for (int i = 0; i < n; i++) {
+            int j = (i + 1) % n;
+            twice += rim.x(i) * rim.y(j) - rim.x(j) * rim.y(i);
+        }
+        double inward = twice > 0 ? 1 : -1;  // counter-clockwise: the inside is left of each edge
+        EdgeBuckets near = new EdgeBuckets(rim, CLEARANCE * spacing);
+        List<double[]> found = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            int a = (i + n - 1) % n, b = (i + 1) % n;
+            double dx = rim.x(b) - rim.x(a), dy = rim.y(b) - rim.y(a);
+            double len = Math.hypot(dx, dy);
+            if (len == 0) {
+                continue;
+            }
+            double nx = -dy / len * inward, ny = dx / len * inward;
+            for (int k = 1; k < RIM_RINGS; k++) {
+                double d = CLEARANCE * spacing * (k / (double) RIM_RINGS) * (k / (double) RIM_RINGS);
+                double px = rim.x(i) + d * nx, py = rim.y(i) + d * ny;
+                if (near.distance(px, py) > 0.8 * d && inside(rim, px, py)) {
+                    found.add(new double[] {px, py});
+                }
+            }
+        }
+        double[][] out = new double[2][found.size()];
+        for (int i = 0; i < found.size(); i++) {
+            out[0][i] = found.get(i)[0];
+            out[1][i] = found.get(i)[1];
+        }
+        return out;
+    }
+
+    /** Whether (x, y) lies inside the polygon (crossing number, half-open rule). */
+    private static boolean inside(Stroke rim, double x, double y) {
+        boolean in = false;
+        int n = rim.size();
+        for (int i = 0, j = n - 1; i < n; j = i++) {
+            double yi = rim.y(i), yj = rim.y(j);
+            if ((yi > y) != (yj > y) && x < rim.x(j) + (y - yj) / (yi - yj) * (rim.x(i) - rim.x(j))) {
+                in = !in;
+            }
+        }
+        return in;
+    }
+
     /** The midpoints of the inner edges whose ends are both on the stroke (of m points), each once. */
     private static double[][] midpointsOfChords(Triangulation t, int m) {
         List<Point2> pts = t.points();
@@ -279,6 +342,21 @@ public final class PoissonDomain {
 
         private int row(double y) {
             return Math.min(rows - 1, Math.max(0, (int) ((y - minY) / reach)));
+        }
+
+        /** The distance from (x, y) to the nearest edge, when it is below the reach; the reach otherwise. */
+        double distance(double x, double y) {
+            int c = column(x), r = row(y);
+            int n = rim.size();
+            double best = reach;
+            for (int rr = Math.max(0, r - 1); rr <= Math.min(rows - 1, r + 1); rr++) {
+                for (int cc = Math.max(0, c - 1); cc <= Math.min(columns - 1, c + 1); cc++) {
+                    for (int i : cells[rr * columns + cc]) {
+                        best = Math.min(best, distance(x, y, rim.x(i), rim.y(i), rim.x((i + 1) % n), rim.y((i + 1) % n)));
+                    }
+                }
+            }
+            return best;
         }
 
         /** Whether (x, y) lies closer than the reach to an edge. */

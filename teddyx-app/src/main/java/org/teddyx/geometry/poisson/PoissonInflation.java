@@ -23,7 +23,7 @@ public final class PoissonInflation {
     /** The source term: with 4, a disc of radius R gets f = R^2 - r^2 and so a sphere. */
     static final double SOURCE = 4;
     /** The lattice triangles each half aims at when no spacing is given. */
-    static final int TARGET_TRIANGLES = 3000;
+    static final int TARGET_TRIANGLES = 2400;
 
     private PoissonInflation() {}
 
@@ -130,7 +130,7 @@ public final class PoissonInflation {
     }
 
     /** The most points the resampled stroke may have: a sliver of a stroke has a long rim and next to no area. */
-    static final int MAX_RIM_POINTS = 1500;
+    static final int MAX_RIM_POINTS = 1200;
 
     /**
      * The spacing that gives about {@link #TARGET_TRIANGLES} equilateral triangles over the
