@@ -12,6 +12,7 @@ import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.io.AtomicFile;
 import org.teddyx.io.Quoted;
 import org.teddyx.samples.Samples;
@@ -28,23 +29,26 @@ final class FiguresCommand implements Command {
 
     @Override
     public String synopsis() {
-        return "figures [STROKE] [--no-repair] -o DIR";
+        return "figures [STROKE] [--no-repair] [--method thesis|exact] -o DIR";
     }
 
     @Override
     public String summary() {
-        return "write PNGs of each 2D stage for a stroke, or of every thesis illustration (1-26) and drawing (1, 2) from the built-in samples";
+        return "write PNGs of each 2D stage for a stroke, or of every thesis illustration (1-26) and drawing (1, 2) from the built-in samples;"
+                + " --method: the triangulation Illustrations 19-26 inflate (default: exact)";
     }
 
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
         Path stroke = null, dir = null;
         boolean repair = true;
+        TriangulationMethod method = TriangulationMethod.EXACT;
         for (int i = 0; i < args.size(); i++) {
             String a = args.get(i);
             switch (a) {
                 case "-o", "--output" -> dir = Path.of(OptionValues.value(args, ++i, a));
                 case "--no-repair" -> repair = false;
+                case "--method" -> method = OptionValues.word(args, ++i, a, TriangulationMethod::parse);
                 default -> {
                     if (a.startsWith("-") || stroke != null) {
                         throw new UsageException(a.startsWith("-") ? "unknown option " + Quoted.of(a) : "one stroke file at most");
@@ -55,6 +59,9 @@ final class FiguresCommand implements Command {
         }
         if (dir == null) {
             throw new UsageException("name the output folder with -o DIR");
+        }
+        if (stroke != null && method != TriangulationMethod.EXACT) {
+            throw new UsageException("--method chooses what Illustrations 19-26 inflate: it goes without a STROKE");
         }
         AtomicFile.checkFolder(dir); // before drawing dozens of pictures
         try {
@@ -76,7 +83,8 @@ final class FiguresCommand implements Command {
                         TeddyPipeline.ofPolygon(sample("elongated", repair), FigureOptions.DEFAULT.faithful()).mesh(), dir));
                 // Illustrations 19-26: the 3D construction, the humps and their B-spline cure.
                 report(out, InflationIllustrations.write(new InflationIllustrations.Inputs(
-                        flat("ten-point", repair), flat("elongated", repair), flat("teddy", repair), flat("bean", repair)), dir));
+                        flat("ten-point", repair, method), flat("elongated", repair, method), flat("teddy", repair, method),
+                        flat("bean", repair, method)), dir));
             }
             return OK;
         } catch (InvalidStrokeException e) {
@@ -85,8 +93,9 @@ final class FiguresCommand implements Command {
         }
     }
 
-    private static PlanarFigure flat(String sample, boolean repair) {
-        return TeddyPipeline.flat(sample(sample, repair));
+    /** The flat figure the 3D illustrations inflate, from the triangulation asked for. */
+    private static PlanarFigure flat(String sample, boolean repair, TriangulationMethod method) {
+        return TeddyPipeline.flat(sample(sample, repair), method);
     }
 
     private static Stroke sample(String name, boolean repair) {

@@ -1,6 +1,7 @@
 package org.teddyx.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.teddyx.cli.CliRun.run;
 
 import java.nio.file.Files;
@@ -24,5 +25,20 @@ class FiguresCommandTest {
         r = run("figures", stroke.toString(), "-o", under.toString());
         assertEquals("2", r[0], r[2]);
         assertEquals("teddyx figures: " + file + ": not a directory" + System.lineSeparator(), r[2]);
+    }
+
+    @Test
+    void theThreeDimensionalIllustrationsCanBeMadeFromTheThesissTriangulation(@TempDir Path dir) throws Exception {
+        String[] r = run("figures", "--method", "thesis", "-o", dir.toString());
+        assertEquals("0", r[0], r[2]);
+        for (String name : new String[] {"illustration-19-mesh-construction.png", "illustration-21-igarashi-triangulation.png",
+            "illustration-23-igarashi-after-smoothing.png", "illustration-26-bean-after-smoothing.png", "illustration-20-humps.txt"}) {
+            assertTrue(Files.size(dir.resolve(name)) > 0, name);
+        }
+        Path stroke = Files.writeString(dir.resolve("square.dat"), "0 0\n10 0\n10 10\n0 10\n");
+        r = run("figures", stroke.toString(), "--method", "thesis", "-o", dir.resolve("one").toString());
+        assertEquals("2", r[0]);
+        assertEquals("teddyx figures: --method chooses what Illustrations 19-26 inflate: it goes without a STROKE (see teddyx figures --help)"
+                + System.lineSeparator(), r[2]);
     }
 }
