@@ -12,6 +12,7 @@ import org.teddyx.geometry.inflation.Inflation;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.geometry.stroke.Stroke;
@@ -38,7 +39,9 @@ public final class FigureQualityBench {
 
     public static void main(String[] args) throws Exception {
         Path shared = Path.of(args.length > 0 ? args[0] : System.getProperty("teddyx.shared", "../shared"));
-        run(shared, List.of(new Route("faithful", FigureOptions.DEFAULT.faithful()), new Route("beautified", FigureOptions.DEFAULT)));
+        FigureOptions poisson = FigureOptions.DEFAULT.withInflationKind(InflationKind.POISSON);
+        run(shared, List.of(new Route("faithful", FigureOptions.DEFAULT.faithful()), new Route("beautified", FigureOptions.DEFAULT),
+                new Route("poisson", poisson.faithful()), new Route("poisson+b", poisson)));
     }
 
     /** Measures every stroke family on every route and prints the tables. */
