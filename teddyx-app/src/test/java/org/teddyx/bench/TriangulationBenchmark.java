@@ -27,7 +27,7 @@ import org.teddyx.geometry.triangulation.Triangulator;
 /**
  * The exact CDT of a polygon against JTS's ConstrainedDelaunayTriangulator on the same polygons,
  * in one run: a noisy blob (pen jitter of half the point spacing on a smooth blob with two
- * concave lobes) and a near-circle, 1k, 10k and 100k points. {@code exact} includes validating
+ * concave lobes) and a near-circle (radius noise 1e-7), 1k, 10k and 100k points, as bench cdt generates them. {@code exact} includes validating
  * the stroke (the sweep); {@code exactValidated} is the triangulation alone. Run with
  * {@code ./teddyx bench jmh TriangulationBenchmark}.
  */
@@ -50,17 +50,9 @@ public class TriangulationBenchmark {
 
     @Setup
     public void setup() {
-        Random rnd = new Random(2024);
-        double[] x = new double[points], y = new double[points];
-        double p1 = rnd.nextDouble() * 6, p2 = rnd.nextDouble() * 6, spacing = 2 * Math.PI / points;
-        for (int i = 0; i < points; i++) {
-            double a = 2 * Math.PI * i / points;
-            double r = shape.equals("blob")
-                    ? 1 + 0.25 * Math.sin(3 * a + p1) + 0.1 * Math.cos(5 * a + p2) + 0.5 * spacing * (rnd.nextDouble() - 0.5)
-                    : 1 + 1e-3 * spacing * (rnd.nextDouble() - 0.5);
-            x[i] = 400 + 200 * r * Math.cos(a);
-            y[i] = 300 + 200 * r * Math.sin(a);
-        }
+        // The same polygons as bench cdt measures beside Triangle.
+        double[][] xy = CdtBench.polygon(shape.equals("blob") ? "blob" : "near-circle", points, new Random(2024 + points));
+        double[] x = xy[0], y = xy[1];
         stroke = Stroke.of(x, y, null);
         validated = StrokeValidator.validate(stroke);
         Coordinate[] ring = new Coordinate[points + 1];

@@ -73,7 +73,7 @@ final class AdaptiveStages {
     }
 
     /** Shewchuk's Scale-Expansion with zero elimination: e * b into h; returns h's length. */
-    private static int scale(double[] e, int en, double b, double[] h) {
+    static int scale(double[] e, int en, double b, double[] h) {
         if (en == 0 || b == 0) {
             return 0;
         }
@@ -105,7 +105,7 @@ final class AdaptiveStages {
     }
 
     /** Shewchuk's Fast-Expansion-Sum with zero elimination: e + f into h; returns h's length. */
-    private static int sum(double[] e, int en, double[] f, int fn, double[] h) {
+    static int sum(double[] e, int en, double[] f, int fn, double[] h) {
         if (en == 0) {
             System.arraycopy(f, 0, h, 0, fn);
             return fn;

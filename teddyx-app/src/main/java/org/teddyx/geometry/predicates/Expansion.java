@@ -9,8 +9,6 @@ package org.teddyx.geometry.predicates;
  * expansions costs a sum of scaled copies, not a grow per component.
  */
 final class Expansion {
-    /** 2^ceil(53 / 2) + 1: splits a double into two halves of 26 bits each (Dekker). */
-    private static final double SPLITTER = 0x1p27 + 1;
 
     private Expansion() {}
 
@@ -47,71 +45,7 @@ final class Expansion {
             return e;
         }
         double[] h = new double[e.length + f.length];
-        int ei = 0, fi = 0, n = 0;
-        double enow = e[0], fnow = f[0], q;
-        if ((fnow > enow) == (fnow > -enow)) {
-            q = enow;
-            ei++;
-        } else {
-            q = fnow;
-            fi++;
-        }
-        if (ei < e.length && fi < f.length) {
-            enow = e[ei];
-            fnow = f[fi];
-            double x, tail;
-            if ((fnow > enow) == (fnow > -enow)) {
-                x = enow + q;
-                tail = q - (x - enow);
-                ei++;
-            } else {
-                x = fnow + q;
-                tail = q - (x - fnow);
-                fi++;
-            }
-            q = x;
-            if (tail != 0) {
-                h[n++] = tail;
-            }
-            while (ei < e.length && fi < f.length) {
-                enow = e[ei];
-                fnow = f[fi];
-                double b;
-                if ((fnow > enow) == (fnow > -enow)) {
-                    b = enow;
-                    ei++;
-                } else {
-                    b = fnow;
-                    fi++;
-                }
-                x = q + b;
-                double bv = x - q;
-                tail = (q - (x - bv)) + (b - bv);
-                q = x;
-                if (tail != 0) {
-                    h[n++] = tail;
-                }
-            }
-        }
-        while (ei < e.length) {
-            double b = e[ei++];
-            double x = q + b, bv = x - q, tail = (q - (x - bv)) + (b - bv);
-            q = x;
-            if (tail != 0) {
-                h[n++] = tail;
-            }
-        }
-        while (fi < f.length) {
-            double b = f[fi++];
-            double x = q + b, bv = x - q, tail = (q - (x - bv)) + (b - bv);
-            q = x;
-            if (tail != 0) {
-                h[n++] = tail;
-            }
-        }
-        if (q != 0) {
-            h[n++] = q;
-        }
+        int n = AdaptiveStages.sum(e, e.length, f, f.length, h);
         return n == h.length ? h : java.util.Arrays.copyOf(h, n);
     }
 
@@ -131,53 +65,11 @@ final class Expansion {
 
     /** Shewchuk's Scale-Expansion with zero elimination: e * b. */
     private static double[] scale(double[] e, double b) {
-        if (e.length == 0 || b == 0) {
-            return new double[0];
-        }
         double[] h = new double[2 * e.length];
-        int n = 0;
-        double q = e[0] * b;
-        double tail = productTail(e[0], b, q);
-        if (tail != 0) {
-            h[n++] = tail;
-        }
-        for (int i = 1; i < e.length; i++) {
-            double product1 = e[i] * b;
-            double product0 = productTail(e[i], b, product1);
-            // Two-Sum(q, product0)
-            double sum = q + product0;
-            double bv = sum - q;
-            double av = sum - bv;
-            tail = (q - av) + (product0 - bv);
-            if (tail != 0) {
-                h[n++] = tail;
-            }
-            // Fast-Two-Sum(product1, sum): |product1| >= |sum| here
-            q = product1 + sum;
-            tail = sum - (q - product1);
-            if (tail != 0) {
-                h[n++] = tail;
-            }
-        }
-        if (q != 0) {
-            h[n++] = q;
-        }
-        return java.util.Arrays.copyOf(h, n);
+        int n = AdaptiveStages.scale(e, e.length, b, h);
+        return n == h.length ? h : java.util.Arrays.copyOf(h, n);
     }
 
-    /** The rounding error of {@code x = a * b}, exactly (Dekker's Two-Product). */
-    private static double productTail(double a, double b, double x) {
-        double c = SPLITTER * a;
-        double ahi = c - (c - a);
-        double alo = a - ahi;
-        c = SPLITTER * b;
-        double bhi = c - (c - b);
-        double blo = b - bhi;
-        double err1 = x - ahi * bhi;
-        double err2 = err1 - alo * bhi;
-        double err3 = err2 - ahi * blo;
-        return alo * blo - err3;
-    }
 
     private static double[] compact(double low, double high) {
         if (low == 0) {
