@@ -84,6 +84,9 @@ public final class CdtBench {
                 Stroke validated = StrokeValidator.validate(Stroke.of(xy[0], xy[1], null));
                 double[] ours = new double[runs];
                 int triangles = 0;
+                // The peers' garbage from the size before is collected now, not during our runs
+                // (a concurrent collector would take the other core from them).
+                System.gc();
                 for (int r = -warmUps; r < runs; r++) {
                     long t0 = System.nanoTime();
                     Triangulation t = Triangulator.triangulateValid(validated, TriangulationMethod.EXACT);
@@ -96,6 +99,7 @@ public final class CdtBench {
                 StringBuilder line = new StringBuilder(String.format(Locale.ROOT, "%s %,d points (%,d triangles): teddyx %s",
                         family, n, triangles, figures(ours)));
                 if (n <= jtsMax) {
+                    System.gc();
                     Polygon p = jts(xy);
                     double[] peer = new double[runs];
                     for (int r = -warmUps; r < runs; r++) {
