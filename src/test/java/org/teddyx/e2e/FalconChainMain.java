@@ -63,7 +63,7 @@ public final class FalconChainMain {
 
             String failure = null;
             t0 = System.nanoTime();
-            while (failure == null && System.nanoTime() - t0 < 30_000_000_000L) {
+            while (failure == null && System.nanoTime() - t0 < 60_000_000_000L) {
                 Thread.sleep(5);
                 failure = Devices.failure();
             }

@@ -23,6 +23,9 @@ import org.junit.jupiter.api.io.TempDir;
  * model). The child JVM runs under the umockdev preload; the emulator reports what the device saw.
  */
 class FalconChainTest {
+    /** Commands after homing until the emulated user unplugs the Falcon: ten seconds at 1 kHz. */
+    private static final int UNPLUG_AFTER = 10_000;
+
     @TempDir
     Path tmp;
 
@@ -38,7 +41,7 @@ class FalconChainTest {
         Path jar = Path.of(System.getProperty("teddyx.falconJniJar"));
         String classPath = System.getProperty("java.class.path");
         List<String> cmd = new ArrayList<>(List.of(wrapper.toString(), emulator.toString(),
-                "--image", image.toString(), "--home", "--unplug-after", "3000", "--report", report.toString(), "--",
+                "--image", image.toString(), "--home", "--unplug-after", String.valueOf(UNPLUG_AFTER), "--report", report.toString(), "--",
                 Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-Xcheck:jni",
                 "-Dteddyx.falcon.cache=" + tmp.resolve("cache"), "-cp", jar + ":" + classPath,
                 FalconChainMain.class.getName(), image.toString()));
@@ -70,8 +73,12 @@ class FalconChainTest {
         // snapshot, and around them, bracket its ticks, within the tick part-done at each read.
         assertTrue(Long.parseLong(app.get("callsWithinTicks")) <= ticks + 1 && ticks <= Long.parseLong(app.get("callsAroundTicks")) + 1,
                 out);
-        assertTrue(calls > 1000 && sinceHomed >= 3000, out + device);
-        assertTrue(Long.parseLong(device.get("forced_commands")) > 2000, device.toString());
+        // The op starts when the main thread gets round to it after homing, which took up to two
+        // seconds on a loaded machine: the run lasts ten, so a thousand forced commands leave
+        // eight seconds of slack.
+        assertTrue(calls > 1000 && sinceHomed >= UNPLUG_AFTER, out + device);
+        long forced = Long.parseLong(device.get("forced_commands"));
+        assertTrue(forced > 1000 && forced <= sinceHomed, "forced commands " + forced + ", calls " + calls + ": " + device);
         assertEquals("0", device.get("bad_commands"));
         double[] asked = numbers(app.get("lastForce"));
         double[] felt = numbers(device.get("last_force"));
