@@ -5,12 +5,12 @@ import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 import org.teddyx.geometry.refine.SharpEdges;
 
 /**
- * Dynamic topology in the edited region (after Botsch and Kobbelt's incremental remeshing, 2004,
+ * Dynamic topology in the edited region (Botsch and Kobbelt's incremental remeshing, 2004,
  * restricted to the edges a stroke step reached): split the edges that grew longer than 4/3 of
- * the target length at their midpoints, collapse those shorter than 0.4 of it, then flip edges
- * towards Delaunay triangles. A stroke that stretches the surface thus gains vertices where it
- * stretches, so detail appears where the user carves, and the triangles stay well shaped for the
- * local quadric refinement that follows.
+ * the target length at their midpoints, collapse those shorter than 4/5 of it, then flip edges
+ * to bring the valences of their four vertices towards 6. A stroke that stretches the surface
+ * thus gains vertices where it stretches, so detail appears where the user carves; the
+ * {@link TangentialRelaxation} that follows evens the triangles out.
  *
  * <p>Only the half-edge mesh's own mutators change the connectivity, each behind its
  * precondition ({@link HalfEdgeMesh#isCollapseOk}, {@link HalfEdgeMesh#isFlipOk}), so the mesh
@@ -21,18 +21,23 @@ import org.teddyx.geometry.refine.SharpEdges;
  * <p>A reusable workspace for one thread.
  */
 final class DynamicTopology {
+    /** Edges longer than this fraction of the target are split (Botsch and Kobbelt's 4/3). */
+    static final double SPLIT_FRACTION = 4.0 / 3.0;
     /**
-     * Edges shorter than this fraction of the target are collapsed: below Botsch and Kobbelt's
-     * 4/5, so that a figure finer than the tool's detail is not coarsened where it is touched,
-     * and far enough below the halves of a split edge (2/3) that a split is never undone.
+     * Edges shorter than this fraction of the target are collapsed (Botsch and Kobbelt's 4/5):
+     * the two limits keep the region's edges within a factor of 5/3 of each other, which is what
+     * keeps their lengths' spread small; a collapse never makes an edge longer than the split
+     * limit, so a split is never undone.
      */
-    static final double COLLAPSE_FRACTION = 0.4;
+    static final double COLLAPSE_FRACTION = 0.8;
     /** Passes of splits and of flips per step; a step stretches edges by a fraction of their length. */
     private static final int PASSES = 4;
     /** Operations of each kind per step, so one step never runs away on a huge region. */
     private static final int MAX_OPERATIONS = 4096;
     /** A flip may not turn the surface: only edges whose faces are nearly coplanar are flipped. */
     private static final double FLIP_MAX_TURN_COS = Math.cos(Math.toRadians(25));
+    /** A flip towards regular valences may cost the pair at most this share of its smallest angle. */
+    private static final double FLIP_ANGLE_KEPT = 0.75;
     /** A collapse may turn no surviving triangle by more than this. */
     private static final double COLLAPSE_MAX_TURN_COS = Math.cos(Math.toRadians(45));
 
@@ -42,14 +47,14 @@ final class DynamicTopology {
 
     /**
      * Remeshes the edges at the vertices of {@code region}, which grows by the vertices splits
-     * create; every vertex whose triangles changed goes into {@code touched}, every triangle slot
-     * a collapse deleted into {@code removedFaces}.
+     * create, towards edges of length {@code target}; every vertex whose triangles changed goes
+     * into {@code touched}, every triangle slot a collapse deleted into {@code removedFaces}.
      */
     void remesh(HalfEdgeMesh mesh, SharpEdges sharp, SlotSet region, double target, SlotSet touched, SlotSet removedFaces) {
-        double splitAbove = 4.0 / 3.0 * target, collapseBelow = COLLAPSE_FRACTION * target;
+        double splitAbove = SPLIT_FRACTION * target, collapseBelow = COLLAPSE_FRACTION * target;
         splitLongEdges(mesh, region, splitAbove, touched);
         collapseShortEdges(mesh, sharp, region, collapseBelow, splitAbove, touched, removedFaces);
-        flipTowardsDelaunay(mesh, sharp, region, touched);
+        flipTowardsRegularValence(mesh, sharp, region, touched);
     }
 
     private void splitLongEdges(HalfEdgeMesh mesh, SlotSet region, double splitAbove, SlotSet touched) {
@@ -165,7 +170,7 @@ final class DynamicTopology {
         return true;
     }
 
-    private void flipTowardsDelaunay(HalfEdgeMesh mesh, SharpEdges sharp, SlotSet region, SlotSet touched) {
+    private void flipTowardsRegularValence(HalfEdgeMesh mesh, SharpEdges sharp, SlotSet region, SlotSet touched) {
         int done = 0;
         for (int pass = 0; pass < PASSES && done < MAX_OPERATIONS; pass++) {
             int n = gatherEdges(mesh, region, Double.POSITIVE_INFINITY, false);
@@ -192,17 +197,22 @@ final class DynamicTopology {
     }
 
     /**
-     * The Delaunay test on the two triangles (u, w, c) and (w, u, d) of edge h: flip when the
-     * angles opposite the edge add up to more than pi, i.e. when d lies inside the circle through
-     * u, w and c, and the flipped pair has a larger smallest angle. Only for nearly flat pairs
-     * (a flip across a ridge would change the shape) whose flipped triangles face the same way.
+     * Whether flipping edge h of triangles (u, w, c) and (w, u, d) to c-d improves them: the
+     * valences of u, w, c and d come closer to 6 (Botsch and Kobbelt's criterion: regular
+     * valences make the tangential relaxation give near-equilateral triangles) without the pair
+     * losing much of its smallest angle, or the valences stay as far from 6 and the flip is a
+     * Delaunay one (the angles opposite the edge add up to more than pi) that raises the pair's
+     * smallest angle. Only for nearly flat pairs (a flip across a ridge would change the shape)
+     * whose flipped triangles face the same way.
      */
     private boolean flipImproves(HalfEdgeMesh mesh, int h) {
         int t = HalfEdgeMesh.twin(h);
         int u = mesh.origin(h), w = mesh.target(h);
         int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(t));
-        double angleC = angle(mesh, c, u, w), angleD = angle(mesh, d, w, u);
-        if (!(angleC + angleD > Math.PI + 1e-9)) {
+        int vu = mesh.valence(u), vw = mesh.valence(w), vc = mesh.valence(c), vd = mesh.valence(d);
+        int before = sq(vu - 6) + sq(vw - 6) + sq(vc - 6) + sq(vd - 6);
+        int after = sq(vu - 7) + sq(vw - 7) + sq(vc - 5) + sq(vd - 5);
+        if (after > before || after == before && !(angle(mesh, c, u, w) + angle(mesh, d, w, u) > Math.PI + 1e-9)) {
             return false;
         }
         mesh.faceCross(mesh.face(h), a);
@@ -218,9 +228,13 @@ final class DynamicTopology {
         if (!(a[0] * sx + a[1] * sy + a[2] * sz > 0) || !(b[0] * sx + b[1] * sy + b[2] * sz > 0)) {
             return false;
         }
-        double before = Math.min(minAngle(mesh, u, w, c), minAngle(mesh, w, u, d));
-        double after = Math.min(minAngle(mesh, u, d, c), minAngle(mesh, w, c, d));
-        return after > before;
+        double smallestBefore = Math.min(minAngle(mesh, u, w, c), minAngle(mesh, w, u, d));
+        double smallestAfter = Math.min(minAngle(mesh, u, d, c), minAngle(mesh, w, c, d));
+        return after < before ? smallestAfter >= FLIP_ANGLE_KEPT * smallestBefore : smallestAfter > smallestBefore;
+    }
+
+    private static int sq(int x) {
+        return x * x;
     }
 
     /**

@@ -6,10 +6,13 @@ import org.teddyx.geometry.refine.RefineOptions;
  * How a {@link Sculpture} keeps its surface in shape while it is edited.
  *
  * @param detail the edge length dynamic topology aims for in the edited region, as a fraction of
- *        the tool's radius: edges longer than 4/3 of it are split, shorter than 0.4 of it
- *        collapsed, so a small tool leaves fine detail and a large one does not waste triangles
- * @param refine the local quadric refinement run on the edited region after every step (the
- *        thesis's Section III, "after every edit"); 0 iterations turns it off
+ *        the tool's radius: edges longer than 4/3 of it are split, shorter than 4/5 of it
+ *        collapsed, so a small tool leaves finer detail and a large one does not waste
+ *        triangles; within a factor of 1.6 of the edges the stroke finds, and no coarser than the
+ *        surface's curvature there allows ({@code StrokeDetail})
+ * @param refine the local quadric refinement (the thesis's Section III, "after every edit") run
+ *        on the edited region after every step, before the relaxation and smoothing; 0 iterations
+ *        (the default) leaves it out
  * @param historySteps how many strokes can be undone (at least 50)
  */
 public record SculptOptions(double detail, RefineOptions refine, int historySteps) {
@@ -31,11 +34,13 @@ public record SculptOptions(double detail, RefineOptions refine, int historyStep
 
     /**
      * Edges of 0.15 of the tool's radius (a 5 mm cursor on a figure filling the Falcon's
-     * workspace leaves edges under a millimetre, about what a 100k-triangle figure has); two local refinement passes per step (a stroke
-     * runs many steps over the same vertices, so few passes each add up); 100 strokes of undo.
+     * workspace leaves edges under a millimetre, about what a 100k-triangle figure has); no
+     * quadric refinement (the step's tangential relaxation, projected back onto the sculpted
+     * surface, evens the triangles out at a third of its cost, and its simultaneous moves could
+     * turn triangles over: docs/sculpt.md); 100 strokes of undo.
      */
     public static SculptOptions defaults() {
-        return new SculptOptions(0.15, RefineOptions.defaults().withIterations(2), 100);
+        return new SculptOptions(0.15, RefineOptions.defaults().withIterations(0), 100);
     }
 
     public SculptOptions withDetail(double d) {

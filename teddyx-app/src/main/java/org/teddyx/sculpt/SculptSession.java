@@ -75,22 +75,29 @@ public final class SculptSession {
 
     /**
      * One sculpting step at time {@code nowNanos}: stamp if the tool is engaged and on the
-     * surface, end the stroke if it was let go of.
+     * surface, end the stroke if it was let go of (its last pass over the stroke's region
+     * changes the surface once more, and both models follow).
      *
      * @return whether the surface changed
      */
     public boolean step(long nowNanos) {
         ToolInput.Kind kind = input.read(tool);
         if (kind == ToolInput.Kind.NONE) {
+            boolean changed = false;
             if (sculpture.inStroke()) {
+                // Letting go runs the stroke's last pass over its whole region: both models again.
+                long t0 = System.nanoTime();
                 sculpture.endStroke();
+                stampNanos += System.nanoTime() - t0;
+                changed = publishGraphics();
+                hapticPending |= changed;
             }
             if (hapticPending) {
                 publishHaptics(nowNanos);
             }
             lastStepNanos = -1;
             touching = false;
-            return false;
+            return changed;
         }
         double x = tool[0], y = tool[1], z = tool[2];
         if (kind == ToolInput.Kind.RAY) {
@@ -146,11 +153,13 @@ public final class SculptSession {
         publishHaptics(lastHapticNanos);
     }
 
-    private void publishGraphics() {
+    /** Rewrites what changed in the graphic buffers; returns whether anything did. */
+    private boolean publishGraphics() {
         long t0 = System.nanoTime();
-        graphics.update();
+        int written = graphics.update();
         graphicChanged.run();
         graphicNanos += System.nanoTime() - t0;
+        return written > 0;
     }
 
     private void publishHaptics(long nowNanos) {
@@ -182,6 +191,11 @@ public final class SculptSession {
     /** The graphic model, laid out by triangle slot, for the viewer. */
     public LiveMeshBuffers buffers() {
         return graphics.buffers();
+    }
+
+    /** The graphic model's keeper (for tests that compare the buffers with the figure). */
+    GraphicModelSync graphics() {
+        return graphics;
     }
 
     /** The newest haptic model, or null without a haptic device. */

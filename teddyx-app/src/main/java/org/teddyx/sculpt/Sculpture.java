@@ -14,10 +14,15 @@ import org.teddyx.mesh.TriangleMesh;
  *
  * <p>A stroke is what happens between engaging the tool and letting go: a run of
  * {@link #stamp steps}, each of which moves the vertices under the {@link SphereTool} with a
- * smooth falloff ({@link SphereStamp}), remeshes the edges there ({@link DynamicTopology}: split
- * long, collapse short, flip towards Delaunay) and refines the region on its local quadrics
- * ({@link QuadricRefiner#refineLocal}, thesis Section III: refinement "after every edit"). The
- * surface stays a closed 2-manifold throughout. Each stroke is one step of the undo history.
+ * smooth falloff ({@link SphereStamp}), then remeshes the region locally as Botsch and Kobbelt's
+ * isotropic remeshing does a whole figure: split long edges, collapse short ones, flip towards
+ * valence 6 ({@link DynamicTopology}, towards the stroke's {@link StrokeDetail}), relax the
+ * vertices within their tangent planes back onto the sculpted surface
+ * ({@link TangentialRelaxation}) and round off the kinks the stamp left ({@link KinkSmoothing});
+ * optionally it refines the region on its local quadrics first ({@link QuadricRefiner#refineLocal},
+ * thesis Section III). Letting go runs a few more rounds where the stroke ended. The surface stays
+ * a closed 2-manifold throughout. Each stroke is one step of the undo history; docs/sculpt.md has
+ * the quality the region keeps.
  *
  * <p>Consumers that mirror the surface (the graphic buffers, the haptic model) each take a
  * {@link SurfaceChanges} from {@link #watch} and update only what it names.
@@ -30,6 +35,14 @@ public final class Sculpture {
     static final double MAX_STEP_SECONDS = 0.05;
     /** A step moves the surface by at most this fraction of the target edge length, so topology keeps up. */
     static final double MAX_STEP_EDGE_FRACTION = 0.5;
+    /** Kink-smoothing steps after each stamp (and in each round of the stroke's last pass). */
+    static final int SMOOTHING_STEPS = 2;
+    /** Relaxation and smoothing leave a vertex be when they would move it by less than this fraction of the target length. */
+    static final double MIN_MOVE = 0.01;
+    /** Rounds of remeshing when the tool is let go, over what the stroke's last {@link #FINISH_STEPS} steps stamped. */
+    static final int FINISH_ROUNDS = 3;
+    /** A tenth of a second of steps at the worker's pace. */
+    static final int FINISH_STEPS = 20;
 
     private final HalfEdgeMesh mesh;
     private final SculptOptions options;
@@ -40,11 +53,20 @@ public final class Sculpture {
     private final ToolRegion region = new ToolRegion();
     private final SphereStamp sphereStamp = new SphereStamp();
     private final DynamicTopology topology = new DynamicTopology();
+    private final TangentialRelaxation relaxation = new TangentialRelaxation();
+    private final KinkSmoothing smoothing = new KinkSmoothing();
+    private final StrokeDetail detail = new StrokeDetail();
     private final SlotSet work = new SlotSet();
+    private final SlotSet around = new SlotSet();
+    private final SlotSet strokeRegion = new SlotSet();
     private final SlotSet touched = new SlotSet();
     private final SlotSet removedFaces = new SlotSet();
     private boolean inStroke;
     private long steps;
+    private double targetRadius = Double.NaN;
+    private double strokeTarget;
+    /** For each vertex slot, the step that last stamped it (or remeshed it in its region). */
+    private long[] lastStamped = new long[64];
 
     /**
      * @throws org.teddyx.geometry.halfedge.NonManifoldMeshException when the figure is not a
@@ -79,6 +101,8 @@ public final class Sculpture {
         if (!inStroke) {
             mesh.beginJournal();
             inStroke = true;
+            targetRadius = Double.NaN;
+            strokeRegion.clear();
         }
     }
 
@@ -89,6 +113,7 @@ public final class Sculpture {
     /** Lets go of the tool: the stroke goes onto the undo history (unless it changed nothing). */
     public void endStroke() {
         if (inStroke) {
+            finishStroke();
             inStroke = false;
             EditJournal j = mesh.endJournal();
             if (!j.isEmpty()) {
@@ -116,13 +141,13 @@ public final class Sculpture {
                 endStroke();
             }
         }
-        double target = options.detail() * tool.radius();
-        double depth = Math.min(tool.depthFor(Math.min(Math.max(seconds, 0), MAX_STEP_SECONDS)),
-                MAX_STEP_EDGE_FRACTION * target);
         region.gather(mesh, x, y, z, tool.radius());
         if (region.size() == 0) {
             return false;
         }
+        double target = target(tool);
+        double depth = Math.min(tool.depthFor(Math.min(Math.max(seconds, 0), MAX_STEP_SECONDS)),
+                MAX_STEP_EDGE_FRACTION * target);
         sphereStamp.apply(mesh, region, tool, x, y, z, depth);
         work.clear();
         touched.clear();
@@ -132,26 +157,101 @@ public final class Sculpture {
             touched.add(region.vertex(i));
         }
         topology.remesh(mesh, sharp, work, target, touched, removedFaces);
+        if (lastStamped.length < mesh.vertexSlots()) {
+            lastStamped = java.util.Arrays.copyOf(lastStamped, Math.max(mesh.vertexSlots(), 2 * lastStamped.length));
+        }
+        for (int i = 0; i < work.size(); i++) {
+            strokeRegion.add(work.get(i));
+            lastStamped[work.get(i)] = steps;
+        }
+        if (options.refine().iterations() > 0) {
+            sharp.redetectAround(mesh, live(touched));
+            refiner.refineLocal(mesh, live(work), sharp);
+        }
+        withRing(work, around);
+        relaxation.relax(mesh, sharp, around, MIN_MOVE * target, touched);
+        for (int k = 0; k < SMOOTHING_STEPS; k++) {
+            smoothing.smooth(mesh, around, MIN_MOVE * target, touched);
+        }
+        publishTouched();
+        steps++;
+        return true;
+    }
+
+    /**
+     * The step's target edge length ({@link StrokeDetail}): chosen afresh at the stroke's first
+     * step (and when the tool changes size), then following the curvature under the tool.
+     */
+    private double target(SphereTool tool) {
+        if (tool.radius() != targetRadius) {
+            targetRadius = tool.radius();
+            strokeTarget = detail.begin(mesh, region, options.detail() * tool.radius());
+        } else {
+            strokeTarget = detail.step(mesh, region);
+        }
+        return strokeTarget;
+    }
+
+    /**
+     * The last pass of a stroke: {@link #FINISH_ROUNDS} rounds of the dynamic topology on the
+     * vertices its last {@link #FINISH_STEPS} steps stamped, then relaxation and kink smoothing on
+     * them and the ring around them, so the stroke leaves the place it ended in shape however its
+     * steps fell. (Where the tool was earlier, the steps that came after it had already done the
+     * same, and nothing has moved there since.)
+     */
+    private void finishStroke() {
+        if (strokeRegion.size() == 0) {
+            return;
+        }
+        touched.clear();
+        removedFaces.clear();
+        work.clear();
+        for (int i = 0; i < strokeRegion.size(); i++) {
+            int v = strokeRegion.get(i);
+            if (SurfaceChanges.isLive(mesh, v) && lastStamped[v] >= steps - FINISH_STEPS) {
+                work.add(v);
+            }
+        }
+        for (int round = 0; round < FINISH_ROUNDS; round++) {
+            topology.remesh(mesh, sharp, work, strokeTarget, touched, removedFaces);
+            withRing(work, around);
+            relaxation.relax(mesh, sharp, around, MIN_MOVE * strokeTarget, touched);
+            for (int k = 0; k < SMOOTHING_STEPS; k++) {
+                smoothing.smooth(mesh, around, MIN_MOVE * strokeTarget, touched);
+            }
+        }
+        publishTouched();
+        strokeRegion.clear();
+    }
+
+    /** Tells the watchers what the last pass changed and keeps the sharp edges up to date there. */
+    private void publishTouched() {
         int[] changed = live(touched);
         sharp.redetectAround(mesh, changed);
-        int[] refined = live(work);
-        if (options.refine().iterations() > 0) {
-            refiner.refineLocal(mesh, refined, sharp);
-            sharp.redetectAround(mesh, refined);
-        }
         for (SurfaceChanges c : watchers) {
             for (int v : changed) {
-                c.vertex(v);
-            }
-            for (int v : refined) {
                 c.vertex(v);
             }
             for (int i = 0; i < removedFaces.size(); i++) {
                 c.face(removedFaces.get(i));
             }
         }
-        steps++;
-        return true;
+    }
+
+    /** {@code out} = the live vertices of {@code in} and their neighbours. */
+    private void withRing(SlotSet in, SlotSet out) {
+        out.clear();
+        for (int i = 0; i < in.size(); i++) {
+            int v = in.get(i);
+            if (SurfaceChanges.isLive(mesh, v)) {
+                out.add(v);
+                int h0 = mesh.halfEdge(v), h = h0;
+                do {
+                    out.add(mesh.target(h));
+                    h = mesh.rotate(h);
+                } while (h != h0);
+            }
+        }
     }
 
     /** Undoes the newest stroke (ending one in progress first); false when there is none. */
@@ -218,6 +318,11 @@ public final class Sculpture {
      */
     public HalfEdgeMesh mesh() {
         return mesh;
+    }
+
+    /** The edge length the current (or last) stroke's dynamic topology aims for. */
+    double strokeTarget() {
+        return strokeTarget;
     }
 
     /** The sharp edges kept while sculpting. */

@@ -50,7 +50,7 @@ class ModelSyncTest {
         assertEquals(figure, refitted.mesh(), when + ": the model holds the sculpted figure");
         Contacts a = new Contacts(256), b = new Contacts(256);
         double radius = 0.05;
-        int checked = 0;
+        int checked = 0, compared = 0;
         for (int i = 0; i < 150; i++) {
             double theta = 0.3 * random.nextDouble(), phi = 2 * Math.PI * random.nextDouble();
             double r = 0.85 + 0.25 * random.nextDouble();
@@ -58,7 +58,13 @@ class ModelSyncTest {
             String where = when + " at (" + x + ", " + y + ", " + z + ")";
             refitted.collide(x, y, z, radius, a);
             fresh.collide(x, y, z, radius, b);
-            assertEquals(deepest(b), deepest(a), 1e-4, where + ": deepest contact");
+            // From outside, the deepest contact is the nearest triangle's. With the centre behind
+            // the surface near an edge, GIMPACT measures the depth through or back out of the
+            // triangle it keeps when merging the contacts of one trimesh, which the chunking decides.
+            if (outside(figure, x, y, z)) {
+                assertEquals(deepest(b), deepest(a), 1e-4, where + ": deepest contact");
+                compared++;
+            }
             for (int k = 0; k < a.count(); k++) {
                 double[] d = distance(figure, a.face(k), x, y, z);
                 if (d[1] > 0 && a.depth(k) > 1e-4) { // centre in front of the triangle: depth = radius - distance
@@ -68,6 +74,20 @@ class ModelSyncTest {
             }
         }
         assertTrue(checked > 100, when + ": only " + checked + " contacts checked");
+        assertTrue(compared > 50, when + ": only " + compared + " deepest contacts compared");
+    }
+
+    /** Whether (x, y, z) lies in front of the figure's nearest triangle (brute force). */
+    private static boolean outside(TriangleMesh figure, double x, double y, double z) {
+        double best = Double.POSITIVE_INFINITY, signed = 0;
+        for (int t = 0; t < figure.triangleCount(); t++) {
+            double[] d = distance(figure, t, x, y, z);
+            if (d[0] < best) {
+                best = d[0];
+                signed = d[1];
+            }
+        }
+        return signed > 0;
     }
 
     private static double deepest(Contacts c) {

@@ -92,8 +92,8 @@ class SculptureTest {
         assertTrue(s.mesh().faceCount() > sphere.triangleCount() + 20,
                 "splits added triangles: " + s.mesh().faceCount() + " vs " + sphere.triangleCount());
         s.mesh().validate();
-        // Edges inside the region end up near the target length: none longer than the split limit.
-        double target = SculptOptions.defaults().detail() * 0.3;
+        // Edges inside the region end up near the stroke's target length: none longer than the split limit.
+        double target = s.strokeTarget();
         HalfEdgeMesh m = s.mesh();
         for (int h = 0; h < m.halfEdgeSlots(); h += 2) {
             if (m.isHalfEdgeDeleted(h)) {
