@@ -1,8 +1,6 @@
 package org.teddyx.geometry.halfedge;
 
 import java.util.Arrays;
-import java.util.HashMap;
-import java.util.Map;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -19,7 +17,7 @@ final class HalfEdgeBuilder {
         }
         // Directed edge (a, b) -> half-edge; the first triangle to use an undirected edge creates
         // the pair, so its half-edge is even and the one running the other way is its twin.
-        Map<Long, Integer> halfEdgeOf = new HashMap<>(4 * nf);
+        EdgeTable halfEdgeOf = new EdgeTable(3 * nf);
         int[] target = new int[6 * nf];
         int[] next = new int[6 * nf];
         int[] face = new int[6 * nf];
@@ -34,9 +32,9 @@ final class HalfEdgeBuilder {
                     throw new NonManifoldMeshException("triangle " + f + " uses vertex " + a + " twice");
                 }
                 long key = key(a, b);
-                Integer known = halfEdgeOf.get(key);
+                int known = halfEdgeOf.get(key);
                 int h;
-                if (known != null) {
+                if (known >= 0) {
                     h = known;
                     if (face[h] >= 0) {
                         throw sameDirection(mesh, a, b, face[h], f);
@@ -120,5 +118,47 @@ final class HalfEdgeBuilder {
 
     private static long key(int a, int b) {
         return ((long) a << 32) | (b & 0xffffffffL);
+    }
+
+    /**
+     * Directed edge to half-edge, open addressing on a mixed hash. A {@code HashMap<Long, Integer>}
+     * hashes the key (a, b) to a ^ b, so the edges between nearby vertex numbers, which are most
+     * of a mesh's, fell into a few buckets and the map spent a third of a figure's build there.
+     */
+    private static final class EdgeTable {
+        private final long[] keys;
+        private final int[] values;
+        private final int mask;
+
+        EdgeTable(int expected) {
+            int capacity = Integer.highestOneBit(Math.max(4, 2 * expected)) << 1;
+            keys = new long[capacity];
+            values = new int[capacity];
+            Arrays.fill(keys, -1L);
+            mask = capacity - 1;
+        }
+
+        /** The value of {@code key}, or -1 when it has none. */
+        int get(long key) {
+            for (int slot = slot(key); keys[slot] != -1L; slot = (slot + 1) & mask) {
+                if (keys[slot] == key) {
+                    return values[slot];
+                }
+            }
+            return -1;
+        }
+
+        void put(long key, int value) {
+            int slot = slot(key);
+            while (keys[slot] != -1L && keys[slot] != key) {
+                slot = (slot + 1) & mask;
+            }
+            keys[slot] = key;
+            values[slot] = value;
+        }
+
+        private int slot(long key) {
+            return (int) ((key * 0x9E3779B97F4A7C15L) >>> 33) & mask;
+        }
     }
 }
