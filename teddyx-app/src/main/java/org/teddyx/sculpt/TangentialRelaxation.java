@@ -2,6 +2,7 @@ package org.teddyx.sculpt;
 
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 import org.teddyx.geometry.refine.SharpEdges;
+import org.teddyx.geometry.remesh.TrianglePoints;
 
 /**
  * The relaxation step of Botsch and Kobbelt's remeshing (2004), on the edited region: each vertex
@@ -22,6 +23,7 @@ final class TangentialRelaxation {
     private final double[] q = new double[3];
     private final double[] best = new double[3];
     private final double[] closest = new double[3];
+    private final double[] scratch = new double[3];
     private final double[] before = new double[3];
     private final double[] after = new double[3];
 
@@ -90,7 +92,7 @@ final class TangentialRelaxation {
         int h0 = mesh.halfEdge(v), h = h0;
         do {
             int w = mesh.target(h), o = mesh.target(mesh.next(h));
-            Triangles.closestPoint(p, 3 * v, 3 * w, 3 * o, q, closest);
+            TrianglePoints.closest(p, 3 * v, 3 * w, 3 * o, q, closest, scratch);
             double dx = closest[0] - q[0], dy = closest[1] - q[1], dz = closest[2] - q[2];
             double d2 = dx * dx + dy * dy + dz * dz;
             if (d2 < bestD2) {

@@ -70,39 +70,9 @@ final class NearestSurface {
         return dx * dx + dy * dy + dz * dz;
     }
 
-    /**
-     * The point of triangle t nearest to x: its projection onto the plane when that falls inside
-     * the triangle, otherwise the nearest point of its three sides (the nearest point of a convex
-     * set to a point outside it lies on its boundary).
-     */
+    /** The point of triangle t nearest to x. */
     private void closest(int t, double[] x, double[] out) {
-        int a = 3 * f[3 * t], b = 3 * f[3 * t + 1], c = 3 * f[3 * t + 2];
-        double ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
-        double vx = p[c] - p[a], vy = p[c + 1] - p[a + 1], vz = p[c + 2] - p[a + 2];
-        double wx = x[0] - p[a], wy = x[1] - p[a + 1], wz = x[2] - p[a + 2];
-        double uu = ux * ux + uy * uy + uz * uz, uv = ux * vx + uy * vy + uz * vz, vv = vx * vx + vy * vy + vz * vz;
-        double wu = wx * ux + wy * uy + wz * uz, wv = wx * vx + wy * vy + wz * vz;
-        double det = uu * vv - uv * uv;
-        if (det > 1e-14 * uu * vv) {
-            double s = (vv * wu - uv * wv) / det, r = (uu * wv - uv * wu) / det;
-            if (s >= 0 && r >= 0 && s + r <= 1) {
-                out[0] = p[a] + s * ux + r * vx;
-                out[1] = p[a + 1] + s * uy + r * vy;
-                out[2] = p[a + 2] + s * uz + r * vz;
-                return;
-            }
-        }
-        double best = Double.POSITIVE_INFINITY;
-        for (int e = 0; e < 3; e++) {
-            int from = e == 0 ? a : e == 1 ? b : c, to = e == 0 ? b : e == 1 ? c : a;
-            double d = Segments.closest(p, from, to, x, scratchEdge);
-            if (d < best) {
-                best = d;
-                out[0] = scratchEdge[0];
-                out[1] = scratchEdge[1];
-                out[2] = scratchEdge[2];
-            }
-        }
+        TrianglePoints.closest(p, 3 * f[3 * t], 3 * f[3 * t + 1], 3 * f[3 * t + 2], x, out, scratchEdge);
     }
 
     private final double[] scratchEdge = new double[3];
