@@ -160,48 +160,8 @@ final class DelaunayDivideAndConquer {
                 trace.add(new DelaunayStep.BaseEdge(lo, mid, hi, dest(basel), org(basel), candidates(onext[basel ^ 1], basel, true),
                         candidates(oprev[basel], basel, false), liveEdges()));
             }
-            int lcand = onext[basel ^ 1];
-            if (valid(lcand, basel)) {
-                while (true) {
-                    int next = onext[lcand];
-                    boolean inside = Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
-                            x[dest(lcand)], y[dest(lcand)], x[dest(next)], y[dest(next)]) > 0;
-                    if (trace != null) {
-                        trace.add(new DelaunayStep.CircumcircleTest(dest(basel), org(basel), true, dest(lcand), dest(next), inside,
-                                liveEdges()));
-                    }
-                    if (!inside) {
-                        break;
-                    }
-                    int from = org(lcand), to = dest(lcand);
-                    deleteEdge(lcand);
-                    if (trace != null) {
-                        trace.add(new DelaunayStep.EdgeDeleted(from, to, true, liveEdges()));
-                    }
-                    lcand = next;
-                }
-            }
-            int rcand = oprev[basel];
-            if (valid(rcand, basel)) {
-                while (true) {
-                    int next = oprev[rcand];
-                    boolean inside = Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
-                            x[dest(rcand)], y[dest(rcand)], x[dest(next)], y[dest(next)]) > 0;
-                    if (trace != null) {
-                        trace.add(new DelaunayStep.CircumcircleTest(dest(basel), org(basel), false, dest(rcand), dest(next), inside,
-                                liveEdges()));
-                    }
-                    if (!inside) {
-                        break;
-                    }
-                    int from = org(rcand), to = dest(rcand);
-                    deleteEdge(rcand);
-                    if (trace != null) {
-                        trace.add(new DelaunayStep.EdgeDeleted(from, to, false, liveEdges()));
-                    }
-                    rcand = next;
-                }
-            }
+            int lcand = prune(onext[basel ^ 1], basel, true);
+            int rcand = prune(oprev[basel], basel, false);
             boolean lValid = valid(lcand, basel), rValid = valid(rcand, basel);
             if (!lValid && !rValid) {
                 break;
@@ -220,6 +180,34 @@ final class DelaunayDivideAndConquer {
             }
         }
         return pack(ldo, rdo);
+    }
+
+    /**
+     * One side's candidate after its circumcircle tests: while the circle through the base edge
+     * and the candidate holds the next candidate (the next edge about the base point: counter-
+     * clockwise on the left, clockwise on the right), the candidate's edge is not Delaunay and goes.
+     */
+    private int prune(int cand, int basel, boolean left) {
+        if (!valid(cand, basel)) {
+            return cand;
+        }
+        while (true) {
+            int next = left ? onext[cand] : oprev[cand];
+            boolean inside = Predicates.incircle(x[dest(basel)], y[dest(basel)], x[org(basel)], y[org(basel)],
+                    x[dest(cand)], y[dest(cand)], x[dest(next)], y[dest(next)]) > 0;
+            if (trace != null) {
+                trace.add(new DelaunayStep.CircumcircleTest(dest(basel), org(basel), left, dest(cand), dest(next), inside, liveEdges()));
+            }
+            if (!inside) {
+                return cand;
+            }
+            int from = org(cand), to = dest(cand);
+            deleteEdge(cand);
+            if (trace != null) {
+                trace.add(new DelaunayStep.EdgeDeleted(from, to, left, liveEdges()));
+            }
+            cand = next;
+        }
     }
 
     /**
