@@ -3,7 +3,6 @@ package org.teddyx.figures;
 import java.awt.Color;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -91,14 +90,7 @@ public final class DelaunayIllustrations {
         images.put("illustration-12-new-base-point-drawn.png", d.newBase());
         images.put("illustration-13-left-and-right-subsets-merged.png", d.merged());
         images.put("illustration-14-cdt-of-sub-polygon.png", d.cdt());
-        Files.createDirectories(dir);
-        List<Path> written = new ArrayList<>();
-        for (Map.Entry<String, BufferedImage> e : images.entrySet()) {
-            Path target = dir.resolve(prefix + e.getKey());
-            PlaneCanvas.writePng(e.getValue(), target);
-            written.add(target);
-        }
-        return written;
+        return StageFigures.save(images, dir, prefix);
     }
 
     // ---- the pictures -----------------------------------------------------------------------

@@ -76,10 +76,15 @@ public final class StageFigures {
     }
 
     private static List<Path> save(Map<String, BufferedImage> images, Path dir) throws IOException {
+        return save(images, dir, "");
+    }
+
+    /** Writes each picture as PNG into {@code dir} (created if needed) under {@code prefix} and its name; returns the files. */
+    static List<Path> save(Map<String, BufferedImage> images, Path dir, String prefix) throws IOException {
         Files.createDirectories(dir);
         List<Path> written = new ArrayList<>();
         for (Map.Entry<String, BufferedImage> e : images.entrySet()) {
-            Path target = dir.resolve(e.getKey());
+            Path target = dir.resolve(prefix + e.getKey());
             PlaneCanvas.writePng(e.getValue(), target);
             written.add(target);
         }
