@@ -22,6 +22,31 @@ public final class Camera {
     }
 
     /**
+     * An orthographic projection, as {@code glOrtho(-halfHeight*aspect, halfHeight*aspect,
+     * -halfHeight, halfHeight, near, far)}: every pixel looks along the same direction, so a
+     * stroke drawn over the view stands for a straight fence through the figure.
+     */
+    public static double[] orthographic(double halfHeight, double aspect, double near, double far) {
+        double[] m = new double[16];
+        m[0] = 1 / (halfHeight * aspect);
+        m[5] = 1 / halfHeight;
+        m[10] = -2 / (far - near);
+        m[14] = -(far + near) / (far - near);
+        m[15] = 1;
+        return m;
+    }
+
+    /**
+     * The half height, at the figure's centre, that the perspective view of {@code bounds} at
+     * {@code zoom} shows: the orthographic view with it shows the figure's middle at the same size.
+     */
+    public static double halfHeightAtCentre(double[] bounds, double zoom, double fovyDegrees) {
+        double half = Math.toRadians(fovyDegrees) / 2;
+        double distance = boundingRadius(bounds) / Math.sin(half) / zoom;
+        return distance * Math.tan(half);
+    }
+
+    /**
      * The model-view matrix that centres {@code bounds} (min xyz, max xyz), applies the viewer's
      * rotation (a column-major 3x3) and steps back so that the bounding sphere fills the view at
      * {@code zoom} 1 for the vertical field of view {@code fovyDegrees}.

@@ -14,8 +14,19 @@ public record CameraMatrices(double[] projection, double[] modelView) {
 
     /** The matrices that fit {@code bounds} into a {@code width} x {@code height} view under {@code pose}. */
     public static CameraMatrices fit(double[] bounds, ViewPose pose, int width, int height) {
+        return fit(bounds, pose, width, height, false);
+    }
+
+    /**
+     * The same, seen in perspective or, when {@code orthographic}, along parallel lines of sight
+     * at the size the perspective view gives the figure's centre.
+     */
+    public static CameraMatrices fit(double[] bounds, ViewPose pose, int width, int height, boolean orthographic) {
         double[] nf = Camera.nearFar(bounds, pose.zoom(), MeshRenderer.FOVY_DEGREES);
-        double[] projection = Camera.perspective(MeshRenderer.FOVY_DEGREES, (double) width / Math.max(1, height), nf[0], nf[1]);
+        double aspect = (double) width / Math.max(1, height);
+        double[] projection = orthographic
+                ? Camera.orthographic(Camera.halfHeightAtCentre(bounds, pose.zoom(), MeshRenderer.FOVY_DEGREES), aspect, nf[0], nf[1])
+                : Camera.perspective(MeshRenderer.FOVY_DEGREES, aspect, nf[0], nf[1]);
         double[] modelView = Camera.fitModelView(bounds, pose.rotation3(), pose.zoom(), MeshRenderer.FOVY_DEGREES);
         return new CameraMatrices(projection, modelView);
     }
@@ -28,6 +39,11 @@ public record CameraMatrices(double[] projection, double[] modelView) {
     @Override
     public double[] modelView() {
         return modelView.clone();
+    }
+
+    /** Whether the lines of sight are parallel (an orthographic projection). */
+    public boolean orthographic() {
+        return projection[15] == 1 && projection[11] == 0;
     }
 
     /** Window coordinates (origin bottom left) and clip w of a model-space point; see {@link Camera#project}. */

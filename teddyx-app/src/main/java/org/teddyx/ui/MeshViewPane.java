@@ -41,7 +41,8 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     public static final double ZOOM_PER_NOTCH = 1.1;
 
     /** A figure with its draw buffers, replaced as a whole so a frame never mixes two figures. */
-    private record Shown(TriangleMesh mesh, MeshBuffers buffers) { }
+    /** A figure on screen and the bounds the camera frames (its own, or an earlier figure's when it was edited in place). */
+    private record Shown(TriangleMesh mesh, MeshBuffers buffers, double[] framing) { }
 
     private transient volatile Shown shown;
     private transient volatile CursorSnapshot cursor;
@@ -57,6 +58,11 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     /** The sculpting tool's radius in figure units while sculpting with the mouse, else 0; and the pointer over the pane. */
     private transient volatile double toolRadius;
     private transient volatile java.awt.Point toolPointer;
+    /** Receives strokes drawn over the view (cutting, smoothing); while set, the view is orthographic. */
+    private transient volatile OverlayStrokeInput strokeInput;
+    /** The stroke being drawn over the view, in pane pixels, and its brush's half width in figure units. */
+    private transient volatile java.util.List<java.awt.Point> overlayStroke;
+    private transient volatile double overlayBrush;
     /** The outline's colour: a cyan the clay and the background never take, so it is seen (and found) on both. */
     static final java.awt.Color TOOL_OUTLINE = new java.awt.Color(0, 200, 225);
     private final transient AtomicLong frames = new AtomicLong();
@@ -75,6 +81,18 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
             @Override
             public void mousePressed(MouseEvent e) {
+                if (strokeInput != null && SwingUtilities.isLeftMouseButton(e)) {
+                    java.util.List<java.awt.Point> stroke = new java.util.ArrayList<>();
+                    stroke.add(e.getPoint());
+                    overlayStroke = stroke;
+                    repaint();
+                    return;
+                }
+                if (strokeInput != null && SwingUtilities.isRightMouseButton(e)) {
+                    grabbed = Arcball.pointOnBall(e.getX(), e.getY(), getWidth(), getHeight());
+                    grabbedPose = pose;
+                    return;
+                }
                 if (sculptInput != null && SwingUtilities.isLeftMouseButton(e)) {
                     aimTool(e, true);
                     return;
@@ -87,6 +105,12 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
             @Override
             public void mouseDragged(MouseEvent e) {
+                java.util.List<java.awt.Point> stroke = overlayStroke;
+                if (stroke != null && SwingUtilities.isLeftMouseButton(e)) {
+                    stroke.add(e.getPoint());
+                    repaint();
+                    return;
+                }
                 followTool(e);
                 if (sculptInput != null && SwingUtilities.isLeftMouseButton(e)) {
                     aimTool(e, true);
@@ -102,6 +126,14 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
             @Override
             public void mouseReleased(MouseEvent e) {
+                java.util.List<java.awt.Point> stroke = overlayStroke;
+                if (stroke != null && SwingUtilities.isLeftMouseButton(e)) {
+                    stroke.add(e.getPoint());
+                    overlayStroke = null;
+                    repaint();
+                    deliver(stroke, e.isShiftDown());
+                    return;
+                }
                 ToolInput tool = sculptInput;
                 if (tool != null && SwingUtilities.isLeftMouseButton(e)) {
                     tool.release();
@@ -148,9 +180,38 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
     /** Shows another figure with prepared buffers (made off the Event Dispatch Thread for big meshes). */
     public void showFigure(TriangleMesh m, MeshBuffers buffers) {
-        this.shown = new Shown(m, buffers);
+        showFigure(m, buffers, false);
+    }
+
+    /**
+     * The same; with {@code keepFraming}, the camera stays where it was (an edit of the figure on
+     * screen, such as a cut, should not make the view jump), else it fits the new figure.
+     */
+    public void showFigure(TriangleMesh m, MeshBuffers buffers, boolean keepFraming) {
+        Shown before = shown;
+        double[] b = m.bounds();
+        this.shown = new Shown(m, buffers, keepFraming && before != null && framedWell(before.framing(), b) ? before.framing() : b);
         this.live = null;
         repaint();
+    }
+
+    /**
+     * Whether a figure of {@code bounds} still shows well in a view framed for {@code framing}:
+     * inside it, give or take a quarter of its diagonal, and not below a third of its size.
+     */
+    static boolean framedWell(double[] framing, double[] bounds) {
+        double diagonal = 0, size = 0;
+        for (int k = 0; k < 3; k++) {
+            diagonal += (framing[3 + k] - framing[k]) * (framing[3 + k] - framing[k]);
+            size += (bounds[3 + k] - bounds[k]) * (bounds[3 + k] - bounds[k]);
+        }
+        double slack = Math.sqrt(diagonal) / 4;
+        for (int k = 0; k < 3; k++) {
+            if (bounds[k] < framing[k] - slack || bounds[3 + k] > framing[3 + k] + slack) {
+                return false;
+            }
+        }
+        return size * 9 >= diagonal;
     }
 
     /**
@@ -171,6 +232,46 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
             tool.release();
         }
         showFigure(m);
+    }
+
+    /**
+     * A stroke drawn over the view with the left button: its pane pixels, the view it was drawn
+     * over (orthographic) and whether Shift was held at its end.
+     */
+    public interface OverlayStrokeInput {
+        void drawn(double[] px, double[] py, CameraMatrices camera, int width, int height, boolean shift);
+    }
+
+    /**
+     * Gives the left button to drawing strokes over the view, each delivered to {@code input} (the
+     * right button turns the view), and shows the view orthographic so a stroke stands for a
+     * straight fence through the figure; {@code brush} is the stroke's half width in figure units
+     * (0: a thin line). {@code null} gives the left button back to turning, in perspective.
+     */
+    public void setOverlayStrokeInput(OverlayStrokeInput input, double brush) {
+        this.strokeInput = input;
+        this.overlayBrush = brush;
+        this.overlayStroke = null;
+        repaint();
+    }
+
+    /** Whether strokes over the view are taken (and the view is orthographic). */
+    public boolean takesOverlayStrokes() {
+        return strokeInput != null;
+    }
+
+    private void deliver(java.util.List<java.awt.Point> stroke, boolean shift) {
+        OverlayStrokeInput input = strokeInput;
+        CameraMatrices camera = lastCamera;
+        if (input == null || camera == null || !camera.orthographic()) {
+            return;
+        }
+        double[] px = new double[stroke.size()], py = new double[stroke.size()];
+        for (int i = 0; i < px.length; i++) {
+            px[i] = stroke.get(i).x;
+            py[i] = stroke.get(i).y;
+        }
+        input.drawn(px, py, camera, Math.max(1, getWidth()), Math.max(1, getHeight()), shift);
     }
 
     /** Shows the sculpting tool's outline under the pointer, {@code radius} in figure units; 0 hides it. */
@@ -211,6 +312,7 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     @Override
     protected void paintComponent(java.awt.Graphics g) {
         super.paintComponent(g);
+        paintOverlayStroke(g);
         double[] o = toolOutline();
         if (o == null) {
             return;
@@ -221,6 +323,38 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
             g2.setStroke(new java.awt.BasicStroke(2f));
             g2.setColor(TOOL_OUTLINE);
             g2.draw(new java.awt.geom.Ellipse2D.Double(o[0] - o[2], o[1] - o[2], 2 * o[2], 2 * o[2]));
+        } finally {
+            g2.dispose();
+        }
+    }
+
+    /** Draws the stroke being drawn over the view in the tool outline's cyan, with its brush's reach when it has one. */
+    private void paintOverlayStroke(java.awt.Graphics g) {
+        java.util.List<java.awt.Point> stroke = overlayStroke;
+        CameraMatrices camera = lastCamera;
+        if (stroke == null || stroke.isEmpty()) {
+            return;
+        }
+        java.awt.Graphics2D g2 = (java.awt.Graphics2D) g.create();
+        try {
+            g2.setRenderingHint(java.awt.RenderingHints.KEY_ANTIALIASING, java.awt.RenderingHints.VALUE_ANTIALIAS_ON);
+            java.awt.geom.Path2D.Double path = new java.awt.geom.Path2D.Double();
+            java.util.List<java.awt.Point> points = java.util.List.copyOf(stroke);
+            path.moveTo(points.get(0).x, points.get(0).y);
+            for (java.awt.Point p : points) {
+                path.lineTo(p.x, p.y);
+            }
+            double brush = overlayBrush;
+            if (brush > 0 && camera != null) {
+                // The brush's reach, as wide on screen as it is on the figure.
+                float wide = (float) (2 * brush * camera.projection()[5] * getHeight() / 2);
+                g2.setColor(new java.awt.Color(TOOL_OUTLINE.getRed(), TOOL_OUTLINE.getGreen(), TOOL_OUTLINE.getBlue(), 70));
+                g2.setStroke(new java.awt.BasicStroke(Math.max(2f, wide), java.awt.BasicStroke.CAP_ROUND, java.awt.BasicStroke.JOIN_ROUND));
+                g2.draw(path);
+            }
+            g2.setColor(TOOL_OUTLINE);
+            g2.setStroke(new java.awt.BasicStroke(2f, java.awt.BasicStroke.CAP_ROUND, java.awt.BasicStroke.JOIN_ROUND));
+            g2.draw(path);
         } finally {
             g2.dispose();
         }
@@ -332,7 +466,7 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
                 liveGpu = new LiveGpuMesh(gl);
             }
             liveGpu.sync(gl, sculpted);
-            CameraMatrices camera = CameraMatrices.fit(sculpted.bounds(), pose, width, height);
+            CameraMatrices camera = CameraMatrices.fit(sculpted.bounds(), pose, width, height, strokeInput != null);
             MeshRenderer.drawScene(gl, camera, liveGpu::draw, cursor);
             lastCamera = camera;
             frames.incrementAndGet();
@@ -350,7 +484,7 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
             gpu = GpuMesh.upload(gl, s.buffers());
             uploaded = s;
         }
-        CameraMatrices camera = CameraMatrices.fit(s.mesh().bounds(), pose, width, height);
+        CameraMatrices camera = CameraMatrices.fit(s.framing(), pose, width, height, strokeInput != null);
         GpuMesh figure = gpu;
         MeshRenderer.drawScene(gl, camera, figure::draw, cursor);
         lastCamera = camera;

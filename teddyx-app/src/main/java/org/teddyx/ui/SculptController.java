@@ -217,6 +217,24 @@ final class SculptController {
         }
     }
 
+    /**
+     * Whether any stroke has changed the surface since sculpting started, saved or not (so the
+     * sculpted figure, not the one it started from, is what stopping leaves on screen).
+     */
+    boolean touched() {
+        if (worker == null) {
+            return false;
+        }
+        try {
+            return worker.call(s -> s.stats().steps()).get(EDITED_WAIT_MS, java.util.concurrent.TimeUnit.MILLISECONDS) > 0;
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return true;
+        } catch (java.util.concurrent.ExecutionException | java.util.concurrent.TimeoutException e) {
+            return true;
+        }
+    }
+
     /** The figure as sculpted so far was saved: only later strokes are at stake. */
     void markSaved() {
         if (worker != null) {

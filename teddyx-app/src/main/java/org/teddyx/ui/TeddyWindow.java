@@ -66,8 +66,13 @@ public final class TeddyWindow extends JFrame {
     private final transient SculptController sculpting;
     private final transient FileActions files;
     private final transient WindowMenus menus;
-    /** Sculptures the user agreed to replace, newest first: Undo brings them back. */
+    /** Figures replaced by a sculpture the user agreed to replace or by an operation, newest first: Undo brings them back. */
     private final transient Deque<ShownFigure> replaced = new ArrayDeque<>();
+    /** Figures an Undo took away, newest first: Redo brings them back, until the figure changes otherwise. */
+    private final transient Deque<ShownFigure> undone = new ArrayDeque<>();
+    private final transient FigureOperations operations = new FigureOperations(this::operationApplied, this::setError);
+    /** The operation a stroke over the view does, or {@code null}: the left button turns the view. */
+    private transient FigureOperations.Operation operation;
     private transient DeviceControl devices;
     private final JPanel viewerFooter = new JPanel(new BorderLayout());
     private final PaintToolbar paintBar;
@@ -157,7 +162,11 @@ public final class TeddyWindow extends JFrame {
             return;
         }
         if (on) {
+            if (operation != null) {
+                chooseOperation(null);
+            }
             try {
+                undone.clear(); // sculpting changes the figure: what an Undo took away is not coming back
                 sculpting.start(shown.mesh(), devices == null ? null : devices.session());
                 statusBar.setFigure("sculpting " + shown.source() + ": started from " + counts(shown.mesh()));
             } catch (NonManifoldMeshException e) {
@@ -165,17 +174,34 @@ public final class TeddyWindow extends JFrame {
                 setError("Only a closed figure can be sculpted: " + e.getMessage());
             }
         } else {
-            boolean edited = sculpting.edited();
-            String from = shown.source();
-            sculpting.stop(m -> {
-                if (edited) {
-                    show(new ShownFigure(m, null, sculptedName(from), true), MeshBuffers.of(m));
-                } else {
-                    show(shown, MeshBuffers.of(shown.mesh(), shown.cornerNormals()));
-                }
-                setStatus(edited ? "Sculpting ended; File > Save Mesh (Ctrl+S) saves the sculpted figure."
+            ShownFigure before = shown;
+            endSculpting(f -> {
+                show(f, MeshBuffers.of(f.mesh(), f.cornerNormals()));
+                setStatus(f.unsavedSculpture() ? "Sculpting ended; File > Save Mesh (Ctrl+S) saves the sculpted figure."
+                        : f != before ? "Sculpting ended; the sculpted figure is saved."
                         : "Sculpting ended; the figure is unchanged.");
             });
+        }
+    }
+
+    /**
+     * Ends sculpting and hands {@code then} the figure as it stands: the sculpted one once a
+     * stroke changed it (at stake when not saved), else the figure it started from, unchanged.
+     */
+    private void endSculpting(java.util.function.Consumer<ShownFigure> then) {
+        boolean edited = sculpting.edited();
+        boolean touched = edited || sculpting.touched();
+        ShownFigure before = shown;
+        menus.sculptItem().setSelected(false);
+        sculpting.stop(m -> then.accept(touched ? new ShownFigure(m, null, sculptedName(before.source()), edited) : before));
+    }
+
+    /** The figure on screen as it stands now, sculpting ended first when it is on. */
+    private void currentFigure(java.util.function.Consumer<ShownFigure> then) {
+        if (sculpting.active()) {
+            endSculpting(then);
+        } else {
+            then.accept(shown);
         }
     }
 
@@ -183,37 +209,58 @@ public final class TeddyWindow extends JFrame {
         return source.startsWith("the sculpted figure") ? source : "the sculpted figure (from " + source + ")";
     }
 
-    /** Sculpt > Undo Stroke: the newest stroke, and past the first one the sculpture a replacement took away. */
+    /**
+     * Sculpt > Undo: the newest sculpting stroke, and past the first one the figure a cut, a
+     * smoothing or a replacement took away.
+     */
     void undo() {
         if (sculpting.active()) {
-            sculpting.undo(this::bringBackReplaced);
+            sculpting.undo(this::undoReplacement);
         } else {
-            bringBackReplaced();
+            undoReplacement();
         }
     }
 
-    /** Sculpt > Redo Stroke. */
+    /** Sculpt > Redo: the newest sculpting stroke undone, or the figure an Undo took away. */
     void redo() {
         if (sculpting.active()) {
             sculpting.redo();
         } else {
-            setStatus("Nothing to redo: strokes are redone while sculpting (Sculpt > Sculpt with the Mouse, Ctrl+M).");
+            redoReplacement();
         }
     }
 
-    private void bringBackReplaced() {
-        ShownFigure back = replaced.peek();
+    private void undoReplacement() {
+        ShownFigure back = replaced.poll();
         if (back == null) {
             setStatus(sculpting.active() ? "Nothing to undo."
                     : "Nothing to undo: strokes are undone while sculpting (Sculpt > Sculpt with the Mouse, Ctrl+M).");
             return;
         }
-        if (replaceFigure(back, MeshBuffers.of(back.mesh()), back.source())) {
-            replaced.remove(back);
-            lastBuilt = null;
-            viewer.resetView();
-            setStatus("Undid the replacement: " + back.source() + " is back (Ctrl+M sculpts it further).");
+        currentFigure(now -> {
+            undone.push(now); // nothing is lost: Redo brings it back
+            swapTo(back);
+            setStatus("Undid: " + back.source() + " is back (Ctrl+Shift+Z redoes, Ctrl+M sculpts it further).");
+        });
+    }
+
+    private void redoReplacement() {
+        ShownFigure again = undone.poll();
+        if (again == null) {
+            setStatus("Nothing to redo.");
+            return;
         }
+        currentFigure(now -> {
+            replaced.push(now);
+            swapTo(again);
+            setStatus("Redid: " + again.source() + " is back (Ctrl+Z undoes it again).");
+        });
+    }
+
+    /** Shows a figure out of the undo or redo history: no question, the one it replaces went into the other. */
+    private void swapTo(ShownFigure f) {
+        lastBuilt = null;
+        show(f, MeshBuffers.of(f.mesh(), f.cornerNormals()), true);
     }
 
     /** Whether the figure on screen holds sculpting that is not saved: replacing it needs the user's word. */
@@ -235,6 +282,7 @@ public final class TeddyWindow extends JFrame {
         if (atStake && !askToReplace(what)) {
             return false;
         }
+        undone.clear(); // a new figure: what an Undo took away is not coming back
         if (sculpting.active()) {
             menus.sculptItem().setSelected(false);
             if (atStake) {
@@ -287,6 +335,81 @@ public final class TeddyWindow extends JFrame {
     public void dispose() {
         sculpting.close();
         super.dispose();
+    }
+
+    // ---- Teddy's operations over the view -----------------------------------------------------
+
+    /**
+     * Edit > Cut with a Stroke, Smooth with a Scribble, or ({@code null}) Turn the View: what a
+     * left-drag over the Mesh Viewing Pane does. An operation ends sculpting first: it works on
+     * the figure as sculpted, and its result is one step in the same undo history.
+     */
+    void chooseOperation(FigureOperations.Operation op) {
+        if (op != null && sculpting.active()) {
+            setSculpting(false);
+        }
+        operation = op;
+        menus.operationChosen(op);
+        if (op == null) {
+            viewer.setOverlayStrokeInput(null, 0);
+            setStatus("Drag in the Mesh Viewing Pane to turn the figure, wheel to zoom.");
+            return;
+        }
+        viewer.setOverlayStrokeInput(this::overlayStroke, brush(op, shown.mesh()));
+        setStatus(op == FigureOperations.Operation.CUT
+                ? "Cut: draw a stroke across the figure; the larger part stays (Shift at the stroke's end: the smaller). "
+                        + "Right-drag turns the figure; Ctrl+T ends cutting."
+                : "Smooth: scribble over a crease or a cut's rim to smooth it away. Right-drag turns the figure; "
+                        + "Ctrl+T ends smoothing.");
+    }
+
+    private static double brush(FigureOperations.Operation op, TriangleMesh figure) {
+        return op == FigureOperations.Operation.SMOOTH ? FigureOperations.smoothingRadius(figure) : 0;
+    }
+
+    /** The operation chosen, or {@code null} when the left button turns the view. */
+    FigureOperations.Operation operation() {
+        return operation;
+    }
+
+    /** Whether a cut or a smoothing is running. */
+    boolean operating() {
+        return operations.busy();
+    }
+
+    private void overlayStroke(double[] px, double[] py, org.teddyx.render.CameraMatrices camera, int width, int height,
+            boolean shift) {
+        FigureOperations.Operation op = operation;
+        if (op == null) {
+            return;
+        }
+        if (sculpting.active() || viewer.isLive()) {
+            setError("Sculpting is still ending; draw the stroke again in a moment.");
+            return;
+        }
+        setStatus(op == FigureOperations.Operation.CUT ? "Cutting the figure..." : "Smoothing the figure...");
+        operations.run(op, shown.mesh(), px, py, camera, width, height, shift);
+    }
+
+    private void operationApplied(FigureOperations.Applied a) {
+        if (shown.mesh() != a.before()) {
+            setError("The figure changed while the operation ran; nothing was done, draw the stroke again.");
+            return;
+        }
+        FigureOperations.Operation op = operation;
+        replaced.push(shown); // one step in the undo history
+        undone.clear();
+        lastBuilt = null;
+        String verb = op == FigureOperations.Operation.SMOOTH ? "smoothed" : "cut";
+        show(new ShownFigure(a.after(), null, "the " + verb + " figure (from " + origin(shown.source()) + ")", true),
+                MeshBuffers.of(a.after()), true);
+        setStatus(a.status());
+    }
+
+    /** Where an edited figure first came from: "the sample figure" of "the cut figure (from the sample figure)". */
+    static String origin(String source) {
+        int from = source.indexOf(" (from ");
+        return from >= 0 && source.endsWith(")") ? source.substring(from + 7, source.length() - 1) : source;
     }
 
     // ---- the stroke and its figure ------------------------------------------------------------
@@ -405,8 +528,16 @@ public final class TeddyWindow extends JFrame {
     // ---- what is on screen --------------------------------------------------------------------
 
     private void show(ShownFigure f, MeshBuffers buffers) {
+        show(f, buffers, false);
+    }
+
+    /** Shows {@code f}; {@code inPlace}: an edit of the figure on screen, so the camera stays where it was. */
+    private void show(ShownFigure f, MeshBuffers buffers, boolean inPlace) {
         shown = f;
-        viewer.showFigure(f.mesh(), buffers);
+        viewer.showFigure(f.mesh(), buffers, inPlace);
+        if (operation != null) {
+            viewer.setOverlayStrokeInput(this::overlayStroke, brush(operation, f.mesh())); // the brush sized to the new figure
+        }
         showFigureInfo();
         if (devices != null) {
             devices.figureChanged(f.mesh());

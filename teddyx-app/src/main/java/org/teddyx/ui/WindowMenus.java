@@ -39,11 +39,17 @@ final class WindowMenus {
             "Sculpt: Ctrl+M sculpts with the mouse (left-drag carves or extrudes, right-drag turns);",
             "  a circle under the pointer shows the tool's size.",
             "  Ctrl+Shift+C / Ctrl+Shift+X carve / extrude, Ctrl+] / Ctrl+[ larger / smaller tool,",
-            "  Ctrl+Z / Ctrl+Shift+Z undo / redo a stroke, Ctrl+Shift+E saves the sculpted figure.",
+            "  Ctrl+Shift+E saves the sculpted figure.",
+            "Edit: Ctrl+K cuts with a stroke drawn across the figure (the larger part stays; Shift at the",
+            "  stroke's end keeps the smaller), Ctrl+B smooths under a scribble, Ctrl+T turns the view again;",
+            "  right-drag turns the figure meanwhile. The view is orthographic while cutting or smoothing.",
+            "  Ctrl+Z / Ctrl+Shift+Z undo / redo a sculpting stroke, a cut, a smoothing or a replacement.",
             "  Replacing a sculpted figure that is not saved asks first; Ctrl+Z then brings it back.");
 
     private final Map<Stage, JCheckBoxMenuItem> overlayItems = new EnumMap<>(Stage.class);
     private final JCheckBoxMenuItem sculptItem = new JCheckBoxMenuItem("Sculpt with the Mouse");
+    private final Map<FigureOperations.Operation, JRadioButtonMenuItem> operationItems = new EnumMap<>(FigureOperations.Operation.class);
+    private final JRadioButtonMenuItem turnItem = new JRadioButtonMenuItem("Turn the View", true);
     private final JMenuBar bar;
 
     WindowMenus(TeddyWindow window, FileActions files, SculptController sculpting) {
@@ -61,6 +67,7 @@ final class WindowMenus {
         file.addSeparator();
         file.add(item("Quit", KeyEvent.VK_Q, 0, e -> window.dispose()));
         bar.add(file);
+        bar.add(editMenu(window));
 
         JMenu triangulate = new JMenu("Triangulate");
         triangulate.setMnemonic(KeyEvent.VK_T);
@@ -123,11 +130,40 @@ final class WindowMenus {
         sculpt.add(item("Stronger", KeyEvent.VK_CLOSE_BRACKET, InputEvent.SHIFT_DOWN_MASK, e -> sculpting.stronger(true)));
         sculpt.add(item("Weaker", KeyEvent.VK_OPEN_BRACKET, InputEvent.SHIFT_DOWN_MASK, e -> sculpting.stronger(false)));
         sculpt.addSeparator();
-        sculpt.add(item("Undo Stroke", KeyEvent.VK_Z, 0, e -> window.undo()));
-        sculpt.add(item("Redo Stroke", KeyEvent.VK_Z, InputEvent.SHIFT_DOWN_MASK, e -> window.redo()));
-        sculpt.addSeparator();
         sculpt.add(item("Save Sculpted Figure...", KeyEvent.VK_E, InputEvent.SHIFT_DOWN_MASK, e -> files.saveSculpted()));
         return sculpt;
+    }
+
+    /**
+     * Edit: Undo and Redo (sculpting strokes, Teddy's operations and replaced figures, one
+     * history), and what the left button does over the view: turn it, cut, or smooth.
+     */
+    private JMenu editMenu(TeddyWindow window) {
+        JMenu edit = new JMenu("Edit");
+        edit.setMnemonic(KeyEvent.VK_E);
+        edit.add(item("Undo", KeyEvent.VK_Z, 0, e -> window.undo()));
+        edit.add(item("Redo", KeyEvent.VK_Z, InputEvent.SHIFT_DOWN_MASK, e -> window.redo()));
+        edit.addSeparator();
+        ButtonGroup group = new ButtonGroup();
+        turnItem.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_T, InputEvent.CTRL_DOWN_MASK));
+        turnItem.addActionListener(e -> window.chooseOperation(null));
+        group.add(turnItem);
+        edit.add(turnItem);
+        for (FigureOperations.Operation op : FigureOperations.Operation.values()) {
+            JRadioButtonMenuItem r = new JRadioButtonMenuItem(op.title());
+            r.setAccelerator(KeyStroke.getKeyStroke(op == FigureOperations.Operation.CUT ? KeyEvent.VK_K : KeyEvent.VK_B,
+                    InputEvent.CTRL_DOWN_MASK));
+            r.addActionListener(e -> window.chooseOperation(op));
+            group.add(r);
+            operationItems.put(op, r);
+            edit.add(r);
+        }
+        return edit;
+    }
+
+    /** Ticks the item of {@code op} ({@code null}: Turn the View), when the window chose it otherwise. */
+    void operationChosen(FigureOperations.Operation op) {
+        (op == null ? turnItem : operationItems.get(op)).setSelected(true);
     }
 
     /** A menu item; {@code modifiers} are added to Ctrl, or -1 for a bare key, and {@code key} 0 means none. */

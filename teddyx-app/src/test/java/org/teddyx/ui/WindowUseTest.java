@@ -207,7 +207,7 @@ class WindowUseTest {
         driver.ctrl(KeyEvent.VK_Z, false);
         await("the sculpture back", () -> window.shownFigure().source().startsWith("the sculpted figure"));
         assertEquals(sculpted, window.viewer().mesh(), "Undo reached back across the replacement");
-        assertTrue(window.statusText().startsWith("Undid the replacement"), window.statusText());
+        assertTrue(window.statusText().startsWith("Undid: the sculpted figure (from the figure of the stroke) is back"), window.statusText());
         assertTrue(window.figureInfo().startsWith("the sculpted figure (from the figure of the stroke): "), window.figureInfo());
     }
 

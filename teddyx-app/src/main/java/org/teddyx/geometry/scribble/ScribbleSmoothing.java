@@ -20,6 +20,10 @@ public final class ScribbleSmoothing {
     /** Taubin's pair: lambda towards the mean, mu away from it, |mu| a little above lambda. */
     static final double LAMBDA = 0.5;
     static final double MU = -0.53;
+    /** The brush radius a user gets when giving none, as a share of the figure's size. */
+    public static final double DEFAULT_RADIUS_SHARE = 0.05;
+    /** The rounds a user gets when giving none: enough to even out a sharp cut's crease. */
+    public static final int DEFAULT_ROUNDS = 30;
 
     private ScribbleSmoothing() {}
 

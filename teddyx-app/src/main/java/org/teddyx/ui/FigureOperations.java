@@ -1,0 +1,135 @@
+package org.teddyx.ui;
+
+import java.util.Locale;
+import java.util.function.Consumer;
+import javax.swing.SwingWorker;
+import org.teddyx.geometry.cutting.Cut;
+import org.teddyx.geometry.cutting.CutSide;
+import org.teddyx.geometry.cutting.Cutting;
+import org.teddyx.geometry.cutting.InvalidCutException;
+import org.teddyx.geometry.scribble.ScribbleSmoothing;
+import org.teddyx.mesh.MeshQuality;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.render.CameraMatrices;
+import org.teddyx.render.ViewFrame;
+
+/**
+ * Teddy's operations drawn over the Mesh Viewing Pane (Igarashi et al. 1999, Section 4.3): a
+ * stroke across the figure cuts it, a scribble over it smooths it. The stroke is taken in the
+ * view's frame ({@link ViewFrame}, the view orthographic while an operation is chosen), the
+ * geometry layer's {@link Cutting} or {@link ScribbleSmoothing} runs there off the Event
+ * Dispatch Thread, and the result comes back in the figure's own frame. One operation runs at a
+ * time; a stroke drawn meanwhile is refused with a line, not queued.
+ */
+final class FigureOperations {
+    /** What a stroke over the view does. */
+    enum Operation {
+        CUT("Cut with a Stroke"),
+        SMOOTH("Smooth with a Scribble");
+
+        private final String title;
+
+        Operation(String title) {
+            this.title = title;
+        }
+
+        String title() {
+            return title;
+        }
+    }
+
+    /**
+     * An operation's outcome: the figure it worked on, the figure it made (in the figure's frame)
+     * and what to tell the user.
+     */
+    record Applied(TriangleMesh before, TriangleMesh after, String status) {}
+
+    private final Consumer<Applied> applied;
+    private final Consumer<String> refused;
+    private boolean running;
+
+    /** Both consumers are called on the Event Dispatch Thread. */
+    FigureOperations(Consumer<Applied> applied, Consumer<String> refused) {
+        this.applied = applied;
+        this.refused = refused;
+    }
+
+    /** Whether an operation is running. */
+    boolean busy() {
+        return running;
+    }
+
+    /** The brush radius of the smoothing scribble on {@code figure}: a share of its size, as the command's default. */
+    static double smoothingRadius(TriangleMesh figure) {
+        double[] b = figure.bounds();
+        return ScribbleSmoothing.DEFAULT_RADIUS_SHARE * Math.sqrt(sq(b[3] - b[0]) + sq(b[4] - b[1]) + sq(b[5] - b[2]));
+    }
+
+    private static double sq(double v) {
+        return v * v;
+    }
+
+    /**
+     * Runs {@code op} on {@code figure} with a stroke drawn over the view that {@code camera}
+     * drew ({@code px}, {@code py} in pane pixels); {@code shift}: a cut keeps the smaller part.
+     * Call on the Event Dispatch Thread.
+     */
+    void run(Operation op, TriangleMesh figure, double[] px, double[] py, CameraMatrices camera, int width, int height,
+            boolean shift) {
+        if (running) {
+            refused.accept("The last operation is still running; draw again when it is done.");
+            return;
+        }
+        running = true;
+        new SwingWorker<Applied, Void>() {
+            @Override
+            protected Applied doInBackground() {
+                return apply(op, figure, px, py, camera, width, height, shift);
+            }
+
+            @Override
+            protected void done() {
+                running = false;
+                try {
+                    applied.accept(get());
+                } catch (java.util.concurrent.ExecutionException e) {
+                    Throwable c = e.getCause();
+                    refused.accept(op == Operation.CUT ? "Cut refused: " + TeddyWindow.describe(c)
+                            : "Smoothing refused: " + TeddyWindow.describe(c));
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }.execute();
+    }
+
+    /**
+     * The operation itself, with no window involved: {@code figure} moved into the view's frame,
+     * cut or smoothed there along the stroke, and moved back.
+     *
+     * @throws InvalidCutException or {@link IllegalArgumentException} with a one-line reason when
+     * the stroke misses the figure, crosses itself or leaves nothing
+     */
+    static Applied apply(Operation op, TriangleMesh figure, double[] px, double[] py, CameraMatrices camera, int width,
+            int height, boolean shift) {
+        ViewFrame frame = ViewFrame.of(camera);
+        double[][] stroke = frame.strokeInView(px, py, width, height);
+        TriangleMesh seen = frame.toView(figure);
+        if (op == Operation.SMOOTH) {
+            ScribbleSmoothing.Smoothed s = ScribbleSmoothing.smooth(seen, stroke[0], stroke[1], smoothingRadius(figure),
+                    ScribbleSmoothing.DEFAULT_ROUNDS);
+            return new Applied(figure, frame.fromView(s.mesh()), "Smoothed " + s.vertices()
+                    + " vertices under the scribble. Ctrl+Z undoes it.");
+        }
+        double whole = MeshQuality.volume(figure);
+        Cut right = Cutting.cut(seen, stroke[0], stroke[1], CutSide.RIGHT);
+        boolean rightIsLarger = MeshQuality.volume(right.mesh()) >= whole / 2;
+        Cut kept = rightIsLarger != shift ? right : Cutting.cut(seen, stroke[0], stroke[1], CutSide.LEFT);
+        TriangleMesh after = frame.fromView(kept.mesh());
+        double share = 100 * MeshQuality.volume(after) / whole;
+        return new Applied(figure, after, String.format(Locale.ROOT,
+                "Cut: kept the %s part (%.0f %% of the volume, %d triangles, %d cut face%s). Ctrl+Z undoes it%s.",
+                shift ? "smaller" : "larger", share, after.triangleCount(), kept.faces(), kept.faces() == 1 ? "" : "s",
+                shift ? "" : "; Shift at the stroke's end keeps the smaller part"));
+    }
+}

@@ -1,0 +1,119 @@
+package org.teddyx.ui;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+import org.teddyx.geometry.cutting.InvalidCutException;
+import org.teddyx.mesh.MeshQuality;
+import org.teddyx.mesh.Shapes;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.render.CameraMatrices;
+import org.teddyx.render.ViewFrame;
+import org.teddyx.render.ViewPose;
+import org.teddyx.testing.MeshChecker;
+
+/** Teddy's operations over the view, without a window: the stroke is where the camera shows it. */
+class FigureOperationsTest {
+    private static final int W = 500, H = 400;
+
+    private static CameraMatrices camera(TriangleMesh m, boolean orthographic) {
+        return CameraMatrices.fit(m.bounds(), ViewPose.threeQuarter(), W, H, orthographic);
+    }
+
+    @Test
+    void theViewFrameKeepsEveryLengthAndItsInverseGivesTheFigureBack() {
+        TriangleMesh ball = Shapes.icosphere(3, 2);
+        ViewFrame frame = ViewFrame.of(camera(ball, true));
+        TriangleMesh seen = frame.toView(ball);
+        assertEquals(MeshQuality.volume(ball), MeshQuality.volume(seen), 1e-9, "a rotation and a translation keep the volume");
+        assertArrayEquals(ball.positions(), frame.fromView(seen).positions(), 1e-12);
+        assertArrayEquals(ball.triangles(), seen.triangles());
+    }
+
+    @Test
+    void aPerspectiveViewIsRefused_forItsStrokeWouldBeAFanNotAFence() {
+        TriangleMesh ball = Shapes.icosphere(2, 1);
+        assertThrows(IllegalArgumentException.class, () -> ViewFrame.of(camera(ball, false)));
+    }
+
+    @Test
+    void aStrokeAcrossABall_cutsItAlongTheLineSeenOnScreen_intoTheCapsOfThatPlane() {
+        TriangleMesh ball = Shapes.icosphere(5, 1);
+        CameraMatrices cam = camera(ball, true);
+        // The ball's centre is the pane's; a line a fifth of the ball's screen radius above it.
+        double[] c = new double[4];
+        cam.project(0, 0, 0, W, H, c);
+        double[] edge = new double[4];
+        double radiusPixels = ViewFrame.of(cam).pixelsPerUnit(H);
+        double lineY = H - c[1] - 0.2 * radiusPixels;
+        double[] px = {0, W / 2.0, W}, py = {lineY, lineY, lineY};
+        FigureOperations.Applied larger = FigureOperations.apply(FigureOperations.Operation.CUT, ball, px, py, cam, W, H, false);
+        FigureOperations.Applied smaller = FigureOperations.apply(FigureOperations.Operation.CUT, ball, px, py, cam, W, H, true);
+        MeshChecker.assertWellFormed(larger.after(), "the larger part");
+        MeshChecker.assertWellFormed(smaller.after(), "the smaller part");
+        // A plane at height h above the centre of a unit ball leaves a cap of height 1 - h, of volume pi (1 - h)^2 (2 + h) / 3.
+        double h = 0.2, whole = MeshQuality.volume(ball);
+        double cap = Math.PI * (1 - h) * (1 - h) * (2 + h) / 3 / (4 * Math.PI / 3);
+        assertEquals(cap, MeshQuality.volume(smaller.after()) / whole, 0.02, "the smaller part is the cap above the line");
+        assertEquals(1 - cap, MeshQuality.volume(larger.after()) / whole, 0.02, "the larger part is the rest");
+        // On screen, the smaller part lies above the line and the larger below it (the rounded rim within 2 % of the ball).
+        for (int v = 0; v < smaller.after().vertexCount(); v++) {
+            cam.project(smaller.after().x(v), smaller.after().y(v), smaller.after().z(v), W, H, edge);
+            assertTrue(H - edge[1] < lineY + 0.02 * radiusPixels, "vertex " + v + " of the cap lies above the line");
+        }
+    }
+
+    @Test
+    void aStrokeBesideTheFigure_isRefusedInOneLine_andTheFigureIsUntouched() {
+        TriangleMesh ball = Shapes.icosphere(3, 1);
+        CameraMatrices cam = camera(ball, true);
+        double[] px = {0, W}, py = {2, 3};
+        InvalidCutException e = assertThrows(InvalidCutException.class,
+                () -> FigureOperations.apply(FigureOperations.Operation.CUT, ball, px, py, cam, W, H, false));
+        assertTrue(!e.getMessage().contains("\n"), e.getMessage());
+        IllegalArgumentException s = assertThrows(IllegalArgumentException.class,
+                () -> FigureOperations.apply(FigureOperations.Operation.SMOOTH, ball, px, py, cam, W, H, false));
+        assertTrue(s.getMessage().startsWith("the scribble does not pass over the figure"), s.getMessage());
+    }
+
+    @Test
+    void aScribbleOverABumpySurface_smoothsOnlyWhereItPasses() {
+        TriangleMesh ball = Shapes.icosphere(4, 1);
+        double[] p = ball.positions().clone();
+        java.util.Random random = new java.util.Random(7);
+        for (int i = 0; i < p.length; i += 3) {
+            double s = 1 + 0.03 * (random.nextDouble() - 0.5);
+            p[i] *= s;
+            p[i + 1] *= s;
+            p[i + 2] *= s;
+        }
+        TriangleMesh bumpy = ball.withPositions(p);
+        CameraMatrices cam = camera(bumpy, true);
+        double[] c = new double[4];
+        cam.project(0, 0, 0, W, H, c);
+        double[] px = {c[0] - 80, c[0] + 80}, py = {H - c[1], H - c[1]};
+        TriangleMesh smoothed = FigureOperations.apply(FigureOperations.Operation.SMOOTH, bumpy, px, py, cam, W, H, false).after();
+        double radius = FigureOperations.smoothingRadius(bumpy);
+        double[] q = smoothed.positions();
+        double movedNear = 0, movedFar = 0;
+        ViewFrame frame = ViewFrame.of(cam);
+        double[][] line = frame.strokeInView(px, py, W, H);
+        TriangleMesh seen = frame.toView(bumpy);
+        for (int v = 0; v < bumpy.vertexCount(); v++) {
+            double d = Math.hypot(q[3 * v] - p[3 * v], Math.hypot(q[3 * v + 1] - p[3 * v + 1], q[3 * v + 2] - p[3 * v + 2]));
+            double sx = seen.x(v), sy = seen.y(v);
+            double t = Math.max(0, Math.min(1, (sx - line[0][0]) / (line[0][1] - line[0][0])));
+            double dist = Math.hypot(sx - (line[0][0] + t * (line[0][1] - line[0][0])), sy - line[1][0]);
+            if (dist > radius * 1.01) {
+                movedFar = Math.max(movedFar, d);
+            } else if (dist < radius / 2) {
+                movedNear = Math.max(movedNear, d);
+            }
+        }
+        assertEquals(0, movedFar, 1e-12, "nothing outside the brush moves");
+        assertTrue(movedNear > 1e-3, "the bumps under the scribble move: " + movedNear);
+    }
+}

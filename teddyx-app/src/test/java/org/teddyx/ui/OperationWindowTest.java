@@ -1,0 +1,190 @@
+package org.teddyx.ui;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.teddyx.ui.WindowDriver.await;
+import static org.teddyx.ui.WindowDriver.onEdt;
+
+import java.awt.Point;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestInfo;
+import org.teddyx.mesh.MeshQuality;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.render.CameraMatrices;
+import org.teddyx.testing.Displays;
+import org.teddyx.testing.MeshChecker;
+
+/**
+ * Teddy's operations in the window, driven with java.awt.Robot under X: a stroke drawn across
+ * the figure in the Mesh Viewing Pane cuts it where it was drawn, a scribble smooths it, and
+ * Undo and Redo step through both.
+ */
+class OperationWindowTest {
+    private WindowDriver driver;
+    private TeddyWindow window;
+    private Path out;
+
+    @BeforeEach
+    void open(TestInfo info) throws Exception {
+        Displays.require();
+        out = Path.of("target", "ui-test", info.getTestMethod().orElseThrow().getName()).toAbsolutePath();
+        Files.createDirectories(out);
+        driver = new WindowDriver();
+        window = WindowDriver.openOnSample(new StrokeToFigure());
+        driver.focus(window);
+    }
+
+    @AfterEach
+    void close() throws Exception {
+        WindowDriver.close(window);
+    }
+
+    /** Chooses {@code key}'s operation and waits until the pane has drawn a frame in its orthographic view. */
+    private CameraMatrices choose(int key) throws Exception {
+        driver.focus(window);
+        driver.ctrl(key, false);
+        MeshViewPane viewer = window.viewer();
+        await("the operation chosen", () -> viewer.takesOverlayStrokes());
+        await("an orthographic frame", () -> viewer.lastCamera() != null && viewer.lastCamera().orthographic());
+        long frames = viewer.framesDrawn();
+        onEdt(() -> {
+            viewer.repaint();
+            return null;
+        });
+        await("a frame after the choice", () -> viewer.framesDrawn() > frames);
+        return viewer.lastCamera();
+    }
+
+    /** Drags with the left button across the pane at the height {@code yShare} of it; Shift held at the end when asked. */
+    private void across(double yShare, boolean shiftAtEnd) throws Exception {
+        MeshViewPane viewer = window.viewer();
+        int w = onEdt(viewer::getWidth), h = onEdt(viewer::getHeight);
+        Point start = WindowDriver.onScreen(viewer, 0.03 * w, yShare * h);
+        driver.robot.mouseMove(start.x, start.y);
+        driver.robot.waitForIdle();
+        driver.robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        for (int i = 1; i <= 40; i++) {
+            // A gentle wave, so the stroke is a stroke and not a ruler's line.
+            Point p = WindowDriver.onScreen(viewer, (0.03 + 0.94 * i / 40) * w, (yShare + 0.01 * Math.sin(i / 6.0)) * h);
+            driver.robot.mouseMove(p.x, p.y);
+            driver.robot.delay(6);
+        }
+        if (shiftAtEnd) {
+            driver.robot.keyPress(KeyEvent.VK_SHIFT);
+        }
+        driver.robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        if (shiftAtEnd) {
+            driver.robot.keyRelease(KeyEvent.VK_SHIFT);
+        }
+        driver.robot.waitForIdle();
+    }
+
+    /** The share of {@code m}'s vertices that {@code camera} shows below pane height {@code y} (AWT pixels, down). */
+    private static double shareBelow(TriangleMesh m, CameraMatrices camera, int w, int h, double y) {
+        double[] p = new double[4];
+        int below = 0;
+        for (int v = 0; v < m.vertexCount(); v++) {
+            camera.project(m.x(v), m.y(v), m.z(v), w, h, p);
+            if (h - p[1] > y) {
+                below++;
+            }
+        }
+        return (double) below / m.vertexCount();
+    }
+
+    @Test
+    void aStrokeAcrossTheFigure_cutsItWhereItWasDrawn_keepsTheLargerPart_andUndoAndRedoStepThroughIt() throws Exception {
+        TriangleMesh original = window.viewer().mesh();
+        double volume = MeshQuality.volume(original);
+        CameraMatrices camera = choose(KeyEvent.VK_K);
+        int w = onEdt(window.viewer()::getWidth), h = onEdt(window.viewer()::getHeight);
+        assertTrue(shareBelow(original, camera, w, h, 0.36 * h) < 0.95, "the sample reaches above the line to be drawn");
+
+        across(0.36, false);
+        await("the cut figure", () -> !window.operating() && window.shownFigure().source().startsWith("the cut figure"));
+        TriangleMesh cut = window.viewer().mesh();
+        ImageIO.write(driver.capture(window), "png", out.resolve("cut.png").toFile());
+        MeshChecker.assertWellFormed(cut, "the cut figure");
+        double kept = MeshQuality.volume(cut) / volume;
+        assertTrue(kept > 0.5 && kept < 0.99, "the larger part stays, smaller than the whole: " + kept);
+        // Where it was drawn: seen through the camera the stroke was drawn over, the part lies below
+        // the line (the wave and the rounded rim take up to 2 % of the pane).
+        assertTrue(shareBelow(cut, camera, w, h, 0.36 * h - 0.02 * h) > 0.999, "the kept part lies below the stroke");
+        assertEquals("the cut figure (from the sample figure)", window.shownFigure().source());
+        long frames = window.viewer().framesDrawn();
+        onEdt(() -> {
+            window.viewer().repaint();
+            return null;
+        });
+        await("a frame of the cut figure", () -> window.viewer().framesDrawn() > frames);
+        assertArrayEquals(camera.modelView(), window.viewer().lastCamera().modelView(), 0, "the view does not jump at a cut");
+        assertTrue(window.statusText().startsWith("Cut: kept the larger part"), window.statusText());
+        assertTrue(window.figureInfo().startsWith("the cut figure (from the sample figure): "), window.figureInfo());
+
+        driver.ctrl(KeyEvent.VK_Z, false);
+        await("the figure before the cut", () -> window.viewer().mesh() == original);
+        assertTrue(window.statusText().startsWith("Undid: the sample figure is back"), window.statusText());
+        driver.ctrl(KeyEvent.VK_Z, true);
+        await("the cut again", () -> window.viewer().mesh() == cut);
+        assertTrue(window.statusText().startsWith("Redid: the cut figure"), window.statusText());
+    }
+
+    @Test
+    void shiftAtTheStrokesEnd_keepsTheSmallerPart() throws Exception {
+        TriangleMesh original = window.viewer().mesh();
+        choose(KeyEvent.VK_K);
+        across(0.36, true);
+        await("the cut figure", () -> !window.operating() && window.shownFigure().source().startsWith("the cut figure"));
+        TriangleMesh cut = window.viewer().mesh();
+        // Above the line lie the head and an arm: the smaller side may be more than one piece, each a closed sphere.
+        int pieces = 1, euler = 2;
+        for (String problem : MeshChecker.problems(cut)) {
+            java.util.regex.Matcher c = java.util.regex.Pattern.compile("(\\d+) connected components, not 1").matcher(problem);
+            java.util.regex.Matcher e = java.util.regex.Pattern.compile("Euler characteristic .* = (-?\\d+), not 2").matcher(problem);
+            if (c.matches()) {
+                pieces = Integer.parseInt(c.group(1));
+            } else if (e.matches()) {
+                euler = Integer.parseInt(e.group(1));
+            } else {
+                throw new AssertionError("the smaller part is closed, manifold and outward: " + problem);
+            }
+        }
+        assertEquals(2 * pieces, euler, "each piece of the smaller part is of genus 0");
+        double kept = MeshQuality.volume(cut) / MeshQuality.volume(original);
+        assertTrue(kept > 0.01 && kept < 0.5, "the smaller part: " + kept);
+        assertTrue(window.statusText().startsWith("Cut: kept the smaller part"), window.statusText());
+    }
+
+    @Test
+    void aScribbleSmoothsTheFigureUnderIt_keepsItsTrianglesAndVolume_andUndoBringsTheCreaseBack() throws Exception {
+        TriangleMesh original = window.viewer().mesh();
+        choose(KeyEvent.VK_B);
+        across(0.5, false);
+        await("the smoothed figure", () -> !window.operating() && window.shownFigure().source().startsWith("the smoothed figure"));
+        TriangleMesh smoothed = window.viewer().mesh();
+        ImageIO.write(driver.capture(window), "png", out.resolve("smoothed.png").toFile());
+        MeshChecker.assertWellFormed(smoothed, "the smoothed figure");
+        assertArrayEquals(original.triangles(), smoothed.triangles(), "smoothing moves vertices, it keeps the triangles");
+        assertNotEquals(original, smoothed, "the scribble moved the surface under it");
+        assertEquals(1, MeshQuality.volume(smoothed) / MeshQuality.volume(original), 0.01, "Taubin's steps keep the volume");
+        assertTrue(window.statusText().startsWith("Smoothed "), window.statusText());
+
+        driver.ctrl(KeyEvent.VK_Z, false);
+        await("the figure before the smoothing", () -> window.viewer().mesh() == original);
+
+        // Turn the View gives the left button back to turning, in perspective.
+        driver.ctrl(KeyEvent.VK_T, false);
+        await("turning again", () -> !window.viewer().takesOverlayStrokes() && window.operation() == null);
+        assertSame(original, window.viewer().mesh());
+    }
+}
