@@ -209,6 +209,13 @@ class WindowUseTest {
         assertEquals(sculpted, window.viewer().mesh(), "Undo reached back across the replacement");
         assertTrue(window.statusText().startsWith("Undid: the sculpted figure (from the figure of the stroke) is back"), window.statusText());
         assertTrue(window.figureInfo().startsWith("the sculpted figure (from the figure of the stroke): "), window.figureInfo());
+        // And Redo brings the figure that replaced it back, without a question: nothing is lost either way.
+        TriangleMesh replacement = pipeline.lastFigure;
+        driver.ctrl(KeyEvent.VK_Z, true);
+        await("the replacement back", () -> window.viewer().mesh() == replacement);
+        assertTrue(window.statusText().startsWith("Redid: the figure of the stroke is back"), window.statusText());
+        driver.ctrl(KeyEvent.VK_Z, false);
+        await("the sculpture back again", () -> sculpted.equals(window.viewer().mesh()));
     }
 
     @Test
