@@ -41,6 +41,16 @@ public record MeshQuality(int triangles, boolean closed, boolean manifold, int e
         return new Measure(mesh).run();
     }
 
+    /**
+     * Which faces of {@code mesh} are inverted, by {@link #of}'s definition: a face whose normal
+     * points against the area-weighted normal of the other faces at its corners.
+     */
+    public static boolean[] invertedFaces(TriangleMesh mesh) {
+        Measure m = new Measure(mesh, false);
+        m.normalsAndAreas();
+        return m.invertedFlags(mesh.vertexCount());
+    }
+
     /** The header of {@link #row}'s table. */
     public static String header() {
         return String.format(Locale.ROOT, "%9s %6s %5s %6s %6s %8s %8s %8s %8s %7s %6s %6s",
@@ -145,9 +155,14 @@ public record MeshQuality(int triangles, boolean closed, boolean manifold, int e
         private final double[] area;
 
         Measure(TriangleMesh mesh) {
+            this(mesh, true);
+        }
+
+        /** {@code edges}: with the edge table the full measure needs (not for the inverted faces alone). */
+        Measure(TriangleMesh mesh, boolean edges) {
             this.mesh = mesh;
             this.faces = mesh.triangleCount();
-            int cap = Integer.highestOneBit(Math.max(4, 6 * faces)) * 2;
+            int cap = edges ? Integer.highestOneBit(Math.max(4, 6 * faces)) * 2 : 0;
             this.keys = new long[cap];
             this.slotFace = new int[cap];
             Arrays.fill(keys, -1);
@@ -155,13 +170,19 @@ public record MeshQuality(int triangles, boolean closed, boolean manifold, int e
             this.area = new double[faces];
         }
 
-        MeshQuality run() {
-            boolean manifold = true, closed = true;
+        void normalsAndAreas() {
             double[] n = new double[3];
             for (int t = 0; t < faces; t++) {
                 mesh.faceNormal(t, n);
                 System.arraycopy(n, 0, normal, 3 * t, 3);
                 area[t] = area(t);
+            }
+        }
+
+        MeshQuality run() {
+            boolean manifold = true, closed = true;
+            normalsAndAreas();
+            for (int t = 0; t < faces; t++) {
                 for (int c = 0; c < 3; c++) {
                     int a = mesh.corner(t, c), b = mesh.corner(t, (c + 1) % 3);
                     if (a == b || !put(key(a, b), t)) {
@@ -214,6 +235,16 @@ public record MeshQuality(int triangles, boolean closed, boolean manifold, int e
 
         /** Faces whose normal points against the area-weighted normal of the other faces at its corners. */
         private int inverted(int vertices) {
+            int count = 0;
+            for (boolean b : invertedFlags(vertices)) {
+                if (b) {
+                    count++;
+                }
+            }
+            return count;
+        }
+
+        boolean[] invertedFlags(int vertices) {
             // The sum of (area times unit normal) of every face at each vertex.
             double[] around = new double[3 * vertices];
             for (int t = 0; t < faces; t++) {
@@ -224,7 +255,7 @@ public record MeshQuality(int triangles, boolean closed, boolean manifold, int e
                     }
                 }
             }
-            int count = 0;
+            boolean[] flags = new boolean[faces];
             for (int t = 0; t < faces; t++) {
                 if (area[t] == 0) {
                     continue;
@@ -237,11 +268,9 @@ public record MeshQuality(int triangles, boolean closed, boolean manifold, int e
                         dot += normal[3 * t + k] * (around[3 * v + k] - area[t] * normal[3 * t + k]);
                     }
                 }
-                if (dot < 0) {
-                    count++;
-                }
+                flags[t] = dot < 0;
             }
-            return count;
+            return flags;
         }
 
         /** On a closed edge-manifold mesh: walking across edges around each vertex visits all its faces. */

@@ -64,7 +64,7 @@ public final class IsotropicRemesher {
             r.relaxAndProject();
         }
         VolumeFairing.fair(r.mesh, r.rim, options.fairingSteps(), MeshQuality.volume(figure));
-        return r.mesh.toTriangleMesh();
+        return FoldRepair.repair(r.mesh.toTriangleMesh());
     }
 
     /**
