@@ -29,6 +29,7 @@
     <ejml.version>0.46.1</ejml.version>
     <junit.version>5.14.5</junit.version>
     <jmh.version>1.37</jmh.version>
+    <picocli.version>4.7.7</picocli.version>
 
     <compiler.plugin.version>3.13.0</compiler.plugin.version>
     <surefire.plugin.version>3.5.4</surefire.plugin.version>
@@ -48,6 +49,11 @@
 
   <dependencyManagement>
     <dependencies>
+      <dependency>
+        <groupId>info.picocli</groupId>
+        <artifactId>picocli</artifactId>
+        <version>${picocli.version}</version>
+      </dependency>
       <dependency>
         <groupId>org.teddyx</groupId>
         <artifactId>falcon-jni</artifactId>

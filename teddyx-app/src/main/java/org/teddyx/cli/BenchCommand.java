@@ -2,47 +2,30 @@ package org.teddyx.cli;
 
 import java.io.PrintStream;
 import java.util.List;
-import java.util.Map;
-import java.util.TreeMap;
-import org.teddyx.cli.bench.Bench;
 import org.teddyx.cli.bench.Benches;
+import picocli.CommandLine;
 
 /**
  * {@code ./teddyx bench NAME [OPTIONS]}: the project's own benchmarks, for figures JMH is not the
- * right tool for (latency distributions of a 1 kHz loop, end-to-end pipeline timings). Each prints
- * its figures beside a peer measured in the same run. {@code ./teddyx bench jmh} (handled by the
- * launcher) runs the JMH suite instead.
+ * right tool for (latency distributions of a 1 kHz loop, end-to-end pipeline timings), each a
+ * subcommand ({@link Benches}). Each prints its figures beside a peer measured in the same run.
+ * {@code ./teddyx bench jmh} and {@code ./teddyx bench cdt} (handled by the launcher, on the test
+ * class path) run the JMH suite and the CDT's benchmark instead.
  */
+@CommandLine.Command(name = "bench", description = "benchmarks: one of these, or the launcher's bench jmh [JMH ARGS] (the JMH suite)"
+        + " and bench cdt (the exact CDT beside JTS and Triangle)")
 final class BenchCommand implements Command {
-    private static Map<String, Bench> benches() {
-        Map<String, Bench> all = new TreeMap<>();
-        for (Bench b : Benches.all()) {
-            all.put(b.name(), b);
-        }
-        return all;
+    @Override
+    public List<Command> subcommands() {
+        return Benches.all();
     }
 
     @Override
-    public String name() {
-        return "bench";
+    public int run(PrintStream out, PrintStream err) throws UsageException {
+        throw new UsageException("name a benchmark: jmh, cdt, " + String.join(", ", names()));
     }
 
-    @Override
-    public String synopsis() {
-        return "bench jmh [JMH ARGS] | bench NAME";
-    }
-
-    @Override
-    public String summary() {
-        return "benchmarks: the JMH suite, or one of: " + String.join(", ", benches().keySet());
-    }
-
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        Map<String, Bench> all = benches();
-        if (args.isEmpty() || !all.containsKey(args.get(0))) {
-            throw new UsageException("name a benchmark: jmh" + (all.isEmpty() ? "" : ", " + String.join(", ", all.keySet())));
-        }
-        return all.get(args.get(0)).run(args.subList(1, args.size()), out, err);
+    private static List<String> names() {
+        return Benches.all().stream().map(b -> b.getClass().getAnnotation(CommandLine.Command.class).name()).sorted().toList();
     }
 }

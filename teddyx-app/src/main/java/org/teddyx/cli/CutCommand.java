@@ -3,7 +3,6 @@ package org.teddyx.cli;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
-import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.teddyx.geometry.cutting.Cut;
@@ -15,6 +14,10 @@ import org.teddyx.io.Quoted;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.MeshExport;
+import picocli.CommandLine;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
 /**
  * {@code ./teddyx cut FIGURE.obj STROKE [--keep right|left] [--sharp] [--report] -o OUT.obj}: Teddy's
@@ -23,51 +26,47 @@ import org.teddyx.mesh.io.MeshExport;
  * stroke's left goes, its right stays (or the other way with {@code --keep left}), closed by a
  * flat cut face whose rim is rounded ({@code --sharp}: left a sharp edge, as Teddy's).
  */
+@CommandLine.Command(name = "cut", description = "cut a closed figure with a stroke across it (its x-y plane), keeping one side,"
+        + " the cut face closed and its rim rounded")
 final class CutCommand implements Command {
-    @Override
-    public String name() {
-        return "cut";
-    }
+    @Parameters(index = "0", paramLabel = "FIGURE.obj", description = "the closed figure to cut (OBJ, PLY or STL)")
+    @WhenMissing("name the figure to cut")
+    private Path in;
 
-    @Override
-    public String synopsis() {
-        return "cut FIGURE.obj STROKE [--keep right|left] [--sharp] [--report] " + ExportArguments.SYNOPSIS + " -o OUT.obj|OUT.ply|OUT.stl";
-    }
+    @Parameters(index = "1", paramLabel = "STROKE",
+            description = "the cutting stroke, a JSON stroke or a .dat polyline in the figure file's own x-y plane")
+    @WhenMissing("name the cutting stroke")
+    private Path strokeFile;
 
-    @Override
-    public String summary() {
-        return "cut a closed figure with a stroke across it (its x-y plane), keeping one side, the cut face closed and its rim rounded";
-    }
+    @Option(names = "--keep", paramLabel = "right|left", converter = SideWord.class,
+            description = "the side of the stroke that stays (default right)")
+    private CutSide keep = CutSide.RIGHT;
 
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        FigureEditArguments edit = new FigureEditArguments();
-        CutSide keep = CutSide.RIGHT;
-        boolean sharp = false;
-        for (int i = 0; i < args.size(); i++) {
-            int used = edit.accept(args, i);
-            if (used >= 0) {
-                i = used;
-                continue;
+    @Option(names = "--sharp", description = "leave the cut face's rim a sharp edge, as Teddy's")
+    private boolean sharp;
+
+    @Mixin
+    private FigureEditArguments edit = new FigureEditArguments();
+
+    /** {@code --keep}: right or left. */
+    static final class SideWord implements CommandLine.ITypeConverter<CutSide> {
+        @Override
+        public CutSide convert(String word) {
+            CutSide side = CutSide.parse(word);
+            if (side == null) {
+                throw new OptionValues.Refused(option -> option + " takes right or left, not " + Quoted.of(word));
             }
-            String a = args.get(i);
-            switch (a) {
-                case "--keep" -> {
-                    String word = OptionValues.value(args, ++i, a);
-                    keep = CutSide.parse(word);
-                    if (keep == null) {
-                        throw new UsageException("--keep takes right or left, not " + Quoted.of(word));
-                    }
-                }
-                case "--sharp" -> sharp = true;
-                default -> throw new UsageException("unexpected argument " + Quoted.of(a));
-            }
+            return side;
         }
-        FigureEditArguments.Inputs inputs = edit.read("cut", "the figure to cut", "the cutting stroke", err);
+    }
+
+    @Override
+    public int run(PrintStream out, PrintStream err) throws Exception {
+        FigureEditArguments.Inputs inputs = edit.read("cut", in, strokeFile, err);
         if (inputs == null) {
             return BAD_INPUT;
         }
-        Path in = edit.figure, strokeFile = edit.polyline, target = edit.target;
+        Path target = edit.target;
         TriangleMesh figure = inputs.figure();
         Stroke stroke = inputs.polyline();
         MeshExport export = inputs.export();

@@ -1,43 +1,27 @@
 package org.teddyx.cli;
 
 import java.nio.file.Path;
-import java.util.List;
-import org.teddyx.io.InputLimits;
 import org.teddyx.mesh.io.MeshExport;
 import org.teddyx.mesh.io.MeshFormat;
+import picocli.CommandLine.Option;
 
 /**
- * The options every command that writes a mesh takes: {@code --format obj|ply|stl} (default: the
- * {@code -o} file's extension, else obj), {@code --size L} (the longest side becomes L units;
- * millimetres in STL) and {@code --obj-colors} (an OBJ's {@code v} lines carry the vertex
- * colours). A figure made from a sketch is centred on the origin with the sketch's up as +y; a
- * figure read from a file stays in place ({@link org.teddyx.mesh.ExportPlacement}).
+ * The options every command that writes a mesh takes (a picocli mixin): {@code --format
+ * obj|ply|stl} (default: the {@code -o} file's extension, else obj), {@code --size L} (the longest
+ * side becomes L units; millimetres in STL) and {@code --obj-colors} (an OBJ's {@code v} lines
+ * carry the vertex colours). A figure made from a sketch is centred on the origin with the
+ * sketch's up as +y; a figure read from a file stays in place ({@link org.teddyx.mesh.ExportPlacement}).
  */
 final class ExportArguments {
-    /** What the synopsis of a mesh-writing command shows for these options. */
-    static final String SYNOPSIS = "[--format obj|ply|stl] [--size L] [--obj-colors]";
-
+    @Option(names = "--format", paramLabel = "obj|ply|stl", description = "the file format (default: the -o file's extension, else obj)")
     private MeshFormat format;
-    private double size = Double.NaN;
-    private boolean objColors;
 
-    /**
-     * Reads the option at {@code args[i]} when it is one of these.
-     *
-     * @return the index of its last word, or -1 when it is not one of these options
-     */
-    int accept(List<String> args, int i) throws UsageException {
-        String a = args.get(i);
-        switch (a) {
-            case "--format" -> format = OptionValues.word(args, ++i, a, MeshFormat::parse);
-            case "--size" -> size = OptionValues.number(args, ++i, a, InputLimits.EXPORT_SIZE);
-            case "--obj-colors" -> objColors = true;
-            default -> {
-                return -1;
-            }
-        }
-        return i;
-    }
+    @Option(names = "--size", paramLabel = "L", converter = OptionValues.ExportSize.class,
+            description = "scale the figure so that its longest side is L units (millimetres in STL)")
+    private double size = Double.NaN;
+
+    @Option(names = "--obj-colors", description = "an OBJ file's v lines carry the vertex colours")
+    private boolean objColors;
 
     /** The export to {@code target}: the format asked for or the one its extension names. */
     MeshExport export(Path target) throws UsageException {

@@ -2,12 +2,14 @@ package org.teddyx.cli;
 
 import java.io.InputStream;
 import java.io.PrintStream;
-import java.util.List;
 import java.util.Locale;
 import org.teddyx.falcon.FalconKinematics;
 import org.teddyx.io.InputLimits;
 import org.teddyx.io.Quoted;
 import org.teddyx.io.TextLines;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
 /**
  * {@code ./teddyx falcon kinematics [--forces]}: the Falcon's kinematics on their own, so they
@@ -15,8 +17,17 @@ import org.teddyx.io.TextLines;
  * input and prints {@code x y z} in metres; with {@code --forces} reads {@code e1 e2 e3 fx fy fz}
  * (newtons) and prints the three int16 motor commands the driver would send.
  */
+@CommandLine.Command(name = "falcon", description = "Falcon kinematics: 'e1 e2 e3' lines to 'x y z' (m); with --forces"
+        + " 'e1 e2 e3 fx fy fz' to motor commands")
 final class FalconCommand implements Command {
     private final InputStream in;
+
+    @Parameters(index = "0", paramLabel = "kinematics", description = "the one subcommand: the kinematics, lines read on standard input")
+    @WhenMissing("the only falcon subcommand is 'kinematics'")
+    private String subcommand;
+
+    @Option(names = "--forces", description = "read 'e1 e2 e3 fx fy fz' (newtons) and print the three int16 motor commands")
+    private boolean forces;
 
     FalconCommand() {
         this(System.in);
@@ -27,32 +38,9 @@ final class FalconCommand implements Command {
     }
 
     @Override
-    public String name() {
-        return "falcon";
-    }
-
-    @Override
-    public String synopsis() {
-        return "falcon kinematics [--forces] < LINES";
-    }
-
-    @Override
-    public String summary() {
-        return "Falcon kinematics: 'e1 e2 e3' lines to 'x y z' (m); with --forces 'e1 e2 e3 fx fy fz' to motor commands";
-    }
-
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        if (args.isEmpty() || !args.get(0).equals("kinematics")) {
+    public int run(PrintStream out, PrintStream err) throws Exception {
+        if (!subcommand.equals("kinematics")) {
             throw new UsageException("the only falcon subcommand is 'kinematics'");
-        }
-        boolean forces = false;
-        for (String a : args.subList(1, args.size())) {
-            if (a.equals("--forces")) {
-                forces = true;
-            } else {
-                throw new UsageException("unknown option " + Quoted.of(a));
-            }
         }
         TextLines reader = TextLines.of(in, "standard input", InputLimits.INPUT_LINES);
         double[] position = new double[3];

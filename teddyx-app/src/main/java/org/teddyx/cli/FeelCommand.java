@@ -3,7 +3,6 @@ package org.teddyx.cli;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.Locale;
 import org.teddyx.falcon.HdalException;
 import org.teddyx.falcon.HdalExtensions;
@@ -21,11 +20,12 @@ import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.haptics.ForceModel;
 import org.teddyx.haptics.ViewTransform;
 import org.teddyx.io.AtomicFile;
-import org.teddyx.io.InputLimits;
-import org.teddyx.io.Quoted;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.MeshFiles;
 import org.teddyx.mesh.io.MeshFormatException;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
 /**
  * {@code ./teddyx feel MESH|STROKE --device simulated [--seconds N] [--record FILE.csv]}: the
@@ -35,67 +35,37 @@ import org.teddyx.mesh.io.MeshFormatException;
  * (approach along -z, press in, slide across, retract); a real device is moved by the user's hand.
  * Prints the achieved servo rate and the force statistics; {@code --record} keeps every tick.
  */
+@CommandLine.Command(name = "feel", description = "feel a figure without a window: the servo loop drives the device along a path that"
+        + " touches it; prints the rate and the force statistics; --method: the triangulation a STROKE's figure is made from")
 final class FeelCommand implements Command {
     /** How deep the path presses the cursor in, as a fraction of its radius. */
     static final double PRESS_FRACTION = 0.6; // also the paint command's press
 
-    @Override
-    public String name() {
-        return "feel";
-    }
+    @Parameters(paramLabel = "MESH.obj|MESH.ply|MESH.stl|STROKE", description = "a mesh, felt as it is, or a stroke file, inflated")
+    @WhenMissing("name the figure: an OBJ mesh or a stroke file")
+    private Path input;
+
+    @Option(names = "--device", paramLabel = "simulated|falcon|spacemouse",
+            description = "the device (default simulated: it replays a path that touches the figure)")
+    private DeviceKind kind = DeviceKind.SIMULATED;
+
+    @Option(names = "--seconds", paramLabel = "N", converter = OptionValues.FeelSeconds.class, description = "how long to feel")
+    private double seconds = 5;
+
+    @Option(names = "--record", paramLabel = "FILE.csv", description = "write t,x,y,z,fx,fy,fz of every tick")
+    private Path record;
+
+    @Option(names = "--model", paramLabel = "thesis|naive|proxy", description = "the force model (default thesis)")
+    private ForceModel model = ForceModel.THESIS;
+
+    @Option(names = "--unhomed", description = "the simulated Falcon starts unhomed: the path begins with the homing gesture")
+    private boolean unhomed;
+
+    @Option(names = "--method", paramLabel = "thesis|exact", description = "the CDT a STROKE's figure is made from (default exact)")
+    private TriangulationMethod method;
 
     @Override
-    public String synopsis() {
-        return "feel MESH.obj|MESH.ply|MESH.stl|STROKE [--device simulated|falcon|spacemouse] [--seconds N] [--record FILE.csv]"
-                + " [--model thesis|naive|proxy] [--unhomed] [--method thesis|exact]";
-    }
-
-    @Override
-    public String summary() {
-        return "feel a figure without a window: the servo loop drives the device along a path that touches it;"
-                + " prints the rate and the force statistics; --method: the triangulation a STROKE's figure is made from";
-    }
-
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        Path input = null, record = null;
-        DeviceKind kind = DeviceKind.SIMULATED;
-        double seconds = 5;
-        ForceModel model = ForceModel.THESIS;
-        boolean unhomed = false;
-        TriangulationMethod method = null;
-        for (int i = 0; i < args.size(); i++) {
-            String a = args.get(i);
-            switch (a) {
-                case "--device" -> {
-                    try {
-                        kind = DeviceKind.parse(OptionValues.value(args, ++i, a));
-                    } catch (IllegalArgumentException e) {
-                        throw new UsageException(e.getMessage());
-                    }
-                }
-                case "--seconds" -> seconds = OptionValues.number(args, ++i, a, InputLimits.FEEL_SECONDS);
-                case "--record" -> record = Path.of(OptionValues.value(args, ++i, a));
-                case "--model" -> {
-                    try {
-                        model = ForceModel.parse(OptionValues.value(args, ++i, a));
-                    } catch (IllegalArgumentException e) {
-                        throw new UsageException(e.getMessage());
-                    }
-                }
-                case "--unhomed" -> unhomed = true;
-                case "--method" -> method = OptionValues.word(args, ++i, a, TriangulationMethod::parse);
-                default -> {
-                    if (a.startsWith("-") || input != null) {
-                        throw new UsageException("unexpected argument " + Quoted.of(a));
-                    }
-                    input = Path.of(a);
-                }
-            }
-        }
-        if (input == null) {
-            throw new UsageException("name the figure: an OBJ mesh or a stroke file");
-        }
+    public int run(PrintStream out, PrintStream err) throws Exception {
         if (kind == DeviceKind.MOUSE) {
             throw new UsageException("the mouse moves the cursor in the window: ./teddyx gui --device mouse");
         }

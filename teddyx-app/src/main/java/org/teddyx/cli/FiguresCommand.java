@@ -14,52 +14,34 @@ import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.io.AtomicFile;
-import org.teddyx.io.Quoted;
 import org.teddyx.samples.Samples;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
 /**
  * {@code ./teddyx figures [STROKE] [--no-repair] -o DIR}: PNGs of each 2D stage, for a stroke
  * file or, without one, for every built-in sample.
  */
+@CommandLine.Command(name = "figures", description = "write PNGs of each 2D stage for a stroke, or of every thesis illustration (1-26)"
+        + " and drawing (1, 2) from the built-in samples; --method: the triangulation Illustrations 19-26 inflate (default: exact)")
 final class FiguresCommand implements Command {
-    @Override
-    public String name() {
-        return "figures";
-    }
+    @Parameters(paramLabel = "STROKE", arity = "0..1", description = "a stroke file; without one, the built-in samples")
+    private Path stroke;
+
+    @Option(names = "--no-repair", description = "reject pen artefacts instead of repairing them")
+    private boolean noRepair;
+
+    @Option(names = "--method", paramLabel = "thesis|exact", description = "the CDT Illustrations 19-26 inflate (default exact)")
+    private TriangulationMethod method = TriangulationMethod.EXACT;
+
+    @Option(names = {"-o", "--output"}, paramLabel = "DIR", required = true, description = "the folder to write the PNGs in")
+    @WhenMissing("name the output folder with -o DIR")
+    private Path dir;
 
     @Override
-    public String synopsis() {
-        return "figures [STROKE] [--no-repair] [--method thesis|exact] -o DIR";
-    }
-
-    @Override
-    public String summary() {
-        return "write PNGs of each 2D stage for a stroke, or of every thesis illustration (1-26) and drawing (1, 2) from the built-in samples;"
-                + " --method: the triangulation Illustrations 19-26 inflate (default: exact)";
-    }
-
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        Path stroke = null, dir = null;
-        boolean repair = true;
-        TriangulationMethod method = TriangulationMethod.EXACT;
-        for (int i = 0; i < args.size(); i++) {
-            String a = args.get(i);
-            switch (a) {
-                case "-o", "--output" -> dir = Path.of(OptionValues.value(args, ++i, a));
-                case "--no-repair" -> repair = false;
-                case "--method" -> method = OptionValues.word(args, ++i, a, TriangulationMethod::parse);
-                default -> {
-                    if (a.startsWith("-") || stroke != null) {
-                        throw new UsageException(a.startsWith("-") ? "unknown option " + Quoted.of(a) : "one stroke file at most");
-                    }
-                    stroke = Path.of(a);
-                }
-            }
-        }
-        if (dir == null) {
-            throw new UsageException("name the output folder with -o DIR");
-        }
+    public int run(PrintStream out, PrintStream err) throws Exception {
+        boolean repair = !noRepair;
         if (stroke != null && method != TriangulationMethod.EXACT) {
             throw new UsageException("--method chooses what Illustrations 19-26 inflate: it goes without a STROKE");
         }

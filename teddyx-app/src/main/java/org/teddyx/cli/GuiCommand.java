@@ -4,7 +4,6 @@ import java.awt.GraphicsEnvironment;
 import java.io.PrintStream;
 import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
 import org.teddyx.falcon.HDAL;
@@ -21,31 +20,28 @@ import org.teddyx.ui.JsonStrokeFiles;
 import org.teddyx.ui.SketchedStroke;
 import org.teddyx.ui.StrokeToFigure;
 import org.teddyx.ui.TeddyWindow;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
 
 /** Opens the TeddyX window (the default when no command is given). */
+@CommandLine.Command(name = "gui", description = "open the TeddyX window (the default); --faithful: the thesis's figure (no beautification);"
+        + " --device: feel the figure with that device, or none (remembered; otherwise the last one chosen, none included, or a Falcon"
+        + " when one is plugged in); --firmware FILE for a Falcon")
 final class GuiCommand implements Command {
-    @Override
-    public String name() {
-        return "gui";
-    }
+    @Option(names = "--faithful", description = "open with the thesis's parameters: no beautification")
+    private boolean faithful;
+
+    @Option(names = "--device", paramLabel = "falcon|simulated|spacemouse|mouse|none",
+            description = "the device to feel the figure with, or none; a device's options follow a colon (falcon:index=1, simulated:replay=FILE)")
+    private String device;
+
+    @Option(names = "--firmware", paramLabel = "FILE", description = "the firmware to load into a Falcon that has none running")
+    private Path firmware;
 
     @Override
-    public String synopsis() {
-        return "gui [--faithful] [--device falcon|simulated|spacemouse|mouse|none] [--firmware FILE]";
-    }
-
-    @Override
-    public String summary() {
-        return "open the TeddyX window (the default); --faithful: the thesis's figure (no beautification); --device: feel the figure with that device, or none (remembered; otherwise"
-                + " the last one chosen, none included, or a Falcon when one is plugged in); --firmware FILE for a Falcon";
-    }
-
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        List<String> rest = new java.util.ArrayList<>(args);
-        boolean faithful = rest.remove("--faithful");
+    public int run(PrintStream out, PrintStream err) throws Exception {
         FigureParameters parameters = faithful ? FigureParameters.thesis() : FigureParameters.defaults();
-        String deviceName = deviceName(rest);
+        String deviceName = deviceName();
         boolean askedNone = DevicePreference.NONE.equals(deviceName);
         DeviceKind asked;
         try {
@@ -123,20 +119,7 @@ final class GuiCommand implements Command {
      * The device to open: {@code --device NAME}, and {@code --firmware FILE} (which implies the
      * Falcon) adds the firmware to load when the Falcon has none running.
      */
-    static String deviceName(List<String> args) throws UsageException {
-        String device = null;
-        String firmware = null;
-        for (int i = 0; i < args.size(); i++) {
-            String a = args.get(i);
-            if ((a.equals("--device") || a.equals("--firmware")) && i + 1 >= args.size()) {
-                throw new UsageException(a + " needs a value");
-            }
-            switch (a) {
-                case "--device" -> device = args.get(++i);
-                case "--firmware" -> firmware = args.get(++i);
-                default -> throw new UsageException("unknown argument " + Quoted.of(a));
-            }
-        }
+    String deviceName() throws UsageException {
         if (device != null) {
             requireReadableReplay(device);
         }
@@ -144,9 +127,9 @@ final class GuiCommand implements Command {
             if (device != null && !device.startsWith("falcon")) {
                 throw new UsageException("--firmware is for a Falcon, not for --device " + Quoted.of(device));
             }
-            requireReadable("--firmware", firmware);
+            requireReadable("--firmware", firmware.toString());
             String base = device != null ? device : "falcon";
-            return base + (base.contains(":") ? "," : ":") + "firmware=" + Path.of(firmware).toAbsolutePath();
+            return base + (base.contains(":") ? "," : ":") + "firmware=" + firmware.toAbsolutePath();
         }
         return device;
     }

@@ -1,47 +1,53 @@
 package org.teddyx.cli;
 
-import java.util.ArrayList;
-import java.util.List;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.InflationOptions;
-import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.inflation.Smoothing;
+import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
-import org.teddyx.io.InputLimits;
+import picocli.CommandLine.Option;
 
 /**
- * Parses the options shared by {@code inflate} and {@code humps}: the triangulation the figure is
- * made from and the inflation's; leaves the rest to the command.
+ * The options {@code inflate} and {@code humps} share (a picocli mixin): the triangulation the
+ * figure is made from and the inflation's parameters (thesis Section III), defaults from
+ * {@link InflationOptions#DEFAULT}.
  */
 final class InflationArguments {
+    @Option(names = "--method", paramLabel = "thesis|exact",
+            description = "the CDT the figure is made from: the exact one, or the thesis's approximate one (default exact)")
     TriangulationMethod method = TriangulationMethod.EXACT;
-    InflationKind kind = InflationKind.CHORDAL;
-    InflationOptions options = InflationOptions.DEFAULT;
-    final List<String> rest = new ArrayList<>();
 
-    static InflationArguments parse(List<String> args) throws UsageException {
-        InflationArguments a = new InflationArguments();
-        for (int i = 0; i < args.size(); i++) {
-            String arg = args.get(i);
-            try {
-                switch (arg) {
-                    case "--method" -> a.method = OptionValues.word(args, ++i, arg, TriangulationMethod::parse);
-                    case "--inflation" -> a.kind = OptionValues.word(args, ++i, arg, InflationKind::of);
-                    case "--elevation" -> a.options = a.options.withElevation(
-                            OptionValues.number(args, ++i, arg, InputLimits.ELEVATION));
-                    case "--elevation-mode" -> a.options = a.options.withMode(
-                            ElevationMode.of(OptionValues.value(args, ++i, arg)));
-                    case "--roundness" -> a.options = a.options.withRoundness(
-                            OptionValues.integer(args, ++i, arg, InputLimits.ROUNDNESS));
-                    case "--smooth" -> a.options = a.options.withSmoothing(Smoothing.of(OptionValues.value(args, ++i, arg)));
-                    case "--iterations" -> a.options = a.options.withIterations(
-                            OptionValues.integer(args, ++i, arg, InputLimits.SMOOTHING_ITERATIONS));
-                    default -> a.rest.add(arg);
-                }
-            } catch (IllegalArgumentException e) {
-                throw new UsageException(arg + ": " + e.getMessage());
-            }
-        }
-        return a;
+    @Option(names = "--inflation", paramLabel = "chordal|poisson",
+            description = "raise the stroke's inside along the chordal axis, or by the Poisson equation (default chordal)")
+    InflationKind kind = InflationKind.CHORDAL;
+
+    @Option(names = "--elevation", paramLabel = "F", converter = OptionValues.Elevation.class,
+            description = "the elevation factor: heights are F times the chordal axis's distances (the thesis uses 1 to 4)")
+    double elevation = InflationOptions.DEFAULT.elevation();
+
+    @Option(names = "--elevation-mode", paramLabel = "thesis|teddy", description = "how the heights are taken (default thesis)")
+    ElevationMode mode = InflationOptions.DEFAULT.mode();
+
+    @Option(names = "--roundness", paramLabel = "N", converter = OptionValues.Roundness.class,
+            description = "points inserted into each arc of the sleeves")
+    int roundness = InflationOptions.DEFAULT.roundness();
+
+    @Option(names = "--smooth", paramLabel = "none|bspline", description = "smooth the chordal heights with B-splines (default bspline)")
+    Smoothing smoothing = InflationOptions.DEFAULT.smoothing();
+
+    @Option(names = "--iterations", paramLabel = "K", converter = OptionValues.SmoothingIterations.class,
+            description = "rounds of the B-spline smoothing")
+    int iterations = InflationOptions.DEFAULT.iterations();
+
+    /** The inflation's parameters as given. */
+    InflationOptions options() {
+        return InflationOptions.DEFAULT.withElevation(elevation).withMode(mode).withRoundness(roundness).withSmoothing(smoothing)
+                .withIterations(iterations);
+    }
+
+    /** The pipeline's options with the triangulation and the inflation as given. */
+    FigureOptions figureOptions() {
+        return FigureOptions.DEFAULT.withMethod(method).withInflationKind(kind).withInflation(options());
     }
 }

@@ -1,27 +1,50 @@
 package org.teddyx.cli;
 
 import java.io.PrintStream;
-import java.util.ArrayList;
-import java.util.Arrays;
+import java.lang.reflect.AnnotatedElement;
 import java.util.List;
+import java.util.function.Function;
 import org.teddyx.Version;
+import org.teddyx.feel.DeviceKind;
+import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.geometry.inflation.Smoothing;
+import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.geometry.triangulation.TriangulationMethod;
+import org.teddyx.haptics.ForceModel;
 import org.teddyx.io.InputFileException;
 import org.teddyx.io.OutputFileException;
 import org.teddyx.io.Quoted;
+import org.teddyx.mesh.io.MeshFormat;
 import org.teddyx.mesh.io.MeshFormatException;
+import picocli.CommandLine;
+import picocli.CommandLine.Model.ArgSpec;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Model.OptionSpec;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.ParseResult;
 
-/** The {@code ./teddyx} command line: the window by default, or one of the subcommands. */
+/**
+ * The {@code ./teddyx} command line: the window by default, or one of the subcommands, parsed by
+ * picocli from their annotations; every refusal is one line and exit status 2.
+ */
 public final class Main {
     private Main() {}
 
-    /** Every subcommand, in the order the usage lists them. */
+    /** Every subcommand, new, in the order the usage lists them. */
     static List<Command> commands() {
-        return List.of(new GuiCommand(), new TriangulateCommand(), new FiguresCommand(),
-                new InflateCommand(new StrokeFigureSource()), new HumpsCommand(new StrokeFigureSource()),
-                new FeelCommand(), new PaintCommand(), new RefineCommand(), new CutCommand(), new SmoothCommand(), new DevicesCommand(),
-                new FalconCommand(), new ExampleCommand(),
-                new BenchCommand());
+        return List.of(new GuiCommand(), new TriangulateCommand(), new FiguresCommand(), new InflateCommand(), new HumpsCommand(),
+                new FeelCommand(), new PaintCommand(), new RefineCommand(), new CutCommand(), new SmoothCommand(),
+                new DevicesCommand(), new FalconCommand(), new ExampleCommand(), new BenchCommand());
+    }
+
+    /** What {@code ./teddyx} itself takes; the subcommands are added to it. */
+    @CommandLine.Command(name = "teddyx")
+    static final class Top {
+        @CommandLine.Option(names = {"-V", "--version"}, versionHelp = true)
+        boolean version;
+        @CommandLine.Option(names = {"-h", "--help"}, usageHelp = true)
+        boolean help;
     }
 
     public static void main(String[] args) {
@@ -32,56 +55,178 @@ public final class Main {
 
     /** Runs the command line and returns the exit status; never throws. */
     public static int run(String[] args, PrintStream out, PrintStream err) {
-        List<String> rest = new ArrayList<>(Arrays.asList(args));
-        if (rest.isEmpty()) {
-            rest.add("gui");
-        }
-        String word = rest.remove(0);
-        switch (word) {
-            case "--version", "-V", "version" -> {
-                out.println("teddyx " + Version.get());
-                return Command.OK;
-            }
-            case "--help", "-h", "help" -> {
-                printUsage(out);
-                return Command.OK;
-            }
+        String[] words = args.length == 0 ? new String[] {"gui"} : args.clone();
+        switch (words[0]) {
+            case "version" -> words[0] = "--version";
+            case "help" -> words[0] = "--help";
             default -> { }
         }
+        return run(commandLine(), words, out, err);
+    }
+
+    /** The parser of {@code ./teddyx}: every command, and the benchmarks under {@code bench}. */
+    static CommandLine commandLine() {
+        CommandLine top = new CommandLine(new Top());
         for (Command c : commands()) {
-            if (c.name().equals(word)) {
-                if (rest.contains("--help") || rest.contains("-h")) {
-                    out.println("usage: teddyx " + c.synopsis());
-                    out.println("  " + c.summary());
-                    return Command.OK;
+            top.addSubcommand(withSubcommands(c));
+        }
+        return configured(top);
+    }
+
+    /** Runs {@code command} alone on {@code args}, as {@code ./teddyx NAME ARGS} would (for the tests of a command). */
+    static int run(Command command, String[] args, PrintStream out, PrintStream err) {
+        return run(parser(command), args, out, err);
+    }
+
+    /** The parser of {@code command} alone: {@code parseArgs} fills its fields. */
+    static CommandLine parser(Command command) {
+        return configured(withSubcommands(command));
+    }
+
+    private static CommandLine withSubcommands(Command c) {
+        CommandLine line = new CommandLine(c);
+        for (Command sub : c.subcommands()) {
+            line.addSubcommand(withSubcommands(sub));
+        }
+        return line;
+    }
+
+    /** The same parsing rules everywhere; set once the subcommands are in, since picocli passes them down. */
+    private static CommandLine configured(CommandLine line) {
+        line.setExpandAtFiles(false);                  // a file name starting with @ is a file name
+        line.setOverwrittenOptionsAllowed(true);        // an option given twice: the last one counts
+        line.setSeparator(" ");                         // --size 80, as the usage shows it
+        line.registerConverter(TriangulationMethod.class, TriangulationMethod::parse);
+        line.registerConverter(InflationKind.class, InflationKind::of);
+        line.registerConverter(ElevationMode.class, ElevationMode::of);
+        line.registerConverter(Smoothing.class, Smoothing::of);
+        line.registerConverter(MeshFormat.class, MeshFormat::parse);
+        line.registerConverter(DeviceKind.class, DeviceKind::parse);
+        line.registerConverter(ForceModel.class, ForceModel::parse);
+        addHelpOption(line);
+        return line;
+    }
+
+    /** {@code -h}/{@code --help} on every subcommand, left out of the synopses. */
+    private static void addHelpOption(CommandLine line) {
+        CommandSpec spec = line.getCommandSpec();
+        if (spec.findOption("--help") == null) {
+            spec.addOption(OptionSpec.builder("-h", "--help").usageHelp(true).hidden(true).description("print this usage").build());
+        }
+        spec.usageMessage().sortOptions(false);
+        line.getSubcommands().values().forEach(Main::addHelpOption);
+    }
+
+    private static int run(CommandLine line, String[] args, PrintStream out, PrintStream err) {
+        ParseResult parsed;
+        try {
+            parsed = line.parseArgs(args);
+        } catch (ParameterException e) {
+            err.println(oneLine(refusal(e, args)));
+            return Command.BAD_INPUT;
+        }
+        if (parsed.isVersionHelpRequested()) {
+            out.println("teddyx " + Version.get());
+            return Command.OK;
+        }
+        List<CommandLine> chain = parsed.asCommandLineList();
+        for (CommandLine c : chain) {
+            if (c.isUsageHelpRequested()) {
+                if (c.getCommand() instanceof Top) {
+                    printUsage(out);
+                } else {
+                    Usage.print(c.getCommandSpec(), out);
                 }
-                try {
-                    return c.run(rest, out, err);
-                } catch (UsageException e) {
-                    report(err, word, e.getMessage() + " (see teddyx " + word + " --help)");
-                    return Command.BAD_INPUT;
-                } catch (InputFileException | OutputFileException | MeshFormatException | InvalidStrokeException e) {
-                    report(err, word, e.getMessage()); // already names the file and where
-                    return Command.BAD_INPUT;
-                } catch (Exception e) {
-                    report(err, word, describe(e));
-                    return Command.FAILURE;
-                } catch (UnsatisfiedLinkError e) {
-                    // The native library could not be extracted or loaded: its message says why, in one line.
-                    report(err, word, describe(e));
-                    return Command.FAILURE;
-                }
+                return Command.OK;
             }
         }
-        err.println("teddyx: unknown command " + Quoted.of(word) + " (see teddyx --help)");
-        return Command.BAD_INPUT;
+        CommandLine last = chain.get(chain.size() - 1);
+        String name = commandName(last.getCommandSpec());
+        if (!(last.getCommand() instanceof Command command)) {
+            printUsage(out);
+            return Command.OK;
+        }
+        try {
+            return command.run(out, err);
+        } catch (UsageException e) {
+            err.println(oneLine("teddyx " + name + ": " + e.getMessage() + " (see teddyx " + name + " --help)"));
+            return Command.BAD_INPUT;
+        } catch (InputFileException | OutputFileException | MeshFormatException | InvalidStrokeException e) {
+            err.println(oneLine("teddyx " + name + ": " + e.getMessage())); // already names the file and where
+            return Command.BAD_INPUT;
+        } catch (Exception e) {
+            err.println(oneLine("teddyx " + name + ": " + describe(e)));
+            return Command.FAILURE;
+        } catch (UnsatisfiedLinkError e) {
+            // The native library could not be extracted or loaded: its message says why, in one line.
+            err.println(oneLine("teddyx " + name + ": " + describe(e)));
+            return Command.FAILURE;
+        }
+    }
+
+    /** The one line for what picocli refused, in the words the commands have always used. */
+    private static String refusal(ParameterException e, String[] args) {
+        CommandSpec spec = e.getCommandLine().getCommandSpec();
+        if (e.getCommandLine().getCommand() instanceof Top) {
+            String word = e instanceof CommandLine.UnmatchedArgumentException u && !u.getUnmatched().isEmpty()
+                    ? u.getUnmatched().get(0) : args.length > 0 ? args[0] : "";
+            return "teddyx: unknown command " + Quoted.of(word) + " (see teddyx --help)";
+        }
+        String name = commandName(spec);
+        return "teddyx " + name + ": " + reason(e, spec, args) + " (see teddyx " + name + " --help)";
+    }
+
+    private static String reason(ParameterException e, CommandSpec spec, String[] args) {
+        List<String> unmatched = e instanceof CommandLine.UnmatchedArgumentException u ? u.getUnmatched()
+                : e.getCommandLine().getParseResult() != null ? e.getCommandLine().getParseResult().unmatched() : List.of();
+        if (!unmatched.isEmpty()) { // a word it does not take says more than what is missing
+            String word = unmatched.get(0);
+            if (!spec.subcommands().isEmpty() && spec.positionalParameters().isEmpty()) {
+                return "unknown " + spec.name() + " " + Quoted.of(word) + " (" + String.join(", ", spec.subcommands().keySet()) + ")";
+            }
+            return "unexpected argument " + Quoted.of(word);
+        }
+        if (e instanceof CommandLine.MissingParameterException m && !m.getMissing().isEmpty()) {
+            ArgSpec missing = m.getMissing().stream().filter(ArgSpec::isPositional).findFirst().orElse(m.getMissing().get(0));
+            if (missing instanceof OptionSpec o && List.of(args).stream().anyMatch(List.of(o.names())::contains)) {
+                return o.names()[0] + " needs a value"; // given, but with nothing after it
+            }
+            return whenMissing(missing);
+        }
+        Throwable cause = e.getCause();
+        String option = e.getArgSpec() instanceof OptionSpec o ? o.names()[0] : e.getArgSpec() != null ? e.getArgSpec().paramLabel() : "";
+        if (cause instanceof OptionValues.Refused r) {
+            return r.forOption(option);
+        }
+        if (cause instanceof IllegalArgumentException && cause.getMessage() != null) {
+            return cause.getMessage(); // the parse of a word names the choices, e.g. "unknown format \"fbx\" (obj, ply or stl)"
+        }
+        if (cause instanceof UsageException) {
+            return cause.getMessage();
+        }
+        return e.getMessage();
+    }
+
+    private static String whenMissing(ArgSpec missing) {
+        if (missing.userObject() instanceof AnnotatedElement element && element.isAnnotationPresent(WhenMissing.class)) {
+            return element.getAnnotation(WhenMissing.class).value();
+        }
+        Function<ArgSpec, String> label = a -> a instanceof OptionSpec o ? o.names()[0] + " " + a.paramLabel() : a.paramLabel();
+        return "name " + label.apply(missing);
+    }
+
+    /** {@code inflate}, {@code bench figure}: the command's words after {@code teddyx}. */
+    static String commandName(CommandSpec spec) {
+        String q = spec.qualifiedName(" ");
+        return q.startsWith("teddyx ") ? q.substring("teddyx ".length()) : q;
     }
 
     /** The one line an error gets: line breaks in what it quotes never start a second one. */
-    private static void report(PrintStream err, String command, String message) {
-        err.println(("teddyx " + command + ": " + message).replace('\n', ' ').replace('\r', ' '));
+    private static String oneLine(String message) {
+        return message.replace('\n', ' ').replace('\r', ' ');
     }
 
+    /** The usage of {@code ./teddyx} itself: every command with its synopsis. */
     static void printUsage(PrintStream out) {
         out.println("TeddyX " + Version.get() + ": sketch a closed stroke, get a 3D figure, feel and sculpt it.");
         out.println();
@@ -89,8 +234,8 @@ public final class Main {
         out.println("  teddyx --version        print the version");
         out.println("  teddyx --help           print this help");
         out.println("  teddyx COMMAND --help   print that command's usage");
-        for (Command c : commands()) {
-            out.printf("  teddyx %-40s %s%n", c.synopsis(), c.summary());
+        for (CommandLine c : commandLine().getSubcommands().values()) {
+            Usage.list(c.getCommandSpec(), out);
         }
     }
 

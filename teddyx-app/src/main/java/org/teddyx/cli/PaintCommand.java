@@ -3,7 +3,6 @@ package org.teddyx.cli;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
-import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.teddyx.falcon.DeviceCapabilities;
@@ -17,8 +16,6 @@ import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.haptics.HapticSettings;
 import org.teddyx.haptics.ViewTransform;
 import org.teddyx.io.AtomicFile;
-import org.teddyx.io.InputLimits;
-import org.teddyx.io.Quoted;
 import org.teddyx.mesh.ExportPlacement;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.VertexColors;
@@ -26,6 +23,9 @@ import org.teddyx.mesh.io.MeshExport;
 import org.teddyx.mesh.io.MeshFiles;
 import org.teddyx.sculpt.PaintBrush;
 import org.teddyx.sculpt.SculptOptions;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
 /**
  * {@code ./teddyx paint FIGURE --device simulated [--seconds N] [--color #rrggbb] [--radius F]
@@ -34,77 +34,68 @@ import org.teddyx.sculpt.SculptOptions;
  * the result depends on the path alone, never on the clock; where the tool touches, it paints
  * ({@link PathPainting}), and the figure is written with its colours.
  */
+@CommandLine.Command(name = "paint", description = "paint a figure with the haptic brush along the simulated Falcon's path (tick by tick,"
+        + " no clock), felt as a light contact with friction; writes the painted figure (PLY keeps the colours)")
 final class PaintCommand implements Command {
     /** Brush radius, as a fraction of the figure's longest side, unless --radius says otherwise. */
     static final double DEFAULT_RADIUS = 0.08;
 
-    @Override
-    public String name() {
-        return "paint";
-    }
+    @Parameters(paramLabel = "FIGURE|STROKE", description = "a mesh (OBJ, PLY, STL) or a stroke file, inflated")
+    @WhenMissing("name the figure: a mesh (OBJ, PLY, STL) or a stroke file")
+    private Path input;
 
-    @Override
-    public String synopsis() {
-        return "paint FIGURE|STROKE [--device simulated] [--seconds N] [--color #rrggbb] [--radius F] [--hardness H] "
-                + ExportArguments.SYNOPSIS + " -o OUT.ply";
-    }
+    @Option(names = "--device", paramLabel = "simulated", converter = SimulatedOnly.class,
+            description = "the simulated device's path, the only one painted on (a real device paints in the window)")
+    private DeviceKind simulated = DeviceKind.SIMULATED;
 
-    @Override
-    public String summary() {
-        return "paint a figure with the haptic brush along the simulated Falcon's path (tick by tick, no clock), felt as a"
-                + " light contact with friction; writes the painted figure (PLY keeps the colours)";
-    }
+    @Option(names = "--seconds", paramLabel = "N", converter = OptionValues.PaintSeconds.class, description = "how long the path lasts")
+    private double seconds = 3;
 
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        Path input = null, target = null;
-        double seconds = 3, radius = DEFAULT_RADIUS, hardness = 0.5;
-        int color = 0xc04020;
-        ExportArguments exportArgs = new ExportArguments();
-        for (int i = 0; i < args.size(); i++) {
-            String a = args.get(i);
-            int used = exportArgs.accept(args, i);
-            if (used >= 0) {
-                i = used;
-                continue;
-            }
-            switch (a) {
-                case "--device" -> {
-                    String d = OptionValues.value(args, ++i, a);
-                    DeviceKind kind;
-                    try {
-                        kind = DeviceKind.parse(d);
-                    } catch (IllegalArgumentException e) {
-                        throw new UsageException(e.getMessage());
-                    }
-                    if (kind != DeviceKind.SIMULATED) {
-                        throw new UsageException("paint runs the simulated device's path; a " + kind.title()
-                                + " paints in the window (./teddyx gui --device " + d + ", Paint menu)");
-                    }
-                }
-                case "--seconds" -> seconds = OptionValues.number(args, ++i, a, InputLimits.PAINT_SECONDS);
-                case "--color", "--colour" -> {
-                    try {
-                        color = VertexColors.parse(OptionValues.value(args, ++i, a));
-                    } catch (IllegalArgumentException e) {
-                        throw new UsageException(a + ": " + e.getMessage());
-                    }
-                }
-                case "--radius" -> radius = OptionValues.number(args, ++i, a, InputLimits.BRUSH_RADIUS);
-                case "--hardness" -> hardness = OptionValues.number(args, ++i, a, InputLimits.BRUSH_HARDNESS);
-                case "-o", "--output" -> target = Path.of(OptionValues.value(args, ++i, a));
-                default -> {
-                    if (a.startsWith("-") || input != null) {
-                        throw new UsageException("unexpected argument " + Quoted.of(a));
-                    }
-                    input = Path.of(a);
-                }
+    @Option(names = {"--color", "--colour"}, paramLabel = "#rrggbb", converter = Colour.class, description = "the paint (default #c04020)")
+    private int color = 0xc04020;
+
+    @Option(names = "--radius", paramLabel = "F", converter = OptionValues.BrushRadius.class,
+            description = "the brush radius, as a fraction of the figure's longest side")
+    private double radius = DEFAULT_RADIUS;
+
+    @Option(names = "--hardness", paramLabel = "H", converter = OptionValues.BrushHardness.class,
+            description = "how sharply the paint fades at the brush's rim")
+    private double hardness = 0.5;
+
+    @CommandLine.Mixin
+    private ExportArguments exportArgs = new ExportArguments();
+
+    @Option(names = {"-o", "--output"}, paramLabel = "OUT.ply", required = true, description = "the file to write")
+    @WhenMissing("name the output with -o OUT.ply")
+    private Path target;
+
+    /** {@code --color #rrggbb}. */
+    static final class Colour implements CommandLine.ITypeConverter<Integer> {
+        @Override
+        public Integer convert(String value) {
+            try {
+                return VertexColors.parse(value);
+            } catch (IllegalArgumentException e) {
+                throw new OptionValues.Refused(option -> option + ": " + e.getMessage());
             }
         }
-        if (input == null || target == null) {
-            throw new UsageException(input == null ? "name the figure: a mesh (OBJ, PLY, STL) or a stroke file"
-                    : "name the output with -o OUT.ply");
+    }
+
+    /** {@code --device}: the simulated one; a real one paints in the window. */
+    static final class SimulatedOnly implements CommandLine.ITypeConverter<DeviceKind> {
+        @Override
+        public DeviceKind convert(String value) {
+            DeviceKind kind = DeviceKind.parse(value);
+            if (kind != DeviceKind.SIMULATED) {
+                throw new IllegalArgumentException("paint runs the simulated device's path; a " + kind.title()
+                        + " paints in the window (./teddyx gui --device " + value + ", Paint menu)");
+            }
+            return kind;
         }
+    }
+
+    @Override
+    public int run(PrintStream out, PrintStream err) throws Exception {
         MeshExport export = exportArgs.export(target);
         AtomicFile.check(target);
         String name = input.getFileName().toString().toLowerCase(Locale.ROOT);
@@ -112,7 +103,7 @@ final class PaintCommand implements Command {
         TriangleMesh figure;
         try {
             figure = meshFile ? MeshFiles.read(input).mesh()
-                    : TeddyPipeline.shape(new StrokeFigureSource().read(input, FigureOptions.DEFAULT.method()), FigureOptions.DEFAULT).mesh();
+                    : TeddyPipeline.ofPolygon(StrokeInput.load(input, true, -1), FigureOptions.DEFAULT).mesh();
         } catch (InvalidStrokeException e) {
             err.println("teddyx paint: " + e.getMessage());
             return BAD_INPUT;

@@ -3,7 +3,6 @@ package org.teddyx.cli;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
-import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
@@ -12,64 +11,43 @@ import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.refine.SharpEdges;
 import org.teddyx.io.AtomicFile;
-import org.teddyx.io.InputLimits;
-import org.teddyx.io.Quoted;
 import org.teddyx.mesh.Distribution;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.MeshExport;
 import org.teddyx.mesh.io.MeshFiles;
 import org.teddyx.mesh.io.MeshFormatException;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
 /**
  * {@code ./teddyx refine IN.obj [--iterations K] [--report] -o OUT.obj}: quadric-surface
  * refinement (thesis Section III) of a closed mesh, written atomically; {@code --report} prints
  * the triangle-quality distributions before and after and the change in volume.
  */
+@CommandLine.Command(name = "refine", description = "even out a closed mesh's triangles on local quadric surfaces, keeping sharp edges and colours")
 final class RefineCommand implements Command {
-    @Override
-    public String name() {
-        return "refine";
-    }
+    @Parameters(paramLabel = "IN.obj|IN.ply|IN.stl", description = "the closed mesh to refine")
+    @WhenMissing("name the input mesh")
+    private Path in;
+
+    @Option(names = {"--iterations", "-k"}, paramLabel = "K", converter = OptionValues.RefineIterations.class,
+            description = "rounds of the refinement")
+    private int iterations = RefineOptions.defaults().iterations();
+
+    @Option(names = "--report", description = "print the triangle-quality distributions before and after and the change in volume")
+    private boolean report;
+
+    @CommandLine.Mixin
+    private ExportArguments exportArgs = new ExportArguments();
+
+    @Option(names = {"-o", "--output"}, paramLabel = "OUT.obj|OUT.ply|OUT.stl", required = true, description = "the file to write")
+    @WhenMissing("name the output with -o OUT.obj")
+    private Path target;
 
     @Override
-    public String synopsis() {
-        return "refine IN.obj|IN.ply|IN.stl [--iterations K] [--report] " + ExportArguments.SYNOPSIS + " -o OUT.obj|OUT.ply|OUT.stl";
-    }
-
-    @Override
-    public String summary() {
-        return "even out a closed mesh's triangles on local quadric surfaces, keeping sharp edges and colours";
-    }
-
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        Path in = null, target = null;
-        int iterations = RefineOptions.defaults().iterations();
-        boolean report = false;
-        ExportArguments exportArgs = new ExportArguments();
-        for (int i = 0; i < args.size(); i++) {
-            String a = args.get(i);
-            int used = exportArgs.accept(args, i);
-            if (used >= 0) {
-                i = used;
-                continue;
-            }
-            switch (a) {
-                case "-o", "--output" -> target = Path.of(OptionValues.value(args, ++i, a));
-                case "--iterations", "-k" -> iterations = OptionValues.integer(args, ++i, a, InputLimits.REFINE_ITERATIONS);
-                case "--report" -> report = true;
-                default -> {
-                    if (a.startsWith("-") || in != null) {
-                        throw new UsageException("unexpected argument " + Quoted.of(a));
-                    }
-                    in = Path.of(a);
-                }
-            }
-        }
-        if (in == null || target == null) {
-            throw new UsageException(in == null ? "name the input mesh" : "name the output with -o OUT.obj");
-        }
+    public int run(PrintStream out, PrintStream err) throws Exception {
         MeshExport export = exportArgs.export(target).fromFile(); // a file's figure is in its own frame: left in place
         AtomicFile.check(target); // before the refinement, not after it
         TriangleMesh mesh;

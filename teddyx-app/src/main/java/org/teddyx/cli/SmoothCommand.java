@@ -3,65 +3,56 @@ package org.teddyx.cli;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
-import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.teddyx.geometry.scribble.ScribbleSmoothing;
 import org.teddyx.geometry.stroke.Stroke;
-import org.teddyx.io.InputLimits;
-import org.teddyx.io.Quoted;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.MeshExport;
+import picocli.CommandLine;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
 /**
  * {@code ./teddyx smooth FIGURE.obj SCRIBBLE [--radius R] [--rounds K] [--report] -o OUT.obj}:
  * Teddy's smoothing under a scribble drawn in the figure file's own x-y plane (the figure seen
  * along its z axis), such as over the crease a sharp cut leaves.
  */
+@CommandLine.Command(name = "smooth", description = "smooth a closed figure under a scribble (its x-y plane), such as the crease of a sharp cut")
 final class SmoothCommand implements Command {
     /** The default brush radius, as a share of the figure's x-y diagonal. */
     static final double DEFAULT_RADIUS_SHARE = 0.05;
     static final int DEFAULT_ROUNDS = 30;
 
-    @Override
-    public String name() {
-        return "smooth";
-    }
+    @Parameters(index = "0", paramLabel = "FIGURE.obj", description = "the closed figure to smooth (OBJ, PLY or STL)")
+    @WhenMissing("name the figure to smooth")
+    private Path in;
+
+    @Parameters(index = "1", paramLabel = "SCRIBBLE", description = "a JSON stroke or a .dat polyline in the figure file's own x-y plane")
+    @WhenMissing("name the scribble")
+    private Path scribbleFile;
+
+    @Option(names = "--radius", paramLabel = "R", converter = OptionValues.SmoothingRadius.class,
+            description = "the brush radius (default 5 % of the figure's x-y diagonal)")
+    private double radius = Double.NaN;
+
+    @Option(names = "--rounds", paramLabel = "K", converter = OptionValues.SmoothingRounds.class,
+            description = "rounds of Taubin's volume-keeping smoothing")
+    private int rounds = DEFAULT_ROUNDS;
+
+    @Mixin
+    private FigureEditArguments edit = new FigureEditArguments();
 
     @Override
-    public String synopsis() {
-        return "smooth FIGURE.obj SCRIBBLE [--radius R] [--rounds K] [--report] " + ExportArguments.SYNOPSIS + " -o OUT.obj|OUT.ply|OUT.stl";
-    }
-
-    @Override
-    public String summary() {
-        return "smooth a closed figure under a scribble (its x-y plane), such as the crease of a sharp cut";
-    }
-
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        FigureEditArguments edit = new FigureEditArguments();
-        double radius = Double.NaN;
-        int rounds = DEFAULT_ROUNDS;
-        for (int i = 0; i < args.size(); i++) {
-            int used = edit.accept(args, i);
-            if (used >= 0) {
-                i = used;
-                continue;
-            }
-            String a = args.get(i);
-            switch (a) {
-                case "--radius" -> radius = OptionValues.number(args, ++i, a, InputLimits.SMOOTHING_RADIUS);
-                case "--rounds" -> rounds = OptionValues.integer(args, ++i, a, InputLimits.SMOOTHING_ROUNDS);
-                default -> throw new UsageException("unexpected argument " + Quoted.of(a));
-            }
-        }
-        FigureEditArguments.Inputs inputs = edit.read("smooth", "the figure to smooth", "the scribble", err);
+    public int run(PrintStream out, PrintStream err) throws Exception {
+        FigureEditArguments.Inputs inputs = edit.read("smooth", in, scribbleFile, err);
         if (inputs == null) {
             return BAD_INPUT;
         }
-        Path in = edit.figure, scribbleFile = edit.polyline, target = edit.target;
+        Path target = edit.target;
+        double radius = this.radius;
         TriangleMesh figure = inputs.figure();
         Stroke scribble = inputs.polyline();
         MeshExport export = inputs.export();

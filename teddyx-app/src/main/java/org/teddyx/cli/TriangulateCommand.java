@@ -18,53 +18,86 @@ import org.teddyx.geometry.triangulation.Triangle;
 import org.teddyx.geometry.triangulation.Triangulation;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.io.AtomicFile;
-import org.teddyx.io.InputLimits;
 import org.teddyx.io.Quoted;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.MeshExport;
 import org.teddyx.mesh.io.MeshFormat;
+import picocli.CommandLine;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
 /**
  * {@code ./teddyx triangulate STROKE [--method thesis|exact] [--stage cdt|pruned] [--no-repair]
  * [--min-distance D] -o OUT.obj}: the 2D triangulation of a stroke as OBJ with z = 0.
  */
+@CommandLine.Command(name = "triangulate",
+        description = "write the 2D triangulation of a stroke (.json stroke file or poly2tri .dat) as OBJ (or PLY, STL), z = 0")
 final class TriangulateCommand implements Command {
-    @Override
-    public String name() {
-        return "triangulate";
+    /** The stage written: the CDT, or the pruned, fanned triangulation the inflation lifts. */
+    enum Stage { cdt, pruned }
+
+    @Parameters(paramLabel = "STROKE", description = "a JSON stroke file or a poly2tri .dat polygon")
+    @WhenMissing("name a stroke file")
+    private Path stroke;
+
+    @Option(names = "--method", paramLabel = "thesis|exact",
+            description = "the exact CDT, or the thesis's approximate one (default exact)")
+    private TriangulationMethod method = TriangulationMethod.EXACT;
+
+    @Option(names = "--stage", paramLabel = "cdt|pruned", converter = StageWord.class,
+            description = "the constrained Delaunay triangulation, or the pruned, fanned one the inflation lifts (default cdt)")
+    private Stage stage = Stage.cdt;
+
+    @Option(names = "--no-repair", description = "reject pen artefacts instead of repairing them")
+    private boolean noRepair;
+
+    @Option(names = "--min-distance", paramLabel = "D", converter = OptionValues.MinDistance.class,
+            description = "the filter's minimum distance between a JSON stroke's points (default: relative to its size)")
+    private double minDistance = -1;
+
+    @Mixin
+    private ExportArguments exportArgs = new ExportArguments();
+
+    @Option(names = {"-o", "--output"}, paramLabel = "OUT.obj|OUT.ply|OUT.stl", required = true, description = "the file to write")
+    @WhenMissing("name the output with -o OUT.obj")
+    private Path output;
+
+    /** {@code --stage}: cdt or pruned. */
+    static final class StageWord implements CommandLine.ITypeConverter<Stage> {
+        @Override
+        public Stage convert(String word) {
+            for (Stage s : Stage.values()) {
+                if (s.name().equals(word)) {
+                    return s;
+                }
+            }
+            throw new IllegalArgumentException("unknown stage " + Quoted.of(word) + " (cdt or pruned)");
+        }
     }
 
     @Override
-    public String synopsis() {
-        return "triangulate STROKE [--method thesis|exact] [--stage cdt|pruned] [--no-repair] [--min-distance D] " + ExportArguments.SYNOPSIS + " -o OUT.obj|OUT.ply|OUT.stl";
-    }
-
-    @Override
-    public String summary() {
-        return "write the 2D triangulation of a stroke (.json stroke file or poly2tri .dat) as OBJ (or PLY, STL), z = 0";
-    }
-
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        Options o = Options.parse(args);
-        AtomicFile.check(o.output);
+    public int run(PrintStream out, PrintStream err) throws Exception {
+        MeshExport export = exportArgs.export(output);
+        AtomicFile.check(output);
+        boolean repair = !noRepair;
         try {
-            Stroke polygon = StrokeInput.load(o.stroke, o.repair, o.minDistance);
-            FlatStages flat = TeddyPipeline.flatStages(polygon, FigureOptions.DEFAULT.withMethod(o.method));
+            Stroke polygon = StrokeInput.load(stroke, repair, minDistance);
+            FlatStages flat = TeddyPipeline.flatStages(polygon, FigureOptions.DEFAULT.withMethod(method));
             Triangulation cdt = flat.cdt();
             List<String> comments = new ArrayList<>();
-            comments.add("teddyx triangulate " + o.stroke.getFileName() + ": method " + o.method.cliName()
-                    + ", stage " + o.stage + (o.repair ? "" : ", no repair"));
-            if (o.stage.equals("cdt")) {
+            comments.add("teddyx triangulate " + stroke.getFileName() + ": method " + method.cliName()
+                    + ", stage " + stage + (repair ? "" : ", no repair"));
+            if (stage == Stage.cdt) {
                 comments.add(cdt.points().size() + " boundary points, " + cdt.triangles().size() + " triangles");
-                write(o, comments, cdt.points(), cdt.triangles());
-                out.println("wrote " + o.output + ": " + cdt.points().size() + " points, " + cdt.triangles().size() + " triangles");
+                write(export, output, comments, cdt.points(), cdt.triangles());
+                out.println("wrote " + output + ": " + cdt.points().size() + " points, " + cdt.triangles().size() + " triangles");
             } else {
                 ChordalTriangulation f = flat.pruned();
                 comments.add("points 1-" + f.boundaryCount() + " are the stroke's; points " + (f.boundaryCount() + 1) + "-"
                         + f.points().size() + " are chordal-axis points");
-                write(o, comments, f.points(), f.triangles());
-                out.println("wrote " + o.output + ": " + f.points().size() + " points (" + f.chordalCount()
+                write(export, output, comments, f.points(), f.triangles());
+                out.println("wrote " + output + ": " + f.points().size() + " points (" + f.chordalCount()
                         + " chordal), " + f.triangles().size() + " triangles");
             }
             return OK;
@@ -78,9 +111,9 @@ final class TriangulateCommand implements Command {
      * The triangulation as OBJ text exactly as always ({@code v x y 0}), or through the mesh export
      * for PLY, STL or a size: in the stroke's own frame (not centred), as the stroke file is.
      */
-    private static void write(Options o, List<String> comments, List<Point2> points, List<Triangle> triangles) throws IOException {
-        if (o.export.format() == MeshFormat.OBJ && Double.isNaN(o.export.size()) && !o.export.objColors()) {
-            PlanarObjWriter.write(o.output, comments, points, triangles);
+    private static void write(MeshExport export, Path output, List<String> comments, List<Point2> points, List<Triangle> triangles) throws IOException {
+        if (export.format() == MeshFormat.OBJ && Double.isNaN(export.size()) && !export.objColors()) {
+            PlanarObjWriter.write(output, comments, points, triangles);
             return;
         }
         double[] positions = new double[3 * points.size()];
@@ -98,56 +131,6 @@ final class TriangulateCommand implements Command {
         for (int i = 0; i < comments.size(); i++) {
             header.put("note " + (i + 1), comments.get(i));
         }
-        o.export.fromFile().write(new TriangleMesh(positions, corners), null, header, o.output);
-    }
-
-    /** The parsed arguments. */
-    private record Options(Path stroke, TriangulationMethod method, String stage, boolean repair, double minDistance,
-            Path output, MeshExport export) {
-        static Options parse(List<String> args) throws UsageException {
-            Path stroke = null, output = null;
-            TriangulationMethod method = TriangulationMethod.EXACT;
-            String stage = "cdt";
-            boolean repair = true;
-            double minDistance = -1;
-            ExportArguments exportArgs = new ExportArguments();
-            for (int i = 0; i < args.size(); i++) {
-                String a = args.get(i);
-                int used = exportArgs.accept(args, i);
-                if (used >= 0) {
-                    i = used;
-                    continue;
-                }
-                switch (a) {
-                    case "--method" -> method = OptionValues.word(args, ++i, a, TriangulationMethod::parse);
-                    case "--stage" -> {
-                        stage = OptionValues.value(args, ++i, a);
-                        if (!stage.equals("cdt") && !stage.equals("pruned")) {
-                            throw new UsageException("unknown stage " + Quoted.of(stage) + " (cdt or pruned)");
-                        }
-                    }
-                    case "--no-repair" -> repair = false;
-                    case "--min-distance" -> minDistance = OptionValues.number(args, ++i, a, InputLimits.MIN_DISTANCE);
-                    case "-o", "--output" -> output = Path.of(OptionValues.value(args, ++i, a));
-                    default -> {
-                        if (a.startsWith("-")) {
-                            throw new UsageException("unknown option " + Quoted.of(a));
-                        }
-                        if (stroke != null) {
-                            throw new UsageException("one stroke file, got " + Quoted.of(stroke.toString()) + " and "
-                                    + Quoted.of(a));
-                        }
-                        stroke = Path.of(a);
-                    }
-                }
-            }
-            if (stroke == null) {
-                throw new UsageException("name a stroke file");
-            }
-            if (output == null) {
-                throw new UsageException("name the output with -o OUT.obj");
-            }
-            return new Options(stroke, method, stage, repair, minDistance, output, exportArgs.export(output));
-        }
+        export.fromFile().write(new TriangleMesh(positions, corners), null, header, output);
     }
 }

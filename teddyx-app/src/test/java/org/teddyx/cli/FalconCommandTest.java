@@ -8,7 +8,6 @@ import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
-import java.util.List;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
 
@@ -47,7 +46,7 @@ class FalconCommandTest {
     private static String run(String input, String... args) throws Exception {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         FalconCommand cmd = new FalconCommand(new ByteArrayInputStream(input.getBytes(StandardCharsets.UTF_8)));
-        assertEquals(Command.OK, cmd.run(List.of(args), new PrintStream(out, true, StandardCharsets.UTF_8), System.err));
+        assertEquals(Command.OK, CliRun.parsed(cmd, args).run(new PrintStream(out, true, StandardCharsets.UTF_8), System.err));
         return out.toString(StandardCharsets.UTF_8);
     }
 

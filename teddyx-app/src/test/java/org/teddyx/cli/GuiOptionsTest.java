@@ -7,9 +7,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import picocli.CommandLine.ParameterException;
 
 /** {@code ./teddyx gui --device NAME --firmware FILE} becomes the HDAL device name the driver parses. */
 class GuiOptionsTest {
@@ -19,19 +19,30 @@ class GuiOptionsTest {
     @Test
     void firmwareImpliesTheFalconAndTravelsAsADeviceOption() throws Exception {
         Path fw = Files.write(tmp.resolve("falcon.bin"), new byte[] {1, 2, 3});
-        assertEquals("falcon:firmware=" + fw.toAbsolutePath(), GuiCommand.deviceName(List.of("--firmware", fw.toString())));
+        assertEquals("falcon:firmware=" + fw.toAbsolutePath(), deviceName("--firmware", fw.toString()));
         assertEquals("falcon:index=1,firmware=" + fw.toAbsolutePath(),
-                GuiCommand.deviceName(List.of("--device", "falcon:index=1", "--firmware", fw.toString())));
-        assertEquals("spacemouse", GuiCommand.deviceName(List.of("--device", "spacemouse")));
-        assertNull(GuiCommand.deviceName(List.of()));
+                deviceName("--device", "falcon:index=1", "--firmware", fw.toString()));
+        assertEquals("spacemouse", deviceName("--device", "spacemouse"));
+        assertNull(deviceName());
     }
 
     @Test
     void badOptionsAreUsageErrors() {
-        assertTrue(assertThrows(UsageException.class, () -> GuiCommand.deviceName(List.of("--firmware", tmp.resolve("none").toString())))
+        assertTrue(assertThrows(UsageException.class, () -> deviceName("--firmware", tmp.resolve("none").toString()))
                 .getMessage().equals("--firmware " + tmp.resolve("none") + ": no such file"));
-        assertThrows(UsageException.class, () -> GuiCommand.deviceName(List.of("--device")));
-        assertThrows(UsageException.class, () -> GuiCommand.deviceName(List.of("--frob")));
+        assertThrows(ParameterException.class, () -> deviceName("--device"));
+        assertThrows(ParameterException.class, () -> deviceName("--frob"));
+        String[] r = CliRun.run("gui", "--device");
+        assertEquals("2", r[0]);
+        assertEquals("teddyx gui: --device needs a value (see teddyx gui --help)" + System.lineSeparator(), r[2]);
+        r = CliRun.run("gui", "--frob");
+        assertEquals("2", r[0]);
+        assertEquals("teddyx gui: unexpected argument '--frob' (see teddyx gui --help)" + System.lineSeparator(), r[2]);
+    }
+
+    /** The HDAL device name {@code ./teddyx gui ARGS} opens. */
+    private static String deviceName(String... args) throws UsageException {
+        return CliRun.parsed(new GuiCommand(), args).deviceName();
     }
 
     /** Choosing no device is a choice: the next start keeps it and does not look for a Falcon (which shows an error). */

@@ -10,45 +10,41 @@ import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.teddyx.geometry.inflation.TestFigures;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.geometry.stroke.StrokePreparation;
 import org.teddyx.io.OutputFileException;
 import org.teddyx.mesh.io.ObjModel;
 import org.teddyx.mesh.io.ObjReader;
+import org.teddyx.samples.Samples;
 import org.teddyx.testing.MeshChecker;
 
-/** The command around the inflation, with the 2D pipeline replaced by hand-made figures. */
+/**
+ * The command around the pipeline, with the stroke files replaced by built-in polygons: a figure
+ * with arms (the teddy), a sleeve (the elongated sample), or an invalid stroke's one line.
+ */
 class InflateCommandTest {
-    private static final FlatFigureSource HAND_MADE = (file, method) -> {
+    private static final StrokeSource BUILT_IN = file -> {
         String name = file.getFileName().toString();
         if (name.startsWith("bad")) {
             throw new InvalidStrokeException(name + ": segments 1 and 3 cross at (2.0, 1.5)");
         }
-        return name.startsWith("arms") ? TestFigures.threeArms() : TestFigures.sleeveOfAbout(60);
+        return StrokePreparation.prepare(Samples.stroke(name.startsWith("arms") ? "teddy" : "elongated"), -1, true);
     };
 
     private record Result(int status, String out, String err) {}
 
-    private static Result run(Command command, String... args) throws Exception {
-        ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
-        int status;
-        try {
-            status = command.run(new ArrayList<>(List.of(args)), new PrintStream(out, true, StandardCharsets.UTF_8),
-                    new PrintStream(err, true, StandardCharsets.UTF_8));
-        } catch (UsageException e) {
-            return new Result(Command.BAD_INPUT, "", e.getMessage());
-        }
-        return new Result(status, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+    private static Result run(Command command, String... args) {
+        String[] r = CliRun.run(command, args);
+        return new Result(Integer.parseInt(r[0]), r[1], r[2]);
     }
 
     @Test
     void writesAClosedMeshWithNormalsAndTheParametersInTheHeader(@TempDir Path dir) throws Exception {
         Path obj = dir.resolve("arms.obj");
-        Result r = run(new InflateCommand(HAND_MADE), "arms.json", "--elevation", "2", "--elevation-mode", "teddy",
+        Result r = run(new InflateCommand(BUILT_IN), "arms.json", "--elevation", "2", "--elevation-mode", "teddy",
                 "--roundness", "3", "--iterations", "5", "--report", "-o", obj.toString());
         assertEquals(0, r.status(), r.err());
         String text = Files.readString(obj);
@@ -70,8 +66,8 @@ class InflateCommandTest {
     @Test
     void theFigureIsBeautifiedUnlessFaithfulAndTheReportGivesItsQuality(@TempDir Path dir) throws Exception {
         Path plain = dir.resolve("plain.obj"), beautified = dir.resolve("beautified.obj");
-        Result r0 = run(new InflateCommand(HAND_MADE), "arms.json", "--faithful", "--report", "-o", plain.toString());
-        Result r1 = run(new InflateCommand(HAND_MADE), "arms.json", "--report", "-o", beautified.toString());
+        Result r0 = run(new InflateCommand(BUILT_IN), "arms.json", "--faithful", "--report", "-o", plain.toString());
+        Result r1 = run(new InflateCommand(BUILT_IN), "arms.json", "--report", "-o", beautified.toString());
         assertEquals(0, r1.status(), r1.err());
         ObjModel model = ObjReader.read(beautified);
         MeshChecker.assertWellFormed(model.mesh(), "the beautified figure");
@@ -91,7 +87,7 @@ class InflateCommandTest {
     @Test
     void anInvalidStrokeExitsWithStatusTwoAndOneLineSayingWhere(@TempDir Path dir) throws Exception {
         Path obj = dir.resolve("out.obj");
-        Result r = run(new InflateCommand(HAND_MADE), "bad.json", "-o", obj.toString());
+        Result r = run(new InflateCommand(BUILT_IN), "bad.json", "-o", obj.toString());
         assertEquals(2, r.status());
         assertEquals("teddyx inflate: bad.json: segments 1 and 3 cross at (2.0, 1.5)", r.err().strip());
         assertFalse(Files.exists(obj));
@@ -100,19 +96,19 @@ class InflateCommandTest {
     @Test
     void badOptionsAreUsageErrors(@TempDir Path dir) throws Exception {
         String out = dir.resolve("o.obj").toString();
-        assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--elevation", "-1", "-o", out).err()
+        assertTrue(run(new InflateCommand(BUILT_IN), "s.json", "--elevation", "-1", "-o", out).err()
                 .contains("--elevation needs a number from 0.01 to 100, got '-1'"));
-        assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--elevation-mode", "tall", "-o", out).err().contains("thesis or teddy"));
-        assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--roundness", "x", "-o", out).err().contains("whole number"));
-        assertTrue(run(new InflateCommand(HAND_MADE), "s.json", "--smooth", "laplace", "-o", out).err().contains("none or bspline"));
-        assertTrue(run(new InflateCommand(HAND_MADE), "s.json").err().contains("-o OUT.obj"));
-        assertTrue(run(new InflateCommand(HAND_MADE), "-o", out).err().contains("stroke"));
-        assertEquals(2, run(new InflateCommand(HAND_MADE), "s.json", "--wobble", "-o", out).status());
+        assertTrue(run(new InflateCommand(BUILT_IN), "s.json", "--elevation-mode", "tall", "-o", out).err().contains("thesis or teddy"));
+        assertTrue(run(new InflateCommand(BUILT_IN), "s.json", "--roundness", "x", "-o", out).err().contains("whole number"));
+        assertTrue(run(new InflateCommand(BUILT_IN), "s.json", "--smooth", "laplace", "-o", out).err().contains("none or bspline"));
+        assertTrue(run(new InflateCommand(BUILT_IN), "s.json").err().contains("-o OUT.obj"));
+        assertTrue(run(new InflateCommand(BUILT_IN), "-o", out).err().contains("stroke"));
+        assertEquals(2, run(new InflateCommand(BUILT_IN), "s.json", "--wobble", "-o", out).status());
     }
 
     @Test
     void theHumpsTableShowsRoughnessGrowingWithTheFactorAndSmoothingRemovingMostOfIt() throws Exception {
-        Result r = run(new HumpsCommand(HAND_MADE), "sleeve.json");
+        Result r = run(new HumpsCommand(BUILT_IN), "sleeve.json");
         assertEquals(0, r.status(), r.err());
         String[] lines = r.out().strip().split("\n");
         assertEquals(5, lines.length, r.out());
@@ -129,13 +125,13 @@ class InflateCommandTest {
     @Test
     void anOutputThatCannotBeWritten_isRefusedBeforeTheStrokeIsEvenRead(@TempDir Path dir) {
         int[] reads = {0};
-        InflateCommand counting = new InflateCommand((file, method) -> {
+        InflateCommand counting = new InflateCommand(file -> {
             reads[0]++;
-            return TestFigures.sleeveOfAbout(60);
+            return BUILT_IN.polygon(file);
         });
         Path target = dir.resolve("no-such-folder").resolve("out.obj");
         OutputFileException e = assertThrows(OutputFileException.class,
-                () -> counting.run(new ArrayList<>(List.of("sleeve.dat", "--refine", "-o", target.toString())),
+                () -> CliRun.parsed(counting, "sleeve.dat", "--refine", "-o", target.toString()).run(
                         new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8),
                         new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8)));
         assertEquals(target.getParent() + ": no such directory", e.getMessage());

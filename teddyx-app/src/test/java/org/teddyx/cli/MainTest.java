@@ -1,21 +1,88 @@
 package org.teddyx.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import org.junit.jupiter.api.Test;
+import picocli.CommandLine;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Model.OptionSpec;
 
 /** The command line's front door: help for each command, and one line for a usage error. */
 class MainTest {
+    /** Every command and every command under one ({@code bench figure}). */
+    private static List<CommandSpec> everyCommand() {
+        List<CommandSpec> all = new ArrayList<>();
+        List<CommandLine> todo = new ArrayList<>(Main.commandLine().getSubcommands().values());
+        while (!todo.isEmpty()) {
+            CommandLine c = todo.remove(0);
+            all.add(c.getCommandSpec());
+            todo.addAll(c.getSubcommands().values());
+        }
+        return all;
+    }
+
     @Test
     void everyCommandsHelpPrintsItsSynopsisAndSucceeds() {
-        for (Command c : Main.commands()) {
-            String[] r = CliRun.run(c.name(), "--help");
-            assertEquals("0", r[0], c.name() + ": " + r[2]);
-            assertTrue(r[1].startsWith("usage: teddyx " + c.synopsis() + System.lineSeparator()), r[1]);
-            assertTrue(r[1].contains(c.summary()), r[1]);
+        List<CommandSpec> all = everyCommand();
+        assertEquals(Main.commands().size() + 5, all.size(), "every command and the five benchmarks");
+        for (CommandSpec c : all) {
+            String name = Main.commandName(c);
+            List<String> args = new ArrayList<>(List.of(name.split(" ")));
+            args.add("--help");
+            String[] r = CliRun.run(args.toArray(new String[0]));
+            assertEquals("0", r[0], name + ": " + r[2]);
+            assertTrue(r[1].startsWith("usage: teddyx " + Usage.synopsis(c) + System.lineSeparator()), r[1]);
+            assertTrue(!Usage.summary(c).isBlank() && r[1].contains(Usage.summary(c)), r[1]);
+            for (OptionSpec o : c.options()) {
+                assertTrue(o.hidden() || r[1].contains("  " + String.join(", ", o.names())), name + " lists " + o.names()[0]);
+            }
             assertEquals("", r[2]);
         }
+    }
+
+    @Test
+    void theHelpListsEveryCommandWithItsSynopsis() {
+        String[] r = CliRun.run("--help");
+        assertEquals("0", r[0], r[2]);
+        for (CommandSpec c : everyCommand()) {
+            assertTrue(r[1].contains("  teddyx " + Usage.synopsis(c) + " "), Main.commandName(c) + "\n" + r[1]);
+        }
+    }
+
+    /** The README's table of commands: each command it shows is one, and takes every option the row names. */
+    @Test
+    void everyCommandAndOptionInTheReadmeTableIsParsed() throws Exception {
+        CommandLine top = Main.commandLine();
+        Matcher row = Pattern.compile("(?m)^\\| `\\./teddyx ([a-z]+)(?: ([a-z]+))?([^`]*)`").matcher(Files.readString(Path.of("../README.md")));
+        int rows = 0;
+        while (row.find()) {
+            CommandLine c = top.getSubcommands().get(row.group(1));
+            if (c == null || row.group(1).equals("test")) {
+                assertTrue(List.of("test").contains(row.group(1)), "README names a command there is not: " + row.group(0));
+                continue;
+            }
+            String rest = row.group(3);
+            if (row.group(2) != null && c.getSubcommands().containsKey(row.group(2))) {
+                c = c.getSubcommands().get(row.group(2));
+            } else if (row.group(2) != null && row.group(1).equals("bench")) {
+                assertTrue(List.of("jmh", "cdt").contains(row.group(2)), "the launcher's benchmarks: " + row.group(0));
+                continue;
+            }
+            Matcher option = Pattern.compile("(?<![\\w-])(--?[a-z][a-z-]*)").matcher(rest);
+            while (option.find()) {
+                assertNotNull(c.getCommandSpec().findOption(option.group(1)), row.group(0) + ": " + option.group(1));
+            }
+            rows++;
+        }
+        assertTrue(rows >= 15, "the table was read: " + rows + " rows");
     }
 
     @Test

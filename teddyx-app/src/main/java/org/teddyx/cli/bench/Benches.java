@@ -1,13 +1,14 @@
 package org.teddyx.cli.bench;
 
 import java.util.List;
+import org.teddyx.cli.Command;
 
 /** Every benchmark {@code ./teddyx bench NAME} runs itself (JMH and the CDT's, which need the test classpath, are the launcher's). */
 public final class Benches {
     private Benches() {}
 
-    /** One of each, new. */
-    public static List<Bench> all() {
-        return List.of(new RenderBench(), new ServoBench(), new HapticsBench(), new SculptBench(), new FigureBench());
+    /** One of each, new, in the order the usage lists them: each is a picocli command named by its annotation. */
+    public static List<Command> all() {
+        return List.of(new FigureBench(), new HapticsBench(), new RenderBench(), new SculptBench(), new ServoBench());
     }
 }

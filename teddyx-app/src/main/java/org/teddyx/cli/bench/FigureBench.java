@@ -8,17 +8,16 @@ import java.util.Locale;
 import java.util.Random;
 import org.teddyx.cli.Command;
 import org.teddyx.cli.OptionValues;
-import org.teddyx.cli.UsageException;
 import org.teddyx.geometry.pipeline.Figure;
 import org.teddyx.geometry.pipeline.FigureOptions;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.Stroke;
-import org.teddyx.io.InputLimits;
-import org.teddyx.io.Quoted;
 import org.teddyx.mesh.Distribution;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.samples.PenBlobs;
 import org.teddyx.ui.FigureParameters;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
 
 /**
  * {@code ./teddyx bench figure [--runs N] [--warm-ups N]}: the time from pen-up to figure, as the window spends
@@ -28,35 +27,22 @@ import org.teddyx.ui.FigureParameters;
  * on every run, so a machine that slows down slows them all. One line per route and size, with
  * the median and the 90th percentile, then each route's figure's quality.
  */
-final class FigureBench implements Bench {
+@CommandLine.Command(name = "figure", description = "pen-up to figure for 300- and 3,000-point strokes, thesis route beside the beautified one")
+final class FigureBench implements Command {
+    @Option(names = "--runs", paramLabel = "N", converter = OptionValues.BenchRuns.class, description = "timed runs of each route")
+    private int runs = 15;
+
+    @Option(names = "--warm-ups", paramLabel = "N", converter = OptionValues.BenchWarmUps.class, description = "runs before the timed ones")
+    private int warmUps = WARM_UPS;
+
     static final int WARM_UPS = 3;
 
-    @Override
-    public String name() {
-        return "figure";
-    }
 
-    @Override
-    public String summary() {
-        return "pen-up to figure for 300- and 3,000-point strokes, thesis route beside the beautified one [--runs N] [--warm-ups N]";
-    }
 
     private record Route(String name, FigureOptions options) { }
 
     @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        int runs = 15;
-        int warmUps = WARM_UPS;
-        for (int i = 0; i < args.size(); i++) {
-            String a = args.get(i);
-            if (a.equals("--runs")) {
-                runs = OptionValues.integer(args, ++i, a, InputLimits.BENCH_RUNS);
-            } else if (a.equals("--warm-ups")) {
-                warmUps = OptionValues.integer(args, ++i, a, InputLimits.BENCH_WARM_UPS);
-            } else {
-                throw new UsageException("unknown option " + Quoted.of(a) + " (expected --runs N, --warm-ups N)");
-            }
-        }
+    public int run(PrintStream out, PrintStream err) throws Exception {
         List<Route> routes = List.of(new Route("faithful", FigureParameters.thesis().withRefinement(false).figureOptions()),
                 new Route("faithful, refined", FigureParameters.thesis().figureOptions()),
                 new Route("beautified", FigureParameters.defaults().figureOptions()));

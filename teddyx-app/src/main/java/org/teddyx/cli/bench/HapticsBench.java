@@ -24,6 +24,8 @@ import org.teddyx.mesh.Distribution;
 import org.teddyx.mesh.Shapes;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.io.ObjReader;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
 
 /**
  * {@code ./teddyx bench haptics}: servo-tick time (collision and force) along a sliding lap over
@@ -33,7 +35,20 @@ import org.teddyx.mesh.io.ObjReader;
  * each chunked force model beside its peer that reads ode4j's every contact. {@code --rows TEXT}
  * keeps the rows whose measure contains TEXT (e.g. {@code proxy}).
  */
-final class HapticsBench implements Bench {
+@CommandLine.Command(name = "haptics", description = "servo-tick time sliding over 1k..1M-triangle meshes, beside raw ode4j collide and the every-contact set-up")
+final class HapticsBench implements Command {
+    @Option(names = "--ticks", paramLabel = "N", converter = OptionValues.Positive.class, description = "ticks per row")
+    private int ticks = 3000;
+
+    @Option(names = "--max-triangles", paramLabel = "N", converter = OptionValues.Positive.class, description = "skip larger meshes")
+    private int maxTriangles = 2_000_000;
+
+    @Option(names = "--corpus", paramLabel = "DIR", description = "a folder of OBJ meshes to add")
+    private Path corpus;
+
+    @Option(names = "--rows", paramLabel = "TEXT", description = "keep the rows whose measure names TEXT")
+    private String rows = "";
+
     private static final com.sun.management.ThreadMXBean THREADS =
             (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
     /** A lap at about 0.1 m/s around a figure filling the Falcon's workspace. */
@@ -41,36 +56,7 @@ final class HapticsBench implements Bench {
     private static final double DEPTH = 0.001;
 
     @Override
-    public String name() {
-        return "haptics";
-    }
-
-    @Override
-    public String summary() {
-        return "servo-tick time sliding over 1k..1M-triangle meshes, beside raw ode4j collide and the every-contact set-up";
-    }
-
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws IOException, UsageException {
-        int ticks = 3000;
-        long maxTriangles = 2_000_000;
-        Path corpus = null;
-        String rows = "";
-        for (int i = 0; i < args.size(); i++) {
-            String a = args.get(i);
-            if (i + 1 >= args.size()) {
-                throw new UsageException("option " + a + " needs a value");
-            }
-            String value = args.get(++i);
-            switch (a) {
-                case "--ticks" -> ticks = OptionValues.positiveInt(a, value);
-                case "--max-triangles" -> maxTriangles = OptionValues.positiveInt(a, value);
-                case "--corpus" -> corpus = Path.of(value);
-                case "--rows" -> rows = value;
-                default -> throw new UsageException("unknown option " + a
-                        + " (expected --ticks N, --max-triangles N, --corpus DIR, --rows TEXT)");
-            }
-        }
+    public int run(PrintStream out, PrintStream err) throws Exception {
         List<Object[]> meshes = new ArrayList<>();
         for (int level : new int[] {3, 5, 6}) {
             meshes.add(new Object[] {"icosphere L" + level, Shapes.icosphere(level, 1)});

@@ -1,10 +1,9 @@
 package org.teddyx.cli.bench;
 
 import java.io.PrintStream;
-import java.util.ArrayList;
 import java.util.List;
 import org.teddyx.cli.Command;
-import org.teddyx.cli.UsageException;
+import org.teddyx.cli.OptionValues;
 import org.teddyx.io.Quoted;
 import org.teddyx.mesh.Shapes;
 import org.teddyx.mesh.TriangleMesh;
@@ -15,6 +14,8 @@ import org.teddyx.render.MeshBuffers;
 import org.teddyx.render.MeshRenderer;
 import org.teddyx.render.OffscreenRenderer;
 import org.teddyx.render.ViewPose;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
 
 /**
  * {@code ./teddyx bench render}: frames per second of the Mesh Viewing Pane's scene, drawn
@@ -23,60 +24,76 @@ import org.teddyx.render.ViewPose;
  * turns the figure a little and waits for OpenGL to finish ({@code glFinish}), so the figure is
  * really drawn every time. Needs an X display (Xvfb is enough).
  */
-final class RenderBench implements Bench {
+@CommandLine.Command(name = "render", description = "viewer frames per second offscreen: vertex buffers vs client arrays")
+final class RenderBench implements Command {
     /** The figure turns about this unit axis, a little each frame. */
     private static final double[] TURN_AXIS = {0.3 / Math.sqrt(0.99), 0.9 / Math.sqrt(0.99), 0.3 / Math.sqrt(0.99)};
 
-    @Override
-    public String name() {
-        return "render";
-    }
+    @Option(names = "--triangles", paramLabel = "N,N,...", split = ",", converter = TriangleCount.class,
+            description = "the figures' sizes, from 2 to 20000000 triangles (default 10000,100000,1000000)")
+    private List<Integer> counts = List.of(10_000, 100_000, 1_000_000);
 
-    @Override
-    public String summary() {
-        return "viewer frames per second offscreen: vertex buffers vs client arrays [--triangles N,N,...] [--seconds S] [--size WxH]";
-    }
+    @Option(names = "--seconds", paramLabel = "S", converter = Seconds.class, description = "seconds per measurement")
+    private double seconds = 2;
 
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        List<Integer> counts = List.of(10_000, 100_000, 1_000_000);
-        double seconds = 2;
-        int width = 640, height = 480;
-        for (int i = 0; i < args.size(); i++) {
-            String a = args.get(i);
-            String v = i + 1 < args.size() ? args.get(i + 1) : null;
-            if (v == null) {
-                throw new UsageException("bench render: " + a + " needs a value");
-            }
+    @Option(names = "--size", paramLabel = "WxH", converter = SizeWords.class, description = "the offscreen surface, at least 16x16 (default 640x480)")
+    private Size size = new Size(640, 480);
+
+    /** The offscreen surface's size in pixels. */
+    record Size(int width, int height) { }
+
+    /** One figure size of {@code --triangles}. */
+    static final class TriangleCount implements CommandLine.ITypeConverter<Integer> {
+        @Override
+        public Integer convert(String value) {
+            int n;
             try {
-                switch (a) {
-                    case "--triangles" -> {
-                        List<Integer> c = new ArrayList<>();
-                        for (String s : v.split(",")) {
-                            int n = Integer.parseInt(s.trim());
-                            if (n < 2 || n > 20_000_000) {
-                                throw new UsageException("bench render: --triangles " + n + " outside 2..20000000");
-                            }
-                            c.add(n);
-                        }
-                        counts = c;
-                    }
-                    case "--seconds" -> seconds = Double.parseDouble(v);
-                    case "--size" -> {
-                        String[] wh = v.split("x");
-                        width = Integer.parseInt(wh[0]);
-                        height = Integer.parseInt(wh[1]);
-                    }
-                    default -> throw new UsageException("bench render: unknown option " + a);
-                }
-            } catch (NumberFormatException | ArrayIndexOutOfBoundsException e) {
-                throw new UsageException("bench render: bad value " + Quoted.of(v) + " for " + a);
+                n = Integer.parseInt(value.trim());
+            } catch (NumberFormatException e) {
+                throw new OptionValues.Refused(option -> "bad value " + Quoted.of(value) + " for " + option);
             }
-            i++;
+            if (n < 2 || n > 20_000_000) {
+                throw new OptionValues.Refused(option -> option + " " + n + " outside 2..20000000");
+            }
+            return n;
         }
-        if (!(seconds > 0) || width < 16 || height < 16) {
-            throw new UsageException("bench render: --seconds must be positive and --size at least 16x16");
+    }
+
+    /** {@code --seconds}: a positive, finite number. */
+    static final class Seconds implements CommandLine.ITypeConverter<Double> {
+        @Override
+        public Double convert(String value) {
+            try {
+                double s = Double.parseDouble(value);
+                if (s > 0 && Double.isFinite(s)) {
+                    return s;
+                }
+            } catch (NumberFormatException e) {
+                // refused below
+            }
+            throw new OptionValues.Refused(option -> option + " needs a positive number of seconds, got " + Quoted.of(value));
         }
+    }
+
+    /** {@code --size WxH}, each at least 16. */
+    static final class SizeWords implements CommandLine.ITypeConverter<Size> {
+        @Override
+        public Size convert(String value) {
+            String[] wh = value.split("x", -1);
+            try {
+                if (wh.length == 2 && Integer.parseInt(wh[0]) >= 16 && Integer.parseInt(wh[1]) >= 16) {
+                    return new Size(Integer.parseInt(wh[0]), Integer.parseInt(wh[1]));
+                }
+            } catch (NumberFormatException e) {
+                // refused below
+            }
+            throw new OptionValues.Refused(option -> option + " needs WxH, each at least 16, got " + Quoted.of(value));
+        }
+    }
+
+    @Override
+    public int run(PrintStream out, PrintStream err) throws Exception {
+        int width = size.width(), height = size.height();
         if (!OffscreenRenderer.available() || java.awt.GraphicsEnvironment.isHeadless()) {
             err.println("teddyx bench render: needs an X display with OpenGL (run under xvfb-run)");
             return Command.FAILURE;

@@ -12,7 +12,6 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
 import org.teddyx.cli.Command;
 import org.teddyx.cli.OptionValues;
-import org.teddyx.cli.UsageException;
 import org.teddyx.falcon.DeviceCapabilities;
 import org.teddyx.falcon.HDAL;
 import org.teddyx.falcon.HapticDevice;
@@ -35,6 +34,8 @@ import org.teddyx.sculpt.SculptWorker;
 import org.teddyx.sculpt.SphereTool;
 import org.teddyx.sculpt.ToolInput;
 import org.teddyx.sculpt.ToolMode;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
 
 /**
  * {@code ./teddyx bench sculpt}: the servo tick (read the device, the Collider's force, hand the
@@ -47,36 +48,20 @@ import org.teddyx.sculpt.ToolMode;
  * thesis's set-up of ode4j colliding every triangle near the cursor ({@link Collider#everyContact}),
  * on the same figure and path.
  */
-final class SculptBench implements Bench {
+@CommandLine.Command(name = "sculpt", description = "servo-tick time while sculpting edits run on a 100k-triangle figure, beside ticks without edits and the every-contact Collider")
+final class SculptBench implements Command {
+    @Option(names = "--seconds", paramLabel = "N", converter = OptionValues.Positive.class, description = "seconds of each phase")
+    private int seconds = 5;
+
+    @Option(names = "--grid", paramLabel = "N", converter = OptionValues.Positive.class,
+            description = "the cube sphere's grid per face (92: about 100k triangles)")
+    private int n = 92;
+
     private static final double DEPTH = 0.001;
     private static final int LAP_TICKS = 2500;
 
     @Override
-    public String name() {
-        return "sculpt";
-    }
-
-    @Override
-    public String summary() {
-        return "servo-tick time while sculpting edits run on a 100k-triangle figure, beside ticks without edits and the every-contact Collider";
-    }
-
-    @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        int seconds = 5;
-        int n = 92;
-        for (int i = 0; i < args.size(); i++) {
-            String a = args.get(i);
-            if (i + 1 >= args.size()) {
-                throw new UsageException("option " + a + " needs a value");
-            }
-            String value = args.get(++i);
-            switch (a) {
-                case "--seconds" -> seconds = OptionValues.positiveInt(a, value);
-                case "--grid" -> n = OptionValues.positiveInt(a, value);
-                default -> throw new UsageException("unknown option " + a + " (expected --seconds N, --grid N)");
-            }
-        }
+    public int run(PrintStream out, PrintStream err) throws Exception {
         TriangleMesh figure = Shapes.cubeSphere(n);
         HapticSettings settings = HapticSettings.defaults(ForceModel.THESIS);
         ViewTransform view = ViewTransform.fit(figure.bounds(), settings.device(), new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);

@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.concurrent.ThreadLocalRandom;
 import java.util.concurrent.atomic.AtomicBoolean;
 import org.teddyx.cli.Command;
+import org.teddyx.cli.OptionValues;
 import org.teddyx.cli.UsageException;
 import org.teddyx.falcon.HDAL;
 import org.teddyx.falcon.HapticDevice;
@@ -13,6 +14,8 @@ import org.teddyx.falcon.HdalExtensions;
 import org.teddyx.falcon.ServoOp;
 import org.teddyx.falcon.ServoStats;
 import org.teddyx.io.Quoted;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
 
 /**
  * {@code ./teddyx bench servo [--seconds N | --ticks N]}: the cost of the JNI upcall to
@@ -21,18 +24,50 @@ import org.teddyx.io.Quoted;
  * idle, then under a garbage-heavy Java load. A phase of N ticks lasts however long the machine
  * takes to run them (a short one is a smoke run of the bench, not a measurement).
  */
-final class ServoBench implements Bench {
+@CommandLine.Command(name = "servo", description = "JNI upcall cost and servo-loop jitter, idle and under GC load (--seconds N or --ticks N)")
+final class ServoBench implements Command {
     private static final int DEFAULT_SECONDS = 60;
     private static final int UPCALL_BATCH = 1_000_000;
 
-    @Override
-    public String name() {
-        return "servo";
+    @Option(names = "--seconds", paramLabel = "N", converter = WholeSeconds.class, description = "seconds of each phase (default 60)")
+    private Integer seconds;
+
+    @Option(names = "--ticks", paramLabel = "N", converter = WholeTicks.class, description = "or ticks of the loop in each phase")
+    private Integer ticks;
+
+    /** A whole number of {@code unit}, from 1. */
+    private abstract static class Count implements CommandLine.ITypeConverter<Integer> {
+        private final String unit;
+
+        Count(String unit) {
+            this.unit = unit;
+        }
+
+        @Override
+        public Integer convert(String value) {
+            int n;
+            try {
+                n = Integer.parseInt(value);
+            } catch (NumberFormatException e) {
+                throw new OptionValues.Refused(option -> option + " " + Quoted.of(value) + ": expected a whole number of " + unit);
+            }
+            if (n < 1) {
+                throw new OptionValues.Refused(option -> option + " " + Quoted.of(value) + ": must be at least 1");
+            }
+            return n;
+        }
     }
 
-    @Override
-    public String summary() {
-        return "JNI upcall cost and servo-loop jitter, idle and under GC load [--seconds N | --ticks N]";
+    static final class WholeSeconds extends Count {
+        WholeSeconds() {
+            super("seconds");
+        }
+    }
+
+    static final class WholeTicks extends Count {
+        WholeTicks() {
+            super("ticks");
+        }
     }
 
     /** The servo op the loop runs: an empty doIt(), so what is measured is the loop and the upcall. */
@@ -44,8 +79,11 @@ final class ServoBench implements Bench {
     }
 
     @Override
-    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
-        Length length = parseLength(args);
+    public int run(PrintStream out, PrintStream err) throws Exception {
+        if (seconds != null && ticks != null) {
+            throw new UsageException("--seconds or --ticks, not both");
+        }
+        Length length = ticks != null ? new Length(0, ticks) : new Length(seconds != null ? seconds : DEFAULT_SECONDS, 0);
         List<String> collectors = new ArrayList<>();
         for (var gc : java.lang.management.ManagementFactory.getGarbageCollectorMXBeans()) {
             collectors.add(gc.getName());
@@ -86,30 +124,6 @@ final class ServoBench implements Bench {
         public String toString() {
             return seconds > 0 ? seconds + " s" : ticks + " ticks";
         }
-    }
-
-    private static Length parseLength(List<String> args) throws UsageException {
-        Length length = new Length(DEFAULT_SECONDS, 0);
-        for (int i = 0; i < args.size(); i++) {
-            String a = args.get(i);
-            if ((a.equals("--seconds") || a.equals("--ticks")) && i + 1 < args.size()) {
-                String v = args.get(++i);
-                boolean seconds = a.equals("--seconds");
-                int n;
-                try {
-                    n = Integer.parseInt(v);
-                } catch (NumberFormatException e) {
-                    throw new UsageException(a + " " + Quoted.of(v) + ": expected a whole number of " + (seconds ? "seconds" : "ticks"));
-                }
-                if (n < 1) {
-                    throw new UsageException(a + " " + Quoted.of(v) + ": must be at least 1");
-                }
-                length = seconds ? new Length(n, 0) : new Length(0, n);
-            } else {
-                throw new UsageException("servo: unknown argument " + Quoted.of(a) + " (expected --seconds N or --ticks N)");
-            }
-        }
-        return length;
     }
 
     /** Runs the loop for a phase, with or without the garbage load, and returns its statistics. */
