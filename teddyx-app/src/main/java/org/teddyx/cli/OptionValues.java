@@ -92,89 +92,21 @@ public final class OptionValues {
         }
     }
 
-    public static final class Elevation extends Decimal {
-        public Elevation() {
-            super(InputLimits.ELEVATION);
-        }
-    }
-
-    public static final class Roundness extends Whole {
-        public Roundness() {
-            super(InputLimits.ROUNDNESS);
-        }
-    }
-
-    public static final class SmoothingIterations extends Whole {
-        public SmoothingIterations() {
-            super(InputLimits.SMOOTHING_ITERATIONS);
-        }
-    }
-
-    public static final class RefineIterations extends Whole {
-        public RefineIterations() {
-            super(InputLimits.REFINE_ITERATIONS);
-        }
-    }
-
-    public static final class MinDistance extends Decimal {
-        public MinDistance() {
-            super(InputLimits.MIN_DISTANCE);
-        }
-    }
-
-    public static final class ExportSize extends Decimal {
-        public ExportSize() {
-            super(InputLimits.EXPORT_SIZE);
-        }
-    }
-
-    public static final class BrushRadius extends Decimal {
-        public BrushRadius() {
-            super(InputLimits.BRUSH_RADIUS);
-        }
-    }
-
-    public static final class BrushHardness extends Decimal {
-        public BrushHardness() {
-            super(InputLimits.BRUSH_HARDNESS);
-        }
-    }
-
-    public static final class SmoothingRadius extends Decimal {
-        public SmoothingRadius() {
-            super(InputLimits.SMOOTHING_RADIUS);
-        }
-    }
-
-    public static final class SmoothingRounds extends Whole {
-        public SmoothingRounds() {
-            super(InputLimits.SMOOTHING_ROUNDS);
-        }
-    }
-
-    public static final class PaintSeconds extends Decimal {
-        public PaintSeconds() {
-            super(InputLimits.PAINT_SECONDS);
-        }
-    }
-
-    public static final class FeelSeconds extends Decimal {
-        public FeelSeconds() {
-            super(InputLimits.FEEL_SECONDS);
-        }
-    }
-
-    public static final class BenchRuns extends Whole {
-        public BenchRuns() {
-            super(InputLimits.BENCH_RUNS);
-        }
-    }
-
-    public static final class BenchWarmUps extends Whole {
-        public BenchWarmUps() {
-            super(InputLimits.BENCH_WARM_UPS);
-        }
-    }
+    // One class per range, each named after its option.
+    public static final class Elevation extends Decimal { public Elevation() { super(InputLimits.ELEVATION); } }
+    public static final class Roundness extends Whole { public Roundness() { super(InputLimits.ROUNDNESS); } }
+    public static final class SmoothingIterations extends Whole { public SmoothingIterations() { super(InputLimits.SMOOTHING_ITERATIONS); } }
+    public static final class RefineIterations extends Whole { public RefineIterations() { super(InputLimits.REFINE_ITERATIONS); } }
+    public static final class MinDistance extends Decimal { public MinDistance() { super(InputLimits.MIN_DISTANCE); } }
+    public static final class ExportSize extends Decimal { public ExportSize() { super(InputLimits.EXPORT_SIZE); } }
+    public static final class BrushRadius extends Decimal { public BrushRadius() { super(InputLimits.BRUSH_RADIUS); } }
+    public static final class BrushHardness extends Decimal { public BrushHardness() { super(InputLimits.BRUSH_HARDNESS); } }
+    public static final class SmoothingRadius extends Decimal { public SmoothingRadius() { super(InputLimits.SMOOTHING_RADIUS); } }
+    public static final class SmoothingRounds extends Whole { public SmoothingRounds() { super(InputLimits.SMOOTHING_ROUNDS); } }
+    public static final class PaintSeconds extends Decimal { public PaintSeconds() { super(InputLimits.PAINT_SECONDS); } }
+    public static final class FeelSeconds extends Decimal { public FeelSeconds() { super(InputLimits.FEEL_SECONDS); } }
+    public static final class BenchRuns extends Whole { public BenchRuns() { super(InputLimits.BENCH_RUNS); } }
+    public static final class BenchWarmUps extends Whole { public BenchWarmUps() { super(InputLimits.BENCH_WARM_UPS); } }
 
     private static <T extends Number> T inRange(String value, InputLimits.Range range, Function<String, T> parse, String what) {
         try {

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.math.BigDecimal;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -55,6 +56,31 @@ class MainTest {
         for (CommandSpec c : everyCommand()) {
             assertTrue(r[1].contains("  teddyx " + Usage.synopsis(c) + " "), Main.commandName(c) + "\n" + r[1]);
         }
+    }
+
+    /** The usage shows each range from the converter that refuses a value outside it, so the two cannot disagree. */
+    @Test
+    void everyRangeTheUsageShowsIsTheOneTheParserRefusesOutside() {
+        int ranges = 0;
+        for (CommandSpec c : everyCommand()) {
+            String name = Main.commandName(c);
+            String help = CliRun.run((name + " --help").split(" "))[1].replaceAll("\\s+", " "); // as read, not as wrapped
+            for (OptionSpec o : c.options()) {
+                for (CommandLine.ITypeConverter<?> converter : o.converters()) {
+                    if (converter instanceof OptionValues.Bounded b) {
+                        String range = OptionValues.describe(b.range());
+                        assertTrue(help.contains("(" + range), name + " " + o.names()[0] + " shows " + range + ":\n" + help);
+                        String above = BigDecimal.valueOf(b.range().max()).add(BigDecimal.ONE).toPlainString();
+                        String[] r = CliRun.run((name + " " + o.names()[0] + " " + above).split(" "));
+                        assertEquals("2", r[0], name + " " + o.names()[0] + " " + above);
+                        assertEquals(1, r[2].lines().count(), r[2]);
+                        assertTrue(r[2].contains(o.names()[0] + " needs a ") && r[2].contains(range + ", got '" + above + "'"), r[2]);
+                        ranges++;
+                    }
+                }
+            }
+        }
+        assertTrue(ranges >= 20, "options with a range: " + ranges);
     }
 
     /** The README's table of commands: each command it shows is one, and takes every option the row names. */
