@@ -29,15 +29,13 @@ import picocli.CommandLine.Option;
  */
 @CommandLine.Command(name = "figure", description = "pen-up to figure for 300- and 3,000-point strokes, thesis route beside the beautified one")
 final class FigureBench implements Command {
+    static final int WARM_UPS = 3;
+
     @Option(names = "--runs", paramLabel = "N", converter = OptionValues.BenchRuns.class, description = "timed runs of each route")
     private int runs = 15;
 
     @Option(names = "--warm-ups", paramLabel = "N", converter = OptionValues.BenchWarmUps.class, description = "runs before the timed ones")
     private int warmUps = WARM_UPS;
-
-    static final int WARM_UPS = 3;
-
-
 
     private record Route(String name, FigureOptions options) { }
 

@@ -1,6 +1,5 @@
 package org.teddyx.cli.bench;
 
-import java.io.IOException;
 import java.io.PrintStream;
 import java.lang.management.ManagementFactory;
 import java.nio.file.Files;
@@ -37,6 +36,12 @@ import picocli.CommandLine.Option;
  */
 @CommandLine.Command(name = "haptics", description = "servo-tick time sliding over 1k..1M-triangle meshes, beside raw ode4j collide and the every-contact set-up")
 final class HapticsBench implements Command {
+    private static final com.sun.management.ThreadMXBean THREADS =
+            (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
+    /** A lap at about 0.1 m/s around a figure filling the Falcon's workspace. */
+    private static final int LAP_TICKS = 2500;
+    private static final double DEPTH = 0.001;
+
     @Option(names = "--ticks", paramLabel = "N", converter = OptionValues.Positive.class, description = "ticks per row")
     private int ticks = 3000;
 
@@ -48,12 +53,6 @@ final class HapticsBench implements Command {
 
     @Option(names = "--rows", paramLabel = "TEXT", description = "keep the rows whose measure names TEXT")
     private String rows = "";
-
-    private static final com.sun.management.ThreadMXBean THREADS =
-            (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
-    /** A lap at about 0.1 m/s around a figure filling the Falcon's workspace. */
-    private static final int LAP_TICKS = 2500;
-    private static final double DEPTH = 0.001;
 
     @Override
     public int run(PrintStream out, PrintStream err) throws Exception {

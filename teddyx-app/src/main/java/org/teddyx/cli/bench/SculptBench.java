@@ -50,15 +50,15 @@ import picocli.CommandLine.Option;
  */
 @CommandLine.Command(name = "sculpt", description = "servo-tick time while sculpting edits run on a 100k-triangle figure, beside ticks without edits and the every-contact Collider")
 final class SculptBench implements Command {
+    private static final double DEPTH = 0.001;
+    private static final int LAP_TICKS = 2500;
+
     @Option(names = "--seconds", paramLabel = "N", converter = OptionValues.Positive.class, description = "seconds of each phase")
     private int seconds = 5;
 
     @Option(names = "--grid", paramLabel = "N", converter = OptionValues.Positive.class,
             description = "the cube sphere's grid per face (92: about 100k triangles)")
     private int n = 92;
-
-    private static final double DEPTH = 0.001;
-    private static final int LAP_TICKS = 2500;
 
     @Override
     public int run(PrintStream out, PrintStream err) throws Exception {
@@ -274,8 +274,6 @@ final class SculptBench implements Command {
         }
         return String.join("/", names);
     }
-
-
 
     /**
      * The same work every tick, no allocation: passes over a block of floats about as large as
