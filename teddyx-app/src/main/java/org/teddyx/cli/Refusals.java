@@ -36,7 +36,7 @@ final class Refusals {
                 : e.getCommandLine().getParseResult() != null ? e.getCommandLine().getParseResult().unmatched() : List.of();
         if (!unmatched.isEmpty()) { // a word it does not take says more than what is missing
             String word = unmatched.get(0);
-            if (!spec.subcommands().isEmpty() && spec.positionalParameters().isEmpty()) {
+            if (!spec.subcommands().isEmpty() && spec.positionalParameters().isEmpty() && !word.startsWith("-")) {
                 return "unknown " + spec.name() + " " + Quoted.of(word) + " (" + String.join(", ", spec.subcommands().keySet()) + ")";
             }
             return "unexpected argument " + Quoted.of(word);

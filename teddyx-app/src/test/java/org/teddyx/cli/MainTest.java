@@ -112,6 +112,28 @@ class MainTest {
     }
 
     @Test
+    void everyCommandRefusesAWordItDoesNotTakeAndAnOptionWithoutItsValueInOneLine() {
+        for (CommandSpec c : everyCommand()) {
+            String name = Main.commandName(c);
+            assertEquals(List.of("2", "", "teddyx " + name + ": unexpected argument '--frob' (see teddyx " + name + " --help)"),
+                    lines(CliRun.run((name + " --frob").split(" "))), name);
+            for (OptionSpec o : c.options()) {
+                if (o.arity().min() > 0) {
+                    assertEquals(List.of("2", "", "teddyx " + name + ": " + o.names()[0] + " needs a value (see teddyx " + name + " --help)"),
+                            lines(CliRun.run((name + " " + o.names()[0]).split(" "))), name + " " + o.names()[0]);
+                }
+            }
+        }
+    }
+
+    /** The status, what was printed on stdout, then each line printed on stderr. */
+    private static List<String> lines(String[] run) {
+        List<String> all = new ArrayList<>(List.of(run[0], run[1]));
+        all.addAll(run[2].lines().toList());
+        return all;
+    }
+
+    @Test
     void aUsageErrorIsOneLinePointingToTheCommandsHelp() {
         String[] r = CliRun.run("refine", "--frob");
         assertEquals("2", r[0]);
