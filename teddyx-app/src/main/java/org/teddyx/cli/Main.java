@@ -1,6 +1,7 @@
 package org.teddyx.cli;
 
 import java.io.PrintStream;
+import java.util.Arrays;
 import java.util.List;
 import org.teddyx.Version;
 import org.teddyx.feel.DeviceKind;
@@ -56,6 +57,12 @@ public final class Main {
             case "version" -> words[0] = "--version";
             case "help" -> words[0] = "--help";
             default -> { }
+        }
+        // Only the command asked for is read by picocli: reading all fourteen takes longer than most refusals.
+        for (Command c : commands()) {
+            if (c.getClass().getAnnotation(CommandLine.Command.class).name().equals(words[0])) {
+                return run(parser(c), Arrays.copyOfRange(words, 1, words.length), out, err);
+            }
         }
         return run(commandLine(), words, out, err);
     }
