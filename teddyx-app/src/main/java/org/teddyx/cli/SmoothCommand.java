@@ -22,9 +22,9 @@ import picocli.CommandLine.Parameters;
  */
 @CommandLine.Command(name = "smooth", description = "smooth a closed figure under a scribble (its x-y plane), such as the crease of a sharp cut")
 final class SmoothCommand implements Command {
-    /** The default brush radius, as a share of the figure's x-y diagonal. */
-    static final double DEFAULT_RADIUS_SHARE = 0.05;
-    static final int DEFAULT_ROUNDS = 30;
+    /** The default brush radius, as a share of the figure's x-y diagonal (the window's share of its size). */
+    static final double DEFAULT_RADIUS_SHARE = ScribbleSmoothing.DEFAULT_RADIUS_SHARE;
+    static final int DEFAULT_ROUNDS = ScribbleSmoothing.DEFAULT_ROUNDS;
 
     @Parameters(index = "0", paramLabel = "FIGURE.obj", description = "the closed figure to smooth (OBJ, PLY or STL)")
     @WhenMissing("name the figure to smooth")
