@@ -58,6 +58,10 @@ public final class Main {
             case "help" -> words[0] = "--help";
             default -> { }
         }
+        if (words.length == 1 && (words[0].equals("--version") || words[0].equals("-V"))) {
+            out.println("teddyx " + Version.get()); // no parser to build for it
+            return Command.OK;
+        }
         // Only the command asked for is read by picocli: reading all fourteen takes longer than most refusals.
         for (Command c : commands()) {
             if (c.getClass().getAnnotation(CommandLine.Command.class).name().equals(words[0])) {
