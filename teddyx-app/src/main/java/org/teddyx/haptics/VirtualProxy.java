@@ -39,6 +39,8 @@ final class VirtualProxy {
 
     private final Contacts contacts;
     private final ProxySurroundings surroundings;
+    /** Whether a move on a chunked model is swept in closed form (false: sampled and bisected, the peer it is measured against). */
+    private final boolean swept;
     /** Keeps the nearest planes of ode4j's contacts. */
     private final ProxySurroundings fromContacts = new ProxySurroundings(true);
     private final double[] ux = new double[MAX_PLANES], uy = new double[MAX_PLANES], uz = new double[MAX_PLANES];
@@ -62,8 +64,18 @@ final class VirtualProxy {
      * (the peer the search is measured against).
      */
     VirtualProxy(Contacts scratch, ProxySurroundings surroundings) {
+        this(scratch, surroundings, true);
+    }
+
+    /**
+     * As {@link #VirtualProxy(Contacts, ProxySurroundings)}; {@code swept} false: each move is
+     * sampled every {@link #STEP} radii and bisected at a hit, each sample a search of the chunk
+     * tree of its own, as before the closed-form sweep (the peer it is compared with).
+     */
+    VirtualProxy(Contacts scratch, ProxySurroundings surroundings, boolean swept) {
         this.contacts = scratch;
         this.surroundings = surroundings;
+        this.swept = swept;
     }
 
     /** Forgets the proxy: it is placed again at the device once the device is clear of the mesh. */
@@ -105,7 +117,12 @@ final class VirtualProxy {
     void warmUp(CollisionModel model, double gx, double gy, double gz, double radius) {
         double x = placed ? px : gx, y = placed ? py : gy, z = placed ? pz : gz;
         if (surroundings != null && model instanceof ChunkModel chunked) {
-            surroundings.gather(chunked, x, y, z, radius * (1 + SKIN), radius);
+            if (placed && swept) {
+                aroundGoal(chunked, gx, gy, gz, x, y, z, radius * (1 + SKIN));
+                surroundings.planesNear(x, y, z, radius * (1 + SKIN), radius);
+            } else {
+                surroundings.gather(chunked, x, y, z, radius * (1 + SKIN), radius);
+            }
         } else {
             model.collide(x, y, z, radius * (1 + SKIN), contacts);
         }
@@ -125,18 +142,35 @@ final class VirtualProxy {
         }
         double tiny = 1e-9 * radius;
         slack = SETTLED * radius; // the planes come from GIMPACT, in floats
+        double reach = radius * (1 + SKIN);
+        ChunkModel sweeping = swept && surroundings != null && model instanceof ChunkModel chunked ? chunked : null;
         for (int m = 0; m < MAX_MOVES; m++) {
             double dx = gx - px, dy = gy - py, dz = gz - pz;
             if (dx * dx + dy * dy + dz * dz <= tiny * tiny) {
                 break;
             }
-            gatherPlanes(model, radius);
+            if (sweeping != null) {
+                if (m == 0) { // the tick's one search of the chunk tree, as tight as the goal's distance allows
+                    surroundings.gatherAround(sweeping, gx, gy, gz, around(gx, gy, gz, px, py, pz, reach));
+                } else {
+                    aroundGoal(sweeping, gx, gy, gz, px, py, pz, reach);
+                }
+                copyPlanes(surroundings, surroundings.planesNear(px, py, pz, reach, radius));
+            } else {
+                gatherPlanes(model, radius);
+            }
             constrain(dx, dy, dz);
             double len = Math.sqrt(move[0] * move[0] + move[1] * move[1] + move[2] * move[2]);
             if (len <= SETTLED * radius) {
                 break;
             }
-            double t = freeFraction(model, radius, len);
+            double t;
+            if (sweeping != null) {
+                aroundGoal(sweeping, gx, gy, gz, px + move[0], py + move[1], pz + move[2], reach);
+                t = surroundings.sweep(px, py, pz, move[0], move[1], move[2], radius, TOUCH * radius);
+            } else {
+                t = freeFraction(model, radius, len);
+            }
             if (t == 1 && move[0] == dx && move[1] == dy && move[2] == dz) {
                 px = gx; // nothing in the way: exactly on the device, no rounding residue for the spring
                 py = gy;
@@ -150,6 +184,27 @@ final class VirtualProxy {
         return true;
     }
 
+    /**
+     * Makes the surroundings' runs cover the ball of {@code reach} around (x, y, z), gathering
+     * them afresh around the goal when they do not. The first call of a tick, at the proxy, takes
+     * them within the goal's distance plus the reach of the goal: a move is the projection of
+     * the way to the goal onto a convex set that holds no motion at all (the planes' gaps are not
+     * negative beyond rounding), so it brings the proxy no farther from the goal, and every later
+     * point of the tick lies within that ball (a rounding margin aside, which a new gathering
+     * meets).
+     */
+    private void aroundGoal(ChunkModel model, double gx, double gy, double gz, double x, double y, double z, double reach) {
+        if (!surroundings.covers(model, x, y, z, reach)) {
+            surroundings.gatherAround(model, gx, gy, gz, around(gx, gy, gz, x, y, z, reach));
+        }
+    }
+
+    /** The radius around the goal that covers the ball of {@code reach} around (x, y, z), with a margin for rounding. */
+    private static double around(double gx, double gy, double gz, double x, double y, double z, double reach) {
+        double dx = x - gx, dy = y - gy, dz = z - gz;
+        return Math.sqrt(dx * dx + dy * dy + dz * dz) * (1 + 1e-6) + reach * (1 + 1e-3);
+    }
+
     /** The planes of the surfaces within the skin around the proxy, each facing its centre, the nearest first. */
     private void gatherPlanes(CollisionModel model, double radius) {
         double reach = radius * (1 + SKIN);
@@ -159,6 +214,11 @@ final class VirtualProxy {
         } else {
             planes = s.gather(contacts, model.collide(px, py, pz, reach, contacts), reach, radius);
         }
+        copyPlanes(s, planes);
+    }
+
+    private void copyPlanes(ProxySurroundings s, int n) {
+        planes = n;
         for (int k = 0; k < planes; k++) {
             ux[k] = s.ux(k);
             uy[k] = s.uy(k);
