@@ -96,9 +96,23 @@ public final class Collider {
         return new Collider(settings, false);
     }
 
+    /**
+     * A Collider as {@link #Collider(HapticSettings)}, but whose proxy searches as it did before
+     * it swept its moves in closed form: each move sampled every half radius and bisected at a
+     * hit, each sample a search of the chunk tree of its own, the planes' runs read in the tree's
+     * order behind the looser bounds. The peer the bench measures the proxy against.
+     */
+    public static Collider sampledProxy(HapticSettings settings) {
+        return new Collider(settings, true, false);
+    }
+
     private Collider(HapticSettings settings, boolean selectShapingFaces) {
+        this(settings, selectShapingFaces, true);
+    }
+
+    private Collider(HapticSettings settings, boolean selectShapingFaces, boolean sweptProxy) {
         this.shaping = selectShapingFaces ? new ForceShapingFaces(FaceNormalFilter.DEFAULT_PARALLEL_DEGREES) : null;
-        this.proxy = new VirtualProxy(new Contacts(256), selectShapingFaces ? new ProxySurroundings(true) : null);
+        this.proxy = new VirtualProxy(new Contacts(256), selectShapingFaces ? new ProxySurroundings(true, sweptProxy) : null, sweptProxy);
         this.settings = settings;
         this.stiffness = settings.stiffness();
         this.damping = settings.damping();

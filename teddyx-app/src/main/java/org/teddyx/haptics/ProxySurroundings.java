@@ -8,34 +8,43 @@ import org.teddyx.haptics.collision.SphereSweep;
 
 /**
  * What the {@link VirtualProxy} needs to know of the mesh around it, found by a bounded search of
- * our own over a {@link ChunkModel}'s floats: whether its sphere overlaps the mesh somewhere, and
- * the planes of the surfaces within its skin. Each triangle is measured as ode4j's GIMPACT would
- * measure it ({@link GimpactDepth}), so these are the planes the contacts of ode4j's
- * {@code collide} give; but ode4j computes the contact of every triangle the sphere reaches (some
- * 500 under a 5 mm cursor on a 100k-triangle figure, at about a microsecond and a kilobyte each)
- * and a proxy tick asks a few dozen such questions. Here the chunk tree finds the chunks, and lower
- * bounds of the distance to a run of 16 triangles (its sphere, its slab) and to a triangle (its
- * sphere) pass over every triangle that cannot answer: an overlap is sought only among triangles
- * that could be nearer than the radius, and stops at the first; the planes are the
- * {@link #MAX_PLANES} nearest, so once that many are found a run farther than the farthest kept is
- * not read. Servo thread only; allocates nothing.
+ * our own over a {@link ChunkModel}'s floats: the planes of the surfaces within its skin, how far
+ * a move can go before the sphere overlaps the mesh, and whether it overlaps it somewhere. Each
+ * triangle's plane is measured as ode4j's GIMPACT would measure it ({@link GimpactDepth}), so
+ * these are the planes the contacts of ode4j's {@code collide} give, without ode4j's cost of a
+ * contact for every triangle the sphere reaches; a move is swept in closed form
+ * ({@link SphereSweep}). The chunk tree finds the chunks, and lower bounds of the distance to a
+ * run of 16 triangles (the cylinder its sphere and slab bound) and to a triangle (the disk of its
+ * sphere in its plane) pass over every triangle that cannot answer; the planes are the
+ * {@link #MAX_PLANES} nearest, the nearest runs read first, so that a run farther than the
+ * farthest kept is soon not read. docs/haptics.md has the counts. Servo thread only; allocates
+ * nothing once sized for a model.
  */
 final class ProxySurroundings {
     /** Planes kept at most: the nearest ones. */
     static final int MAX_PLANES = 32;
     /** Two planes whose directions are this close (cosine) are one plane, at the nearer gap. */
     static final double SAME_DIRECTION = 1 - 1e-6;
+    /** Runs measured first, the nearest by their bounds: some 64 triangles, enough for the planes kept to fill. */
+    private static final int FIRST_RUNS = 4;
 
     private final boolean bounded;
+    private final boolean tight;
     private final double[] ux = new double[MAX_PLANES], uy = new double[MAX_PLANES], uz = new double[MAX_PLANES];
     private final double[] gap = new double[MAX_PLANES];
     private final double[] measure = new double[6];
     private final double[] ode = new double[3];
     private final double[] corners = new double[9];
     private int planes;
-    /** The runs {@link #gatherAround} found: run {@code runIndex[j]} of chunk {@code near[runChunk[j]]}. */
+    /**
+     * The runs {@link #gatherAround} found: run {@code runIndex[j]} of chunk {@code near[runChunk[j]]},
+     * a lower bound of its distance from the point they were gathered around in {@code runBound[j]}.
+     */
     private OdeChunk[] near = new OdeChunk[0];
     private int[] runChunk = new int[0], runIndex = new int[0];
+    private double[] runBound = new double[0];
+    /** The gathered runs nearest the point, nearest first: measured before the others. */
+    private final int[] nearest = new int[FIRST_RUNS];
     private int nearRuns;
     /** The ball (mesh frame) those runs hold every triangle within, and the model they are of. */
     private ChunkModel aroundModel, sizedFor;
@@ -46,7 +55,17 @@ final class ProxySurroundings {
      *     brute-force peer the search is checked against
      */
     ProxySurroundings(boolean bounded) {
+        this(bounded, true);
+    }
+
+    /**
+     * @param tight false: the bounds as they were before the cylinder and the disk (a run's
+     *     sphere and slab apart, a triangle's sphere) and the runs read in the tree's order, for the
+     *     peer the proxy is measured against; the same planes either way
+     */
+    ProxySurroundings(boolean bounded, boolean tight) {
         this.bounded = bounded;
+        this.tight = tight;
     }
 
     /**
@@ -96,11 +115,11 @@ final class ProxySurroundings {
 
     /**
      * Gathers the runs of triangles that can lie within {@code reach} of mesh point (x, y, z)
-     * (every run of the model for the brute-force peer): the one search of the chunk tree of a
-     * proxy's tick, whose planes and sweeps then read only these runs. Allocates only when a model
-     * has more runs than any before.
+     * (every run of the model for the brute-force peer): the search of the chunk tree of a move,
+     * whose planes and, when the move stays within the skin, sweep read only these runs.
+     * Allocates only when a model has more runs than any before.
      */
-    void gatherAround(ChunkModel model, double x, double y, double z, double reach) {
+    private void gatherAround(ChunkModel model, double x, double y, double z, double reach) {
         if (model != sizedFor) {
             size(model);
         }
@@ -120,7 +139,9 @@ final class ProxySurroundings {
             float[] runSpheres = chunk.subSpheres(), slabs = chunk.subSlabs();
             double[] cones = chunk.subCones();
             for (int k = 0, runs = chunk.runs(); k < runs; k++) {
-                if (!bounded || lowerBound(runSpheres, cones, slabs, k, px, py, pz) <= r) {
+                double b = bounded ? lowerBound(runSpheres, cones, slabs, k, px, py, pz) : 0;
+                if (b <= r) {
+                    runBound[nearRuns] = b;
                     runChunk[nearRuns] = h;
                     runIndex[nearRuns++] = k;
                 }
@@ -132,7 +153,7 @@ final class ProxySurroundings {
      * Whether the runs gathered last hold every triangle within {@code reach} of mesh point
      * (x, y, z) of {@code model}: the point's ball lies inside the one they were gathered for.
      */
-    boolean covers(ChunkModel model, double x, double y, double z, double reach) {
+    private boolean covers(ChunkModel model, double x, double y, double z, double reach) {
         double dx = x - ax, dy = y - ay, dz = z - az;
         return model == aroundModel && Math.sqrt(dx * dx + dy * dy + dz * dz) + reach <= aroundReach;
     }
@@ -149,61 +170,102 @@ final class ProxySurroundings {
         if (runChunk.length < runs) {
             runChunk = new int[runs];
             runIndex = new int[runs];
+            runBound = new double[runs];
         }
         sizedFor = model;
     }
 
-    /**
-     * {@link #gather}'s planes, from the runs gathered last, which must {@link #covers cover} the
-     * point's reach.
-     */
-    int planesNear(double x, double y, double z, double reach, double radius) {
+    /** {@link #gather}'s planes, from the runs just gathered around the same point, with their bounds. */
+    private int planesNear(double x, double y, double z, double reach, double radius) {
         planes = 0;
         ChunkModel model = aroundModel;
         double s = model.odeScale;
         model.toOde(x, y, z, ode);
         double px = ode[0], py = ode[1], pz = ode[2], r = reach * s;
-        for (int j = 0; j < nearRuns; j++) {
-            OdeChunk chunk = near[runChunk[j]];
-            int k = runIndex[j];
-            if (bounded && lowerBound(chunk.subSpheres(), chunk.subCones(), chunk.subSlabs(), k, px, py, pz) > farthest(r, s, radius)) {
-                continue;
+        if (!bounded || !tight) {
+            for (int j = 0; j < nearRuns; j++) {
+                if (!bounded || runBound[j] <= farthest(r, s, radius)) {
+                    offerRun(j, px, py, pz, r, s, radius);
+                }
             }
-            float[] spheres = chunk.spheres();
-            for (int i = chunk.subStart()[k], end = chunk.subStart()[k + 1]; i < end; i++) {
-                if (bounded && sphereBound(spheres, i, px, py, pz) > farthest(r, s, radius)) {
-                    continue;
+            return planes;
+        }
+        // The nearest runs first, by their bounds, so that the farthest plane kept soon shrinks to
+        // about the cursor's contact and most other runs are passed over on their bound alone.
+        int firsts = 0;
+        for (int j = 0; j < nearRuns; j++) {
+            double b = runBound[j];
+            if (firsts < FIRST_RUNS || b < runBound[nearest[firsts - 1]]) {
+                int at = firsts < FIRST_RUNS ? firsts++ : firsts - 1;
+                while (at > 0 && runBound[nearest[at - 1]] > b) {
+                    nearest[at] = nearest[at - 1];
+                    at--;
                 }
-                double depth = GimpactDepth.depth(chunk, i, px, py, pz, r, measure);
-                if (depth == depth) {
-                    offer(measure[GimpactDepth.SEPARATION], measure[GimpactDepth.SEPARATION + 1],
-                            measure[GimpactDepth.SEPARATION + 2], Math.abs(r - depth) / s - radius);
-                }
+                nearest[at] = j;
+            }
+        }
+        for (int f = 0; f < firsts; f++) {
+            int j = nearest[f];
+            if (runBound[j] <= farthest(r, s, radius)) {
+                offerRun(j, px, py, pz, r, s, radius);
+            }
+            runBound[j] = Double.NaN; // measured
+        }
+        for (int j = 0; j < nearRuns; j++) {
+            if (runBound[j] <= farthest(r, s, radius)) { // false for NaN
+                offerRun(j, px, py, pz, r, s, radius);
             }
         }
         return planes;
+    }
+
+    /** Offers the planes of the triangles of gathered run {@code j} that can be among the nearest. */
+    private void offerRun(int j, double px, double py, double pz, double r, double s, double radius) {
+        OdeChunk chunk = near[runChunk[j]];
+        int k = runIndex[j];
+        float[] spheres = chunk.spheres(), pl = chunk.planes();
+        for (int i = chunk.subStart()[k], end = chunk.subStart()[k + 1]; i < end; i++) {
+            if (bounded && diskBound(spheres, pl, i, px, py, pz) > farthest(r, s, radius)) {
+                continue;
+            }
+            double depth = GimpactDepth.depth(chunk, i, px, py, pz, r, measure);
+            if (depth == depth) {
+                offer(measure[GimpactDepth.SEPARATION], measure[GimpactDepth.SEPARATION + 1],
+                        measure[GimpactDepth.SEPARATION + 2], Math.abs(r - depth) / s - radius);
+            }
+        }
     }
 
     /**
      * The first fraction of the move (mx, my, mz) from mesh point (x, y, z) at which the sphere of
      * {@code radius} overlaps a triangle of the runs gathered last by {@code touch} (mesh units),
      * 1 when it does not within the move ({@link SphereSweep}, in closed form on the chunks'
-     * floats). The runs must {@link #covers cover} the move's start and end at {@code radius}.
+     * floats): among the runs gathered last when they {@link #covers cover} the move (as those of
+     * the planes at its start do, for a move within the skin), else among the runs of a search of its own.
      * A run and then a triangle is passed over when its bounding sphere or slab lies farther than
      * that from the part of the move before the first impact found so far. Degenerate triangles
      * are passed over, as GIMPACT passes over them.
      */
-    double sweep(double x, double y, double z, double mx, double my, double mz, double radius, double touch) {
-        ChunkModel model = aroundModel;
+    double sweep(ChunkModel model, double x, double y, double z, double mx, double my, double mz, double radius, double touch) {
+        if (!covers(model, x, y, z, radius) || !covers(model, x + mx, y + my, z + mz, radius)) {
+            // Not within the runs of the planes' search (a move longer than the skin): the move's own ball.
+            double half = Math.sqrt(mx * mx + my * my + mz * mz) / 2;
+            gatherAround(model, x + mx / 2, y + my / 2, z + mz / 2, half * (1 + 1e-6) + radius * (1 + 1e-6));
+        }
         double s = model.odeScale;
         model.toOde(x, y, z, ode);
         double px = ode[0], py = ode[1], pz = ode[2], dx = mx * s, dy = my * s, dz = mz * s, rho = (radius - touch) * s;
         double first = SphereSweep.NONE;
+        double length = Math.sqrt(dx * dx + dy * dy + dz * dz);
         for (int j = 0; j < nearRuns; j++) {
             OdeChunk chunk = near[runChunk[j]];
             int k = runIndex[j];
+            float[] runSpheres = chunk.subSpheres(), slabs = chunk.subSlabs();
+            double[] cones = chunk.subCones();
             double until = Math.min(first, 1);
-            if (bounded && segmentBound(chunk.subSpheres(), chunk.subCones(), chunk.subSlabs(), k, px, py, pz, dx, dy, dz, until) > rho) {
+            // The start's bound less the way to go, tight for a short move; the segment's own for a long one.
+            if (bounded && (lowerBound(runSpheres, cones, slabs, k, px, py, pz) - until * length > rho
+                    || segmentBound(runSpheres, cones, slabs, k, px, py, pz, dx, dy, dz, until) > rho)) {
                 continue;
             }
             float[] spheres = chunk.spheres(), pl = chunk.planes();
@@ -211,7 +273,7 @@ final class ProxySurroundings {
                 if (pl[12 * i] == 0 && pl[12 * i + 1] == 0 && pl[12 * i + 2] == 0) {
                     continue;
                 }
-                if (bounded && segmentSphereBound(spheres, i, px, py, pz, dx, dy, dz, Math.min(first, 1)) > rho) {
+                if (bounded && diskBound(spheres, pl, i, px, py, pz) - Math.min(first, 1) * length > rho) {
                     continue;
                 }
                 first = Math.min(first, SphereSweep.timeOfImpact(chunk, i, px, py, pz, dx, dy, dz, rho, corners));
@@ -279,12 +341,22 @@ final class ProxySurroundings {
         planes--;
     }
 
-    /** A lower bound of the distance from (px, py, pz) to run {@code k}: beyond its sphere, and beyond its slab. */
-    private static double lowerBound(float[] runSpheres, double[] cones, float[] slabs, int k, double px, double py, double pz) {
+    /**
+     * A lower bound of the distance from (px, py, pz) to run {@code k}: its triangles lie within
+     * its sphere and within its slab, so within the cylinder of the sphere's radius around the
+     * slab's axis, as thick as the slab; the distance to that cylinder. Near a smooth patch the
+     * sphere alone is short by the run's radius, the slab alone by the patch's curvature (the
+     * plane of a run off to the side passes close to the cursor), the cylinder by neither.
+     */
+    private double lowerBound(float[] runSpheres, double[] cones, float[] slabs, int k, double px, double py, double pz) {
         double dx = px - runSpheres[4 * k], dy = py - runSpheres[4 * k + 1], dz = pz - runSpheres[4 * k + 2];
-        double sphere = Math.sqrt(dx * dx + dy * dy + dz * dz) - runSpheres[4 * k + 3];
-        double slab = Math.abs(cones[5 * k] * dx + cones[5 * k + 1] * dy + cones[5 * k + 2] * dz) - slabs[k];
-        return Math.max(sphere, slab);
+        double h = cones[5 * k] * dx + cones[5 * k + 1] * dy + cones[5 * k + 2] * dz;
+        if (!tight) {
+            return Math.max(Math.sqrt(dx * dx + dy * dy + dz * dz) - runSpheres[4 * k + 3], Math.abs(h) - slabs[k]);
+        }
+        double lateral = Math.sqrt(Math.max(0, dx * dx + dy * dy + dz * dz - h * h)) - runSpheres[4 * k + 3];
+        double across = Math.abs(h) - slabs[k];
+        return lateral > 0 ? across > 0 ? Math.sqrt(lateral * lateral + across * across) : lateral : Math.max(across, 0);
     }
 
     /**
@@ -302,11 +374,6 @@ final class ProxySurroundings {
         return Math.max(sphere, across - slabs[k]);
     }
 
-    private static double segmentSphereBound(float[] spheres, int i, double px, double py, double pz, double dx, double dy, double dz,
-            double until) {
-        return segmentDistance(spheres[4 * i], spheres[4 * i + 1], spheres[4 * i + 2], px, py, pz, dx, dy, dz, until) - spheres[4 * i + 3];
-    }
-
     /** The distance from (cx, cy, cz) to the segment from (px, py, pz) to (px, py, pz) + until (dx, dy, dz). */
     private static double segmentDistance(double cx, double cy, double cz, double px, double py, double pz, double dx, double dy,
             double dz, double until) {
@@ -315,6 +382,22 @@ final class ProxySurroundings {
         u = Math.max(0, Math.min(until, u));
         double qx = px + u * dx - cx, qy = py + u * dy - cy, qz = pz + u * dz - cz;
         return Math.sqrt(qx * qx + qy * qy + qz * qz);
+    }
+
+    /**
+     * A lower bound of the distance from (px, py, pz) to triangle {@code i}: it lies in its plane
+     * within its sphere, so within that disk (the plane's offset widened for the normal's float
+     * rounding).
+     */
+    private double diskBound(float[] spheres, float[] planes, int i, double px, double py, double pz) {
+        if (!tight) {
+            return sphereBound(spheres, i, px, py, pz);
+        }
+        double dx = px - spheres[4 * i], dy = py - spheres[4 * i + 1], dz = pz - spheres[4 * i + 2];
+        double h = planes[12 * i] * dx + planes[12 * i + 1] * dy + planes[12 * i + 2] * dz, dd = dx * dx + dy * dy + dz * dz;
+        double lateral = Math.sqrt(Math.max(0, dd - h * h)) - spheres[4 * i + 3];
+        double across = Math.abs(h) - 1e-6 * Math.sqrt(dd);
+        return lateral > 0 ? across > 0 ? Math.sqrt(lateral * lateral + across * across) : lateral : Math.max(across, 0);
     }
 
     private static double sphereBound(float[] spheres, int i, double px, double py, double pz) {

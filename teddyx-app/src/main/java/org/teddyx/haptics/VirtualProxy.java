@@ -17,14 +17,17 @@ import org.teddyx.haptics.collision.Contacts;
  * along the reported normal, and the constraint is the plane through it facing the centre. On a
  * chunked model ({@link ChunkModel}) {@link ProxySurroundings} measures the few triangles that
  * matter by GIMPACT's own steps, with no ode4j call; on another, ode4j's contacts are read.
- * Either way at most {@link ProxySurroundings#MAX_PLANES} planes are kept, the nearest.
+ * Either way at most {@link ProxySurroundings#MAX_PLANES} planes are kept, the nearest. How far a
+ * move can go is found in closed form on a chunked model ({@code collision.SphereSweep}, against
+ * the triangles the planes' search found when the move stays within the skin); elsewhere, and in
+ * the peer it is measured against, by samples along the move and a bisection at the first overlap.
  */
 final class VirtualProxy {
     /** Constraints are gathered within this fraction of the radius beyond touching. */
     static final double SKIN = 0.05;
     /** Overlaps below this fraction of the radius count as touching: GIMPACT computes in floats. */
     static final double TOUCH = 1e-3;
-    /** Steps along a path are at most this fraction of the radius, so no surface slips between two. */
+    /** Sampled moves: steps along a path are at most this fraction of the radius, so no surface slips between two. */
     static final double STEP = 0.5;
     private static final int MAX_PLANES = ProxySurroundings.MAX_PLANES;
     /**
@@ -35,6 +38,7 @@ final class VirtualProxy {
     private static final int MAX_MOVES = 4;
     /** The proxy has settled once a move is below this fraction of the radius. */
     private static final double SETTLED = 1e-6;
+    /** Sampled moves: bisections from the first overlapping sample toward the last free one. */
     private static final int BISECTIONS = 12;
 
     private final Contacts contacts;
@@ -117,12 +121,7 @@ final class VirtualProxy {
     void warmUp(CollisionModel model, double gx, double gy, double gz, double radius) {
         double x = placed ? px : gx, y = placed ? py : gy, z = placed ? pz : gz;
         if (surroundings != null && model instanceof ChunkModel chunked) {
-            if (placed && swept) {
-                aroundGoal(chunked, gx, gy, gz, x, y, z, radius * (1 + SKIN));
-                surroundings.planesNear(x, y, z, radius * (1 + SKIN), radius);
-            } else {
-                surroundings.gather(chunked, x, y, z, radius * (1 + SKIN), radius);
-            }
+            surroundings.gather(chunked, x, y, z, radius * (1 + SKIN), radius);
         } else {
             model.collide(x, y, z, radius * (1 + SKIN), contacts);
         }
@@ -142,23 +141,13 @@ final class VirtualProxy {
         }
         double tiny = 1e-9 * radius;
         slack = SETTLED * radius; // the planes come from GIMPACT, in floats
-        double reach = radius * (1 + SKIN);
         ChunkModel sweeping = swept && surroundings != null && model instanceof ChunkModel chunked ? chunked : null;
         for (int m = 0; m < MAX_MOVES; m++) {
             double dx = gx - px, dy = gy - py, dz = gz - pz;
             if (dx * dx + dy * dy + dz * dz <= tiny * tiny) {
                 break;
             }
-            if (sweeping != null) {
-                if (m == 0) { // the tick's one search of the chunk tree, as tight as the goal's distance allows
-                    surroundings.gatherAround(sweeping, gx, gy, gz, around(gx, gy, gz, px, py, pz, reach));
-                } else {
-                    aroundGoal(sweeping, gx, gy, gz, px, py, pz, reach);
-                }
-                copyPlanes(surroundings, surroundings.planesNear(px, py, pz, reach, radius));
-            } else {
-                gatherPlanes(model, radius);
-            }
+            gatherPlanes(model, radius);
             constrain(dx, dy, dz);
             double len = Math.sqrt(move[0] * move[0] + move[1] * move[1] + move[2] * move[2]);
             if (len <= SETTLED * radius) {
@@ -166,8 +155,7 @@ final class VirtualProxy {
             }
             double t;
             if (sweeping != null) {
-                aroundGoal(sweeping, gx, gy, gz, px + move[0], py + move[1], pz + move[2], reach);
-                t = surroundings.sweep(px, py, pz, move[0], move[1], move[2], radius, TOUCH * radius);
+                t = surroundings.sweep(sweeping, px, py, pz, move[0], move[1], move[2], radius, TOUCH * radius);
             } else {
                 t = freeFraction(model, radius, len);
             }
@@ -182,27 +170,6 @@ final class VirtualProxy {
             pz += t * move[2];
         }
         return true;
-    }
-
-    /**
-     * Makes the surroundings' runs cover the ball of {@code reach} around (x, y, z), gathering
-     * them afresh around the goal when they do not. The first call of a tick, at the proxy, takes
-     * them within the goal's distance plus the reach of the goal: a move is the projection of
-     * the way to the goal onto a convex set that holds no motion at all (the planes' gaps are not
-     * negative beyond rounding), so it brings the proxy no farther from the goal, and every later
-     * point of the tick lies within that ball (a rounding margin aside, which a new gathering
-     * meets).
-     */
-    private void aroundGoal(ChunkModel model, double gx, double gy, double gz, double x, double y, double z, double reach) {
-        if (!surroundings.covers(model, x, y, z, reach)) {
-            surroundings.gatherAround(model, gx, gy, gz, around(gx, gy, gz, x, y, z, reach));
-        }
-    }
-
-    /** The radius around the goal that covers the ball of {@code reach} around (x, y, z), with a margin for rounding. */
-    private static double around(double gx, double gy, double gz, double x, double y, double z, double reach) {
-        double dx = x - gx, dy = y - gy, dz = z - gz;
-        return Math.sqrt(dx * dx + dy * dy + dz * dz) * (1 + 1e-6) + reach * (1 + 1e-3);
     }
 
     /** The planes of the surfaces within the skin around the proxy, each facing its centre, the nearest first. */

@@ -156,6 +156,78 @@ final class HapticsBench implements Bench {
                 tickRow(label, measure, new Collider(HapticSettings.defaults(model)), chunked, view, ticks, path, out);
             }
         }
+        if (wants(rows, "cpu tick proxy")) {
+            cpuRows(label, chunked, view, ticks, path, out);
+        }
+    }
+
+    /**
+     * The thread's CPU time per tick of the app's proxy (its moves swept in closed form), the
+     * proxy that samples and bisects its moves, and the app's thesis model, interleaved tick by
+     * tick on the same lap (each tick the three in turn, the first of them changing from tick to
+     * tick), so that a machine busy with other work costs the three alike and a preemption does
+     * not count as the tick's time.
+     */
+    private static void cpuRows(String label, CollisionModel model, ViewTransform view, int ticks, double[] path, PrintStream out) {
+        String[] names = {"cpu tick proxy, swept", "cpu tick proxy, sampled", "cpu tick thesis, chunked"};
+        Collider[] colliders = {new Collider(HapticSettings.defaults(ForceModel.PROXY)),
+            Collider.sampledProxy(HapticSettings.defaults(ForceModel.PROXY)), new Collider(HapticSettings.defaults(ForceModel.THESIS))};
+        int n = colliders.length, samples = path.length / 3;
+        double[] position = new double[3], force = new double[3];
+        long[] clock = new long[n];
+        for (int c = 0; c < n; c++) {
+            approach(colliders[c], model, view, path, clock, c);
+        }
+        int warmup = Math.max(200, Math.min(ticks, samples / 2));
+        long[][] cpu = new long[n][ticks];
+        long[] bytes = new long[n], contacts = new long[n];
+        long id = Thread.currentThread().getId();
+        for (int i = -warmup; i < ticks; i++) {
+            int k = (warmup + i) % samples;
+            System.arraycopy(path, 3 * k, position, 0, 3);
+            for (int j = 0; j < n; j++) {
+                int c = (j + Math.floorMod(i, n)) % n;
+                clock[c] += 1_000_000;
+                long allocated = THREADS.getThreadAllocatedBytes(id);
+                long a = THREADS.getCurrentThreadCpuTime();
+                colliders[c].tick(position, clock[c], force);
+                long b = THREADS.getCurrentThreadCpuTime();
+                allocated = THREADS.getThreadAllocatedBytes(id) - allocated;
+                if (i >= 0) {
+                    cpu[c][i] = b - a;
+                    bytes[c] += allocated;
+                    contacts[c] += colliders[c].lastContactCount();
+                }
+            }
+        }
+        for (int c = 0; c < n; c++) {
+            long[] times = cpu[c];
+            Arrays.sort(times);
+            out.printf(Locale.ROOT, "%s %-28s %9.1f %9.1f %9.1f %9.1f %10d%n", label, names[c], Distribution.rank(times, 0.5) / 1e3,
+                    Distribution.rank(times, 0.99) / 1e3, times[ticks - 1] / 1e3, (double) contacts[c] / ticks, bytes[c] / ticks);
+            if (colliders[c].faultCount() > 0) {
+                out.println("  faults: " + colliders[c].faultCount() + ", last: " + colliders[c].lastFault());
+            }
+        }
+    }
+
+    /**
+     * In from outside, as a hand comes: the proxy is placed only where the device is clear of the
+     * figure, and the gate arms only on small forces; then the lap, 1 mm deep, can begin.
+     */
+    private static void approach(Collider collider, CollisionModel model, ViewTransform view, double[] path, long[] clock, int c) {
+        collider.setModel(model);
+        collider.setView(view);
+        double[] position = new double[3], force = new double[3], centre = new double[3];
+        double[] b = model.mesh().bounds();
+        view.toDevice((b[0] + b[3]) / 2, (b[1] + b[4]) / 2, (b[2] + b[5]) / 2, centre);
+        for (int k = 0; k <= 100; k++) {
+            double t = 1.5 - 0.5 * Math.min(1, k / 80.0);
+            for (int j = 0; j < 3; j++) {
+                position[j] = centre[j] + t * (path[j] - centre[j]);
+            }
+            collider.tick(position, clock[c] += 1_000_000, force);
+        }
     }
 
     private static boolean wants(String rows, String measure) {
@@ -215,21 +287,9 @@ final class HapticsBench implements Bench {
 
     private static void tickRow(String label, String measure, Collider collider, CollisionModel model, ViewTransform view, int ticks,
             double[] path, PrintStream out) {
-        collider.setModel(model);
-        collider.setView(view);
-        double[] position = new double[3], force = new double[3], centre = new double[3], proxy = new double[3];
+        double[] position = new double[3], force = new double[3], proxy = new double[3];
         long[] clock = {0};
-        // In from outside, as a hand comes: the proxy is placed only where the device is clear of
-        // the figure, and the gate arms only on small forces; then the lap, 1 mm deep, begins.
-        double[] b = model.mesh().bounds();
-        view.toDevice((b[0] + b[3]) / 2, (b[1] + b[4]) / 2, (b[2] + b[5]) / 2, centre);
-        for (int k = 0; k <= 100; k++) {
-            double t = 1.5 - 0.5 * Math.min(1, k / 80.0);
-            for (int j = 0; j < 3; j++) {
-                position[j] = centre[j] + t * (path[j] - centre[j]);
-            }
-            collider.tick(position, clock[0] += 1_000_000, force);
-        }
+        approach(collider, model, view, path, clock, 0);
         long[] placed = {0, 0};
         row(label, measure, ticks, path, (p, i) -> {
             System.arraycopy(p, 3 * i, position, 0, 3);

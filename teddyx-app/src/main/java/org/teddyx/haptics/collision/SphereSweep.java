@@ -56,6 +56,16 @@ public final class SphereSweep {
     public static double timeOfImpact(double[] tri, double px, double py, double pz, double dx, double dy, double dz, double rho) {
         double ax = tri[0], ay = tri[1], az = tri[2], bx = tri[3], by = tri[4], bz = tri[5], cx = tri[6], cy = tri[7], cz = tri[8];
         double dd = dx * dx + dy * dy + dz * dz;
+        double ux = bx - ax, uy = by - ay, uz = bz - az, wx = cx - ax, wy = cy - ay, wz = cz - az;
+        double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+        double nn = nx * nx + ny * ny + nz * nz;
+        // First the cheap test that passes over most triangles near a sliding sphere: all of the
+        // move farther than rho from the triangle's plane on one side (the distance to the plane,
+        // times |n|, compared squared, with no root).
+        double h0 = nx * (px - ax) + ny * (py - ay) + nz * (pz - az), h1 = h0 + (nx * dx + ny * dy + nz * dz);
+        if ((h0 > 0) == (h1 > 0) && Math.min(h0 * h0, h1 * h1) > rho * rho * nn * (1 + 1e-9)) {
+            return NONE;
+        }
         double start = startDistanceSquared(tri, px, py, pz, dx, dy, dz);
         if (Math.abs(start) <= rho * rho) {
             return start < 0 ? 0 : NONE; // negative: overlapping and going nearer
@@ -64,17 +74,15 @@ public final class SphereSweep {
             return NONE;
         }
         // The face: its slab's top (or bottom) plane, where the centre is over the triangle.
-        double ux = bx - ax, uy = by - ay, uz = bz - az, wx = cx - ax, wy = cy - ay, wz = cz - az;
-        double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
-        double nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
+        double nl = Math.sqrt(nn);
         if (nl > 0) {
             nx /= nl;
             ny /= nl;
             nz /= nl;
-            double h0 = nx * (px - ax) + ny * (py - ay) + nz * (pz - az), hd = nx * dx + ny * dy + nz * dz;
-            double side = h0 > 0 ? rho : -rho;
-            if (Math.abs(h0) > rho && h0 * hd < 0) {
-                double t = (side - h0) / hd;
+            double h = nx * (px - ax) + ny * (py - ay) + nz * (pz - az), hd = nx * dx + ny * dy + nz * dz;
+            double side = h > 0 ? rho : -rho;
+            if (Math.abs(h) > rho && h * hd < 0) {
+                double t = (side - h) / hd;
                 if (t <= 1) {
                     double sx = px + t * dx - side * nx, sy = py + t * dy - side * ny, sz = pz + t * dz - side * nz;
                     if (over(ax, ay, az, bx, by, bz, sx, sy, sz, nx, ny, nz) && over(bx, by, bz, cx, cy, cz, sx, sy, sz, nx, ny, nz)
