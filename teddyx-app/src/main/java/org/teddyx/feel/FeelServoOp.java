@@ -7,6 +7,7 @@ import org.teddyx.falcon.ServoOp;
 import org.teddyx.haptics.Collider;
 import org.teddyx.haptics.PaintFeel;
 import org.teddyx.haptics.ViewTransform;
+import org.teddyx.mesh.Vec3;
 
 /**
  * The servo op that lets the user feel the figure, CHAI3D's three steps on every tick: read the
@@ -91,7 +92,7 @@ final class FeelServoOp extends ServoOp {
         loop.setToolForce(force);
 
         ticks++;
-        double magnitude = Math.sqrt(force[0] * force[0] + force[1] * force[1] + force[2] * force[2]);
+        double magnitude = Vec3.length(force[0], force[1], force[2]);
         if (ready) {
             readyTicks++;
             if (magnitude > 0) {
@@ -144,7 +145,7 @@ final class FeelServoOp extends ServoOp {
      * touch: along the same normal, a fraction of it, with friction against the sliding.
      */
     private void paintFeel() {
-        double m = Math.sqrt(force[0] * force[0] + force[1] * force[1] + force[2] * force[2]);
+        double m = Vec3.length(force[0], force[1], force[2]);
         if (m == 0) {
             return;
         }

@@ -1,5 +1,6 @@
 package org.teddyx.feel;
 
+import org.teddyx.mesh.Vec3;
 import org.teddyx.render.CursorSnapshot;
 
 /**
@@ -36,7 +37,7 @@ public record FeelSnapshot(long ticks, double seconds, double deviceX, double de
 
     /** The magnitude of the computed force, N. */
     public double forceMagnitude() {
-        return Math.sqrt(forceX * forceX + forceY * forceY + forceZ * forceZ);
+        return Vec3.length(forceX, forceY, forceZ);
     }
 
     /** What the device's state asks of the user. */

@@ -1,6 +1,7 @@
 package org.teddyx.feel;
 
 import org.teddyx.haptics.ViewTransform;
+import org.teddyx.mesh.Vec3;
 import org.teddyx.render.CameraMatrices;
 
 /**
@@ -29,9 +30,9 @@ public final class MousePointer {
         double ey = (ndcY * -ez - proj[9] * ez) / proj[5];
         // The model-view is a rotation and a translation: its inverse is R^T (e - t).
         double qx = ex - mv[12], qy = ey - mv[13], qz = ez - mv[14];
-        double mx = mv[0] * qx + mv[1] * qy + mv[2] * qz;
-        double my = mv[4] * qx + mv[5] * qy + mv[6] * qz;
-        double mz = mv[8] * qx + mv[9] * qy + mv[10] * qz;
+        double mx = Vec3.dot(mv[0], mv[1], mv[2], qx, qy, qz);
+        double my = Vec3.dot(mv[4], mv[5], mv[6], qx, qy, qz);
+        double mz = Vec3.dot(mv[8], mv[9], mv[10], qx, qy, qz);
         view.toDevice(mx, my, mz, out);
         out[2] = deviceZ;
     }

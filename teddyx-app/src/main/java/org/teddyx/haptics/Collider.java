@@ -4,6 +4,7 @@ import java.util.concurrent.atomic.AtomicReference;
 import org.teddyx.haptics.collision.CollisionModel;
 import org.teddyx.haptics.collision.Contacts;
 import org.teddyx.haptics.collision.ModelRefitter;
+import org.teddyx.mesh.Vec3;
 
 /**
  * The thesis's Collider (Section IV, "Open Dynamics Engine"): each servo tick it places the tool
@@ -163,7 +164,7 @@ public final class Collider {
                 throw new ArithmeticException("non-finite force (" + forceOut[0] + ", " + forceOut[1] + ", " + forceOut[2] + ")");
             }
             double jx = forceOut[0] - lastFx, jy = forceOut[1] - lastFy, jz = forceOut[2] - lastFz;
-            double jump = Math.sqrt(jx * jx + jy * jy + jz * jz);
+            double jump = Vec3.length(jx, jy, jz);
             if (editedThisTick) {
                 slewTicks = EDIT_SLEW_TICKS;
             }

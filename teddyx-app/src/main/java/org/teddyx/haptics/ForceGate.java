@@ -1,5 +1,7 @@
 package org.teddyx.haptics;
 
+import org.teddyx.mesh.Vec3;
+
 /**
  * CHAI3D's safety habit: forces reach the device only after the computed force has stayed small
  * for a few ticks in a row, so a device that starts (or resumes after a fault) with its handle
@@ -38,7 +40,7 @@ final class ForceGate {
         if (!deviceReady) {
             close();
         } else if (!open) {
-            double f = Math.sqrt(force[0] * force[0] + force[1] * force[1] + force[2] * force[2]);
+            double f = Vec3.length(force[0], force[1], force[2]);
             smallTicks = f < smallForce ? smallTicks + 1 : 0;
             open = smallTicks >= ticksToArm;
         }

@@ -7,6 +7,7 @@ import org.teddyx.haptics.collision.Contacts;
 import org.teddyx.haptics.collision.GimpactDepth;
 import org.teddyx.haptics.collision.OdeChunk;
 import org.teddyx.haptics.collision.Sidedness;
+import org.teddyx.mesh.Vec3;
 
 /**
  * The thesis's filter run ahead of ode4j's narrow phase: it picks the triangles under the tool
@@ -320,7 +321,7 @@ final class ForceShapingFaces {
             OdeChunk chunk = runChunk[run];
             double[] cones = chunk.subCones();
             int k = 5 * runIndex[run];
-            double cosAxis = lx * cones[k] + ly * cones[k + 1] + lz * cones[k + 2];
+            double cosAxis = Vec3.dot(lx, ly, lz, cones[k], cones[k + 1], cones[k + 2]);
             double cosHalf = cones[k + 3], sinHalf = cones[k + 4];
             // Wholly within: cos(axis angle) >= cos(angle - half); wholly beyond: cos(axis angle)
             // < cos(angle + half). Margins for rounding.
@@ -408,14 +409,14 @@ final class ForceShapingFaces {
             double[] cones = chunk.subCones();
             for (int k = 0; k < chunk.runs(); k++) {
                 double dx = px - sp[4 * k], dy = py - sp[4 * k + 1], dz = pz - sp[4 * k + 2], rad = sp[4 * k + 3];
-                double d2 = dx * dx + dy * dy + dz * dz;
+                double d2 = Vec3.lengthSquared(dx, dy, dz);
                 if (d2 > (r + rad) * (r + rad)) {
                     continue;
                 }
                 double d = Math.sqrt(d2);
                 // In front of every triangle: (p - c) within 90 degrees less the half-angle of
                 // the axis, by a margin that covers the triangles' offsets from the centre.
-                double cosAxis = d > 0 ? (cones[5 * k] * dx + cones[5 * k + 1] * dy + cones[5 * k + 2] * dz) / d : -1;
+                double cosAxis = d > 0 ? Vec3.dot(cones[5 * k], cones[5 * k + 1], cones[5 * k + 2], dx, dy, dz) / d : -1;
                 double sinAxis = Math.sqrt(Math.max(0, 1 - cosAxis * cosAxis));
                 double cosTotal = cosAxis * cones[5 * k + 3] - sinAxis * cones[5 * k + 4];
                 boolean inFront = cosAxis > 0 && cones[5 * k + 3] > 0 && d * cosTotal > rad + 1e-9 * r;
@@ -482,7 +483,7 @@ final class ForceShapingFaces {
                 continue;
             }
             double dx = sp[4 * i] - px, dy = sp[4 * i + 1] - py, dz = sp[4 * i + 2] - pz, reach = r + sp[4 * i + 3];
-            double d2 = dx * dx + dy * dy + dz * dz;
+            double d2 = Vec3.lengthSquared(dx, dy, dz);
             if (d2 > reach * reach) {
                 continue;
             }

@@ -1,5 +1,7 @@
 package org.teddyx.haptics;
 
+import org.teddyx.mesh.Vec3;
+
 /**
  * What painting feels like: a light touch with a little drag, not the clay's full resistance. The
  * surface pushes back along its normal with a fraction ({@link #LIGHTNESS}) of the contact
@@ -32,9 +34,9 @@ public final class PaintFeel {
             return;
         }
         double push = LIGHTNESS * stiffness * depth;
-        double vn = velocity[0] * normal[0] + velocity[1] * normal[1] + velocity[2] * normal[2];
+        double vn = Vec3.dot(velocity[0], velocity[1], velocity[2], normal[0], normal[1], normal[2]);
         double tx = velocity[0] - vn * normal[0], ty = velocity[1] - vn * normal[1], tz = velocity[2] - vn * normal[2];
-        double speed = Math.sqrt(tx * tx + ty * ty + tz * tz);
+        double speed = Vec3.length(tx, ty, tz);
         double drag = speed == 0 ? 0 : FRICTION * push / Math.max(speed, STICK_SPEED);
         out[0] = push * normal[0] - drag * tx;
         out[1] = push * normal[1] - drag * ty;

@@ -5,6 +5,7 @@ import org.teddyx.haptics.collision.Contacts;
 import org.teddyx.haptics.collision.GimpactDepth;
 import org.teddyx.haptics.collision.OdeChunk;
 import org.teddyx.haptics.collision.SphereSweep;
+import org.teddyx.mesh.Vec3;
 
 /**
  * What the {@link VirtualProxy} needs to know of the mesh around it, found by a bounded search of
@@ -155,7 +156,7 @@ final class ProxySurroundings {
      */
     private boolean covers(ChunkModel model, double x, double y, double z, double reach) {
         double dx = x - ax, dy = y - ay, dz = z - az;
-        return model == aroundModel && Math.sqrt(dx * dx + dy * dy + dz * dz) + reach <= aroundReach;
+        return model == aroundModel && Vec3.length(dx, dy, dz) + reach <= aroundReach;
     }
 
     /** The model the runs were last gathered from, so that a tick sized for another sizes afresh. */
@@ -249,14 +250,14 @@ final class ProxySurroundings {
     double sweep(ChunkModel model, double x, double y, double z, double mx, double my, double mz, double radius, double touch) {
         if (!covers(model, x, y, z, radius) || !covers(model, x + mx, y + my, z + mz, radius)) {
             // Not within the runs of the planes' search (a move longer than the skin): the move's own ball.
-            double half = Math.sqrt(mx * mx + my * my + mz * mz) / 2;
+            double half = Vec3.length(mx, my, mz) / 2;
             gatherAround(model, x + mx / 2, y + my / 2, z + mz / 2, half * (1 + 1e-6) + radius * (1 + 1e-6));
         }
         double s = model.odeScale;
         model.toOde(x, y, z, ode);
         double px = ode[0], py = ode[1], pz = ode[2], dx = mx * s, dy = my * s, dz = mz * s, rho = (radius - touch) * s;
         double first = SphereSweep.NONE;
-        double length = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        double length = Vec3.length(dx, dy, dz);
         for (int j = 0; j < nearRuns; j++) {
             OdeChunk chunk = near[runChunk[j]];
             int k = runIndex[j];
@@ -350,9 +351,9 @@ final class ProxySurroundings {
      */
     private double lowerBound(float[] runSpheres, double[] cones, float[] slabs, int k, double px, double py, double pz) {
         double dx = px - runSpheres[4 * k], dy = py - runSpheres[4 * k + 1], dz = pz - runSpheres[4 * k + 2];
-        double h = cones[5 * k] * dx + cones[5 * k + 1] * dy + cones[5 * k + 2] * dz;
+        double h = Vec3.dot(cones[5 * k], cones[5 * k + 1], cones[5 * k + 2], dx, dy, dz);
         if (!tight) {
-            return Math.max(Math.sqrt(dx * dx + dy * dy + dz * dz) - runSpheres[4 * k + 3], Math.abs(h) - slabs[k]);
+            return Math.max(Vec3.length(dx, dy, dz) - runSpheres[4 * k + 3], Math.abs(h) - slabs[k]);
         }
         double lateral = Math.sqrt(Math.max(0, dx * dx + dy * dy + dz * dz - h * h)) - runSpheres[4 * k + 3];
         double across = Math.abs(h) - slabs[k];
@@ -369,7 +370,7 @@ final class ProxySurroundings {
                 - runSpheres[4 * k + 3];
         double nx = cones[5 * k], ny = cones[5 * k + 1], nz = cones[5 * k + 2];
         double h0 = nx * (px - runSpheres[4 * k]) + ny * (py - runSpheres[4 * k + 1]) + nz * (pz - runSpheres[4 * k + 2]);
-        double h1 = h0 + until * (nx * dx + ny * dy + nz * dz);
+        double h1 = h0 + until * Vec3.dot(nx, ny, nz, dx, dy, dz);
         double across = (h0 > 0) == (h1 > 0) ? Math.min(Math.abs(h0), Math.abs(h1)) : 0; // 0: the segment crosses the mid-plane
         return Math.max(sphere, across - slabs[k]);
     }
@@ -377,11 +378,11 @@ final class ProxySurroundings {
     /** The distance from (cx, cy, cz) to the segment from (px, py, pz) to (px, py, pz) + until (dx, dy, dz). */
     private static double segmentDistance(double cx, double cy, double cz, double px, double py, double pz, double dx, double dy,
             double dz, double until) {
-        double dd = dx * dx + dy * dy + dz * dz;
+        double dd = Vec3.lengthSquared(dx, dy, dz);
         double u = dd > 0 ? ((cx - px) * dx + (cy - py) * dy + (cz - pz) * dz) / dd : 0;
         u = Math.max(0, Math.min(until, u));
         double qx = px + u * dx - cx, qy = py + u * dy - cy, qz = pz + u * dz - cz;
-        return Math.sqrt(qx * qx + qy * qy + qz * qz);
+        return Vec3.length(qx, qy, qz);
     }
 
     /**
@@ -394,7 +395,7 @@ final class ProxySurroundings {
             return sphereBound(spheres, i, px, py, pz);
         }
         double dx = px - spheres[4 * i], dy = py - spheres[4 * i + 1], dz = pz - spheres[4 * i + 2];
-        double h = planes[12 * i] * dx + planes[12 * i + 1] * dy + planes[12 * i + 2] * dz, dd = dx * dx + dy * dy + dz * dz;
+        double h = Vec3.dot(planes[12 * i], planes[12 * i + 1], planes[12 * i + 2], dx, dy, dz), dd = Vec3.lengthSquared(dx, dy, dz);
         double lateral = Math.sqrt(Math.max(0, dd - h * h)) - spheres[4 * i + 3];
         double across = Math.abs(h) - 1e-6 * Math.sqrt(dd);
         return lateral > 0 ? across > 0 ? Math.sqrt(lateral * lateral + across * across) : lateral : Math.max(across, 0);
@@ -402,7 +403,7 @@ final class ProxySurroundings {
 
     private static double sphereBound(float[] spheres, int i, double px, double py, double pz) {
         double dx = px - spheres[4 * i], dy = py - spheres[4 * i + 1], dz = pz - spheres[4 * i + 2];
-        return Math.sqrt(dx * dx + dy * dy + dz * dz) - spheres[4 * i + 3];
+        return Vec3.length(dx, dy, dz) - spheres[4 * i + 3];
     }
 
     double ux(int k) {

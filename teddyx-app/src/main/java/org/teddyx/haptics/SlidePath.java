@@ -3,6 +3,7 @@ package org.teddyx.haptics;
 import java.util.Arrays;
 import org.teddyx.mesh.RayCrossing;
 import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.Vec3;
 
 /**
  * A closed sliding trajectory over any mesh, for benchmarks and plots: rays from the mesh's
@@ -75,7 +76,7 @@ public final class SlidePath {
     }
 
     private static double[] normalize(double[] a) {
-        double len = Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        double len = Vec3.length(a[0], a[1], a[2]);
         return new double[] {a[0] / len, a[1] / len, a[2] / len};
     }
 }

@@ -1,5 +1,7 @@
 package org.teddyx.haptics;
 
+import org.teddyx.mesh.Vec3;
+
 /**
  * The thesis's spring-damper contact (Section V calls the project's models "simple spring damper
  * models"): a spring along the penetration and damping of the velocity along it only, so sliding
@@ -19,14 +21,14 @@ final class SpringDamper {
      */
     static void force(double ex, double ey, double ez, double vx, double vy, double vz,
             double stiffness, double damping, double maxForce, double[] out) {
-        double len = Math.sqrt(ex * ex + ey * ey + ez * ez);
+        double len = Vec3.length(ex, ey, ez);
         if (len == 0) {
             out[0] = out[1] = out[2] = 0;
             return;
         }
         double nx = ex / len, ny = ey / len, nz = ez / len;
         double spring = stiffness * len;
-        double damper = Math.max(-spring, Math.min(spring, damping * (vx * nx + vy * ny + vz * nz)));
+        double damper = Math.max(-spring, Math.min(spring, damping * Vec3.dot(vx, vy, vz, nx, ny, nz)));
         double f = Math.min(spring - damper, maxForce);
         out[0] = f * nx;
         out[1] = f * ny;

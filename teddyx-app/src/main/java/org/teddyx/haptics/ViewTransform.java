@@ -2,6 +2,7 @@ package org.teddyx.haptics;
 
 import org.teddyx.falcon.DeviceCapabilities;
 import org.teddyx.falcon.Workspace;
+import org.teddyx.mesh.Vec3;
 
 /**
  * The workspace-to-scene mapping: where the mesh sits in the device's workspace. A device point
@@ -109,7 +110,7 @@ public final class ViewTransform {
      */
     public static ViewTransform fit(double[] bounds, DeviceCapabilities device, double[] rotation3, double margin) {
         double dx = bounds[3] - bounds[0], dy = bounds[4] - bounds[1], dz = bounds[5] - bounds[2];
-        double radius = Math.sqrt(dx * dx + dy * dy + dz * dz) / 2;
+        double radius = Vec3.length(dx, dy, dz) / 2;
         double[] c = {(bounds[0] + bounds[3]) / 2, (bounds[1] + bounds[4]) / 2, (bounds[2] + bounds[5]) / 2};
         Workspace haptic = device.workspace();
         double half = radius > 0 ? radius / margin : haptic.halfWidth();
@@ -156,7 +157,7 @@ public final class ViewTransform {
      * scaled to metres: a mesh-frame penetration becomes a device-frame spring extension.
      */
     public void vectorToDevice(double x, double y, double z, double[] out) {
-        double ox = r00 * x + r01 * y + r02 * z, oy = r10 * x + r11 * y + r12 * z, oz = r20 * x + r21 * y + r22 * z;
+        double ox = Vec3.dot(r00, r01, r02, x, y, z), oy = Vec3.dot(r10, r11, r12, x, y, z), oz = Vec3.dot(r20, r21, r22, x, y, z);
         out[0] = ox / s;
         out[1] = oy / s;
         out[2] = oz / s;
@@ -164,7 +165,7 @@ public final class ViewTransform {
 
     /** Writes the mesh-frame direction of device-frame direction (x, y, z) into {@code out}: turned, not scaled (a force). */
     public void directionToMesh(double x, double y, double z, double[] out) {
-        double mx = r00 * x + r10 * y + r20 * z, my = r01 * x + r11 * y + r21 * z, mz = r02 * x + r12 * y + r22 * z;
+        double mx = Vec3.dot(r00, r10, r20, x, y, z), my = Vec3.dot(r01, r11, r21, x, y, z), mz = Vec3.dot(r02, r12, r22, x, y, z);
         out[0] = mx;
         out[1] = my;
         out[2] = mz;

@@ -3,6 +3,7 @@ package org.teddyx.haptics;
 import org.teddyx.haptics.collision.ChunkModel;
 import org.teddyx.haptics.collision.CollisionModel;
 import org.teddyx.haptics.collision.Contacts;
+import org.teddyx.mesh.Vec3;
 
 /**
  * A god-object (Zilles and Salisbury 1995) with a sphere for a proxy (Ruspini, Kolarov and
@@ -149,7 +150,7 @@ final class VirtualProxy {
             }
             gatherPlanes(model, radius);
             constrain(dx, dy, dz);
-            double len = Math.sqrt(move[0] * move[0] + move[1] * move[1] + move[2] * move[2]);
+            double len = Vec3.length(move[0], move[1], move[2]);
             if (len <= SETTLED * radius) {
                 break;
             }
@@ -249,10 +250,10 @@ final class VirtualProxy {
         double[] g = gram, r = rhs;
         for (int i = 0; i < n; i++) {
             int p = set[i];
-            r[i] = -gap[p] - (ux[p] * dx + uy[p] * dy + uz[p] * dz);
+            r[i] = -gap[p] - Vec3.dot(ux[p], uy[p], uz[p], dx, dy, dz);
             for (int j = 0; j < n; j++) {
                 int q = set[j];
-                g[3 * i + j] = ux[p] * ux[q] + uy[p] * uy[q] + uz[p] * uz[q];
+                g[3 * i + j] = Vec3.dot(ux[p], uy[p], uz[p], ux[q], uy[q], uz[q]);
             }
         }
         double l0, l1 = 0, l2 = 0;
@@ -267,7 +268,7 @@ final class VirtualProxy {
             l1 = (g[0] * r[1] - g[3] * r[0]) / det;
         } else {
             double c00 = g[4] * g[8] - g[5] * g[7], c01 = g[5] * g[6] - g[3] * g[8], c02 = g[3] * g[7] - g[4] * g[6];
-            double det = g[0] * c00 + g[1] * c01 + g[2] * c02;
+            double det = Vec3.dot(g[0], g[1], g[2], c00, c01, c02);
             if (det < 1e-9) {
                 return false; // the three normals lie in one plane: a pair of them covers the three
             }

@@ -7,6 +7,7 @@ import org.ode4j.ode.DSphere;
 import org.ode4j.ode.OdeHelper;
 import org.teddyx.haptics.Collider;
 import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.Vec3;
 
 /**
  * A mesh prepared for the servo loop: the graphic mesh (whose face normals the thesis's filter
@@ -73,7 +74,7 @@ public abstract class CollisionModel {
             int t = (int) ((long) i * n / samples);
             int a = mesh.corner(t, 0), c = mesh.corner(t, 1);
             double dx = mesh.x(c) - mesh.x(a), dy = mesh.y(c) - mesh.y(a), dz = mesh.z(c) - mesh.z(a);
-            edge[i] = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            edge[i] = Vec3.length(dx, dy, dz);
         }
         java.util.Arrays.sort(edge);
         double median = edge[samples / 2];

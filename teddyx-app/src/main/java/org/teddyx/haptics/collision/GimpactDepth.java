@@ -1,5 +1,7 @@
 package org.teddyx.haptics.collision;
 
+import org.teddyx.mesh.Vec3;
+
 /**
  * The contact ode4j's GIMPACT reports for a sphere and one triangle of an {@link OdeChunk},
  * computed by its steps on its very floats (in double), so that a search of our own can measure
@@ -74,10 +76,10 @@ public final class GimpactDepth {
             return r - plane; // over the triangle
         }
         double dx = e2x - e1x, dy = e2y - e1y, dz = e2z - e1z;
-        double along = ((px - e1x) * dx + (py - e1y) * dy + (pz - e1z) * dz) / (dx * dx + dy * dy + dz * dz);
+        double along = ((px - e1x) * dx + (py - e1y) * dy + (pz - e1z) * dz) / Vec3.lengthSquared(dx, dy, dz);
         along = Math.max(0, Math.min(1, along));
         double qx = px - (e1x + along * dx), qy = py - (e1y + along * dy), qz = pz - (e1z + along * dz);
-        double distance = Math.sqrt(qx * qx + qy * qy + qz * qz);
+        double distance = Vec3.length(qx, qy, qz);
         if (distance > r) {
             return Double.NaN;
         }

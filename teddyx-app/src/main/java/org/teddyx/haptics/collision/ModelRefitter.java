@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.teddyx.haptics.Collider;
 import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.Vec3;
 
 /**
  * Keeps the haptic model of a mesh that is being sculpted in step with it, off the servo thread:
@@ -197,7 +198,7 @@ public final class ModelRefitter {
             double dx = Math.max(0, Math.max(b[0] - cx, cx - b[3]));
             double dy = Math.max(0, Math.max(b[1] - cy, cy - b[4]));
             double dz = Math.max(0, Math.max(b[2] - cz, cz - b[5]));
-            double d = dx * dx + dy * dy + dz * dz;
+            double d = Vec3.lengthSquared(dx, dy, dz);
             if (d < bestD || (d == bestD && ch.size < chunks.get(best).size)) {
                 bestD = d;
                 best = i;
@@ -298,7 +299,7 @@ public final class ModelRefitter {
                 b[5] = Math.max(b[5], mesh.z(v));
                 int w = mesh.corner(t, (corner + 1) % 3);
                 double dx = mesh.x(w) - mesh.x(v), dy = mesh.y(w) - mesh.y(v), dz = mesh.z(w) - mesh.z(v);
-                edgeSum += Math.sqrt(dx * dx + dy * dy + dz * dz) * frame[3];
+                edgeSum += Vec3.length(dx, dy, dz) * frame[3];
                 edgeCount++;
             }
         }

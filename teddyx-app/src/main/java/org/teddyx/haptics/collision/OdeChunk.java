@@ -5,6 +5,7 @@ import org.ode4j.ode.DTriMesh;
 import org.ode4j.ode.DTriMeshData;
 import org.ode4j.ode.OdeHelper;
 import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.Vec3;
 
 /**
  * A few nearby triangles of a mesh as one small ode4j trimesh, with the floats it was built from
@@ -52,7 +53,7 @@ public record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] tri
             ay += planes[12 * i + 1];
             az += planes[12 * i + 2];
         }
-        double len = Math.sqrt(ax * ax + ay * ay + az * az);
+        double len = Vec3.length(ax, ay, az);
         if (!(len > 1e-9 * (hi - lo))) {
             out[at] = 1;
             out[at + 1] = out[at + 2] = out[at + 4] = 0;
@@ -68,7 +69,7 @@ public record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] tri
             if (nx == 0 && ny == 0 && nz == 0) {
                 continue;
             }
-            double dot = (ax * nx + ay * ny + az * nz) / Math.sqrt(nx * nx + ny * ny + nz * nz);
+            double dot = Vec3.dot(ax, ay, az, nx, ny, nz) / Vec3.length(nx, ny, nz);
             half = Math.max(half, Math.acos(Math.max(-1, Math.min(1, dot))));
         }
         half = Math.min(Math.PI, half + 1e-6);
@@ -92,7 +93,7 @@ public record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] tri
         double radius = 0;
         for (int i = lo; i < hi; i++) {
             double dx = spheres[4 * i] - fx, dy = spheres[4 * i + 1] - fy, dz = spheres[4 * i + 2] - fz;
-            radius = Math.max(radius, Math.sqrt(dx * dx + dy * dy + dz * dz) + spheres[4 * i + 3]);
+            radius = Math.max(radius, Vec3.length(dx, dy, dz) + spheres[4 * i + 3]);
         }
         out[4 * run] = fx;
         out[4 * run + 1] = fy;
@@ -114,7 +115,7 @@ public record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] tri
             }
             double ux = x[3] - x[0], uy = x[4] - x[1], uz = x[5] - x[2], wx = x[6] - x[0], wy = x[7] - x[1], wz = x[8] - x[2];
             double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
-            double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+            double len = Vec3.length(nx, ny, nz);
             if (len == 0) {
                 continue;
             }
@@ -128,7 +129,7 @@ public record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] tri
                 int from = 3 * e, to = 3 * ((e + 1) % 3);
                 double dx = x[to] - x[from], dy = x[to + 1] - x[from + 1], dz = x[to + 2] - x[from + 2];
                 double mx = dy * nz - dz * ny, my = dz * nx - dx * nz, mz = dx * ny - dy * nx;
-                double ml = Math.sqrt(mx * mx + my * my + mz * mz);
+                double ml = Vec3.length(mx, my, mz);
                 p[12 * i + 3 + 3 * e] = (float) (mx / ml);
                 p[12 * i + 4 + 3 * e] = (float) (my / ml);
                 p[12 * i + 5 + 3 * e] = (float) (mz / ml);
@@ -157,7 +158,7 @@ public record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] tri
             for (int c = 0; c < 3; c++) {
                 int k = 3 * corners[3 * i + c];
                 double dx = v[k] - fx, dy = v[k + 1] - fy, dz = v[k + 2] - fz;
-                r2 = Math.max(r2, dx * dx + dy * dy + dz * dz);
+                r2 = Math.max(r2, Vec3.lengthSquared(dx, dy, dz));
             }
             double radius = Math.sqrt(r2);
             s[4 * i] = fx;

@@ -1,5 +1,7 @@
 package org.teddyx.haptics.collision;
 
+import org.teddyx.mesh.Vec3;
+
 /**
  * When a sphere moving along a straight line first comes within its radius of a triangle: the
  * swept-sphere test of Ericson, "Real-Time Collision Detection" 5.5.7 (after Schroeder's), solved
@@ -55,14 +57,14 @@ public final class SphereSweep {
      */
     public static double timeOfImpact(double[] tri, double px, double py, double pz, double dx, double dy, double dz, double rho) {
         double ax = tri[0], ay = tri[1], az = tri[2], bx = tri[3], by = tri[4], bz = tri[5], cx = tri[6], cy = tri[7], cz = tri[8];
-        double dd = dx * dx + dy * dy + dz * dz;
+        double dd = Vec3.lengthSquared(dx, dy, dz);
         double ux = bx - ax, uy = by - ay, uz = bz - az, wx = cx - ax, wy = cy - ay, wz = cz - az;
         double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
-        double nn = nx * nx + ny * ny + nz * nz;
+        double nn = Vec3.lengthSquared(nx, ny, nz);
         // First the cheap test that passes over most triangles near a sliding sphere: all of the
         // move farther than rho from the triangle's plane on one side (the distance to the plane,
         // times |n|, compared squared, with no root).
-        double h0 = nx * (px - ax) + ny * (py - ay) + nz * (pz - az), h1 = h0 + (nx * dx + ny * dy + nz * dz);
+        double h0 = nx * (px - ax) + ny * (py - ay) + nz * (pz - az), h1 = h0 + Vec3.dot(nx, ny, nz, dx, dy, dz);
         if ((h0 > 0) == (h1 > 0) && Math.min(h0 * h0, h1 * h1) > rho * rho * nn * (1 + 1e-9)) {
             return NONE;
         }
@@ -79,7 +81,7 @@ public final class SphereSweep {
             nx /= nl;
             ny /= nl;
             nz /= nl;
-            double h = nx * (px - ax) + ny * (py - ay) + nz * (pz - az), hd = nx * dx + ny * dy + nz * dz;
+            double h = nx * (px - ax) + ny * (py - ay) + nz * (pz - az), hd = Vec3.dot(nx, ny, nz, dx, dy, dz);
             double side = h > 0 ? rho : -rho;
             if (Math.abs(h) > rho && h * hd < 0) {
                 double t = (side - h) / hd;
@@ -116,13 +118,13 @@ public final class SphereSweep {
     private static double edge(double ex, double ey, double ez, double fx, double fy, double fz, double px, double py, double pz,
             double dx, double dy, double dz, double dd, double rho) {
         double gx = fx - ex, gy = fy - ey, gz = fz - ez, mx = px - ex, my = py - ey, mz = pz - ez;
-        double gg = gx * gx + gy * gy + gz * gz, md = mx * gx + my * gy + mz * gz, dg = dx * gx + dy * gy + dz * gz;
+        double gg = Vec3.lengthSquared(gx, gy, gz), md = Vec3.dot(mx, my, mz, gx, gy, gz), dg = Vec3.dot(dx, dy, dz, gx, gy, gz);
         double a = gg * dd - dg * dg;
         if (!(gg > 0) || a <= PARALLEL * gg * dd) {
             return NONE;
         }
-        double b = gg * (mx * dx + my * dy + mz * dz) - md * dg;
-        double c = gg * (mx * mx + my * my + mz * mz) - md * md - rho * rho * gg;
+        double b = gg * Vec3.dot(mx, my, mz, dx, dy, dz) - md * dg;
+        double c = gg * Vec3.lengthSquared(mx, my, mz) - md * md - rho * rho * gg;
         if (c <= 0 || b >= 0) {
             return NONE; // already within the infinite cylinder (beyond an end: a corner's ball comes first), or not nearing it
         }
@@ -139,7 +141,7 @@ public final class SphereSweep {
     private static double corner(double vx, double vy, double vz, double px, double py, double pz, double dx, double dy, double dz,
             double dd, double rho) {
         double mx = px - vx, my = py - vy, mz = pz - vz;
-        double b = mx * dx + my * dy + mz * dz, c = mx * mx + my * my + mz * mz - rho * rho;
+        double b = Vec3.dot(mx, my, mz, dx, dy, dz), c = mx * mx + my * my + mz * mz - rho * rho;
         if (c <= 0 || b >= 0) {
             return NONE;
         }
@@ -159,12 +161,12 @@ public final class SphereSweep {
         double ax = tri[0], ay = tri[1], az = tri[2], bx = tri[3], by = tri[4], bz = tri[5], cx = tri[6], cy = tri[7], cz = tri[8];
         double abx = bx - ax, aby = by - ay, abz = bz - az, acx = cx - ax, acy = cy - ay, acz = cz - az;
         double apx = px - ax, apy = py - ay, apz = pz - az;
-        double d1 = abx * apx + aby * apy + abz * apz, d2 = acx * apx + acy * apy + acz * apz;
+        double d1 = Vec3.dot(abx, aby, abz, apx, apy, apz), d2 = Vec3.dot(acx, acy, acz, apx, apy, apz);
         double qx, qy, qz;
         double bpx = px - bx, bpy = py - by, bpz = pz - bz;
-        double d3 = abx * bpx + aby * bpy + abz * bpz, d4 = acx * bpx + acy * bpy + acz * bpz;
+        double d3 = Vec3.dot(abx, aby, abz, bpx, bpy, bpz), d4 = Vec3.dot(acx, acy, acz, bpx, bpy, bpz);
         double cpx = px - cx, cpy = py - cy, cpz = pz - cz;
-        double d5 = abx * cpx + aby * cpy + abz * cpz, d6 = acx * cpx + acy * cpy + acz * cpz;
+        double d5 = Vec3.dot(abx, aby, abz, cpx, cpy, cpz), d6 = Vec3.dot(acx, acy, acz, cpx, cpy, cpz);
         double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
         if (d1 <= 0 && d2 <= 0) {
             qx = ax; qy = ay; qz = az;
@@ -186,7 +188,7 @@ public final class SphereSweep {
             qx = ax + abx * v + acx * w; qy = ay + aby * v + acy * w; qz = az + abz * v + acz * w;
         }
         double ex = px - qx, ey = py - qy, ez = pz - qz;
-        double d = ex * ex + ey * ey + ez * ez;
+        double d = Vec3.lengthSquared(ex, ey, ez);
         return ex * dx + ey * dy + ez * dz < 0 ? -d : d;
     }
 }
