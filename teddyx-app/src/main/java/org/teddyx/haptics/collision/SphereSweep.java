@@ -4,8 +4,8 @@ import org.teddyx.mesh.Vec3;
 
 /**
  * When a sphere moving along a straight line first comes within its radius of a triangle: the
- * swept-sphere test of Ericson, "Real-Time Collision Detection" 5.5.7 (after Schroeder's), solved
- * in closed form. The points within {@code rho} of a triangle are the union of a slab over the
+ * moving-sphere test of Ericson's "Real-Time Collision Detection" (section 5.5), solved in closed
+ * form. The points within {@code rho} of a triangle are the union of a slab over the
  * face, a cylinder around each edge and a ball around each corner; the centre's line enters that
  * union where it enters the first of them. The face's slab can be entered only through its top or
  * bottom face (its side walls lie within the edge cylinders), an edge's cylinder only across its
