@@ -264,18 +264,30 @@ final class ProxySurroundings {
             float[] runSpheres = chunk.subSpheres(), slabs = chunk.subSlabs();
             double[] cones = chunk.subCones();
             double until = Math.min(first, 1);
-            // The start's bound less the way to go, tight for a short move; the segment's own for a long one.
-            if (bounded && (lowerBound(runSpheres, cones, slabs, k, px, py, pz) - until * length > rho
-                    || segmentBound(runSpheres, cones, slabs, k, px, py, pz, dx, dy, dz, until) > rho)) {
-                continue;
+            // The start's bound less the way to go, or the mean of the start's and the end's less
+            // half the way (as for a triangle below), tight for a short move; the segment's own for a long one.
+            if (bounded) {
+                double start = lowerBound(runSpheres, cones, slabs, k, px, py, pz);
+                double end = lowerBound(runSpheres, cones, slabs, k, px + dx, py + dy, pz + dz);
+                if (start - until * length > rho || (start + end - length) / 2 > rho
+                        || segmentBound(runSpheres, cones, slabs, k, px, py, pz, dx, dy, dz, until) > rho) {
+                    continue;
+                }
             }
             float[] spheres = chunk.spheres(), pl = chunk.planes();
             for (int i = chunk.subStart()[k], end = chunk.subStart()[k + 1]; i < end; i++) {
                 if (pl[12 * i] == 0 && pl[12 * i + 1] == 0 && pl[12 * i + 2] == 0) {
                     continue;
                 }
-                if (bounded && diskBound(spheres, pl, i, px, py, pz) - Math.min(first, 1) * length > rho) {
-                    continue;
+                if (bounded) {
+                    // The distance to the disk changes no faster than the centre moves, so along the
+                    // move it stays above the start's less the way gone, and above the mean of the
+                    // start's and the end's less half the move (a slide along the surface).
+                    double start = diskBound(spheres, pl, i, px, py, pz);
+                    if (start - Math.min(first, 1) * length > rho
+                            || (start + diskBound(spheres, pl, i, px + dx, py + dy, pz + dz) - length) / 2 > rho) {
+                        continue;
+                    }
                 }
                 first = Math.min(first, SphereSweep.timeOfImpact(chunk, i, px, py, pz, dx, dy, dz, rho, corners));
             }
@@ -304,6 +316,9 @@ final class ProxySurroundings {
 
     /** Keeps the plane of direction (x, y, z) and gap {@code g} if it is among the nearest, one per direction. */
     private void offer(double x, double y, double z, double g) {
+        if (planes == MAX_PLANES && g >= gap[planes - 1]) {
+            return; // no nearer than the farthest kept, so no nearer than one of its direction either
+        }
         for (int k = 0; k < planes; k++) {
             if (ux[k] * x + uy[k] * y + uz[k] * z >= SAME_DIRECTION) {
                 if (g >= gap[k]) {
