@@ -4,6 +4,7 @@ import java.util.concurrent.atomic.AtomicReference;
 import org.teddyx.haptics.collision.CollisionModel;
 import org.teddyx.haptics.collision.Contacts;
 import org.teddyx.haptics.collision.ModelRefitter;
+import org.teddyx.mesh.Vec3;
 
 /**
  * The thesis's Collider (Section IV, "Open Dynamics Engine"): each servo tick it places the tool
@@ -96,9 +97,23 @@ public final class Collider {
         return new Collider(settings, false);
     }
 
+    /**
+     * A Collider as {@link #Collider(HapticSettings)}, but whose proxy searches as it did before
+     * it swept its moves in closed form: each move sampled every half radius and bisected at a
+     * hit, each sample a search of the chunk tree of its own, the planes' runs read in the tree's
+     * order behind the looser bounds. The peer the bench measures the proxy against.
+     */
+    public static Collider sampledProxy(HapticSettings settings) {
+        return new Collider(settings, true, false);
+    }
+
     private Collider(HapticSettings settings, boolean selectShapingFaces) {
+        this(settings, selectShapingFaces, true);
+    }
+
+    private Collider(HapticSettings settings, boolean selectShapingFaces, boolean sweptProxy) {
         this.shaping = selectShapingFaces ? new ForceShapingFaces(FaceNormalFilter.DEFAULT_PARALLEL_DEGREES) : null;
-        this.proxy = new VirtualProxy(new Contacts(256), selectShapingFaces ? new ProxySurroundings(true) : null);
+        this.proxy = new VirtualProxy(new Contacts(256), selectShapingFaces ? new ProxySurroundings(true, sweptProxy) : null, sweptProxy);
         this.settings = settings;
         this.stiffness = settings.stiffness();
         this.damping = settings.damping();
@@ -149,7 +164,7 @@ public final class Collider {
                 throw new ArithmeticException("non-finite force (" + forceOut[0] + ", " + forceOut[1] + ", " + forceOut[2] + ")");
             }
             double jx = forceOut[0] - lastFx, jy = forceOut[1] - lastFy, jz = forceOut[2] - lastFz;
-            double jump = Math.sqrt(jx * jx + jy * jy + jz * jz);
+            double jump = Vec3.length(jx, jy, jz);
             if (editedThisTick) {
                 slewTicks = EDIT_SLEW_TICKS;
             }

@@ -3,6 +3,7 @@ package org.teddyx.haptics;
 import org.teddyx.haptics.collision.ChunkModel;
 import org.teddyx.haptics.collision.CollisionModel;
 import org.teddyx.haptics.collision.Contacts;
+import org.teddyx.mesh.Vec3;
 
 /**
  * A god-object (Zilles and Salisbury 1995) with a sphere for a proxy (Ruspini, Kolarov and
@@ -17,14 +18,17 @@ import org.teddyx.haptics.collision.Contacts;
  * along the reported normal, and the constraint is the plane through it facing the centre. On a
  * chunked model ({@link ChunkModel}) {@link ProxySurroundings} measures the few triangles that
  * matter by GIMPACT's own steps, with no ode4j call; on another, ode4j's contacts are read.
- * Either way at most {@link ProxySurroundings#MAX_PLANES} planes are kept, the nearest.
+ * Either way at most {@link ProxySurroundings#MAX_PLANES} planes are kept, the nearest. How far a
+ * move can go is found in closed form on a chunked model ({@code collision.SphereSweep}, against
+ * the triangles the planes' search found when the move stays within the skin); elsewhere, and in
+ * the peer it is measured against, by samples along the move and a bisection at the first overlap.
  */
 final class VirtualProxy {
     /** Constraints are gathered within this fraction of the radius beyond touching. */
     static final double SKIN = 0.05;
     /** Overlaps below this fraction of the radius count as touching: GIMPACT computes in floats. */
     static final double TOUCH = 1e-3;
-    /** Steps along a path are at most this fraction of the radius, so no surface slips between two. */
+    /** Sampled moves: steps along a path are at most this fraction of the radius, so no surface slips between two. */
     static final double STEP = 0.5;
     private static final int MAX_PLANES = ProxySurroundings.MAX_PLANES;
     /**
@@ -35,10 +39,13 @@ final class VirtualProxy {
     private static final int MAX_MOVES = 4;
     /** The proxy has settled once a move is below this fraction of the radius. */
     private static final double SETTLED = 1e-6;
+    /** Sampled moves: bisections from the first overlapping sample toward the last free one. */
     private static final int BISECTIONS = 12;
 
     private final Contacts contacts;
     private final ProxySurroundings surroundings;
+    /** Whether a move on a chunked model is swept in closed form (false: sampled and bisected, the peer it is measured against). */
+    private final boolean swept;
     /** Keeps the nearest planes of ode4j's contacts. */
     private final ProxySurroundings fromContacts = new ProxySurroundings(true);
     private final double[] ux = new double[MAX_PLANES], uy = new double[MAX_PLANES], uz = new double[MAX_PLANES];
@@ -62,8 +69,18 @@ final class VirtualProxy {
      * (the peer the search is measured against).
      */
     VirtualProxy(Contacts scratch, ProxySurroundings surroundings) {
+        this(scratch, surroundings, true);
+    }
+
+    /**
+     * As {@link #VirtualProxy(Contacts, ProxySurroundings)}; {@code swept} false: each move is
+     * sampled every {@link #STEP} radii and bisected at a hit, each sample a search of the chunk
+     * tree of its own, as before the closed-form sweep (the peer it is compared with).
+     */
+    VirtualProxy(Contacts scratch, ProxySurroundings surroundings, boolean swept) {
         this.contacts = scratch;
         this.surroundings = surroundings;
+        this.swept = swept;
     }
 
     /** Forgets the proxy: it is placed again at the device once the device is clear of the mesh. */
@@ -125,6 +142,7 @@ final class VirtualProxy {
         }
         double tiny = 1e-9 * radius;
         slack = SETTLED * radius; // the planes come from GIMPACT, in floats
+        ChunkModel sweeping = swept && surroundings != null && model instanceof ChunkModel chunked ? chunked : null;
         for (int m = 0; m < MAX_MOVES; m++) {
             double dx = gx - px, dy = gy - py, dz = gz - pz;
             if (dx * dx + dy * dy + dz * dz <= tiny * tiny) {
@@ -132,11 +150,16 @@ final class VirtualProxy {
             }
             gatherPlanes(model, radius);
             constrain(dx, dy, dz);
-            double len = Math.sqrt(move[0] * move[0] + move[1] * move[1] + move[2] * move[2]);
+            double len = Vec3.length(move[0], move[1], move[2]);
             if (len <= SETTLED * radius) {
                 break;
             }
-            double t = freeFraction(model, radius, len);
+            double t;
+            if (sweeping != null) {
+                t = surroundings.sweep(sweeping, px, py, pz, move[0], move[1], move[2], radius, TOUCH * radius);
+            } else {
+                t = freeFraction(model, radius, len);
+            }
             if (t == 1 && move[0] == dx && move[1] == dy && move[2] == dz) {
                 px = gx; // nothing in the way: exactly on the device, no rounding residue for the spring
                 py = gy;
@@ -159,6 +182,11 @@ final class VirtualProxy {
         } else {
             planes = s.gather(contacts, model.collide(px, py, pz, reach, contacts), reach, radius);
         }
+        copyPlanes(s, planes);
+    }
+
+    private void copyPlanes(ProxySurroundings s, int n) {
+        planes = n;
         for (int k = 0; k < planes; k++) {
             ux[k] = s.ux(k);
             uy[k] = s.uy(k);
@@ -222,10 +250,10 @@ final class VirtualProxy {
         double[] g = gram, r = rhs;
         for (int i = 0; i < n; i++) {
             int p = set[i];
-            r[i] = -gap[p] - (ux[p] * dx + uy[p] * dy + uz[p] * dz);
+            r[i] = -gap[p] - Vec3.dot(ux[p], uy[p], uz[p], dx, dy, dz);
             for (int j = 0; j < n; j++) {
                 int q = set[j];
-                g[3 * i + j] = ux[p] * ux[q] + uy[p] * uy[q] + uz[p] * uz[q];
+                g[3 * i + j] = Vec3.dot(ux[p], uy[p], uz[p], ux[q], uy[q], uz[q]);
             }
         }
         double l0, l1 = 0, l2 = 0;
@@ -240,7 +268,7 @@ final class VirtualProxy {
             l1 = (g[0] * r[1] - g[3] * r[0]) / det;
         } else {
             double c00 = g[4] * g[8] - g[5] * g[7], c01 = g[5] * g[6] - g[3] * g[8], c02 = g[3] * g[7] - g[4] * g[6];
-            double det = g[0] * c00 + g[1] * c01 + g[2] * c02;
+            double det = Vec3.dot(g[0], g[1], g[2], c00, c01, c02);
             if (det < 1e-9) {
                 return false; // the three normals lie in one plane: a pair of them covers the three
             }
