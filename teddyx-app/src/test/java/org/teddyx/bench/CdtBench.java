@@ -2,6 +2,7 @@ package org.teddyx.bench;
 
 import java.io.IOException;
 import java.io.InputStream;
+import java.lang.management.ManagementFactory;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
@@ -31,12 +32,16 @@ import org.teddyx.mesh.Distribution;
  * points are cocircular), beside JTS's ConstrainedDelaunayTriangulator in the same JVM (on the
  * sizes up to {@code --jts-max}: it is quadratic) and beside Shewchuk's Triangle ({@code p}) through
  * the Python {@code triangle} package when it is installed, run back to back on the same polygon.
- * One line per family and size: median and p90 of each, and the ratio of ours to each peer's
- * median (below 1: ours is faster). Lives in the test scope, beside JTS.
+ * One line per family and size: median and p90 of each, the bytes one run allocates on the
+ * calling thread (ours and JTS's: deterministic, unlike the times, and what decides how often the
+ * collector runs; 1 MB = 10^6 bytes), and the ratio of ours to each peer's median (below 1: ours
+ * is faster). Lives in the test scope, beside JTS.
  */
 public final class CdtBench {
     /** Triangulations of 10,000 points before any timing. */
     private static final int JIT_ROUNDS = 60;
+    private static final com.sun.management.ThreadMXBean THREADS =
+            (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
 
     private CdtBench() {}
 
@@ -83,34 +88,39 @@ public final class CdtBench {
                 double[][] xy = polygon(family, n, new Random(2024 + n));
                 Stroke validated = StrokeValidator.validate(Stroke.of(xy[0], xy[1], null));
                 double[] ours = new double[runs];
+                long[] oursBytes = new long[runs];
                 int triangles = 0;
                 // The peers' garbage from the size before is collected now, not during our runs
                 // (a concurrent collector would take the other core from them).
                 System.gc();
                 for (int r = -warmUps; r < runs; r++) {
-                    long t0 = System.nanoTime();
+                    long b0 = allocatedBytes(), t0 = System.nanoTime();
                     Triangulation t = Triangulator.triangulateValid(validated, TriangulationMethod.EXACT);
-                    long t1 = System.nanoTime();
+                    long t1 = System.nanoTime(), b1 = allocatedBytes();
                     triangles = t.triangles().size();
                     if (r >= 0) {
                         ours[r] = (t1 - t0) / 1e6;
+                        oursBytes[r] = b1 - b0;
                     }
                 }
-                StringBuilder line = new StringBuilder(String.format(Locale.ROOT, "%s %,d points (%,d triangles): teddyx %s",
-                        family, n, triangles, figures(ours)));
+                StringBuilder line = new StringBuilder(String.format(Locale.ROOT, "%s %,d points (%,d triangles): teddyx %s, %s",
+                        family, n, triangles, figures(ours), allocation(oursBytes)));
                 if (n <= jtsMax) {
                     System.gc();
                     Polygon p = jts(xy);
                     double[] peer = new double[runs];
+                    long[] peerBytes = new long[runs];
                     for (int r = -warmUps; r < runs; r++) {
-                        long t0 = System.nanoTime();
+                        long b0 = allocatedBytes(), t0 = System.nanoTime();
                         ConstrainedDelaunayTriangulator.triangulate(p);
-                        long t1 = System.nanoTime();
+                        long t1 = System.nanoTime(), b1 = allocatedBytes();
                         if (r >= 0) {
                             peer[r] = (t1 - t0) / 1e6;
+                            peerBytes[r] = b1 - b0;
                         }
                     }
-                    line.append(String.format(Locale.ROOT, " | JTS %s, ratio %.2f", figures(peer), median(ours) / median(peer)));
+                    line.append(String.format(Locale.ROOT, " | JTS %s, %s, ratio %.2f", figures(peer), allocation(peerBytes),
+                            median(ours) / median(peer)));
                 } else {
                     line.append(" | JTS skipped above --jts-max ").append(jtsMax);
                 }
@@ -186,6 +196,18 @@ public final class CdtBench {
         double[] s = ms.clone();
         Arrays.sort(s);
         return String.format(Locale.ROOT, "median %.2f ms, p90 %.2f ms", Distribution.rank(s, 0.5), Distribution.rank(s, 0.9));
+    }
+
+    /** Bytes allocated so far by the calling thread (HotSpot counts every TLAB's used part). */
+    private static long allocatedBytes() {
+        return THREADS.getCurrentThreadAllocatedBytes();
+    }
+
+    /** The median bytes one run allocated. */
+    private static String allocation(long[] bytes) {
+        long[] s = bytes.clone();
+        Arrays.sort(s);
+        return String.format(Locale.ROOT, "%.2f MB allocated per run", s[s.length / 2] / 1e6);
     }
 
     private static double median(double[] ms) {

@@ -11,7 +11,10 @@ import org.junit.jupiter.api.Test;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.stroke.StrokeValidator;
 
-/** bench cdt runs end to end on small sizes and prints one line per family and size, with every peer it has. */
+/**
+ * bench cdt runs end to end on small sizes and prints one line per family and size, with the bytes a run allocates and
+ * every peer it has.
+ */
 class CdtBenchTest {
     @Test
     void theBenchPrintsOursBesideJtsAndTriangleOrSaysWhyTriangleIsSkipped() throws Exception {
@@ -21,7 +24,7 @@ class CdtBenchTest {
         String[] lines = bytes.toString(StandardCharsets.UTF_8).strip().split("\n");
         assertEquals(5, lines.length, String.join("\n", lines));
         assertTrue(lines[1].startsWith("blob 300 points (298 triangles): teddyx median "), lines[1]);
-        assertTrue(lines[1].contains("| JTS median ") && lines[1].contains("ratio"), lines[1]);
+        assertTrue(lines[1].contains(" MB allocated per run | JTS median ") && lines[1].contains("ratio"), lines[1]);
         assertTrue(lines[2].contains("| JTS skipped above --jts-max 300"), lines[2]);
         assertTrue(lines[3].startsWith("near-circle 300 points (298 triangles)"), lines[3]);
         for (int i = 1; i < lines.length; i++) {

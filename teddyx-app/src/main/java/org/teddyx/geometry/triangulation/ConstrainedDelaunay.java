@@ -1,7 +1,5 @@
 package org.teddyx.geometry.triangulation;
 
-import java.util.HashMap;
-import java.util.Map;
 import org.teddyx.geometry.predicates.Predicates;
 
 /**
@@ -32,20 +30,19 @@ final class ConstrainedDelaunay {
     private final IntList left = new IntList(16);
     private final IntList right = new IntList(16);
     private final IntList fresh = new IntList(48);
+    /** The cavity's outer edges, seen from inside, and the triangles beyond them (-1: none). */
+    private final CavityEdges outside = new CavityEdges();
+    /** The refilled cavity's edges and their corner indices. */
+    private final CavityEdges inside = new CavityEdges();
 
     private ConstrainedDelaunay(double[] x, double[] y, int polygonPoints) {
         this.x = x;
         this.y = y;
         this.n = x.length;
         this.m = polygonPoints;
-        IntList all = new IntList(6 * n), across = new IntList(6 * n);
-        int[] everyPoint = new int[n];
-        for (int i = 0; i < n; i++) {
-            everyPoint[i] = i;
-        }
-        new DelaunayDivideAndConquer().triangulateWithNeighbors(x, y, everyPoint, all, across);
-        tri = all.toArray();
-        nbr = across.toArray();
+        DelaunayDivideAndConquer.Mesh delaunay = new DelaunayDivideAndConquer().triangulateAll(x, y);
+        tri = delaunay.triangles();
+        nbr = delaunay.neighbors();
         vertexTriangle = new int[n];
         for (int c = 0; c < tri.length; c++) {
             vertexTriangle[tri[c]] = c / 3;
@@ -158,13 +155,13 @@ final class ConstrainedDelaunay {
     /** Replaces the crossed triangles by the CDTs of the two cavities on either side of the new edge. */
     private void retriangulate() {
         // The cavity's outer edges and the triangles beyond them, by directed edge seen from inside.
-        Map<Long, Integer> outside = new HashMap<>();
+        outside.clear(3 * crossed.size());
         for (int k = 0; k < crossed.size(); k++) {
             int t = crossed.get(k);
             for (int i = 0; i < 3; i++) {
                 int o = nbr[3 * t + i];
                 if (o < 0 || removedStamp[o] != stamp) {
-                    outside.put(key(tri[3 * t + i], tri[3 * t + (i + 1) % 3]), o);
+                    outside.put(tri[3 * t + i], tri[3 * t + (i + 1) % 3], o);
                 }
             }
         }
@@ -174,7 +171,7 @@ final class ConstrainedDelaunay {
         if (fresh.size() != 3 * crossed.size()) {
             throw new IllegalStateException("cavity of " + crossed.size() + " triangles refilled with " + fresh.size() / 3);
         }
-        Map<Long, Integer> inside = new HashMap<>();
+        inside.clear(3 * crossed.size());
         for (int k = 0; k < crossed.size(); k++) {
             int t = crossed.get(k);
             for (int i = 0; i < 3; i++) {
@@ -182,20 +179,20 @@ final class ConstrainedDelaunay {
                 vertexTriangle[tri[3 * t + i]] = t;
             }
             for (int i = 0; i < 3; i++) {
-                inside.put(key(tri[3 * t + i], tri[3 * t + (i + 1) % 3]), 3 * t + i);
+                inside.put(tri[3 * t + i], tri[3 * t + (i + 1) % 3], 3 * t + i);
             }
         }
         for (int k = 0; k < crossed.size(); k++) {
             int t = crossed.get(k);
             for (int i = 0; i < 3; i++) {
                 int u = tri[3 * t + i], v = tri[3 * t + (i + 1) % 3];
-                Integer twin = inside.get(key(v, u));
-                if (twin != null) {
+                int twin = inside.get(v, u);
+                if (twin != CavityEdges.ABSENT) {
                     nbr[3 * t + i] = twin / 3;
                     continue;
                 }
-                Integer o = outside.get(key(u, v));
-                if (o == null) {
+                int o = outside.get(u, v);
+                if (o == CavityEdges.ABSENT) {
                     throw new IllegalStateException("edge " + u + "-" + v + " of a refilled cavity has no counterpart");
                 }
                 nbr[3 * t + i] = o;
@@ -241,36 +238,42 @@ final class ConstrainedDelaunay {
     private int[] interior(int convexSign) {
         int triangles = tri.length / 3;
         boolean[] in = new boolean[triangles];
-        IntList work = new IntList(triangles);
+        // The recovery is done with its stamps: their array holds the walk's stack (each
+        // triangle is pushed once, when it is marked).
+        int[] work = removedStamp;
+        int top = 0, count = 0;
         for (int c = 0; c < tri.length; c++) {
             int u = tri[c], v = tri[TriangleAdjacency.next(c)];
             // With the polygon counter-clockwise its inside is left of each edge i -> i + 1.
             boolean innerSide = u < m && v < m && (convexSign > 0 ? v == (u + 1) % m : u == (v + 1) % m);
             if (innerSide && !in[c / 3]) {
                 in[c / 3] = true;
-                work.add(c / 3);
+                work[top++] = c / 3;
+                count++;
             }
         }
-        while (work.size() > 0) {
-            int t = work.pop();
+        while (top > 0) {
+            int t = work[--top];
             for (int i = 0; i < 3; i++) {
                 int u = tri[3 * t + i], v = tri[3 * t + (i + 1) % 3];
                 int o = nbr[3 * t + i];
                 if (o >= 0 && !in[o] && !isPolygonEdge(u, v)) {
                     in[o] = true;
-                    work.add(o);
+                    work[top++] = o;
+                    count++;
                 }
             }
         }
-        IntList out = new IntList(3 * n);
+        int[] out = new int[3 * count];
+        int k = 0;
         for (int t = 0; t < triangles; t++) {
             if (in[t]) {
-                out.add(tri[3 * t]);
-                out.add(tri[3 * t + 1]);
-                out.add(tri[3 * t + 2]);
+                out[k++] = tri[3 * t];
+                out[k++] = tri[3 * t + 1];
+                out[k++] = tri[3 * t + 2];
             }
         }
-        return out.toArray();
+        return out;
     }
 
     private boolean isPolygonEdge(int u, int v) {
@@ -308,9 +311,5 @@ final class ConstrainedDelaunay {
 
     private int orient(int a, int b, int c) {
         return Predicates.orient2d(x[a], y[a], x[b], y[b], x[c], y[c]);
-    }
-
-    private static long key(int u, int v) {
-        return ((long) u << 32) | (v & 0xffffffffL);
     }
 }

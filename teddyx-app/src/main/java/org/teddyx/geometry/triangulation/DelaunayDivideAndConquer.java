@@ -63,7 +63,7 @@ final class DelaunayDivideAndConquer {
                 points = vertices.clone();
                 x = xs;
                 y = ys;
-                sortByXThenY(points);
+                sortByXThenY(points, new int[3]);
                 trace.add(new DelaunayStep.Joined(0, 3, new int[] {vertices[0], vertices[1], vertices[1], vertices[2], vertices[2], vertices[0]}));
             }
             int o = Predicates.orient2d(xs[vertices[0]], ys[vertices[0]], xs[vertices[1]], ys[vertices[1]],
@@ -314,88 +314,122 @@ final class DelaunayDivideAndConquer {
         return Predicates.orient2d(x[a], y[a], x[b], y[b], x[c], y[c]);
     }
 
-    private void collectTriangles(IntList out) {
-        collectTriangles(out, null);
-    }
-
     /**
-     * Appends the triangles to {@code out}; when {@code neighbors} is not null, also the triangle
-     * across each of their edges ({@link TriangleAdjacency}'s layout, -1 on the hull), read off the
-     * edge structure instead of being searched for again.
+     * Numbers the triangles of the edge structure, in the order of their lowest half-edge, and
+     * returns how many there are. Once the structure is built only {@code origin} and
+     * {@code oprev} (which gives {@code lnext}) are read, so {@code onext}'s storage holds each
+     * half-edge's triangle instead of a new array: -1 not yet visited (or deleted), -2 the outer
+     * face, a larger face or a degenerate one.
      */
-    private void collectTriangles(IntList out, IntList neighbors) {
-        int[] face = neighbors == null ? null : new int[edges];
-        // The half-edges of each triangle found, in corner order: corner i's edge runs from
-        // corner i to corner i + 1, which is where its neighbour lies.
-        IntList sides = neighbors == null ? null : new IntList(edges);
-        if (face != null) {
-            Arrays.fill(face, -1);
-        }
-        boolean[] seen = new boolean[edges];
+    private int numberTriangles() {
+        int[] face = onext;
+        Arrays.fill(face, 0, edges, -1);
+        int count = 0;
         for (int e = 0; e < edges; e++) {
-            if (seen[e] || origin[e] < 0) {
+            if (face[e] != -1 || origin[e] < 0) {
                 continue;
             }
             int e1 = lnext(e), e2 = lnext(e1);
             if (lnext(e2) == e) {
-                seen[e] = seen[e1] = seen[e2] = true;
-                int a = org(e), b = org(e1), c = org(e2);
-                if (orient(a, b, c) > 0) {
-                    if (face != null) {
-                        int t = out.size() / 3;
-                        face[e] = face[e1] = face[e2] = t;
-                        sides.add(e);
-                        sides.add(e1);
-                        sides.add(e2);
-                    }
-                    out.add(a);
-                    out.add(b);
-                    out.add(c);
-                }
+                face[e] = face[e1] = face[e2] = orient(org(e), org(e1), org(e2)) > 0 ? count++ : -2;
             } else {
                 // The outer face (or a larger face): walk it once so it is not visited again.
                 int f = e;
                 do {
-                    seen[f] = true;
+                    face[f] = -2;
                     f = lnext(f);
                 } while (f != e);
             }
         }
-        if (face != null) {
-            for (int k = 0; k < sides.size(); k++) {
-                neighbors.add(face[sides.get(k) ^ 1]);
+        return count;
+    }
+
+    /**
+     * Whether half-edge e is the one its triangle was numbered from (its lowest), so that a scan
+     * in half-edge order meets the triangles in the order of their numbers.
+     */
+    private boolean opensTriangle(int e) {
+        if (onext[e] < 0) {
+            return false;
+        }
+        int e1 = lnext(e);
+        return e < e1 && e < lnext(e1);
+    }
+
+    /** Appends the triangles to {@code out}, three corners each, corner i's edge running to corner i + 1. */
+    private void collectTriangles(IntList out) {
+        numberTriangles();
+        for (int e = 0; e < edges; e++) {
+            if (opensTriangle(e)) {
+                int e1 = lnext(e);
+                out.add(org(e));
+                out.add(org(e1));
+                out.add(org(lnext(e1)));
             }
         }
     }
 
+    /** The triangles and their neighbours, each in an array of exactly their size. */
+    record Mesh(int[] triangles, int[] neighbors) { }
+
     /**
-     * The Delaunay triangles of all the given points (distinct) into {@code out} as
-     * {@link #triangulate(double[], double[], int[], IntList)} does, and their neighbours into
-     * {@code neighbors}, one per corner.
+     * The triangles as {@link #collectTriangles(IntList)} lists them, and the triangle across each
+     * of their edges ({@link TriangleAdjacency}'s layout, -1 on the hull), read off the edge
+     * structure instead of being searched for again.
      */
-    void triangulateWithNeighbors(double[] xs, double[] ys, int[] vertices, IntList out, IntList neighbors) {
-        int n = vertices.length;
-        if (n <= 3) {
-            triangulate(xs, ys, vertices, out);
-            int[] t = out.toArray();
-            for (int v : TriangleAdjacency.neighbors(t)) {
-                neighbors.add(v);
+    private Mesh collectMesh() {
+        int count = numberTriangles();
+        int[] face = onext;
+        int[] corners = new int[3 * count], across = new int[3 * count];
+        for (int e = 0; e < edges; e++) {
+            if (opensTriangle(e)) {
+                int t = face[e], e1 = lnext(e), e2 = lnext(e1);
+                corners[3 * t] = org(e);
+                corners[3 * t + 1] = org(e1);
+                corners[3 * t + 2] = org(e2);
+                across[3 * t] = Math.max(-1, face[e ^ 1]);
+                across[3 * t + 1] = Math.max(-1, face[e1 ^ 1]);
+                across[3 * t + 2] = Math.max(-1, face[e2 ^ 1]);
             }
-            return;
         }
-        buildAll(xs, ys, vertices);
-        collectTriangles(out, neighbors);
+        return new Mesh(corners, across);
+    }
+
+    /**
+     * The Delaunay triangles of all the given points (distinct, {@code xs[i], ys[i]} for every i),
+     * as {@link #triangulate(double[], double[], int[], IntList)} lists them, with their neighbours.
+     */
+    Mesh triangulateAll(double[] xs, double[] ys) {
+        int n = xs.length;
+        int[] every = new int[n];
+        for (int i = 0; i < n; i++) {
+            every[i] = i;
+        }
+        if (n <= 3) {
+            IntList out = new IntList(3);
+            triangulate(xs, ys, every, out);
+            int[] t = out.toArray();
+            return new Mesh(t, TriangleAdjacency.neighbors(t));
+        }
+        sortAndBuild(xs, ys, every);
+        return collectMesh();
     }
 
     /** Sorts the points and builds their Delaunay triangulation in the edge structure. */
     private void buildAll(double[] xs, double[] ys, int[] vertices) {
+        sortAndBuild(xs, ys, vertices.clone());
+    }
+
+    /** The same on an array of vertices it may reorder. */
+    private void sortAndBuild(double[] xs, double[] ys, int[] vertices) {
         x = xs;
         y = ys;
-        points = vertices.clone();
-        sortByXThenY(points);
+        points = vertices;
         edges = 0;
         free = -1;
+        // At most 3n - 6 edges: 6n half-edges. oprev is free until the build: the sort's buffer.
         ensure(6 * vertices.length + 8);
+        sortByXThenY(points, oprev);
         build(0, vertices.length);
     }
 
@@ -421,8 +455,7 @@ final class DelaunayDivideAndConquer {
     }
 
     /** Sorts vertex indices by x, then y (merge sort on ints: no boxing). */
-    private void sortByXThenY(int[] a) {
-        int[] tmp = new int[a.length];
+    private void sortByXThenY(int[] a, int[] tmp) {
         mergeSort(a, tmp, 0, a.length);
     }
 

@@ -47,7 +47,7 @@ public final class Triangulator {
             case THESIS -> approximate(x, y, split(polygon, x, y));
             case EXACT -> ConstrainedDelaunay.triangulate(x, y, StrokeOrientation.of(polygon).determinantSign());
         };
-        return Triangulation.of(x, y, tris);
+        return Triangulation.adopt(x, y, tris);
     }
 
     /**
@@ -60,7 +60,7 @@ public final class Triangulator {
         double[] x = Arrays.copyOf(polygon.xs(), m + k), y = Arrays.copyOf(polygon.ys(), m + k);
         System.arraycopy(innerX, 0, x, m, k);
         System.arraycopy(innerY, 0, y, m, k);
-        return Triangulation.of(x, y, ConstrainedDelaunay.triangulate(x, y, m, StrokeOrientation.of(polygon).determinantSign()));
+        return Triangulation.adopt(x, y, ConstrainedDelaunay.triangulate(x, y, m, StrokeOrientation.of(polygon).determinantSign()));
     }
 
     /** Every stage of a stroke the caller has validated. */
@@ -70,7 +70,7 @@ public final class Triangulator {
         int[] tris = approximate(x, y, split);
         Triangulation approximate = Triangulation.of(x, y, tris);
         int flips = LawsonFlips.run(x, y, tris, TriangleAdjacency.neighbors(tris));
-        return new Stages(polygon, split.pieces(), split.diagonals(), approximate, Triangulation.of(x, y, tris), flips);
+        return new Stages(polygon, split.pieces(), split.diagonals(), approximate, Triangulation.adopt(x, y, tris), flips);
     }
 
     /**
