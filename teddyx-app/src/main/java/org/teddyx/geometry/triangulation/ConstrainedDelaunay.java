@@ -245,7 +245,7 @@ final class ConstrainedDelaunay {
         for (int c = 0; c < tri.length; c++) {
             int u = tri[c], v = tri[TriangleAdjacency.next(c)];
             // With the polygon counter-clockwise its inside is left of each edge i -> i + 1.
-            boolean innerSide = u < m && v < m && (convexSign > 0 ? v == (u + 1) % m : u == (v + 1) % m);
+            boolean innerSide = u < m && v < m && (convexSign > 0 ? v == after(u) : u == after(v));
             if (innerSide && !in[c / 3]) {
                 in[c / 3] = true;
                 work[top++] = c / 3;
@@ -277,7 +277,12 @@ final class ConstrainedDelaunay {
     }
 
     private boolean isPolygonEdge(int u, int v) {
-        return u < m && v < m && (v == (u + 1) % m || u == (v + 1) % m);
+        return u < m && v < m && (v == after(u) || u == after(v));
+    }
+
+    /** The polygon point after polygon point u (a branch, not a division: this runs for every corner). */
+    private int after(int u) {
+        return u + 1 == m ? 0 : u + 1;
     }
 
     private int cornerOf(int t, int v) {
