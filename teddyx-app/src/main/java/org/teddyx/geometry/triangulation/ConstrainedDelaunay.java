@@ -138,16 +138,25 @@ final class ConstrainedDelaunay {
             t = cw;
         }
         int begin = t;
+        // Most polygon edges are Delaunay edges already: look for b among a's neighbours first,
+        // with no predicate, before sweeping for the triangle the segment leaves a through
+        // (when a-b is an edge no triangle at a holds b strictly inside its angle, so the answer
+        // does not depend on the order of the two sweeps).
+        do {
+            int c = cornerOf(t, a);
+            if (tri[3 * t + (c + 1) % 3] == b || tri[3 * t + (c + 2) % 3] == b) {
+                return -1;
+            }
+            t = nbr[3 * t + (c + 2) % 3];  // across edge previous corner -> a: counter-clockwise
+        } while (t >= 0 && t != begin);
+        t = begin;
         do {
             int c = cornerOf(t, a);
             int p = tri[3 * t + (c + 1) % 3], q = tri[3 * t + (c + 2) % 3];
-            if (p == b || q == b) {
-                return -1;
-            }
             if (orient(a, p, b) > 0 && orient(a, q, b) < 0) {
                 return t;
             }
-            t = nbr[3 * t + (c + 2) % 3];  // across edge previous corner -> a: counter-clockwise
+            t = nbr[3 * t + (c + 2) % 3];
         } while (t >= 0 && t != begin);
         throw new IllegalStateException("no triangle at point " + a + " faces point " + b);
     }
