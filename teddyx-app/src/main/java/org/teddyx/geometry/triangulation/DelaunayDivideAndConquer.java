@@ -317,26 +317,34 @@ final class DelaunayDivideAndConquer {
     /**
      * Numbers the triangles of the edge structure, in the order of their lowest half-edge, and
      * returns how many there are. Once the structure is built only {@code origin} and
-     * {@code oprev} (which gives {@code lnext}) are read, so {@code onext}'s storage holds each
-     * half-edge's triangle instead of a new array: -1 not yet visited (or deleted), -2 the outer
-     * face, a larger face or a degenerate one.
+     * {@code oprev} (which gives {@code lnext}) are read, so {@code onext}'s storage holds, for
+     * each half-edge, its corner slot {@code 3t + i} (triangle t, corner i: the half-edge runs
+     * from corner i to corner i + 1) instead of a new array: -1 not yet visited (or deleted),
+     * -2 on the outer face, a larger face or a degenerate one.
      */
     private int numberTriangles() {
-        int[] face = onext;
-        Arrays.fill(face, 0, edges, -1);
+        int[] slot = onext;
+        Arrays.fill(slot, 0, edges, -1);
         int count = 0;
         for (int e = 0; e < edges; e++) {
-            if (face[e] != -1 || origin[e] < 0) {
+            if (slot[e] != -1 || origin[e] < 0) {
                 continue;
             }
             int e1 = lnext(e), e2 = lnext(e1);
             if (lnext(e2) == e) {
-                face[e] = face[e1] = face[e2] = orient(org(e), org(e1), org(e2)) > 0 ? count++ : -2;
+                if (orient(org(e), org(e1), org(e2)) > 0) {
+                    slot[e] = 3 * count;
+                    slot[e1] = 3 * count + 1;
+                    slot[e2] = 3 * count + 2;
+                    count++;
+                } else {
+                    slot[e] = slot[e1] = slot[e2] = -2;
+                }
             } else {
                 // The outer face (or a larger face): walk it once so it is not visited again.
                 int f = e;
                 do {
-                    face[f] = -2;
+                    slot[f] = -2;
                     f = lnext(f);
                 } while (f != e);
             }
@@ -345,27 +353,24 @@ final class DelaunayDivideAndConquer {
     }
 
     /**
-     * Whether half-edge e is the one its triangle was numbered from (its lowest), so that a scan
-     * in half-edge order meets the triangles in the order of their numbers.
+     * The triangles' corners, three per triangle in the order {@link #numberTriangles} numbered
+     * them: one scan over the half-edges, each writing its origin into its slot.
      */
-    private boolean opensTriangle(int e) {
-        if (onext[e] < 0) {
-            return false;
+    private int[] corners(int count) {
+        int[] slot = onext;
+        int[] corners = new int[3 * count];
+        for (int e = 0; e < edges; e++) {
+            if (slot[e] >= 0) {
+                corners[slot[e]] = origin[e];
+            }
         }
-        int e1 = lnext(e);
-        return e < e1 && e < lnext(e1);
+        return corners;
     }
 
     /** Appends the triangles to {@code out}, three corners each, corner i's edge running to corner i + 1. */
     private void collectTriangles(IntList out) {
-        numberTriangles();
-        for (int e = 0; e < edges; e++) {
-            if (opensTriangle(e)) {
-                int e1 = lnext(e);
-                out.add(org(e));
-                out.add(org(e1));
-                out.add(org(lnext(e1)));
-            }
+        for (int v : corners(numberTriangles())) {
+            out.add(v);
         }
     }
 
@@ -375,24 +380,20 @@ final class DelaunayDivideAndConquer {
     /**
      * The triangles as {@link #collectTriangles(IntList)} lists them, and the triangle across each
      * of their edges ({@link TriangleAdjacency}'s layout, -1 on the hull), read off the edge
-     * structure instead of being searched for again.
+     * structure instead of being searched for again: the triangle across a half-edge is its
+     * twin's.
      */
     private Mesh collectMesh() {
         int count = numberTriangles();
-        int[] face = onext;
-        int[] corners = new int[3 * count], across = new int[3 * count];
+        int[] slot = onext;
+        int[] across = new int[3 * count];
         for (int e = 0; e < edges; e++) {
-            if (opensTriangle(e)) {
-                int t = face[e], e1 = lnext(e), e2 = lnext(e1);
-                corners[3 * t] = org(e);
-                corners[3 * t + 1] = org(e1);
-                corners[3 * t + 2] = org(e2);
-                across[3 * t] = Math.max(-1, face[e ^ 1]);
-                across[3 * t + 1] = Math.max(-1, face[e1 ^ 1]);
-                across[3 * t + 2] = Math.max(-1, face[e2 ^ 1]);
+            if (slot[e] >= 0) {
+                int twin = slot[e ^ 1];
+                across[slot[e]] = twin >= 0 ? twin / 3 : -1;
             }
         }
-        return new Mesh(corners, across);
+        return new Mesh(corners(count), across);
     }
 
     /**
