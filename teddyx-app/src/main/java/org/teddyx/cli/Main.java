@@ -19,7 +19,7 @@ public final class Main {
     static List<Command> commands() {
         return List.of(new GuiCommand(), new TriangulateCommand(), new FiguresCommand(),
                 new InflateCommand(new StrokeFigureSource()), new HumpsCommand(new StrokeFigureSource()),
-                new FeelCommand(), new PaintCommand(), new RefineCommand(), new CutCommand(), new SmoothCommand(), new DevicesCommand(),
+                new FeelCommand(), new PaintCommand(), new RefineCommand(), new CutCommand(), new SmoothCommand(), new AddCommand(), new DevicesCommand(),
                 new FalconCommand(), new ExampleCommand(),
                 new BenchCommand());
     }

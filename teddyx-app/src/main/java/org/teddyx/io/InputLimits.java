@@ -105,6 +105,8 @@ public final class InputLimits {
     public static final Range BRUSH_HARDNESS = new Range(0, 1);
     /** {@code smooth --radius}: the brush's radius, in the figure's own units. */
     public static final Range SMOOTHING_RADIUS = new Range(1e-9, MAX_COORDINATE);
+    /** {@code add --blend}: the seam's blend radius, in the figure's own units (0: a sharp seam). */
+    public static final Range BLEND_RADIUS = new Range(0, MAX_COORDINATE);
     /** {@code smooth --rounds}: rounds of Taubin's smoothing under the scribble. */
     public static final Range SMOOTHING_ROUNDS = new Range(1, 1000);
     /** {@code paint --seconds}: how long the simulated device paints. */

@@ -34,15 +34,15 @@ public final class IsotropicRemesher {
 
     private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
 
-    private IsotropicRemesher(TriangleMesh input, double length) {
+    private IsotropicRemesher(TriangleMesh input, double length, boolean withRim) {
         this.mesh = HalfEdgeMesh.of(input);
         this.length = length;
         this.high2 = sq(4.0 / 3 * length);
         this.low2 = sq(4.0 / 5 * length);
         this.surface = new NearestSurface(input, length);
-        this.silhouette = Silhouette.of(input, length);
+        this.silhouette = withRim ? Silhouette.of(input, length) : null;
         this.rim = new boolean[mesh.vertexSlots()];
-        for (int v = 0; v < rim.length; v++) {
+        for (int v = 0; v < rim.length && withRim; v++) {
             rim[v] = silhouette.isRimVertex(v);
         }
         // A guard against runaway splitting: far more vertices than the surface needs at this length (bounded,
@@ -56,7 +56,22 @@ public final class IsotropicRemesher {
      */
     public static TriangleMesh remesh(TriangleMesh figure, RemeshOptions options) {
         double length = options.edgeLength() > 0 ? options.edgeLength() : targetEdgeLength(figure);
-        IsotropicRemesher r = new IsotropicRemesher(figure, length);
+        return run(new IsotropicRemesher(figure, length, true), options, figure);
+    }
+
+    /**
+     * A closed surface that has no rim to keep (a joined figure, whose parts' rims are gone
+     * into the union) remeshed at {@code options}' edge length, which must be given: closed,
+     * manifold and of the same genus as {@code surface}, every vertex on it.
+     */
+    public static TriangleMesh remeshWithoutRim(TriangleMesh surface, RemeshOptions options) {
+        if (!(options.edgeLength() > 0)) {
+            throw new IllegalArgumentException("a surface without a rim needs an edge length, not " + options.edgeLength());
+        }
+        return run(new IsotropicRemesher(surface, options.edgeLength(), false), options, surface);
+    }
+
+    private static TriangleMesh run(IsotropicRemesher r, RemeshOptions options, TriangleMesh figure) {
         for (int i = 0; i < options.iterations(); i++) {
             r.splitLongEdges();
             r.collapseShortEdges();
