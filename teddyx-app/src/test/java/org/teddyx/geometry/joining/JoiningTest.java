@@ -58,7 +58,71 @@ class JoiningTest {
             assertTrue(v >= 0.99 * Math.max(vf, vp), what + ": volume " + v + " under the larger part's " + Math.max(vf, vp));
             assertTrue(v <= 1.01 * (vf + vp), what + ": volume " + v + " over the sum " + (vf + vp));
             assertTrue(join.mesh().triangleCount() < 20_000, what + ": " + join.mesh().triangleCount() + " triangles");
+            assertContains(join.mesh(), figure, join.spacing(), what + ", the figure");
+            assertContains(join.mesh(), moved(part, 0, 0, join.offset()), join.spacing(), what + ", the part where it was placed");
         }
+    }
+
+    @Test
+    void aPartBesideTheFigureOrOutOfItsDepthIsRefusedInOneLine() {
+        InvalidJoinException beside = assertThrows(InvalidJoinException.class,
+                () -> Joining.join(SPHERE, moved(SPHERE, 3, 0, 0), JoinDepth.FRONT, 0.05));
+        assertTrue(beside.getMessage().contains("does not overlap the figure") && beside.getMessage().contains("seen along z"), beside.getMessage());
+        InvalidJoinException apart = assertThrows(InvalidJoinException.class,
+                () -> Joining.join(SPHERE, moved(SPHERE, 0.5, 0, 0), JoinDepth.offset(5), 0.05));
+        assertTrue(apart.getMessage().contains("does not overlap the figure"), apart.getMessage());
+        InvalidJoinException wide = assertThrows(InvalidJoinException.class,
+                () -> Joining.join(SPHERE, moved(SPHERE, 0.5, 0, 0), JoinDepth.THROUGH, 5));
+        assertTrue(wide.getMessage().contains("blend radius"), wide.getMessage());
+        for (InvalidJoinException e : List.of(beside, apart, wide)) {
+            assertFalse(e.getMessage().contains("\n"), e.getMessage());
+        }
+    }
+
+    @Test
+    void inFrontThePartStandsOutOfTheFigureTowardsPlusZAndBehindTowardsMinusZ() {
+        TriangleMesh small = Icosphere.create(4, 0.5);
+        Join front = Joining.join(SPHERE, small, JoinDepth.FRONT, 0.05), back = Joining.join(SPHERE, small, JoinDepth.BACK, 0.05);
+        // The small ball's back (z = -0.5) meets the big one's front (z = 1), sunk by a quarter of its thickness (1).
+        assertEquals(1.5 - 0.25, front.offset(), 1e-2);
+        assertEquals(-1.25, back.offset(), 1e-2);
+        assertEquals(1.75, front.mesh().bounds()[5], 0.03);
+        assertEquals(-1.75, back.mesh().bounds()[2], 0.03);
+        assertEquals(0, Joining.join(SPHERE, small, JoinDepth.THROUGH, 0.05).offset(), 1e-9);
+    }
+
+    @Test
+    void theDepthWordsAreFrontBackThroughOrAPlainNumber() {
+        assertEquals(JoinDepth.FRONT, JoinDepth.parse("front"));
+        assertEquals(JoinDepth.BACK, JoinDepth.parse("back"));
+        assertEquals(JoinDepth.THROUGH, JoinDepth.parse("through"));
+        assertEquals(JoinDepth.offset(-2.5), JoinDepth.parse("-2.5"));
+        assertEquals(JoinDepth.offset(30), JoinDepth.parse("3e1"));
+        for (String bad : new String[] {"sideways", "", "NaN", "Infinity", "1e999", "0x10", "1d", "--5"}) {
+            assertEquals(null, JoinDepth.parse(bad), bad);
+        }
+    }
+
+    /**
+     * Every vertex of {@code part}, moved inwards along its normal by {@code tolerance}, lies inside
+     * {@code union} (an odd number of its crossings below it): the union holds the part, so its
+     * silhouette holds the part's.
+     */
+    private static void assertContains(TriangleMesh union, TriangleMesh part, double tolerance, String what) {
+        ColumnCrossings columns = ColumnCrossings.of(union);
+        double[] n = part.vertexNormals();
+        int outside = 0;
+        for (int v = 0; v < part.vertexCount(); v++) {
+            double len = Math.sqrt(n[3 * v] * n[3 * v] + n[3 * v + 1] * n[3 * v + 1] + n[3 * v + 2] * n[3 * v + 2]);
+            double x = part.x(v) - tolerance * n[3 * v] / len, y = part.y(v) - tolerance * n[3 * v + 1] / len;
+            double z = part.z(v) - tolerance * n[3 * v + 2] / len;
+            int below = 0;
+            for (double c : columns.at(x, y)) {
+                below += c < z ? 1 : 0;
+            }
+            outside += below % 2 == 0 ? 1 : 0;
+        }
+        assertEquals(0, outside, what + ": vertices outside the union by more than " + tolerance);
     }
 
     /** The figure of a stroke, scaled about (400, 300) and moved by (dx, dy). */
