@@ -10,9 +10,8 @@ import org.teddyx.geometry.joining.InvalidJoinException;
 import org.teddyx.geometry.joining.Join;
 import org.teddyx.geometry.joining.JoinDepth;
 import org.teddyx.geometry.joining.Joining;
-import org.teddyx.geometry.pipeline.FigureOptions;
-import org.teddyx.geometry.pipeline.TeddyPipeline;
-import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.joining.NewPart;
+import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.io.InputLimits;
 import org.teddyx.io.Quoted;
 import org.teddyx.mesh.MeshQuality;
@@ -23,8 +22,9 @@ import org.teddyx.mesh.io.MeshExport;
  * {@code ./teddyx add FIGURE.obj STROKE [--depth front|back|through|Z] [--blend R] [--report] -o OUT.obj}:
  * a new part joined to a figure (Monster Mash's parts). STROKE is a closed stroke in the figure
  * file's own x-y plane (the figure seen along its z axis), inflated by the pipeline as
- * {@code inflate} would, in the stroke's own coordinates (not centred, not turned), and moved in z
- * to the depth asked for; the two are merged into one closed surface with a blended seam.
+ * {@code inflate} would ({@link NewPart}), lying over the stroke in the figure's frame (not
+ * centred), and moved in z to the depth asked for; the two are merged into one closed surface
+ * with a blended seam.
  */
 final class AddCommand implements Command {
     @Override
@@ -77,8 +77,12 @@ final class AddCommand implements Command {
         MeshExport export = inputs.export();
         // Prepared as inflate prepares it: a .dat polygon as given, a JSON stroke filtered; errors name the file.
         boolean dat = strokeFile.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".dat");
-        Stroke polygon = StrokeInput.prepare(inputs.polyline(), dat ? 0 : -1, true, strokeFile.getFileName().toString());
-        TriangleMesh part = TeddyPipeline.ofPolygon(polygon, FigureOptions.DEFAULT).mesh();
+        TriangleMesh part;
+        try {
+            part = NewPart.of(inputs.polyline(), dat ? 0 : -1);
+        } catch (InvalidStrokeException e) {
+            throw e.prefixed(strokeFile.getFileName() + ": ");
+        }
         if (Double.isNaN(blend)) {
             blend = Joining.defaultBlend(figure);
         }

@@ -47,6 +47,14 @@ class AddCommandTest {
                 assertTrue(j[2] < b[2] - 0.1 * r, "the part stands out behind: " + j[2] + " against " + b[2]);
             }
             assertTrue(MeshQuality.volume(joined) > MeshQuality.volume(whole), "the part adds volume");
+            // The part lies over the circle in the figure's frame: the vertex standing out farthest is within it.
+            int far = 0;
+            for (int v = 0; v < joined.vertexCount(); v++) {
+                boolean farther = depth.equals("front") ? joined.z(v) > joined.z(far) : joined.z(v) < joined.z(far);
+                far = farther ? v : far;
+            }
+            assertTrue(Math.hypot(joined.x(far) - cx, joined.y(far) - cy) < r, "the part stands over the circle, not at "
+                    + joined.x(far) + " " + joined.y(far));
             assertTrue(Files.readString(out).contains("# depth = " + depth), "the header says the depth");
         }
     }
