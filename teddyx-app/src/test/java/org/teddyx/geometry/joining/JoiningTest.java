@@ -92,6 +92,24 @@ class JoiningTest {
     }
 
     @Test
+    void aPaintedFigureKeepsItsColoursAndTheNewPartIsClay() {
+        int red = 0xff0000;
+        int[] colours = new int[SPHERE.vertexCount()];
+        java.util.Arrays.fill(colours, red);
+        Join join = Joining.join(SPHERE.withColors(colours), Icosphere.create(4, 0.5), JoinDepth.FRONT, 0.05);
+        TriangleMesh m = join.mesh();
+        assertTrue(m.hasColors());
+        for (int v = 0; v < m.vertexCount(); v++) {
+            if (m.z(v) < 0.5) {
+                assertEquals(red, m.color(v), "vertex " + v + " on the figure");
+            } else if (m.z(v) > 1.5) {
+                assertEquals(org.teddyx.mesh.VertexColors.CLAY, m.color(v), "vertex " + v + " on the new part");
+            }
+        }
+        assertFalse(Joining.join(SPHERE, Icosphere.create(4, 0.5), JoinDepth.FRONT, 0.05).mesh().hasColors(), "no paint, no colours");
+    }
+
+    @Test
     void theDepthWordsAreFrontBackThroughOrAPlainNumber() {
         assertEquals(JoinDepth.FRONT, JoinDepth.parse("front"));
         assertEquals(JoinDepth.BACK, JoinDepth.parse("back"));
