@@ -89,6 +89,14 @@ class AddCommandTest {
         assertTrue(r[2].contains("name the new part's stroke"), r[2]);
         assertFalse(Files.exists(out));
 
+        Path bow = dir.resolve("bow.dat");
+        Files.writeString(bow, "0 0\n1 1\n1 0\n0 1\n");
+        r = CliRun.run("add", ball.toString(), bow.toString(), "-o", out.toString());
+        assertEquals("2", r[0]);
+        assertTrue(r[2].contains("bow.dat") && r[2].contains("crosses itself") && r[2].contains("(1.0, 1.0)"),
+                "the error quotes the file's own coordinates: " + r[2]);
+        assertEquals(1, r[2].lines().count(), r[2]);
+
         Path line = dir.resolve("line.dat");
         Files.writeString(line, "0 0\n0.5 0\n");
         r = CliRun.run("add", ball.toString(), line.toString(), "-o", out.toString());
