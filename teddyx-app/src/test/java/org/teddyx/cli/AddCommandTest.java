@@ -97,6 +97,13 @@ class AddCommandTest {
                 "the error quotes the file's own coordinates: " + r[2]);
         assertEquals(1, r[2].lines().count(), r[2]);
 
+        Path open = dir.resolve("open.obj");
+        ObjWriter.write(new TriangleMesh(new double[] {-1, -1, 0, 1, -1, 0, 0, 1, 0}, new int[] {0, 1, 2}), Map.of(), open);
+        r = CliRun.run("add", open.toString(), over.toString(), "-o", out.toString());
+        assertEquals("2", r[0]);
+        assertTrue(r[2].contains("the figure is not a closed manifold mesh"), r[2]);
+        assertEquals(1, r[2].lines().count(), r[2]);
+
         Path line = dir.resolve("line.dat");
         Files.writeString(line, "0 0\n0.5 0\n");
         r = CliRun.run("add", ball.toString(), line.toString(), "-o", out.toString());
