@@ -79,7 +79,7 @@ final class SignedDistanceGrid {
         }
         for (int round = 0; round < 1; round++) {
             for (int sweep = 0; sweep < 8; sweep++) {
-                sweep(mesh, grid, d, nearest, band, (sweep & 1) == 0 ? 1 : -1, (sweep & 2) == 0 ? 1 : -1, (sweep & 4) == 0 ? 1 : -1);
+                sweep(mesh, grid, d, nearest, band, shell, (sweep & 1) == 0 ? 1 : -1, (sweep & 2) == 0 ? 1 : -1, (sweep & 4) == 0 ? 1 : -1);
             }
         }
         ColumnCrossings crossings = ColumnCrossings.of(mesh);
@@ -103,18 +103,22 @@ final class SignedDistanceGrid {
 
     /**
      * One sweep in direction (di, dj, dk): each point tries the nearest triangles of its seven
-     * neighbours behind it, those still within the band.
+     * neighbours behind it, those still within the band; a point nearer than the shell to a
+     * triangle already has its exact distance.
      */
-    private static void sweep(TriangleMesh mesh, SampleGrid grid, double[] d, int[] nearest, double band, int di, int dj, int dk) {
+    private static void sweep(TriangleMesh mesh, SampleGrid grid, double[] d, int[] nearest, double band, double shell, int di, int dj, int dk) {
         double[] p = mesh.positions();
         int[] f = mesh.triangles();
         double[] x = new double[3], near = new double[3], scratch = new double[3];
         int nx = grid.nx(), ny = grid.ny(), nz = grid.nz();
-        double limit = band * band;
+        double limit = band * band, exact = shell * shell;
         for (int k = dk > 0 ? 1 : nz - 2; k >= 0 && k < nz; k += dk) {
             for (int j = dj > 0 ? 1 : ny - 2; j >= 0 && j < ny; j += dj) {
                 for (int i = di > 0 ? 1 : nx - 2; i >= 0 && i < nx; i += di) {
                     int at = grid.index(i, j, k);
+                    if (d[at] < exact) {
+                        continue; // every triangle this near wrote its distance here: it is exact
+                    }
                     for (int m = 1; m < 8; m++) {
                         int from = grid.index(i - ((m & 1) != 0 ? di : 0), j - ((m & 2) != 0 ? dj : 0), k - ((m & 4) != 0 ? dk : 0));
                         int t = nearest[from];
