@@ -31,7 +31,7 @@ public final class Main {
     /** Every subcommand, new, in the order the usage lists them. */
     static List<Command> commands() {
         return List.of(new GuiCommand(), new TriangulateCommand(), new FiguresCommand(), new InflateCommand(), new HumpsCommand(),
-                new FeelCommand(), new PaintCommand(), new RefineCommand(), new CutCommand(), new SmoothCommand(),
+                new FeelCommand(), new PaintCommand(), new RefineCommand(), new CutCommand(), new SmoothCommand(), new AddCommand(),
                 new DevicesCommand(), new FalconCommand(), new ExampleCommand(), new BenchCommand());
     }
 

@@ -102,6 +102,7 @@ public final class OptionValues {
     public static final class BrushRadius extends Decimal { public BrushRadius() { super(InputLimits.BRUSH_RADIUS); } }
     public static final class BrushHardness extends Decimal { public BrushHardness() { super(InputLimits.BRUSH_HARDNESS); } }
     public static final class SmoothingRadius extends Decimal { public SmoothingRadius() { super(InputLimits.SMOOTHING_RADIUS); } }
+    public static final class BlendRadius extends Decimal { public BlendRadius() { super(InputLimits.BLEND_RADIUS); } }
     public static final class SmoothingRounds extends Whole { public SmoothingRounds() { super(InputLimits.SMOOTHING_ROUNDS); } }
     public static final class PaintSeconds extends Decimal { public PaintSeconds() { super(InputLimits.PAINT_SECONDS); } }
     public static final class FeelSeconds extends Decimal { public FeelSeconds() { super(InputLimits.FEEL_SECONDS); } }
