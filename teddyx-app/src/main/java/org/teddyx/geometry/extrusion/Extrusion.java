@@ -1,0 +1,72 @@
+package org.teddyx.geometry.extrusion;
+
+import java.util.Arrays;
+import org.teddyx.geometry.halfedge.HalfEdgeMesh;
+import org.teddyx.geometry.halfedge.NonManifoldMeshException;
+import org.teddyx.mesh.TriangleMesh;
+
+/**
+ * Teddy's extrusion (Igarashi et al. 1999, Section 4.3, the algorithm in Section 5.3): a closed
+ * base loop drawn on the figure, seen along its z axis, and a silhouette stroke pull a new part
+ * out of it. The surface inside the base loop is taken away ({@link BaseHole}); the silhouette,
+ * the base seen from the side, gives the axis and widths ({@link SilhouetteAxis}); the rim is
+ * swept along that axis to a rounded cap ({@link SweptPart}) and stitched to the hole's rim,
+ * and the joint is smoothed ({@link JointSmoothing}). The result is closed and of the figure's
+ * genus; a painted figure keeps its colours, the new part taking the rim's mean colour.
+ */
+public final class Extrusion {
+    private Extrusion() {}
+
+    /**
+     * Extrudes a closed, manifold figure from the base loop (baseX, baseY) on its front surface
+     * (its back one with {@code back}) along the silhouette (silhouetteX, silhouetteY), both in
+     * the figure's x-y plane.
+     *
+     * @throws InvalidExtrusionException when the base loop misses the figure, crosses its
+     * outline or itself, when the silhouette does not start and end at the base loop, crosses
+     * itself or bends more sharply than its width, or when the figure is not a closed manifold
+     */
+    public static Extruded extrude(TriangleMesh figure, double[] baseX, double[] baseY, double[] silhouetteX, double[] silhouetteY,
+            boolean back) {
+        try {
+            HalfEdgeMesh.of(figure);
+        } catch (NonManifoldMeshException e) {
+            throw new InvalidExtrusionException("the figure is not a closed manifold mesh: " + e.getMessage());
+        }
+        BaseLoop loop = BaseLoop.of(baseX, baseY);
+        BaseHole hole = BaseHole.open(figure, loop, back);
+        SilhouetteAxis axis = SilhouetteAxis.of(silhouetteX, silhouetteY, loop, hole.spacing);
+        SweptPart part = SweptPart.sweep(hole.p, hole.rim, hole.spacing, axis);
+        int old = hole.p.length / 3, added = part.positions.length / 3;
+        double[] positions = Arrays.copyOf(hole.p, hole.p.length + part.positions.length);
+        System.arraycopy(part.positions, 0, positions, hole.p.length, part.positions.length);
+        int[] triangles = Arrays.copyOf(hole.triangles, hole.triangles.length + part.triangles.length);
+        System.arraycopy(part.triangles, 0, triangles, hole.triangles.length, part.triangles.length);
+        JointSmoothing.smooth(positions, triangles, hole.rim);
+        TriangleMesh result;
+        if (hole.color == null) {
+            result = new TriangleMesh(positions, triangles);
+        } else {
+            int[] colors = Arrays.copyOf(hole.color, old + added);
+            Arrays.fill(colors, old, old + added, meanColor(hole.color, hole.rim));
+            result = new TriangleMesh(positions, triangles, colors);
+        }
+        try {
+            HalfEdgeMesh.of(result);
+        } catch (NonManifoldMeshException e) {
+            throw new IllegalStateException("the extruded part does not close the figure: " + e.getMessage(), e);
+        }
+        return new Extruded(result, hole.rim.length, added, part.triangles.length / 3, part.reach);
+    }
+
+    private static int meanColor(int[] color, int[] rim) {
+        long r = 0, g = 0, b = 0;
+        for (int v : rim) {
+            r += color[v] >> 16 & 0xff;
+            g += color[v] >> 8 & 0xff;
+            b += color[v] & 0xff;
+        }
+        int m = rim.length;
+        return (int) (r / m) << 16 | (int) (g / m) << 8 | (int) (b / m);
+    }
+}

@@ -1,0 +1,194 @@
+package org.teddyx.geometry.extrusion;
+
+import java.util.Arrays;
+import java.util.Locale;
+import org.teddyx.geometry.predicates.Predicates;
+import org.teddyx.geometry.predicates.Segments;
+import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.stroke.StrokeValidator;
+
+/**
+ * The silhouette's skeleton and widths (Teddy, Section 5.3: the extruding stroke seen from the
+ * side, the base ring seen edge-on as the segment between the stroke's ends). The stroke runs
+ * from one end of the base out to its tip, the point farthest from the middle of its ends, and
+ * back to the other end; the two sides are paired at equal shares of their lengths, and each
+ * pair is one ring of the sweep: its middle a point of the axis, its length the width there, its
+ * direction the ring's turn. For the tube-like strokes extrusion is drawn with, this pairing is
+ * the chordal axis of the stroke closed by the base, and it never branches.
+ */
+final class SilhouetteAxis {
+    /** How far from the base loop, as a share of its size, the silhouette may start and end. */
+    static final double NEAR = 0.25;
+
+    /** The pairs: left[j] on the stroke's first side, right[j] on its second, j = 0 at the base. */
+    final double[] lx;
+    final double[] ly;
+    final double[] rx;
+    final double[] ry;
+    /** The tip. */
+    final double tipX;
+    final double tipY;
+
+    private SilhouetteAxis(double[] lx, double[] ly, double[] rx, double[] ry, double tipX, double tipY) {
+        this.lx = lx;
+        this.ly = ly;
+        this.rx = rx;
+        this.ry = ry;
+        this.tipX = tipX;
+        this.tipY = tipY;
+    }
+
+    /**
+     * The axis of the silhouette (xs, ys) over the base {@code loop}, in pairs at about {@code step} apart.
+     *
+     * @throws InvalidExtrusionException when the silhouette does not start and end at the base,
+     * does not reach out of it, or crosses itself (closed across its ends)
+     */
+    static SilhouetteAxis of(double[] xs, double[] ys, BaseLoop loop, double step) {
+        Stroke line;
+        try {
+            StrokeValidator.requireUsable(Stroke.of(xs, ys, null));
+            line = Stroke.of(xs, ys, null).withoutRepeats();
+        } catch (InvalidStrokeException e) {
+            throw new InvalidExtrusionException("the silhouette " + e.getMessage().replaceFirst("^invalid stroke: ", "is unusable: "));
+        }
+        int n = line.size();
+        if (n < 3) {
+            throw new InvalidExtrusionException("the silhouette needs three distinct points (its two ends at the base and a tip), it has " + n);
+        }
+        double[] x = line.xs(), y = line.ys();
+        double size = loop.diameter();
+        for (int end : new int[] {0, n - 1}) {
+            double d = loop.distance(x[end], y[end]);
+            if (d > NEAR * size) {
+                throw new InvalidExtrusionException(String.format(Locale.ROOT,
+                        "the silhouette must start and end at the base loop: its %s point (%.6g, %.6g) is %.3g from it (at most %.3g)",
+                        end == 0 ? "first" : "last", x[end], y[end], d, NEAR * size));
+            }
+        }
+        double chord = Math.hypot(x[n - 1] - x[0], y[n - 1] - y[0]);
+        if (chord < 0.1 * size) {
+            throw new InvalidExtrusionException(String.format(Locale.ROOT,
+                    "the silhouette's ends are %.3g apart; they must span the base loop (at least %.3g), as the base seen from the side",
+                    chord, 0.1 * size));
+        }
+        try {
+            StrokeValidator.validate(line);
+        } catch (InvalidStrokeException e) {
+            throw new InvalidExtrusionException("the silhouette, closed across its ends, "
+                    + e.getMessage().replaceFirst("^invalid stroke: (it )?", ""));
+        }
+        double mx = 0.5 * (x[0] + x[n - 1]), my = 0.5 * (y[0] + y[n - 1]);
+        int tip = 1;
+        for (int i = 1; i < n - 1; i++) {
+            if (Math.hypot(x[i] - mx, y[i] - my) > Math.hypot(x[tip] - mx, y[tip] - my)) {
+                tip = i;
+            }
+        }
+        if (Math.hypot(x[tip] - mx, y[tip] - my) < 0.1 * chord) {
+            throw new InvalidExtrusionException("the silhouette does not reach out of the base; draw it out and back");
+        }
+        double[][] left = {Arrays.copyOfRange(x, 0, tip + 1), Arrays.copyOfRange(y, 0, tip + 1)};
+        double[][] right = {reversed(Arrays.copyOfRange(x, tip, n)), reversed(Arrays.copyOfRange(y, tip, n))};
+        int pairs = (int) Math.min(2_000, Math.max(3, Math.ceil(Math.max(length(left), length(right)) / step)));
+        double[][] l = resample(left, pairs), r = resample(right, pairs);
+        return new SilhouetteAxis(l[0], l[1], r[0], r[1], x[tip], y[tip]);
+    }
+
+    /** The number of pairs, the last at the tip. */
+    int pairs() {
+        return lx.length;
+    }
+
+    double midX(int j) {
+        return 0.5 * (lx[j] + rx[j]);
+    }
+
+    double midY(int j) {
+        return 0.5 * (ly[j] + ry[j]);
+    }
+
+    double width(int j) {
+        return Math.hypot(rx[j] - lx[j], ry[j] - ly[j]);
+    }
+
+    /**
+     * Refuses an axis whose rings, each its pair's segment widened by {@code widen} about its
+     * middle, cross one another among the first {@code last + 1}: the swept part would pass
+     * through itself where the silhouette bends more sharply than its width.
+     */
+    void requireUnfolded(double widen, int last) {
+        double[] ax = new double[last + 1], ay = new double[last + 1], bx = new double[last + 1], by = new double[last + 1];
+        for (int j = 0; j <= last; j++) {
+            double hx = 0.5 * widen * (rx[j] - lx[j]), hy = 0.5 * widen * (ry[j] - ly[j]);
+            ax[j] = midX(j) - hx;
+            ay[j] = midY(j) - hy;
+            bx[j] = midX(j) + hx;
+            by[j] = midY(j) + hy;
+        }
+        int turn = 0;
+        for (int j = 0; j < last; j++) {
+            int o1 = Predicates.orient2d(ax[j], ay[j], bx[j], by[j], bx[j + 1], by[j + 1]);
+            int o2 = Predicates.orient2d(ax[j], ay[j], bx[j + 1], by[j + 1], ax[j + 1], ay[j + 1]);
+            turn = turn == 0 ? o1 : turn;
+            if (o1 != turn || o2 != turn) {
+                throw folded(j);
+            }
+        }
+        for (int i = 0; i <= last; i++) {
+            for (int j = i + 2; j <= last; j++) {
+                if (Segments.intersect(ax[i], ay[i], bx[i], by[i], ax[j], ay[j], bx[j], by[j])) {
+                    throw folded(i);
+                }
+            }
+        }
+    }
+
+    private InvalidExtrusionException folded(int j) {
+        return new InvalidExtrusionException(String.format(Locale.ROOT,
+                "the silhouette bends more sharply than its width near (%.6g, %.6g); the swept part would pass through itself there",
+                midX(j), midY(j)));
+    }
+
+    private static double length(double[][] line) {
+        double s = 0;
+        for (int i = 1; i < line[0].length; i++) {
+            s += Math.hypot(line[0][i] - line[0][i - 1], line[1][i] - line[1][i - 1]);
+        }
+        return s;
+    }
+
+    /** {@code count} points at equal shares of the polyline's length, its ends included. */
+    private static double[][] resample(double[][] line, int count) {
+        double[] x = line[0], y = line[1];
+        double[] along = new double[x.length];
+        for (int i = 1; i < x.length; i++) {
+            along[i] = along[i - 1] + Math.hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
+        }
+        double total = along[x.length - 1];
+        double[] ox = new double[count], oy = new double[count];
+        int seg = 0;
+        for (int j = 0; j < count; j++) {
+            double u = total * j / (count - 1);
+            while (seg + 2 < x.length && along[seg + 1] < u) {
+                seg++;
+            }
+            double len = along[seg + 1] - along[seg];
+            double s = len > 0 ? Math.min(1, Math.max(0, (u - along[seg]) / len)) : 0;
+            ox[j] = x[seg] + s * (x[seg + 1] - x[seg]);
+            oy[j] = y[seg] + s * (y[seg + 1] - y[seg]);
+        }
+        ox[count - 1] = x[x.length - 1];
+        oy[count - 1] = y[y.length - 1];
+        return new double[][] {ox, oy};
+    }
+
+    private static double[] reversed(double[] a) {
+        double[] out = new double[a.length];
+        for (int i = 0; i < a.length; i++) {
+            out[i] = a[a.length - 1 - i];
+        }
+        return out;
+    }
+}
