@@ -19,8 +19,8 @@ public final class Main {
     static List<Command> commands() {
         return List.of(new GuiCommand(), new TriangulateCommand(), new FiguresCommand(),
                 new InflateCommand(new StrokeFigureSource()), new HumpsCommand(new StrokeFigureSource()),
-                new FeelCommand(), new PaintCommand(), new RefineCommand(), new CutCommand(), new SmoothCommand(), new DevicesCommand(),
-                new FalconCommand(), new ExampleCommand(),
+                new FeelCommand(), new PaintCommand(), new RefineCommand(), new CutCommand(), new SmoothCommand(),
+                new ExtrudeCommand(), new DevicesCommand(), new FalconCommand(), new ExampleCommand(),
                 new BenchCommand());
     }
 

@@ -1,0 +1,106 @@
+package org.teddyx.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.teddyx.geometry.extrusion.Extruded;
+import org.teddyx.geometry.extrusion.Extrusion;
+import org.teddyx.geometry.extrusion.InvalidExtrusionException;
+import org.teddyx.geometry.stroke.InvalidStrokeException;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.geometry.stroke.StrokeFiles;
+import org.teddyx.io.Quoted;
+import org.teddyx.mesh.MeshQuality;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.io.MeshExport;
+
+/**
+ * {@code ./teddyx extrude FIGURE.obj BASE SILHOUETTE [--back] [--report] -o OUT.obj}: Teddy's
+ * extrusion. BASE is a closed loop and SILHOUETTE a polyline, both in the figure file's own x-y
+ * plane (the figure seen along its z axis), as JSON stroke files or {@code .dat} lists of points;
+ * the loop lies on the front surface (the back one with {@code --back}), the silhouette starts
+ * and ends at it and is the new part seen from the side.
+ */
+final class ExtrudeCommand implements Command {
+    @Override
+    public String name() {
+        return "extrude";
+    }
+
+    @Override
+    public String synopsis() {
+        return "extrude FIGURE.obj BASE SILHOUETTE [--back] [--report] " + ExportArguments.SYNOPSIS + " -o OUT.obj|OUT.ply|OUT.stl";
+    }
+
+    @Override
+    public String summary() {
+        return "pull a new part out of a closed figure: a base loop on its surface (its x-y plane) swept along a silhouette to a rounded cap";
+    }
+
+    @Override
+    public int run(List<String> args, PrintStream out, PrintStream err) throws Exception {
+        FigureEditArguments edit = new FigureEditArguments();
+        Path silhouetteFile = null;
+        boolean back = false;
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            if (!a.startsWith("-") && edit.polyline != null && silhouetteFile == null) {
+                silhouetteFile = Path.of(a); // the third word after the figure and the base
+                continue;
+            }
+            int used = edit.accept(args, i);
+            if (used >= 0) {
+                i = used;
+                continue;
+            }
+            switch (a) {
+                case "--back" -> back = true;
+                default -> throw new UsageException("unexpected argument " + Quoted.of(a));
+            }
+        }
+        if (edit.figure != null && edit.polyline != null && silhouetteFile == null) {
+            throw new UsageException("name the silhouette stroke");
+        }
+        FigureEditArguments.Inputs inputs = edit.read("extrude", "the figure to extrude from", "the base loop", err);
+        if (inputs == null) {
+            return BAD_INPUT;
+        }
+        Stroke silhouette;
+        try {
+            silhouette = StrokeFiles.read(silhouetteFile);
+        } catch (InvalidStrokeException e) {
+            err.println("teddyx extrude: " + e.getMessage());
+            return BAD_INPUT;
+        }
+        Path in = edit.figure, baseFile = edit.polyline;
+        TriangleMesh figure = inputs.figure();
+        Stroke base = inputs.polyline();
+        MeshExport export = inputs.export();
+        Extruded extruded;
+        try {
+            extruded = Extrusion.extrude(figure, base.xs(), base.ys(), silhouette.xs(), silhouette.ys(), back);
+        } catch (InvalidExtrusionException e) {
+            err.println("teddyx extrude: " + in.getFileName() + " from " + baseFile.getFileName() + " along "
+                    + silhouetteFile.getFileName() + ": " + e.getMessage());
+            return BAD_INPUT;
+        }
+        Map<String, String> header = new LinkedHashMap<>();
+        header.put("command", "extrude");
+        header.put("input", in.getFileName().toString());
+        header.put("base", baseFile.getFileName().toString());
+        header.put("silhouette", silhouetteFile.getFileName().toString());
+        header.put("surface", back ? "back" : "front");
+        export.write(extruded.mesh(), null, header, edit.target);
+        if (edit.report) {
+            double v0 = MeshQuality.volume(figure), v1 = MeshQuality.volume(extruded.mesh());
+            out.printf(Locale.ROOT, "%s: %d triangles; extruded from the %s: a rim of %d vertices, a new part of %d triangles "
+                    + "reaching %.6g; %d triangles; volume %.6g -> %.6g (%.1f%%)%n", in, figure.triangleCount(), back ? "back" : "front",
+                    extruded.rimVertices(), extruded.newTriangles(), extruded.reach(), extruded.mesh().triangleCount(), v0, v1, 100 * v1 / v0);
+            out.println("quality: " + MeshQuality.of(extruded.mesh()).describe());
+        }
+        return OK;
+    }
+}
