@@ -7,7 +7,6 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import org.teddyx.geometry.predicates.Predicates;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -26,7 +25,8 @@ final class BaseHole {
     private final TriangleMesh figure;
     private final BaseLoop loop;
     private final boolean back;
-    private final double[] box;
+    /** The figure as it was, seen along z. */
+    final FigureShadow shadow;
     /** Positions, x, y, z per vertex, growing with the crossings. */
     double[] p;
     /** The kept triangles. */
@@ -44,22 +44,7 @@ final class BaseHole {
         this.figure = figure;
         this.loop = loop;
         this.back = back;
-        int t = figure.triangleCount();
-        box = new double[4 * t];
-        for (int f = 0; f < t; f++) {
-            double ax = Double.POSITIVE_INFINITY, ay = Double.POSITIVE_INFINITY, bx = Double.NEGATIVE_INFINITY, by = Double.NEGATIVE_INFINITY;
-            for (int k = 0; k < 3; k++) {
-                int v = figure.corner(f, k);
-                ax = Math.min(ax, figure.x(v));
-                ay = Math.min(ay, figure.y(v));
-                bx = Math.max(bx, figure.x(v));
-                by = Math.max(by, figure.y(v));
-            }
-            box[4 * f] = ax;
-            box[4 * f + 1] = ay;
-            box[4 * f + 2] = bx;
-            box[4 * f + 3] = by;
-        }
+        this.shadow = new FigureShadow(figure);
     }
 
     /**
@@ -94,7 +79,7 @@ final class BaseHole {
             for (int s = 0; s < parts; s++) {
                 double qx = loop.x(i) + dx * s / parts, qy = loop.y(i) + dy * s / parts;
                 samples++;
-                if (Double.isNaN(sheetHeight(qx, qy))) {
+                if (Double.isNaN(shadow.sheetHeight(qx, qy, back))) {
                     if (Double.isNaN(missX)) {
                         missX = qx;
                         missY = qy;
@@ -111,39 +96,6 @@ final class BaseHole {
             throw new InvalidExtrusionException(String.format(Locale.ROOT,
                     "the base loop crosses the figure's outline near (%.6g, %.6g); draw it inside the figure", missX, missY));
         }
-    }
-
-    /** The height of the sheet over (qx, qy): the highest surface there (lowest for the back), or NaN. */
-    private double sheetHeight(double qx, double qy) {
-        double best = Double.NaN;
-        int t = figure.triangleCount();
-        for (int f = 0; f < t; f++) {
-            if (qx < box[4 * f] || qx > box[4 * f + 2] || qy < box[4 * f + 1] || qy > box[4 * f + 3]) {
-                continue;
-            }
-            double z = heightIn(f, qx, qy);
-            if (!Double.isNaN(z) && (Double.isNaN(best) || (back ? z < best : z > best))) {
-                best = z;
-            }
-        }
-        return best;
-    }
-
-    /** The height of triangle f over (qx, qy) when its x-y shadow holds the point, else NaN. */
-    private double heightIn(int f, double qx, double qy) {
-        int a = figure.corner(f, 0), b = figure.corner(f, 1), c = figure.corner(f, 2);
-        double ax = figure.x(a), ay = figure.y(a), bx = figure.x(b), by = figure.y(b), cx = figure.x(c), cy = figure.y(c);
-        int turn = Predicates.orient2d(ax, ay, bx, by, cx, cy);
-        if (turn == 0) {
-            return Double.NaN; // seen edge-on: the triangles beside it answer
-        }
-        if (Predicates.orient2d(ax, ay, bx, by, qx, qy) * turn < 0 || Predicates.orient2d(bx, by, cx, cy, qx, qy) * turn < 0
-                || Predicates.orient2d(cx, cy, ax, ay, qx, qy) * turn < 0) {
-            return Double.NaN;
-        }
-        double d = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
-        double u = ((qx - ax) * (cy - ay) - (cx - ax) * (qy - ay)) / d, v = ((bx - ax) * (qy - ay) - (qx - ax) * (by - ay)) / d;
-        return figure.z(a) + u * (figure.z(b) - figure.z(a)) + v * (figure.z(c) - figure.z(a));
     }
 
     /**
@@ -185,7 +137,7 @@ final class BaseHole {
                     }
                 }
             }
-            double sheet = sheetHeight(p[3 * start], p[3 * start + 1]);
+            double sheet = shadow.sheetHeight(p[3 * start], p[3 * start + 1], back);
             if (Math.abs(sheet - p[3 * start + 2]) <= tolerance) {
                 for (int v : piece) {
                     side[v] = -1;

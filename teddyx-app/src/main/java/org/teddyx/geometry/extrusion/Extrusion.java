@@ -1,6 +1,7 @@
 package org.teddyx.geometry.extrusion;
 
 import java.util.Arrays;
+import java.util.Locale;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 import org.teddyx.geometry.halfedge.NonManifoldMeshException;
 import org.teddyx.mesh.TriangleMesh;
@@ -38,6 +39,7 @@ public final class Extrusion {
         SilhouetteAxis axis = SilhouetteAxis.of(silhouetteX, silhouetteY, loop, hole.spacing);
         SweptPart part = SweptPart.sweep(hole.p, hole.rim, hole.spacing, axis);
         int old = hole.p.length / 3, added = part.positions.length / 3;
+        requireOutside(part.positions, hole.shadow);
         double[] positions = Arrays.copyOf(hole.p, hole.p.length + part.positions.length);
         System.arraycopy(part.positions, 0, positions, hole.p.length, part.positions.length);
         int[] triangles = Arrays.copyOf(hole.triangles, hole.triangles.length + part.triangles.length);
@@ -57,6 +59,21 @@ public final class Extrusion {
             throw new IllegalStateException("the extruded part does not close the figure: " + e.getMessage(), e);
         }
         return new Extruded(result, hole.rim.length, added, part.triangles.length / 3, part.reach);
+    }
+
+    /**
+     * Refuses a part that runs into the figure: one of its vertices lies inside the figure as it
+     * was. (The rings rise out of the hole along the base's facing direction, so only a
+     * silhouette that bends back towards the figure brings them there.)
+     */
+    private static void requireOutside(double[] part, FigureShadow figure) {
+        for (int v = 0; v < part.length / 3; v++) {
+            double x = part[3 * v], y = part[3 * v + 1], z = part[3 * v + 2];
+            if (figure.inside(x, y, z)) {
+                throw new InvalidExtrusionException(String.format(Locale.ROOT,
+                        "the new part would run into the figure near (%.6g, %.6g, %.6g); draw the silhouette away from the figure", x, y, z));
+            }
+        }
     }
 
     private static int meanColor(int[] color, int[] rim) {

@@ -108,7 +108,11 @@ final class SweptPart {
         for (int q = 0; q < 3; q++) {
             origin[q] = c[q] + ac * e3[q] + gc * b3[q] + h0 * n[q];
         }
-        Frame frame = new Frame(origin, e3, n, b3, mx0, my0, ex, ey, fx, fy);
+        // The sweep starts at the lift, not at the base: the silhouette's heights are squeezed
+        // into the rest, so its tip still stands as far out of the base as drawn.
+        double tall = (axis.tipX - mx0) * fx + (axis.tipY - my0) * fy;
+        double squeeze = Math.max(0.5, (tall - h0) / tall);
+        Frame frame = new Frame(origin, e3, n, b3, mx0, my0, ex, ey, fx * squeeze, fy * squeeze);
         double widen = widthA / w0;
         int capFrom = capStart(axis, widen, spacing);
         axis.requireUnfolded(widen, capFrom);
@@ -117,9 +121,14 @@ final class SweptPart {
         int sweeps = capFrom;
         double[] dJ = frame.direction(axis.rx[capFrom] - axis.lx[capFrom], axis.ry[capFrom] - axis.ly[capFrom]);
         double wJ = axis.width(capFrom);
-        double tJx = -(axis.ry[capFrom] - axis.ly[capFrom]) / wJ * out, tJy = (axis.rx[capFrom] - axis.lx[capFrom]) / wJ * out;
-        double height = Math.max(0.5 * spacing, (axis.tipX - axis.midX(capFrom)) * tJx + (axis.tipY - axis.midY(capFrom)) * tJy);
-        double[] tJ = frame.direction(tJx, tJy);
+        double[] centreJ = frame.point(axis.midX(capFrom), axis.midY(capFrom)), tip = frame.point(axis.tipX, axis.tipY);
+        // The cap stands on the last ring, along its normal in the silhouette's plane, up to the tip's height.
+        double[] tJ = cross(b3, dJ);
+        double[] toTip = {tip[0] - centreJ[0], tip[1] - centreJ[1], tip[2] - centreJ[2]};
+        if (dot(tJ, toTip) < 0 || dot(tJ, toTip) == 0 && dot(tJ, n) < 0) {
+            tJ = new double[] {-tJ[0], -tJ[1], -tJ[2]};
+        }
+        double height = Math.max(0.5 * spacing, dot(tJ, toTip));
         double radius = 0.5 * widen * wJ;
         int caps = Math.max(2, (int) Math.ceil(0.5 * Math.PI * Math.max(height, radius) / spacing));
         int rings = lifts + sweeps + caps - 1;
@@ -139,7 +148,6 @@ final class SweptPart {
             double[] d = frame.direction(axis.rx[j] - axis.lx[j], axis.ry[j] - axis.ly[j]);
             placeRing(at, r, k, centre, d, b3, axis.width(j) / w0, alpha, gamma, ac, gc);
         }
-        double[] centreJ = frame.point(axis.midX(capFrom), axis.midY(capFrom));
         for (int i = 1; i < caps; i++, r++) {
             double phi = 0.5 * Math.PI * i / caps;
             double[] centre = new double[3];
@@ -253,7 +261,10 @@ final class SweptPart {
         return out;
     }
 
-    /** The silhouette's plane placed on the base: (e, f) about the ends' middle onto (E, n) about the origin. */
+    /**
+     * The silhouette's plane placed on the base: (e, f) about the ends' middle onto (E, n) about
+     * the origin, f carrying the squeeze of the heights.
+     */
     private record Frame(double[] origin, double[] e3, double[] n, double[] b3, double mx, double my,
             double ex, double ey, double fx, double fy) {
         double[] point(double x, double y) {
