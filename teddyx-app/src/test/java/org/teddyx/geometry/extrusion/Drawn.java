@@ -28,12 +28,17 @@ final class Drawn {
     }
 
     static Drawn random(Random random, TriangleMesh figure, boolean back) {
+        return random(random, figure, back, 1);
+    }
+
+    /** The same, {@code bold} (1 for the usual) widening the ranges of size, length and lean and narrowing the margin. */
+    static Drawn random(Random random, TriangleMesh figure, boolean back, double bold) {
         double[] b = figure.bounds();
         double w = b[3] - b[0], h = b[4] - b[1], size = Math.hypot(w, h);
         for (int attempt = 0; attempt < 1000; attempt++) {
             double cx = 0.5 * (b[0] + b[3]) + (random.nextDouble() - 0.5) * 0.5 * w;
             double cy = 0.5 * (b[1] + b[4]) + (random.nextDouble() - 0.5) * 0.5 * h;
-            double r = (0.06 + 0.06 * random.nextDouble()) * size, aspect = 0.7 + 0.6 * random.nextDouble();
+            double r = (0.06 + 0.06 * bold * random.nextDouble()) * size, aspect = 0.7 + 0.6 * random.nextDouble();
             double turn = random.nextDouble() * Math.PI;
             int n = 40;
             double[] x = new double[n], y = new double[n];
@@ -44,7 +49,7 @@ final class Drawn {
                 y[i] = cy + u * Math.sin(turn) + v * Math.cos(turn);
                 // A margin: the loop widened by a half lies over the figure too.
                 inside = !Double.isNaN(height(figure, x[i], y[i], back))
-                        && !Double.isNaN(height(figure, cx + 1.5 * (x[i] - cx), cy + 1.5 * (y[i] - cy), back));
+                        && !Double.isNaN(height(figure, cx + (1 + 0.5 / bold) * (x[i] - cx), cy + (1 + 0.5 / bold) * (y[i] - cy), back));
             }
             if (!inside) {
                 continue;
@@ -54,8 +59,8 @@ final class Drawn {
             double half = 0.5 * Math.hypot(sx1 - sx0, sy1 - sy0);
             double ex = (sx1 - sx0) / (2 * half), ey = (sy1 - sy0) / (2 * half), fx = -ey, fy = ex;
             double mx = 0.5 * (sx0 + sx1), my = 0.5 * (sy0 + sy1);
-            double length = (0.15 + 0.25 * random.nextDouble()) * size, taper = 0.5 * random.nextDouble();
-            double lean = (random.nextDouble() - 0.5) * 0.4 * length;
+            double length = (0.15 + 0.25 * bold * random.nextDouble()) * size, taper = 0.5 * random.nextDouble();
+            double lean = (random.nextDouble() - 0.5) * 0.4 * bold * length;
             int k = 30;
             double[] px = new double[2 * k + 1], py = new double[2 * k + 1];
             for (int i = 0; i <= k; i++) {

@@ -21,20 +21,118 @@ class ExtrusionTest {
     @Test
     void randomBasesAndSilhouettesOverInflatedBlobsGiveAClosedGenusZeroFigureThatGrowsAndReachesAsFarAsTheSilhouette() {
         Random random = new Random(5);
-        for (FigureStrokes.Named blob : FigureStrokes.blobs(13, 8)) {
-            TriangleMesh figure = TeddyPipeline.build(blob.stroke(), -1, true, FigureOptions.DEFAULT).mesh();
-            boolean back = random.nextBoolean();
-            Drawn drawn = Drawn.random(random, figure, back);
-            Extruded e = Extrusion.extrude(figure, drawn.baseX, drawn.baseY, drawn.silX, drawn.silY, back);
-            String what = blob.name() + (back ? " (back)" : " (front)");
-            MeshQuality q = MeshQuality.of(e.mesh());
-            System.out.println(what + ": " + q.describe() + " reach " + e.reach() + " drawn " + drawn.reach);
-            MeshChecker.assertWellFormed(e.mesh(), what + " extruded");
-            double v0 = MeshQuality.volume(figure), v1 = MeshQuality.volume(e.mesh());
-            assertTrue(v1 > v0, what + ": the volume grows, " + v0 + " -> " + v1);
-            double size = diagonal(figure);
-            double reach = drawn.partReach(e);
-            assertEquals(drawn.reach, reach, 0.05 * size, what + ": the new part reaches as far as the silhouette");
+        for (FigureStrokes.Named blob : FigureStrokes.blobs(13, 10)) {
+            requireSoundExtrusion(random, blob, 1);
+        }
+    }
+
+    @Test
+    void boldBasesLongArmsAndStrongLeansStayClosedAndManifoldToo() {
+        // Bases up to a fifth of the figure, arms up to two thirds of it, leaning up to 45 degrees.
+        Random random = new Random(17);
+        for (FigureStrokes.Named blob : FigureStrokes.blobs(29, 6)) {
+            requireSoundExtrusion(random, blob, 2.5);
+        }
+    }
+
+    private static void requireSoundExtrusion(Random random, FigureStrokes.Named blob, double bold) {
+        TriangleMesh figure = TeddyPipeline.build(blob.stroke(), -1, true, FigureOptions.DEFAULT).mesh();
+        boolean back = random.nextBoolean();
+        Drawn drawn = Drawn.random(random, figure, back, bold);
+        Extruded e = Extrusion.extrude(figure, drawn.baseX, drawn.baseY, drawn.silX, drawn.silY, back);
+        String what = blob.name() + (back ? " (back)" : " (front)");
+        MeshChecker.assertWellFormed(e.mesh(), what + " extruded");
+        double v0 = MeshQuality.volume(figure), v1 = MeshQuality.volume(e.mesh());
+        assertTrue(v1 > v0, what + ": the volume grows, " + v0 + " -> " + v1);
+        double size = diagonal(figure);
+        // Measured on 80 such cases: within 2.3 % (4.3 % for the bold ones) of the figure's size.
+        assertEquals(drawn.reach, drawn.partReach(e), 0.05 * size, what + ": the new part reaches as far as the silhouette");
+        // The joint is smoothed: no crease anywhere (measured: largest dihedral angle 28-63 degrees).
+        MeshQuality q = MeshQuality.of(e.mesh());
+        assertTrue(q.dihedralMax() < 70, what + ": largest dihedral angle " + q.dihedralMax());
+        assertTrue(q.minAngleP5() > 15, what + ": smallest-angle p5 " + q.minAngleP5());
+    }
+
+    @Test
+    void aStraightSilhouetteOverASpheresTopGivesACylinderOfTheBasesRadiusEndingWhereItEnds() {
+        // The base a circle of radius 0.3 around the top (+z) seen from above; the silhouette its
+        // side view, an arm 0.6 wide standing 1.2 out of the base with a round tip.
+        double[] sx = {-0.3, -0.3, -0.2, 0, 0.2, 0.3, 0.3}, sy = {0, 1.0, 1.15, 1.2, 1.15, 1.0, 0};
+        Extruded e = Extrusion.extrude(SPHERE, circleX(0, 0, 0.3), circleY(0, 0, 0.3), sx, sy, false);
+        TriangleMesh m = e.mesh();
+        MeshChecker.assertWellFormed(m, "the sphere with an arm");
+        double base = Math.sqrt(1 - 0.3 * 0.3);
+        assertEquals(base + 1.2, m.bounds()[5], 0.03, "the arm ends 1.2 above the base's rim");
+        // Between the joint and the tip, the arm is a cylinder of the base's radius about the z axis.
+        int counted = 0;
+        for (int v = 0; v < m.vertexCount(); v++) {
+            if (m.z(v) > base + 0.3 && m.z(v) < base + 0.8) {
+                assertEquals(0.3, Math.hypot(m.x(v), m.y(v)), 0.02, "vertex " + v + " at height " + m.z(v));
+                counted++;
+            }
+        }
+        assertTrue(counted > 50, counted + " vertices along the arm");
+        double cylinder = Math.PI * 0.09 * 1.2;
+        assertEquals(MeshQuality.volume(SPHERE) + cylinder, MeshQuality.volume(m), 0.25 * cylinder, "the sphere and about an arm's volume");
+    }
+
+    @Test
+    void aPaintedFigureKeepsItsColoursAndTheNewPartTakesTheBaseLoopsMeanColour() {
+        int[] colors = new int[SPHERE.vertexCount()];
+        for (int v = 0; v < colors.length; v++) {
+            colors[v] = SPHERE.y(v) > 0 ? 0xc04020 : 0x2040c0;
+        }
+        TriangleMesh painted = SPHERE.withColors(colors);
+        double[] sx = {-0.3, 0, 0.3}, sy = {0, 0.8, 0};
+        Extruded e = Extrusion.extrude(painted, circleX(0, 0, 0.3), circleY(0, 0, 0.3), sx, sy, false);
+        TriangleMesh m = e.mesh();
+        assertTrue(m.hasColors());
+        int first = m.vertexCount() - e.newVertices(), part = m.color(first);
+        for (int v = first; v < m.vertexCount(); v++) {
+            assertEquals(part, m.color(v), "the new part is one colour");
+        }
+        // The base straddles the two colours: the part's colour lies between them, channel by channel.
+        for (int shift = 16; shift >= 0; shift -= 8) {
+            int k = part >> shift & 0xff, a = 0xc04020 >> shift & 0xff, b = 0x2040c0 >> shift & 0xff;
+            assertTrue(a == b ? k == a : k > Math.min(a, b) && k < Math.max(a, b), "colour " + Integer.toHexString(part) + " is a blend of the two");
+        }
+        int red = 0, blue = 0;
+        for (int v = 0; v < first; v++) {
+            red += m.color(v) == 0xc04020 ? 1 : 0;
+            blue += m.color(v) == 0x2040c0 ? 1 : 0;
+        }
+        assertTrue(red > 1000 && blue > 1000, red + " red and " + blue + " blue vertices kept");
+    }
+
+    @Test
+    void aPartThatWouldRunIntoTheFigureOrASilhouetteBentBackOnItselfIsRefused() {
+        // A ball and a smaller one over its side: an arm out of the side of the first, along its
+        // facing direction (out and up at 37 degrees), would pass through the second.
+        TriangleMesh ball = Icosphere.create(4, 1.0), small = Icosphere.create(3, 0.6);
+        int n = ball.vertexCount();
+        double[] p = java.util.Arrays.copyOf(ball.positions(), ball.positions().length + small.positions().length);
+        for (int v = 0; v < small.vertexCount(); v++) {
+            p[3 * (n + v)] = small.x(v) + 1.6;
+            p[3 * (n + v) + 1] = small.y(v);
+            p[3 * (n + v) + 2] = small.z(v) + 2.0;
+        }
+        int[] t = java.util.Arrays.copyOf(ball.triangles(), ball.triangles().length + small.triangles().length);
+        for (int i = 0; i < small.triangles().length; i++) {
+            t[ball.triangles().length + i] = small.triangles()[i] + n;
+        }
+        TriangleMesh two = new TriangleMesh(p, t);
+        double[] sx = {0.6, 2.4, 2.6, 2.4, 0.6}, sy = {-0.2, -0.2, 0, 0.2, 0.2};
+        InvalidExtrusionException into = assertThrows(InvalidExtrusionException.class,
+                () -> Extrusion.extrude(two, circleX(0.6, 0, 0.2), circleY(0.6, 0, 0.2), sx, sy, false));
+        assertTrue(into.getMessage().contains("would run into the figure"), into.getMessage());
+        // An arm whose one side runs back down a notch while the other goes on up: the rings
+        // paired across it would cross.
+        double[] hx = {-0.3, -0.3, 1.6, 1.6, 1.0, 1.0, 0.3, 0.3}, hy = {0, 1.6, 1.6, 0.2, 0.2, 1.0, 1.0, 0};
+        InvalidExtrusionException folded = assertThrows(InvalidExtrusionException.class,
+                () -> Extrusion.extrude(SPHERE, circleX(0, 0, 0.3), circleY(0, 0, 0.3), hx, hy, false));
+        assertTrue(folded.getMessage().contains("bends more sharply than its width"), folded.getMessage());
+        for (InvalidExtrusionException x : List.of(into, folded)) {
+            assertTrue(!x.getMessage().contains("\n"), "one line: " + x.getMessage());
         }
     }
 
