@@ -28,7 +28,7 @@ class ExtrusionTest {
 
     @Test
     void boldBasesLongArmsAndStrongLeansStayClosedAndManifoldToo() {
-        // Bases up to a fifth of the figure, arms up to two thirds of it, leaning up to 45 degrees.
+        // Bases up to 21 % of the figure's x-y diagonal, arms up to 77 % of it, bending up to half their length aside.
         Random random = new Random(17);
         for (FigureStrokes.Named blob : FigureStrokes.blobs(29, 6)) {
             requireSoundExtrusion(random, blob, 2.5);
@@ -45,7 +45,7 @@ class ExtrusionTest {
         double v0 = MeshQuality.volume(figure), v1 = MeshQuality.volume(e.mesh());
         assertTrue(v1 > v0, what + ": the volume grows, " + v0 + " -> " + v1);
         double size = diagonal(figure);
-        // Measured on 80 such cases: within 2.3 % (4.3 % for the bold ones) of the figure's size.
+        // Measured on 40 such cases: within 2.3 % of the figure's size (4.3 % on 40 bolder still).
         assertEquals(drawn.reach, drawn.partReach(e), 0.05 * size, what + ": the new part reaches as far as the silhouette");
         // The joint is smoothed: no crease anywhere (measured: largest dihedral angle 28-63 degrees).
         MeshQuality q = MeshQuality.of(e.mesh());
