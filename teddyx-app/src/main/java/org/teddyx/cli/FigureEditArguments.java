@@ -15,10 +15,10 @@ import org.teddyx.mesh.io.MeshFiles;
 import org.teddyx.mesh.io.MeshFormatException;
 
 /**
- * What the commands that edit a figure file along a polyline ({@code cut}, {@code smooth}) share:
- * the FIGURE and POLYLINE arguments, {@code -o}, {@code --report} and the export options, and
- * reading the two files with one-line refusals. The polyline lies in the figure file's own x-y
- * plane, so the figure is written back in its file's frame.
+ * What the commands that edit a figure file along a polyline ({@code cut}, {@code smooth},
+ * {@code extrude} with its base loop) share: the FIGURE and POLYLINE arguments, {@code -o},
+ * {@code --report} and the export options, and reading the two files with one-line refusals. The
+ * polyline lies in the figure file's own x-y plane, so the figure is written back in its file's frame.
  */
 final class FigureEditArguments {
     Path figure;

@@ -21,6 +21,8 @@ import org.teddyx.mesh.TriangleMesh;
 final class BaseHole {
     /** How near a vertex, as a share of the edge, the loop moves it instead of clipping. */
     static final double SNAP = 0.2;
+    /** The most points of the loop tested for lying over the figure. */
+    static final int MAX_SAMPLES = 20_000;
 
     private final TriangleMesh figure;
     private final BaseLoop loop;
@@ -67,35 +69,49 @@ final class BaseHole {
         return back ? "back" : "front";
     }
 
-    /** Every point of the loop, sampled at half the figure's edge length, lies over the figure. */
+    /**
+     * Every point of the loop, sampled at half the figure's edge length along it (at most
+     * {@link #MAX_SAMPLES} samples, further apart on a longer loop), lies over the figure.
+     */
     private void requireOverFigure() {
-        double step = 0.5 * meanEdge();
-        int n = loop.size(), over = 0, samples = 0;
-        double missX = Double.NaN, missY = Double.NaN;
+        int n = loop.size();
+        double perimeter = 0;
         for (int i = 0; i < n; i++) {
+            perimeter += edge(i);
+        }
+        double step = Math.max(0.5 * meanEdge(), perimeter / MAX_SAMPLES);
+        boolean over = false, missed = false;
+        double missX = Double.NaN, missY = Double.NaN, next = 0, start = 0;
+        for (int i = 0; i < n && !(over && missed); i++) {
+            double length = edge(i);
             int k = (i + 1) % n;
-            double dx = loop.x(k) - loop.x(i), dy = loop.y(k) - loop.y(i);
-            int parts = (int) Math.min(10_000, Math.max(1, Math.ceil(Math.hypot(dx, dy) / step)));
-            for (int s = 0; s < parts; s++) {
-                double qx = loop.x(i) + dx * s / parts, qy = loop.y(i) + dy * s / parts;
-                samples++;
+            for (; next < start + length && !(over && missed); next += step) {
+                double s = (next - start) / length;
+                double qx = loop.x(i) + s * (loop.x(k) - loop.x(i)), qy = loop.y(i) + s * (loop.y(k) - loop.y(i));
                 if (Double.isNaN(shadow.sheetHeight(qx, qy, back))) {
-                    if (Double.isNaN(missX)) {
+                    if (!missed) {
                         missX = qx;
                         missY = qy;
                     }
+                    missed = true;
                 } else {
-                    over++;
+                    over = true;
                 }
             }
+            start += length;
         }
-        if (over == 0) {
+        if (!over) {
             throw new InvalidExtrusionException("the base loop misses the figure: seen along z, none of it lies over the figure");
         }
-        if (over < samples) {
+        if (missed) {
             throw new InvalidExtrusionException(String.format(Locale.ROOT,
                     "the base loop crosses the figure's outline near (%.6g, %.6g); draw it inside the figure", missX, missY));
         }
+    }
+
+    private double edge(int i) {
+        int k = (i + 1) % loop.size();
+        return Math.hypot(loop.x(k) - loop.x(i), loop.y(k) - loop.y(i));
     }
 
     /**
