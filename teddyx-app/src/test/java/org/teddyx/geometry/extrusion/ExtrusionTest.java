@@ -77,6 +77,30 @@ class ExtrusionTest {
     }
 
     @Test
+    void aBaseNearTheOutlineGivesAPartStandingOutAlongTheSurfacesNormalThereSideways() {
+        // A base near the sphere's right-hand edge faces right and forward: the part pulled out
+        // of it leaves along the sphere's normal there (its position), as an arm out of a side.
+        double[] sx = {0.6, 0.6, 0.65, 0.75, 0.85, 0.9, 0.9}, sy = {0, 0.6, 0.75, 0.8, 0.75, 0.6, 0};
+        Extruded e = Extrusion.extrude(SPHERE, circleX(0.75, 0, 0.15), circleY(0.75, 0, 0.15), sx, sy, false);
+        TriangleMesh m = e.mesh();
+        MeshChecker.assertWellFormed(m, "the sphere with an arm out of its side");
+        double[] foot = {0.75, 0, Math.sqrt(1 - 0.75 * 0.75)};
+        int far = -1;
+        double best = 0;
+        for (int v = m.vertexCount() - e.newVertices(); v < m.vertexCount(); v++) {
+            double d = Math.sqrt(Math.pow(m.x(v) - foot[0], 2) + Math.pow(m.y(v) - foot[1], 2) + Math.pow(m.z(v) - foot[2], 2));
+            if (d > best) {
+                best = d;
+                far = v;
+            }
+        }
+        double cos = ((m.x(far) - foot[0]) * foot[0] + (m.y(far) - foot[1]) * foot[1] + (m.z(far) - foot[2]) * foot[2]) / best;
+        assertTrue(cos > Math.cos(Math.toRadians(10)), "the part's tip lies " + Math.toDegrees(Math.acos(cos)) + " degrees off the normal");
+        assertEquals(0.8, best, 0.05, "the tip stands 0.8 out of the surface, as drawn");
+        assertTrue(m.bounds()[3] > 1.2, "the part reaches out past the sphere's side: " + m.bounds()[3]);
+    }
+
+    @Test
     void aPaintedFigureKeepsItsColoursAndTheNewPartTakesTheBaseLoopsMeanColour() {
         int[] colors = new int[SPHERE.vertexCount()];
         for (int v = 0; v < colors.length; v++) {
