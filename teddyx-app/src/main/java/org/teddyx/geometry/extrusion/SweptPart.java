@@ -41,31 +41,11 @@ final class SweptPart {
      */
     static SweptPart sweep(double[] p, int[] rim, double spacing, SilhouetteAxis axis) {
         int m = rim.length;
-        // The base's centre and facing direction. Walking the rim in the kept triangles' direction
-        // the hole lies on the right, seen from outside: its vector area points into the figure.
-        double[] c = new double[3];
         double perimeter = 0;
         for (int i = 0; i < m; i++) {
-            int a = rim[i], b = rim[(i + 1) % m];
-            double len = distance(p, a, b);
-            perimeter += len;
-            for (int k = 0; k < 3; k++) {
-                c[k] += 0.5 * len * (p[3 * a + k] + p[3 * b + k]);
-            }
+            perimeter += distance(p, rim[i], rim[(i + 1) % m]);
         }
-        for (int k = 0; k < 3; k++) {
-            c[k] /= perimeter;
-        }
-        double[] n = new double[3];
-        for (int i = 0; i < m; i++) {
-            int a = rim[i], b = rim[(i + 1) % m];
-            double ax = p[3 * a] - c[0], ay = p[3 * a + 1] - c[1], az = p[3 * a + 2] - c[2];
-            double bx = p[3 * b] - c[0], by = p[3 * b + 1] - c[1], bz = p[3 * b + 2] - c[2];
-            n[0] -= ay * bz - az * by;
-            n[1] -= az * bx - ax * bz;
-            n[2] -= ax * by - ay * bx;
-        }
-        normalize(n);
+        double[] c = centre(p, rim, perimeter), n = facing(p, rim, c);
         // The silhouette's frame: e along its ends (the base seen edge-on), f out towards its tip.
         double w0 = axis.width(0), ex = (axis.rx[0] - axis.lx[0]) / w0, ey = (axis.ry[0] - axis.ly[0]) / w0;
         double mx0 = axis.midX(0), my0 = axis.midY(0);
@@ -165,6 +145,37 @@ final class SweptPart {
         int[] t = stitch(p, rim, perimeter, ring, k, rings, first);
         double reach = Math.sqrt(Math.pow(apex[0] - c[0], 2) + Math.pow(apex[1] - c[1], 2) + Math.pow(apex[2] - c[2], 2));
         return new SweptPart(at, t, reach);
+    }
+
+    /** The rim's centre: the mean of its points, weighted by the length of rim each stands for. */
+    private static double[] centre(double[] p, int[] rim, double perimeter) {
+        double[] c = new double[3];
+        for (int i = 0; i < rim.length; i++) {
+            int a = rim[i], b = rim[(i + 1) % rim.length];
+            double len = distance(p, a, b);
+            for (int k = 0; k < 3; k++) {
+                c[k] += 0.5 * len * (p[3 * a + k] + p[3 * b + k]) / perimeter;
+            }
+        }
+        return c;
+    }
+
+    /**
+     * The base's facing direction, out of the figure. Walking the rim in the kept triangles'
+     * direction the hole lies on the right, seen from outside: the rim's vector area points in.
+     */
+    private static double[] facing(double[] p, int[] rim, double[] c) {
+        double[] n = new double[3];
+        for (int i = 0; i < rim.length; i++) {
+            int a = rim[i], b = rim[(i + 1) % rim.length];
+            double ax = p[3 * a] - c[0], ay = p[3 * a + 1] - c[1], az = p[3 * a + 2] - c[2];
+            double bx = p[3 * b] - c[0], by = p[3 * b + 1] - c[1], bz = p[3 * b + 2] - c[2];
+            n[0] -= ay * bz - az * by;
+            n[1] -= az * bx - ax * bz;
+            n[2] -= ax * by - ay * bx;
+        }
+        normalize(n);
+        return n;
     }
 
     /**
