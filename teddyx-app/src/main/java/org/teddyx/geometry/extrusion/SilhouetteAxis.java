@@ -20,6 +20,9 @@ import org.teddyx.geometry.stroke.StrokeValidator;
 final class SilhouetteAxis {
     /** How far from the base loop, as a share of its size, the silhouette may start and end. */
     static final double NEAR = 0.25;
+    /** How many of the stroke's points are tried as its tip, and at how many pairs each. */
+    static final int TIP_CANDIDATES = 400;
+    static final int TIP_PAIRS = 64;
 
     /** The pairs: left[j] on the stroke's first side, right[j] on its second, j = 0 at the base. */
     final double[] lx;
@@ -80,20 +83,49 @@ final class SilhouetteAxis {
                     + e.getMessage().replaceFirst("^invalid stroke: (it )?", ""));
         }
         double mx = 0.5 * (x[0] + x[n - 1]), my = 0.5 * (y[0] + y[n - 1]);
-        int tip = 1;
+        double reach = 0;
         for (int i = 1; i < n - 1; i++) {
-            if (Math.hypot(x[i] - mx, y[i] - my) > Math.hypot(x[tip] - mx, y[tip] - my)) {
-                tip = i;
-            }
+            reach = Math.max(reach, Math.hypot(x[i] - mx, y[i] - my));
         }
-        if (Math.hypot(x[tip] - mx, y[tip] - my) < 0.1 * chord) {
+        if (reach < 0.1 * chord) {
             throw new InvalidExtrusionException("the silhouette does not reach out of the base; draw it out and back");
         }
-        double[][] left = {Arrays.copyOfRange(x, 0, tip + 1), Arrays.copyOfRange(y, 0, tip + 1)};
-        double[][] right = {reversed(Arrays.copyOfRange(x, tip, n)), reversed(Arrays.copyOfRange(y, tip, n))};
+        int tip = tip(x, y);
+        double[][] left = side(x, y, 0, tip), right = side(x, y, n - 1, tip);
         int pairs = (int) Math.min(2_000, Math.max(3, Math.ceil(Math.max(length(left), length(right)) / step)));
         double[][] l = resample(left, pairs), r = resample(right, pairs);
         return new SilhouetteAxis(l[0], l[1], r[0], r[1], x[tip], y[tip]);
+    }
+
+    /**
+     * The tip: the point that splits the stroke into the two sides that pair best, those whose
+     * pairs are shortest in all (a tip placed wrongly pairs points across the part, not around
+     * it). Where the stroke turns, the farthest point from the base is not its tip; this is.
+     * At most {@link #TIP_CANDIDATES} points, evenly spread, are tried.
+     */
+    private static int tip(double[] x, double[] y) {
+        int n = x.length, stride = Math.max(1, (n - 2) / TIP_CANDIDATES), best = 1;
+        double bestCost = Double.POSITIVE_INFINITY;
+        for (int i = 1; i < n - 1; i += stride) {
+            double[][] l = resample(side(x, y, 0, i), TIP_PAIRS), r = resample(side(x, y, n - 1, i), TIP_PAIRS);
+            double cost = 0;
+            for (int j = 0; j < TIP_PAIRS; j++) {
+                cost += Math.hypot(r[0][j] - l[0][j], r[1][j] - l[1][j]);
+            }
+            if (cost < bestCost) {
+                bestCost = cost;
+                best = i;
+            }
+        }
+        return best;
+    }
+
+    /** The stroke from point {@code from} to point {@code tip}, in that order. */
+    private static double[][] side(double[] x, double[] y, int from, int tip) {
+        if (from <= tip) {
+            return new double[][] {Arrays.copyOfRange(x, from, tip + 1), Arrays.copyOfRange(y, from, tip + 1)};
+        }
+        return new double[][] {reversed(Arrays.copyOfRange(x, tip, from + 1)), reversed(Arrays.copyOfRange(y, tip, from + 1))};
     }
 
     /** The number of pairs, the last at the tip. */

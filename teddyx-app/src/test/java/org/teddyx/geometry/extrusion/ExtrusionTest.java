@@ -101,6 +101,52 @@ class ExtrusionTest {
     }
 
     @Test
+    void anArmBentThroughHalfATurnFollowsItsSilhouetteToItsTip() {
+        // Up 0.4 out of a base of radius 0.3, then round an arc of radius 0.6 through 60 to 180
+        // degrees, tapering, to a round tip: the tip is where the arm ends, not its farthest point.
+        for (int degrees = 60; degrees <= 180; degrees += 60) {
+            double[][] arm = bentArm(Math.toRadians(degrees));
+            Extruded e = Extrusion.extrude(SPHERE, circleX(0, 0, 0.3), circleY(0, 0, 0.3), arm[0], arm[1], false);
+            MeshChecker.assertWellFormed(e.mesh(), "the sphere with an arm bent " + degrees + " degrees");
+            // The silhouette's plane stands on the base (x across, y out along +z): the arm's end
+            // lies where the silhouette's does, 0.4 + 0.6 sin(angle) up and 0.6 (1 - cos) across.
+            double a = Math.toRadians(degrees), endX = -0.6 * (1 - Math.cos(a)), endUp = 0.4 + 0.6 * Math.sin(a);
+            TriangleMesh m = e.mesh();
+            double nearest = Double.POSITIVE_INFINITY, top = Math.sqrt(1 - 0.09);
+            for (int v = m.vertexCount() - e.newVertices(); v < m.vertexCount(); v++) {
+                nearest = Math.min(nearest, Math.hypot(Math.hypot(m.x(v) - endX, m.y(v)), m.z(v) - top - endUp));
+            }
+            assertTrue(nearest < 0.3, degrees + " degrees: the arm passes within " + nearest + " of the silhouette's end");
+        }
+    }
+
+    /** The silhouette of {@link #anArmBentThroughHalfATurnFollowsItsSilhouetteToItsTip}. */
+    private static double[][] bentArm(double turn) {
+        int k = 40;
+        double length = 0.4 + 0.6 * turn;
+        double[] x = new double[2 * (k + 1) + 11], y = new double[x.length];
+        double[] end = new double[4];
+        for (int i = 0; i <= k; i++) {
+            double s = length * i / k, w = 0.3 * (1 - 0.3 * i / k);
+            double[] at = s <= 0.4 ? new double[] {0, s, 1, 0}
+                    : new double[] {-0.6 + 0.6 * Math.cos((s - 0.4) / 0.6), 0.4 + 0.6 * Math.sin((s - 0.4) / 0.6),
+                        Math.cos((s - 0.4) / 0.6), Math.sin((s - 0.4) / 0.6)};
+            x[i] = at[0] - w * at[2];
+            y[i] = at[1] - w * at[3];
+            x[x.length - 1 - i] = at[0] + w * at[2];
+            y[y.length - 1 - i] = at[1] + w * at[3];
+            end = at;
+        }
+        double w = 0.21, tx = -end[3], ty = end[2];
+        for (int j = 1; j <= 11; j++) {
+            double phi = Math.PI * j / 12;
+            x[k + j] = end[0] - w * end[2] * Math.cos(phi) + w * tx * Math.sin(phi);
+            y[k + j] = end[1] - w * end[3] * Math.cos(phi) + w * ty * Math.sin(phi);
+        }
+        return new double[][] {x, y};
+    }
+
+    @Test
     void aPaintedFigureKeepsItsColoursAndTheNewPartTakesTheBaseLoopsMeanColour() {
         int[] colors = new int[SPHERE.vertexCount()];
         for (int v = 0; v < colors.length; v++) {
@@ -149,9 +195,9 @@ class ExtrusionTest {
         InvalidExtrusionException into = assertThrows(InvalidExtrusionException.class,
                 () -> Extrusion.extrude(two, circleX(0.6, 0, 0.2), circleY(0.6, 0, 0.2), sx, sy, false));
         assertTrue(into.getMessage().contains("would run into the figure"), into.getMessage());
-        // An arm whose one side runs back down a notch while the other goes on up: the rings
-        // paired across it would cross.
-        double[] hx = {-0.3, -0.3, 1.6, 1.6, 1.0, 1.0, 0.3, 0.3}, hy = {0, 1.6, 1.6, 0.2, 0.2, 1.0, 1.0, 0};
+        // An arm that turns back over its own base, its inner side folded in a hairpin tighter
+        // than the arm is wide: the rings paired across the turn would cross.
+        double[] hx = {-0.3, -0.3, 1.2, 1.2, -0.1, -0.1, 0.3}, hy = {0, 1.2, 1.2, 0.8, 0.8, 0.3, 0};
         InvalidExtrusionException folded = assertThrows(InvalidExtrusionException.class,
                 () -> Extrusion.extrude(SPHERE, circleX(0, 0, 0.3), circleY(0, 0, 0.3), hx, hy, false));
         assertTrue(folded.getMessage().contains("bends more sharply than its width"), folded.getMessage());
