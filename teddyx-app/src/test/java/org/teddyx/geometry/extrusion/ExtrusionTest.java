@@ -22,7 +22,7 @@ class ExtrusionTest {
     void randomBasesAndSilhouettesOverInflatedBlobsGiveAClosedGenusZeroFigureThatGrowsAndReachesAsFarAsTheSilhouette() {
         Random random = new Random(5);
         for (FigureStrokes.Named blob : FigureStrokes.blobs(13, 10)) {
-            requireSoundExtrusion(random, blob, 1);
+            requireSoundExtrusion(random, blob, 1, 0.05, 70);
         }
     }
 
@@ -31,11 +31,15 @@ class ExtrusionTest {
         // Bases up to 21 % of the figure's x-y diagonal, arms up to 77 % of it, bending up to half their length aside.
         Random random = new Random(17);
         for (FigureStrokes.Named blob : FigureStrokes.blobs(29, 6)) {
-            requireSoundExtrusion(random, blob, 2.5);
+            requireSoundExtrusion(random, blob, 2.5, 0.08, 80);
         }
     }
 
-    private static void requireSoundExtrusion(Random random, FigureStrokes.Named blob, double bold) {
+    /**
+     * One random extrusion is well formed, grows the figure, reaches as far as its silhouette within
+     * {@code reach} of the figure's size and has no dihedral angle over {@code crease} degrees.
+     */
+    private static void requireSoundExtrusion(Random random, FigureStrokes.Named blob, double bold, double reach, double crease) {
         TriangleMesh figure = TeddyPipeline.build(blob.stroke(), -1, true, FigureOptions.DEFAULT).mesh();
         boolean back = random.nextBoolean();
         Drawn drawn = Drawn.random(random, figure, back, bold);
@@ -45,11 +49,11 @@ class ExtrusionTest {
         double v0 = MeshQuality.volume(figure), v1 = MeshQuality.volume(e.mesh());
         assertTrue(v1 > v0, what + ": the volume grows, " + v0 + " -> " + v1);
         double size = diagonal(figure);
-        // Measured on 40 such cases: within 2.3 % of the figure's size (4.3 % on 40 bolder still).
-        assertEquals(drawn.reach, drawn.partReach(e), 0.05 * size, what + ": the new part reaches as far as the silhouette");
-        // The joint is smoothed: no crease anywhere (measured: largest dihedral angle 28-63 degrees).
+        // Measured on 40 cases of each kind: within 2.4 % of the figure's size, 4.9 % for the bold ones.
+        assertEquals(drawn.reach, drawn.partReach(e), reach * size, what + ": the new part reaches as far as the silhouette");
+        // The joint is smoothed: no crease anywhere (measured: largest dihedral angle 28-62 degrees, 29-69 bold).
         MeshQuality q = MeshQuality.of(e.mesh());
-        assertTrue(q.dihedralMax() < 70, what + ": largest dihedral angle " + q.dihedralMax());
+        assertTrue(q.dihedralMax() < crease, what + ": largest dihedral angle " + q.dihedralMax());
         assertTrue(q.minAngleP5() > 15, what + ": smallest-angle p5 " + q.minAngleP5());
     }
 
