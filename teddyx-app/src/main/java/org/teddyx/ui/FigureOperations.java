@@ -7,7 +7,12 @@ import org.teddyx.geometry.cutting.Cut;
 import org.teddyx.geometry.cutting.CutSide;
 import org.teddyx.geometry.cutting.Cutting;
 import org.teddyx.geometry.cutting.InvalidCutException;
+import org.teddyx.geometry.joining.Join;
+import org.teddyx.geometry.joining.JoinDepth;
+import org.teddyx.geometry.joining.Joining;
+import org.teddyx.geometry.joining.NewPart;
 import org.teddyx.geometry.scribble.ScribbleSmoothing;
+import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.render.CameraMatrices;
@@ -42,7 +47,7 @@ final class FigureOperations {
      * An operation's outcome: the figure it worked on, the figure it made (in the figure's frame)
      * and what to tell the user.
      */
-    record Applied(TriangleMesh before, TriangleMesh after, String status) {}
+    record Applied(TriangleMesh before, TriangleMesh after, String status, String verb) {}
 
     private final Consumer<Applied> applied;
     private final Consumer<String> refused;
@@ -80,11 +85,30 @@ final class FigureOperations {
             refused.accept("The last operation is still running; draw again when it is done.");
             return;
         }
+        submit(op == Operation.CUT ? "Cut refused: " : "Smoothing refused: ", () -> apply(op, figure, px, py, camera, width, height, shift),
+                () -> { });
+    }
+
+    /**
+     * Adds the part a closed stroke drawn on the sketchpad makes to {@code figure}, at
+     * {@code depth} (Edit > Add Parts from the Sketchpad); {@code whenRefused} runs after a
+     * refusal. Call on the Event Dispatch Thread.
+     */
+    void join(TriangleMesh figure, SketchedStroke stroke, JoinDepth depth, Runnable whenRefused) {
+        if (running) {
+            refused.accept("The last operation is still running; draw again when it is done.");
+            whenRefused.run();
+            return;
+        }
+        submit("The part was not added: ", () -> joined(figure, stroke, depth), whenRefused);
+    }
+
+    private void submit(String refusal, java.util.function.Supplier<Applied> work, Runnable whenRefused) {
         running = true;
         new SwingWorker<Applied, Void>() {
             @Override
             protected Applied doInBackground() {
-                return apply(op, figure, px, py, camera, width, height, shift);
+                return work.get();
             }
 
             @Override
@@ -93,14 +117,31 @@ final class FigureOperations {
                 try {
                     applied.accept(get());
                 } catch (java.util.concurrent.ExecutionException e) {
-                    Throwable c = e.getCause();
-                    refused.accept(op == Operation.CUT ? "Cut refused: " + TeddyWindow.describe(c)
-                            : "Smoothing refused: " + TeddyWindow.describe(c));
+                    refused.accept(refusal + TeddyWindow.describe(e.getCause()));
+                    whenRefused.run();
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 }
             }
         }.execute();
+    }
+
+    /**
+     * The joining itself, with no window involved: the stroke, drawn on the pad (y down), is a
+     * closed stroke in the figure's x-y plane with y up, as the pipeline turns a stroke's figure.
+     */
+    static Applied joined(TriangleMesh figure, SketchedStroke stroke, JoinDepth depth) {
+        double[] x = new double[stroke.pointCount()], y = new double[stroke.pointCount()];
+        for (int i = 0; i < x.length; i++) {
+            x[i] = stroke.x(i);
+            y[i] = -stroke.y(i);
+        }
+        TriangleMesh part = NewPart.of(Stroke.of(x, y, null), -1);
+        Join join = Joining.join(figure, part, depth, Joining.defaultBlend(figure));
+        double grown = 100 * (MeshQuality.volume(join.mesh()) / MeshQuality.volume(figure) - 1);
+        return new Applied(figure, join.mesh(), String.format(Locale.ROOT,
+                "Added a part %s: %d triangles, the volume %+.0f %%. Ctrl+Z undoes it.", depth.word().equals("front") ? "in front"
+                        : depth.word().equals("back") ? "behind" : depth.word(), join.mesh().triangleCount(), grown), "joined");
     }
 
     /**
@@ -119,7 +160,7 @@ final class FigureOperations {
             ScribbleSmoothing.Smoothed s = ScribbleSmoothing.smooth(seen, stroke[0], stroke[1], smoothingRadius(figure),
                     ScribbleSmoothing.DEFAULT_ROUNDS);
             return new Applied(figure, frame.fromView(s.mesh()), "Smoothed " + s.vertices()
-                    + " vertices under the scribble. Ctrl+Z undoes it.");
+                    + " vertices under the scribble. Ctrl+Z undoes it.", "smoothed");
         }
         double whole = MeshQuality.volume(figure);
         Cut right = Cutting.cut(seen, stroke[0], stroke[1], CutSide.RIGHT);
@@ -130,6 +171,6 @@ final class FigureOperations {
         return new Applied(figure, after, String.format(Locale.ROOT,
                 "Cut: kept the %s part (%.0f %% of the volume, %d triangles, %d cut face%s). Ctrl+Z undoes it%s.",
                 shift ? "smaller" : "larger", share, after.triangleCount(), kept.faces(), kept.faces() == 1 ? "" : "s",
-                shift ? "" : "; Shift at the stroke's end keeps the smaller part"));
+                shift ? "" : "; Shift at the stroke's end keeps the smaller part"), "cut");
     }
 }

@@ -197,7 +197,8 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
 
     /**
      * Whether a figure of {@code bounds} still shows well in a view framed for {@code framing}:
-     * inside it, give or take a quarter of its diagonal, and not below a third of its size.
+     * inside it (give or take 2 % of its diagonal, a smoothing's bulge), and not below a third of
+     * its size. A figure that grew past it (a part added) is framed anew.
      */
     static boolean framedWell(double[] framing, double[] bounds) {
         double diagonal = 0, size = 0;
@@ -205,7 +206,7 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
             diagonal += (framing[3 + k] - framing[k]) * (framing[3 + k] - framing[k]);
             size += (bounds[3 + k] - bounds[k]) * (bounds[3 + k] - bounds[k]);
         }
-        double slack = Math.sqrt(diagonal) / 4;
+        double slack = 0.02 * Math.sqrt(diagonal);
         for (int k = 0; k < 3; k++) {
             if (bounds[k] < framing[k] - slack || bounds[3 + k] > framing[3 + k] + slack) {
                 return false;

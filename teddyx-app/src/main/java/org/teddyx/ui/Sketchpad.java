@@ -65,6 +65,12 @@ public final class Sketchpad extends JPanel {
     private final transient Map<Stage, StageOverlay> overlays = new EnumMap<>(Stage.class);
     private final transient Set<Stage> visible = EnumSet.of(Stage.POLYGON, Stage.CHORDAL_AXIS, Stage.PRUNED_TRIANGULATION);
     private transient StrokeListener listener = s -> { };
+    /** While set, a stroke drawn on the locked pad is a new part of the figure, handed here (Edit > Add Parts). */
+    private transient java.util.function.Consumer<SketchedStroke> partListener;
+    /** The parts' strokes drawn since the figure's own, shown in their colour until the pad is cleared. */
+    private final transient List<SketchedStroke> parts = new ArrayList<>();
+    private boolean inPart;
+    private static final Color PART = new Color(200, 110, 20);
 
     public Sketchpad() {
         setBackground(Color.WHITE);
@@ -93,7 +99,28 @@ public final class Sketchpad extends JPanel {
         this.listener = l;
     }
 
+    /**
+     * Strokes drawn on the locked pad become new parts, each handed to {@code l}; {@code null}:
+     * the pad takes one stroke again, as the thesis's does.
+     */
+    public void setPartListener(java.util.function.Consumer<SketchedStroke> l) {
+        this.partListener = l;
+    }
+
+    /** The parts' strokes drawn since the pad was last cleared. */
+    public List<SketchedStroke> partStrokes() {
+        return List.copyOf(parts);
+    }
+
     private void press(double x, double y) {
+        if (locked && partListener != null && rejection == null) {
+            drawing.clear();
+            drawing.add(new double[] {x, y});
+            inStroke = true;
+            inPart = true;
+            repaint();
+            return;
+        }
         if (locked) {
             listener.strokeRefused();
             return;
@@ -130,6 +157,17 @@ public final class Sketchpad extends JPanel {
             xy[2 * i + 1] = drawing.get(i)[1];
         }
         drawing.clear();
+        if (inPart) {
+            inPart = false;
+            SketchedStroke part = new SketchedStroke(xy);
+            java.util.function.Consumer<SketchedStroke> l = partListener;
+            if (part.pointCount() >= MIN_POINTS && l != null) {
+                parts.add(part);
+                l.accept(part);
+            }
+            repaint();
+            return;
+        }
         stroke = new SketchedStroke(xy);
         if (stroke.pointCount() < MIN_POINTS) {
             rejectStroke("a stroke needs at least " + MIN_POINTS + " distinct points; press, drag around a shape and release",
@@ -165,6 +203,12 @@ public final class Sketchpad extends JPanel {
         rejectionWhere = where == null ? null : where.clone();
         overlays.clear();
         locked = false;
+        repaint();
+    }
+
+    /** A part's stroke that made no part: it leaves the pad. */
+    public void dropPart(SketchedStroke part) {
+        parts.remove(part);
         repaint();
     }
 
@@ -208,7 +252,9 @@ public final class Sketchpad extends JPanel {
     /** Forgets the stroke and its overlays: File > Clear Sketchpad. */
     public void clear() {
         drawing.clear();
+        parts.clear();
         inStroke = false;
+        inPart = false;
         stroke = null;
         locked = false;
         rejection = null;
@@ -241,9 +287,19 @@ public final class Sketchpad extends JPanel {
     private void paintPad(Graphics2D g, int w, int h, boolean withHints) {
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-        if (inStroke) {
+        if (inStroke && !inPart) {
             drawPath(g, drawing, false, INK, 2f);
             return;
+        }
+        if (inStroke) {
+            drawPath(g, drawing, false, PART, 2f);
+        }
+        for (SketchedStroke part : parts) {
+            List<double[]> pts = new ArrayList<>();
+            for (int i = 0; i < part.pointCount(); i++) {
+                pts.add(new double[] {part.x(i), part.y(i)});
+            }
+            drawPath(g, pts, true, PART, 2f);
         }
         if (stroke == null) {
             if (withHints) {

@@ -71,6 +71,8 @@ public final class TeddyWindow extends JFrame {
     /** Figures an Undo took away, newest first: Redo brings them back, until the figure changes otherwise. */
     private final transient Deque<ShownFigure> undone = new ArrayDeque<>();
     private final transient FigureOperations operations = new FigureOperations(this::operationApplied, this::setError);
+    private transient boolean addingParts;
+    private transient org.teddyx.geometry.joining.JoinDepth partDepth = org.teddyx.geometry.joining.JoinDepth.FRONT;
     /** The operation a stroke over the view does, or {@code null}: the left button turns the view. */
     private transient FigureOperations.Operation operation;
     private transient DeviceControl devices;
@@ -128,7 +130,7 @@ public final class TeddyWindow extends JFrame {
 
             @Override
             public void strokeRefused() {
-                setStatus("One stroke at a time: File > Clear Sketchpad (Ctrl+N) to draw another.");
+                setStatus("One stroke at a time: File > Clear Sketchpad (Ctrl+N) to draw another, or Edit > Add Parts from the Sketchpad (Ctrl+J) to add one to the figure.");
             }
         });
         parameters.setOnChange(previewDelay::restart);
@@ -396,14 +398,59 @@ public final class TeddyWindow extends JFrame {
             setError("The figure changed while the operation ran; nothing was done, draw the stroke again.");
             return;
         }
-        FigureOperations.Operation op = operation;
         replaced.push(shown); // one step in the undo history
         undone.clear();
         lastBuilt = null;
-        String verb = op == FigureOperations.Operation.SMOOTH ? "smoothed" : "cut";
-        show(new ShownFigure(a.after(), null, "the " + verb + " figure (from " + origin(shown.source()) + ")", true),
+        show(new ShownFigure(a.after(), null, "the " + a.verb() + " figure (from " + origin(shown.source()) + ")", true),
                 MeshBuffers.of(a.after()), true);
         setStatus(a.status());
+    }
+
+    /**
+     * Edit > Add Parts from the Sketchpad: while on, a closed stroke drawn on the pad beside the
+     * figure's own adds a part to the figure at {@code depth} (Monster Mash's parts), merged into
+     * one closed figure with a blended seam; off, the pad takes one stroke, as the thesis's does.
+     */
+    void setAddingParts(boolean on) {
+        addingParts = on;
+        menus.addingPartsChosen(on);
+        sketchpad.setPartListener(on ? this::partStroke : null);
+        setStatus(on ? "Adding parts: draw a closed stroke on the sketchpad; it joins the figure " + depthWords(partDepth)
+                + " (Edit > Part Depth). Ctrl+J ends adding parts." : "The sketchpad takes one stroke again.");
+    }
+
+    /** Edit > Part Depth: where the next parts go. */
+    void setPartDepth(org.teddyx.geometry.joining.JoinDepth depth) {
+        partDepth = depth;
+        setStatus("New parts join the figure " + depthWords(depth) + ".");
+    }
+
+    org.teddyx.geometry.joining.JoinDepth partDepth() {
+        return partDepth;
+    }
+
+    boolean addingParts() {
+        return addingParts;
+    }
+
+    private static String depthWords(org.teddyx.geometry.joining.JoinDepth d) {
+        return switch (d.word()) {
+            case "front" -> "in front of it";
+            case "back" -> "behind it";
+            case "through" -> "through its middle";
+            default -> "moved by z " + d.word();
+        };
+    }
+
+    private void partStroke(SketchedStroke s) {
+        org.teddyx.geometry.joining.JoinDepth depth = partDepth;
+        currentFigure(f -> {
+            if (f != shown) {
+                show(f, MeshBuffers.of(f.mesh(), f.cornerNormals()), true);
+            }
+            setStatus("Adding the part (" + s.pointCount() + " points)...");
+            operations.join(f.mesh(), s, depth, () -> sketchpad.dropPart(s));
+        });
     }
 
     /** Where an edited figure first came from: "the sample figure" of "the cut figure (from the sample figure)". */

@@ -44,12 +44,15 @@ final class WindowMenus {
             "  stroke's end keeps the smaller), Ctrl+B smooths under a scribble, Ctrl+T turns the view again;",
             "  right-drag turns the figure meanwhile. The view is orthographic while cutting or smoothing.",
             "  Ctrl+Z / Ctrl+Shift+Z undo / redo a sculpting stroke, a cut, a smoothing or a replacement.",
+            "  Ctrl+J: add parts: each closed stroke drawn on the sketchpad beside the figure's own joins the figure",
+            "  in front of it, behind it or through it (Edit > Part Depth), with a blended seam.",
             "  Replacing a sculpted figure that is not saved asks first; Ctrl+Z then brings it back.");
 
     private final Map<Stage, JCheckBoxMenuItem> overlayItems = new EnumMap<>(Stage.class);
     private final JCheckBoxMenuItem sculptItem = new JCheckBoxMenuItem("Sculpt with the Mouse");
     private final Map<FigureOperations.Operation, JRadioButtonMenuItem> operationItems = new EnumMap<>(FigureOperations.Operation.class);
     private final JRadioButtonMenuItem turnItem = new JRadioButtonMenuItem("Turn the View", true);
+    private final JCheckBoxMenuItem addPartsItem = new JCheckBoxMenuItem("Add Parts from the Sketchpad");
     private final JMenuBar bar;
 
     WindowMenus(TeddyWindow window, FileActions files, SculptController sculpting) {
@@ -158,7 +161,29 @@ final class WindowMenus {
             operationItems.put(op, r);
             edit.add(r);
         }
+        edit.addSeparator();
+        addPartsItem.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_J, InputEvent.CTRL_DOWN_MASK));
+        addPartsItem.addActionListener(e -> window.setAddingParts(addPartsItem.isSelected()));
+        edit.add(addPartsItem);
+        JMenu depth = new JMenu("Part Depth");
+        ButtonGroup depths = new ButtonGroup();
+        String[] titles = {"In Front", "Behind", "Through"};
+        org.teddyx.geometry.joining.JoinDepth[] values = {org.teddyx.geometry.joining.JoinDepth.FRONT,
+            org.teddyx.geometry.joining.JoinDepth.BACK, org.teddyx.geometry.joining.JoinDepth.THROUGH};
+        for (int i = 0; i < titles.length; i++) {
+            org.teddyx.geometry.joining.JoinDepth d = values[i];
+            JRadioButtonMenuItem r = new JRadioButtonMenuItem(titles[i], i == 0);
+            r.addActionListener(e -> window.setPartDepth(d));
+            depths.add(r);
+            depth.add(r);
+        }
+        edit.add(depth);
         return edit;
+    }
+
+    /** Ticks or unticks Add Parts from the Sketchpad, when the window turned it on or off otherwise. */
+    void addingPartsChosen(boolean on) {
+        addPartsItem.setSelected(on);
     }
 
     /** Ticks the item of {@code op} ({@code null}: Turn the View), when the window chose it otherwise. */

@@ -187,4 +187,42 @@ class OperationWindowTest {
         await("turning again", () -> !window.viewer().takesOverlayStrokes() && window.operation() == null);
         assertSame(original, window.viewer().mesh());
     }
+
+    @Test
+    void aStrokeDrawnBesideTheFiguresOwn_addsAPartWhereItWasDrawn_joinedIntoOneClosedFigure_andUndoTakesItAway() throws Exception {
+        Sketchpad pad = window.sketchpad();
+        TriangleMesh opening = window.viewer().mesh();
+        driver.drag(pad, WindowDriver.ellipse(pad, 110, 80, 48));
+        await("the figure of the stroke", () -> !window.building() && window.viewer().mesh() != opening
+                && window.shownFigure().source().equals(TeddyWindow.FIGURE_OF_STROKE));
+        TriangleMesh body = window.viewer().mesh();
+        driver.focus(window);
+        driver.ctrl(KeyEvent.VK_J, false);
+        await("adding parts", () -> window.addingParts());
+
+        // A head on the body's right: its circle reaches 70 pixels past the body's outline.
+        int w = onEdt(pad::getWidth), h = onEdt(pad::getHeight);
+        double[] head = new double[2 * 40];
+        for (int i = 0; i < 40; i++) {
+            double a = 2 * Math.PI * i / 40 * 0.97;
+            head[2 * i] = Math.round(w / 2.0 + 130 + 50 * Math.cos(a));
+            head[2 * i + 1] = Math.round(h / 2.0 + 50 * Math.sin(a));
+        }
+        driver.drag(pad, head);
+        await("the joined figure", () -> !window.operating() && window.shownFigure().source().startsWith("the joined figure"));
+        TriangleMesh joined = window.viewer().mesh();
+        ImageIO.write(driver.capture(window), "png", out.resolve("joined.png").toFile());
+        MeshChecker.assertWellFormed(joined, "the body with its head");
+        assertTrue(MeshQuality.volume(joined) > MeshQuality.volume(body), "the part adds volume");
+        // The pad's x is the figure's x: the head reaches out to the right of the body, as drawn.
+        double bodyRight = body.bounds()[3], joinedRight = joined.bounds()[3];
+        assertTrue(joinedRight > bodyRight + 40, "the head reaches " + (joinedRight - bodyRight) + " past the body, drawn 70 past it");
+        assertEquals(1, pad.partStrokes().size(), "the part's stroke stays on the pad");
+        assertTrue(window.statusText().startsWith("Added a part in front"), window.statusText());
+
+        driver.ctrl(KeyEvent.VK_Z, false);
+        await("the body alone again", () -> window.viewer().mesh() == body);
+        driver.ctrl(KeyEvent.VK_J, false);
+        await("one stroke again", () -> !window.addingParts());
+    }
 }
