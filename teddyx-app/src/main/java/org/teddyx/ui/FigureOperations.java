@@ -30,7 +30,9 @@ final class FigureOperations {
     /** What a stroke over the view does. */
     enum Operation {
         CUT("Cut with a Stroke"),
-        SMOOTH("Smooth with a Scribble");
+        SMOOTH("Smooth with a Scribble"),
+        /** Two strokes: a closed base loop on the surface, then the new part's silhouette. */
+        EXTRUDE("Extrude with Two Strokes");
 
         private final String title;
 
@@ -87,6 +89,33 @@ final class FigureOperations {
         }
         submit(op == Operation.CUT ? "Cut refused: " : "Smoothing refused: ", () -> apply(op, figure, px, py, camera, width, height, shift),
                 () -> { });
+    }
+
+    /**
+     * Teddy's extrusion over the view: {@code base} (a closed loop drawn over the figure) and
+     * {@code silhouette} (from one side of it out and back), both in pane pixels of the view
+     * {@code camera} drew. Call on the Event Dispatch Thread.
+     */
+    void extrude(TriangleMesh figure, double[][] base, double[][] silhouette, CameraMatrices camera, int width, int height) {
+        if (running) {
+            refused.accept("The last operation is still running; draw again when it is done.");
+            return;
+        }
+        submit("Extrusion refused: ", () -> extruded(figure, base, silhouette, camera, width, height), () -> { });
+    }
+
+    /** The extrusion itself, with no window involved: in the view's frame, as the cut. */
+    static Applied extruded(TriangleMesh figure, double[][] base, double[][] silhouette, CameraMatrices camera, int width, int height) {
+        ViewFrame frame = ViewFrame.of(camera);
+        double[][] b = frame.strokeInView(base[0], base[1], width, height);
+        double[][] s = frame.strokeInView(silhouette[0], silhouette[1], width, height);
+        org.teddyx.geometry.extrusion.Extruded e = org.teddyx.geometry.extrusion.Extrusion.extrude(frame.toView(figure), b[0], b[1],
+                s[0], s[1], false);
+        TriangleMesh after = frame.fromView(e.mesh());
+        double grown = 100 * (MeshQuality.volume(after) / MeshQuality.volume(figure) - 1);
+        return new Applied(figure, after, String.format(Locale.ROOT,
+                "Extruded a part of %d triangles from a rim of %d vertices, the volume %+.1f %%. Ctrl+Z undoes it.",
+                e.newTriangles(), e.rimVertices(), grown), "extruded");
     }
 
     /**
@@ -153,6 +182,9 @@ final class FigureOperations {
      */
     static Applied apply(Operation op, TriangleMesh figure, double[] px, double[] py, CameraMatrices camera, int width,
             int height, boolean shift) {
+        if (op == Operation.EXTRUDE) {
+            throw new IllegalArgumentException("an extrusion takes two strokes");
+        }
         ViewFrame frame = ViewFrame.of(camera);
         double[][] stroke = frame.strokeInView(px, py, width, height);
         TriangleMesh seen = frame.toView(figure);

@@ -63,6 +63,8 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     /** The stroke being drawn over the view, in pane pixels, and its brush's half width in figure units. */
     private transient volatile java.util.List<java.awt.Point> overlayStroke;
     private transient volatile double overlayBrush;
+    /** A stroke drawn over the view that waits for the next one (an extrusion's base), in pane pixels. */
+    private transient volatile double[][] pendingStroke;
     /** The outline's colour: a cyan the clay and the background never take, so it is seen (and found) on both. */
     static final java.awt.Color TOOL_OUTLINE = new java.awt.Color(0, 200, 225);
     private final transient AtomicLong frames = new AtomicLong();
@@ -256,6 +258,12 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
         repaint();
     }
 
+    /** Keeps {@code xy} (pane pixels, {x...}, {y...}) drawn over the view until replaced; {@code null} removes it. */
+    public void setPendingStroke(double[][] xy) {
+        this.pendingStroke = xy;
+        repaint();
+    }
+
     /** Whether strokes over the view are taken (and the view is orthographic). */
     public boolean takesOverlayStrokes() {
         return strokeInput != null;
@@ -333,6 +341,25 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     private void paintOverlayStroke(java.awt.Graphics g) {
         java.util.List<java.awt.Point> stroke = overlayStroke;
         CameraMatrices camera = lastCamera;
+        double[][] pending = pendingStroke;
+        if (pending != null && pending[0].length > 1) {
+            java.awt.Graphics2D g2 = (java.awt.Graphics2D) g.create();
+            try {
+                g2.setRenderingHint(java.awt.RenderingHints.KEY_ANTIALIASING, java.awt.RenderingHints.VALUE_ANTIALIAS_ON);
+                java.awt.geom.Path2D.Double path = new java.awt.geom.Path2D.Double();
+                path.moveTo(pending[0][0], pending[1][0]);
+                for (int i = 1; i < pending[0].length; i++) {
+                    path.lineTo(pending[0][i], pending[1][i]);
+                }
+                path.closePath();
+                g2.setColor(TOOL_OUTLINE);
+                g2.setStroke(new java.awt.BasicStroke(2f, java.awt.BasicStroke.CAP_ROUND, java.awt.BasicStroke.JOIN_ROUND, 1f,
+                        new float[] {6f, 4f}, 0f));
+                g2.draw(path);
+            } finally {
+                g2.dispose();
+            }
+        }
         if (stroke == null || stroke.isEmpty()) {
             return;
         }

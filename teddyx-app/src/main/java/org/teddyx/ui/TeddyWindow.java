@@ -72,6 +72,9 @@ public final class TeddyWindow extends JFrame {
     private final transient Deque<ShownFigure> undone = new ArrayDeque<>();
     private final transient FigureOperations operations = new FigureOperations(this::operationApplied, this::setError);
     private transient boolean addingParts;
+    /** Extrusion: the base loop drawn, waiting for its silhouette, and the view it was drawn in. */
+    private transient double[][] pendingBase;
+    private transient org.teddyx.render.CameraMatrices pendingCamera;
     private transient org.teddyx.geometry.joining.JoinDepth partDepth = org.teddyx.geometry.joining.JoinDepth.FRONT;
     /** The operation a stroke over the view does, or {@code null}: the left button turns the view. */
     private transient FigureOperations.Operation operation;
@@ -351,6 +354,8 @@ public final class TeddyWindow extends JFrame {
             setSculpting(false);
         }
         operation = op;
+        pendingBase = null;
+        viewer.setPendingStroke(null);
         menus.operationChosen(op);
         if (op == null) {
             viewer.setOverlayStrokeInput(null, 0);
@@ -358,11 +363,14 @@ public final class TeddyWindow extends JFrame {
             return;
         }
         viewer.setOverlayStrokeInput(this::overlayStroke, brush(op, shown.mesh()));
-        setStatus(op == FigureOperations.Operation.CUT
-                ? "Cut: draw a stroke across the figure; the larger part stays (Shift at the stroke's end: the smaller). "
-                        + "Right-drag turns the figure; Ctrl+T ends cutting."
-                : "Smooth: scribble over a crease or a cut's rim to smooth it away. Right-drag turns the figure; "
-                        + "Ctrl+T ends smoothing.");
+        setStatus(switch (op) {
+            case CUT -> "Cut: draw a stroke across the figure; the larger part stays (Shift at the stroke's end: the smaller). "
+                    + "Right-drag turns the figure; Ctrl+T ends cutting.";
+            case SMOOTH -> "Smooth: scribble over a crease or a cut's rim to smooth it away. Right-drag turns the figure; "
+                    + "Ctrl+T ends smoothing.";
+            case EXTRUDE -> "Extrude: draw a closed loop on the figure, then the new part's silhouette from one side of it out "
+                    + "and back to the other (the part seen from the side). Ctrl+T ends extruding.";
+        });
     }
 
     private static double brush(FigureOperations.Operation op, TriangleMesh figure) {
@@ -387,6 +395,24 @@ public final class TeddyWindow extends JFrame {
         }
         if (sculpting.active() || viewer.isLive()) {
             setError("Sculpting is still ending; draw the stroke again in a moment.");
+            return;
+        }
+        if (op == FigureOperations.Operation.EXTRUDE) {
+            if (pendingBase == null) {
+                pendingBase = new double[][] {px, py};
+                pendingCamera = camera;
+                viewer.setPendingStroke(pendingBase);
+                setStatus("Now the silhouette: from one side of the loop out to the part's tip and back to the other side, "
+                        + "in this view.");
+                return;
+            }
+            double[][] base = pendingBase;
+            org.teddyx.render.CameraMatrices baseCamera = pendingCamera;
+            pendingBase = null;
+            viewer.setPendingStroke(null);
+            setStatus("Extruding the part...");
+            // Both strokes in the base's view: the silhouette is read as the part seen from the side.
+            operations.extrude(shown.mesh(), base, new double[][] {px, py}, baseCamera, width, height);
             return;
         }
         setStatus(op == FigureOperations.Operation.CUT ? "Cutting the figure..." : "Smoothing the figure...");

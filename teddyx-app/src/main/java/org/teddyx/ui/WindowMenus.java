@@ -43,6 +43,7 @@ final class WindowMenus {
             "Edit: Ctrl+K cuts with a stroke drawn across the figure (the larger part stays; Shift at the",
             "  stroke's end keeps the smaller), Ctrl+B smooths under a scribble, Ctrl+T turns the view again;",
             "  right-drag turns the figure meanwhile. The view is orthographic while cutting or smoothing.",
+            "  Ctrl+U extrudes: a closed loop on the figure, then the new part's silhouette from one side of it to the other.",
             "  Ctrl+Z / Ctrl+Shift+Z undo / redo a sculpting stroke, a cut, a smoothing or a replacement.",
             "  Ctrl+J: add parts: each closed stroke drawn on the sketchpad beside the figure's own joins the figure",
             "  in front of it, behind it or through it (Edit > Part Depth), with a blended seam.",
@@ -154,8 +155,11 @@ final class WindowMenus {
         edit.add(turnItem);
         for (FigureOperations.Operation op : FigureOperations.Operation.values()) {
             JRadioButtonMenuItem r = new JRadioButtonMenuItem(op.title());
-            r.setAccelerator(KeyStroke.getKeyStroke(op == FigureOperations.Operation.CUT ? KeyEvent.VK_K : KeyEvent.VK_B,
-                    InputEvent.CTRL_DOWN_MASK));
+            r.setAccelerator(KeyStroke.getKeyStroke(switch (op) {
+                case CUT -> KeyEvent.VK_K;
+                case SMOOTH -> KeyEvent.VK_B;
+                case EXTRUDE -> KeyEvent.VK_U;
+            }, InputEvent.CTRL_DOWN_MASK));
             r.addActionListener(e -> window.chooseOperation(op));
             group.add(r);
             operationItems.put(op, r);

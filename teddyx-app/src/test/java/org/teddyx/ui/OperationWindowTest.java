@@ -225,4 +225,51 @@ class OperationWindowTest {
         driver.ctrl(KeyEvent.VK_J, false);
         await("one stroke again", () -> !window.addingParts());
     }
+
+    /** Left-drags through {@code xy} (pane pixels, x y pairs) over the Mesh Viewing Pane. */
+    private void dragOverView(double[] xy) throws Exception {
+        driver.drag(window.viewer(), xy);
+    }
+
+    @Test
+    void aLoopOnTheFigureThenASilhouette_extrudeAPartTowardsTheViewer_asFarAsDrawn() throws Exception {
+        driver.ctrl(KeyEvent.VK_0, true); // the front view: the figure as its stroke was drawn
+        TriangleMesh original = window.viewer().mesh();
+        CameraMatrices camera = choose(KeyEvent.VK_U);
+        MeshViewPane viewer = window.viewer();
+        int w = onEdt(viewer::getWidth), h = onEdt(viewer::getHeight);
+        double[] c = new double[4];
+        double[] b = original.bounds();
+        camera.project((b[0] + b[3]) / 2, (b[1] + b[4]) / 2, b[5], w, h, c);
+        double cx = c[0], cy = h - c[1], r = 18;
+        double[] loop = new double[2 * 36];
+        for (int i = 0; i < 36; i++) {
+            double a = 2 * Math.PI * i / 36 * 0.97;
+            loop[2 * i] = Math.round(cx + r * Math.cos(a));
+            loop[2 * i + 1] = Math.round(cy + r * Math.sin(a));
+        }
+        dragOverView(loop);
+        await("the loop kept for its silhouette", () -> window.statusText().startsWith("Now the silhouette"));
+        // From the loop's left, up 70 pixels to a rounded tip, down to its right: the part seen from the side.
+        double[] arm = new double[2 * 31];
+        for (int i = 0; i <= 30; i++) {
+            double t = Math.PI * i / 30;
+            arm[2 * i] = Math.round(cx - r * Math.cos(t));
+            arm[2 * i + 1] = Math.round(cy - 70 * Math.sin(t) * Math.min(1, 3 * Math.sin(t)));
+        }
+        dragOverView(arm);
+        await("the extruded figure", () -> !window.operating() && window.shownFigure().source().startsWith("the extruded figure"));
+        TriangleMesh extruded = window.viewer().mesh();
+        ImageIO.write(driver.capture(window), "png", out.resolve("extruded.png").toFile());
+        MeshChecker.assertWellFormed(extruded, "the extruded figure");
+        assertTrue(MeshQuality.volume(extruded) > MeshQuality.volume(original), "the part adds volume");
+        assertTrue(window.statusText().startsWith("Extruded a part"), window.statusText());
+        // The base faces the viewer, so the part stands out towards it, about as far as the silhouette rose.
+        org.teddyx.render.ViewFrame frame = org.teddyx.render.ViewFrame.of(camera);
+        double reach = 70 / frame.pixelsPerUnit(h);
+        double before = frame.toView(original).bounds()[5], after = frame.toView(extruded).bounds()[5];
+        assertTrue(after - before > 0.3 * reach, "the part stands out " + (after - before) + " towards the viewer, drawn " + reach);
+        driver.ctrl(KeyEvent.VK_Z, false);
+        await("the figure before the extrusion", () -> window.viewer().mesh() == original);
+    }
 }
