@@ -1,7 +1,5 @@
 package org.teddyx.geometry.extrusion;
 
-import java.util.ArrayDeque;
-import java.util.Arrays;
 import org.teddyx.mesh.VertexRings;
 
 /**
@@ -23,34 +21,10 @@ final class JointSmoothing {
     /** Smooths {@code p} (x, y, z per vertex) in place about the rim vertices {@code rim}. */
     static void smooth(double[] p, int[] triangles, int[] rim) {
         int n = p.length / 3;
-        int[][] neighbours = VertexRings.of(triangles, n);
-        int[] ring = new int[n];
-        Arrays.fill(ring, -1);
-        ArrayDeque<Integer> queue = new ArrayDeque<>();
+        boolean[] seed = new boolean[n];
         for (int v : rim) {
-            ring[v] = 0;
-            queue.add(v);
+            seed[v] = true;
         }
-        while (!queue.isEmpty()) {
-            int v = queue.poll();
-            if (ring[v] == RINGS) {
-                continue;
-            }
-            for (int w : neighbours[v]) {
-                if (ring[w] < 0) {
-                    ring[w] = ring[v] + 1;
-                    queue.add(w);
-                }
-            }
-        }
-        double[] weight = new double[n];
-        for (int v = 0; v < n; v++) {
-            weight[v] = ring[v] < 0 || ring[v] == RINGS ? 0 : STEP * (RINGS - ring[v]) / RINGS;
-        }
-        double[] next = p.clone();
-        for (int round = 0; round < ROUNDS; round++) {
-            VertexRings.umbrellaStep(p, next, neighbours, weight, 1);
-            System.arraycopy(next, 0, p, 0, p.length);
-        }
+        VertexRings.smoothNear(p, VertexRings.of(triangles, n), seed, RINGS, STEP, ROUNDS);
     }
 }
