@@ -1,19 +1,10 @@
 package org.teddyx.bench;
 
-import java.awt.Color;
-import java.awt.Font;
-import java.awt.Graphics2D;
-import java.awt.RenderingHints;
-import java.awt.image.BufferedImage;
 import java.nio.file.Path;
-import java.util.Locale;
-import javax.imageio.ImageIO;
-import org.teddyx.figures.MeshDrawing;
 import org.teddyx.geometry.extrusion.Extrusion;
 import org.teddyx.geometry.pipeline.FigureOptions;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.mesh.ExportPlacement;
-import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.samples.Samples;
 
@@ -36,22 +27,11 @@ public final class ExtrudePicture {
         TriangleMesh[] meshes = {teddy, withSnout, withTail};
         String[] names = {"the teddy bear", "a snout pulled out of its front", "and a tail out of its back"};
         double[][] turns = {{0, -30}, {-70, -15}, {120, -20}};
-        int w = 420, h = 380, label = 36;
-        BufferedImage grid = new BufferedImage(3 * w, h + label, BufferedImage.TYPE_INT_RGB);
-        Graphics2D g = grid.createGraphics();
-        g.setColor(Color.WHITE);
-        g.fillRect(0, 0, grid.getWidth(), grid.getHeight());
-        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-        g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
+        TriangleMesh[] drawn = new TriangleMesh[meshes.length];
         for (int i = 0; i < meshes.length; i++) {
-            MeshQuality q = MeshQuality.of(meshes[i]);
-            g.drawImage(MeshDrawing.draw(sketchFrame(meshes[i]), w, h, rotation(turns[i][0], turns[i][1]), false), i * w, label, null);
-            g.setColor(Color.BLACK);
-            g.drawString(names[i], i * w + 8, 14);
-            g.drawString(String.format(Locale.ROOT, "%d faces, %s; dihedral max %.0f deg", q.triangles(),
-                    q.closed() && q.manifold() ? "closed manifold, genus " + q.genus() : "OPEN", q.dihedralMax()), i * w + 8, 30);
+            drawn[i] = sketchFrame(meshes[i]);
         }
-        ImageIO.write(grid, "png", Path.of(args[0]).toFile());
+        PictureRow.write(drawn, names, turns, PictureRow::largestDihedral, Path.of(args[0]));
     }
 
     /** A circle of 32 points. */
@@ -102,10 +82,4 @@ public final class ExtrudePicture {
         return m.withPositions(p);
     }
 
-    /** A turn about the vertical axis, then a tilt about the horizontal one (degrees). */
-    private static double[] rotation(double about, double tilt) {
-        double ca = Math.cos(Math.toRadians(about)), sa = Math.sin(Math.toRadians(about));
-        double ct = Math.cos(Math.toRadians(tilt)), st = Math.sin(Math.toRadians(tilt));
-        return new double[] {ca, 0, sa, st * sa, ct, -st * ca, -ct * sa, st, ct * ca};
-    }
 }

@@ -1,21 +1,12 @@
 package org.teddyx.bench;
 
-import java.awt.Color;
-import java.awt.Font;
-import java.awt.Graphics2D;
-import java.awt.RenderingHints;
-import java.awt.image.BufferedImage;
 import java.nio.file.Path;
-import java.util.Locale;
-import javax.imageio.ImageIO;
-import org.teddyx.figures.MeshDrawing;
 import org.teddyx.geometry.joining.JoinDepth;
 import org.teddyx.geometry.joining.Joining;
 import org.teddyx.geometry.joining.NewPart;
 import org.teddyx.geometry.pipeline.FigureOptions;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.stroke.Stroke;
-import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.samples.Samples;
 
@@ -38,22 +29,7 @@ public final class JoinPicture {
         TriangleMesh[] meshes = {belly, tail, bar};
         String[] names = {"a belly added in front", "a tail added behind", "a bar through the body"};
         double[][] turns = {{-60, -15}, {150, -15}, {-35, -25}};
-        int pw = 420, ph = 380, label = 36;
-        BufferedImage grid = new BufferedImage(3 * pw, ph + label, BufferedImage.TYPE_INT_RGB);
-        Graphics2D g = grid.createGraphics();
-        g.setColor(Color.WHITE);
-        g.fillRect(0, 0, grid.getWidth(), grid.getHeight());
-        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-        g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
-        for (int i = 0; i < meshes.length; i++) {
-            MeshQuality q = MeshQuality.of(meshes[i]);
-            g.drawImage(MeshDrawing.draw(meshes[i], pw, ph, rotation(turns[i][0], turns[i][1]), false), i * pw, label, null);
-            g.setColor(Color.BLACK);
-            g.drawString(names[i], i * pw + 8, 14);
-            g.drawString(String.format(Locale.ROOT, "%d faces, %s; min angle p5 %.0f deg", q.triangles(),
-                    q.closed() && q.manifold() ? "closed manifold, genus " + q.genus() : "OPEN", q.minAngleP5()), i * pw + 8, 30);
-        }
-        ImageIO.write(grid, "png", Path.of(args[0]).toFile());
+        PictureRow.write(meshes, names, turns, PictureRow::smallestAngle, Path.of(args[0]));
     }
 
     /** A closed stroke of 64 points round an ellipse in the figure's frame. */
@@ -68,11 +44,4 @@ public final class JoinPicture {
         return Stroke.of(x, y, null);
     }
 
-    /** A turn about the vertical axis, then a tilt about the horizontal one (degrees). */
-    private static double[] rotation(double about, double tilt) {
-        double ca = Math.cos(Math.toRadians(about)), sa = Math.sin(Math.toRadians(about));
-        double ct = Math.cos(Math.toRadians(tilt)), st = Math.sin(Math.toRadians(tilt));
-        // tilt (about x) times turn (about y), row-major
-        return new double[] {ca, 0, sa, st * sa, ct, -st * ca, -ct * sa, st, ct * ca};
-    }
 }
