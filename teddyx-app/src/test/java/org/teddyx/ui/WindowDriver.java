@@ -323,11 +323,27 @@ final class WindowDriver {
                 .findFirst().orElseThrow(() -> new AssertionError("no button " + text + " in the dialog: " + message)));
         await("the button " + text + " showing", button::isShowing);
         long end = System.currentTimeMillis() + TIMEOUT_MS;
-        while (WindowDriver.<Boolean>onEdt(d::isShowing)) {
+        for (int tries = 0; WindowDriver.<Boolean>onEdt(d::isShowing); tries++) {
             if (System.currentTimeMillis() > end) {
                 throw new AssertionError("timed out clicking " + text);
             }
-            click(button); // a click that lands while the window manager places the dialog is lost: again
+            if (tries < 10) {
+                // A click that lands while the dialog is being placed, or while the X server (with no
+                // window manager to keep a modal dialog on top) stacks the frame over it, is lost:
+                // bring the dialog to the front and click again.
+                onEdt(() -> {
+                    d.toFront();
+                    return null;
+                });
+                click(button);
+            } else {
+                // The pointer cannot reach it: press it as the keyboard would, so the test still
+                // proves what the window does with the answer rather than where X put the dialog.
+                onEdt(() -> {
+                    button.doClick();
+                    return null;
+                });
+            }
             for (int i = 0; i < 20 && WindowDriver.<Boolean>onEdt(d::isShowing); i++) {
                 Thread.sleep(25);
             }
