@@ -15,6 +15,7 @@ import org.teddyx.geometry.scribble.ScribbleSmoothing;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.Vec3;
 import org.teddyx.render.CameraMatrices;
 import org.teddyx.render.ViewFrame;
 
@@ -69,11 +70,7 @@ final class FigureOperations {
     /** The brush radius of the smoothing scribble on {@code figure}: a share of its size, as the command's default. */
     static double smoothingRadius(TriangleMesh figure) {
         double[] b = figure.bounds();
-        return ScribbleSmoothing.DEFAULT_RADIUS_SHARE * Math.sqrt(sq(b[3] - b[0]) + sq(b[4] - b[1]) + sq(b[5] - b[2]));
-    }
-
-    private static double sq(double v) {
-        return v * v;
+        return ScribbleSmoothing.DEFAULT_RADIUS_SHARE * Vec3.length(b[3] - b[0], b[4] - b[1], b[5] - b[2]);
     }
 
     /**
@@ -83,10 +80,6 @@ final class FigureOperations {
      */
     void run(Operation op, TriangleMesh figure, double[] px, double[] py, CameraMatrices camera, int width, int height,
             boolean shift) {
-        if (running) {
-            refused.accept("The last operation is still running; draw again when it is done.");
-            return;
-        }
         submit(op == Operation.CUT ? "Cut refused: " : "Smoothing refused: ", () -> apply(op, figure, px, py, camera, width, height, shift),
                 () -> { });
     }
@@ -97,10 +90,6 @@ final class FigureOperations {
      * {@code camera} drew. Call on the Event Dispatch Thread.
      */
     void extrude(TriangleMesh figure, double[][] base, double[][] silhouette, CameraMatrices camera, int width, int height) {
-        if (running) {
-            refused.accept("The last operation is still running; draw again when it is done.");
-            return;
-        }
         submit("Extrusion refused: ", () -> extruded(figure, base, silhouette, camera, width, height), () -> { });
     }
 
@@ -124,15 +113,16 @@ final class FigureOperations {
      * refusal. Call on the Event Dispatch Thread.
      */
     void join(TriangleMesh figure, SketchedStroke stroke, JoinDepth depth, Runnable whenRefused) {
+        submit("The part was not added: ", () -> joined(figure, stroke, depth), whenRefused);
+    }
+
+    /** Runs {@code work} off the Event Dispatch Thread, unless one runs already; {@code whenRefused} after any refusal. */
+    private void submit(String refusal, java.util.function.Supplier<Applied> work, Runnable whenRefused) {
         if (running) {
             refused.accept("The last operation is still running; draw again when it is done.");
             whenRefused.run();
             return;
         }
-        submit("The part was not added: ", () -> joined(figure, stroke, depth), whenRefused);
-    }
-
-    private void submit(String refusal, java.util.function.Supplier<Applied> work, Runnable whenRefused) {
         running = true;
         new SwingWorker<Applied, Void>() {
             @Override
