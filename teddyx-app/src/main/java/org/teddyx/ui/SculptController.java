@@ -70,7 +70,7 @@ final class SculptController {
             return;
         }
         double[] b = figure.bounds();
-        figureRadius = Math.sqrt((b[3] - b[0]) * (b[3] - b[0]) + (b[4] - b[1]) * (b[4] - b[1]) + (b[5] - b[2]) * (b[5] - b[2])) / 2;
+        figureRadius = org.teddyx.mesh.Vec3.length(b[3] - b[0], b[4] - b[1], b[5] - b[2]) / 2;
         boolean withDevice = haptics != null && haptics.kind() != org.teddyx.feel.DeviceKind.MOUSE;
         if (withDevice) {
             // The tool is the felt cursor: only what the cursor presses into is carved.

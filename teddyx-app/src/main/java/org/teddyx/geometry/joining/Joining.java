@@ -44,7 +44,7 @@ public final class Joining {
     /** The default blend radius for {@code figure}: {@link #DEFAULT_BLEND} of its bounding-box diagonal. */
     public static double defaultBlend(TriangleMesh figure) {
         double[] b = figure.bounds();
-        return DEFAULT_BLEND * Math.sqrt((b[3] - b[0]) * (b[3] - b[0]) + (b[4] - b[1]) * (b[4] - b[1]) + (b[5] - b[2]) * (b[5] - b[2]));
+        return DEFAULT_BLEND * Vec3.length(b[3] - b[0], b[4] - b[1], b[5] - b[2]);
     }
 
     /**
