@@ -342,36 +342,30 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
         java.util.List<java.awt.Point> stroke = overlayStroke;
         CameraMatrices camera = lastCamera;
         double[][] pending = pendingStroke;
-        if (pending != null && pending[0].length > 1) {
-            java.awt.Graphics2D g2 = (java.awt.Graphics2D) g.create();
-            try {
-                g2.setRenderingHint(java.awt.RenderingHints.KEY_ANTIALIASING, java.awt.RenderingHints.VALUE_ANTIALIAS_ON);
-                java.awt.geom.Path2D.Double path = new java.awt.geom.Path2D.Double();
-                path.moveTo(pending[0][0], pending[1][0]);
-                for (int i = 1; i < pending[0].length; i++) {
-                    path.lineTo(pending[0][i], pending[1][i]);
-                }
-                path.closePath();
-                g2.setColor(TOOL_OUTLINE);
-                g2.setStroke(new java.awt.BasicStroke(2f, java.awt.BasicStroke.CAP_ROUND, java.awt.BasicStroke.JOIN_ROUND, 1f,
-                        new float[] {6f, 4f}, 0f));
-                g2.draw(path);
-            } finally {
-                g2.dispose();
-            }
-        }
-        if (stroke == null || stroke.isEmpty()) {
+        boolean drawing = stroke != null && !stroke.isEmpty();
+        if (!drawing && (pending == null || pending[0].length < 2)) {
             return;
         }
         java.awt.Graphics2D g2 = (java.awt.Graphics2D) g.create();
         try {
             g2.setRenderingHint(java.awt.RenderingHints.KEY_ANTIALIASING, java.awt.RenderingHints.VALUE_ANTIALIAS_ON);
-            java.awt.geom.Path2D.Double path = new java.awt.geom.Path2D.Double();
-            java.util.List<java.awt.Point> points = java.util.List.copyOf(stroke);
-            path.moveTo(points.get(0).x, points.get(0).y);
-            for (java.awt.Point p : points) {
-                path.lineTo(p.x, p.y);
+            g2.setColor(TOOL_OUTLINE);
+            if (pending != null && pending[0].length > 1) {
+                // An extrusion's base, dashed: it waits for its silhouette.
+                g2.setStroke(new java.awt.BasicStroke(2f, java.awt.BasicStroke.CAP_ROUND, java.awt.BasicStroke.JOIN_ROUND, 1f,
+                        new float[] {6f, 4f}, 0f));
+                g2.draw(path(pending[0], pending[1], true));
             }
+            if (!drawing) {
+                return;
+            }
+            java.util.List<java.awt.Point> points = java.util.List.copyOf(stroke);
+            double[] xs = new double[points.size()], ys = new double[points.size()];
+            for (int i = 0; i < xs.length; i++) {
+                xs[i] = points.get(i).x;
+                ys[i] = points.get(i).y;
+            }
+            java.awt.geom.Path2D path = path(xs, ys, false);
             double brush = overlayBrush;
             if (brush > 0 && camera != null) {
                 // The brush's reach, as wide on screen as it is on the figure.
@@ -379,13 +373,25 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
                 g2.setColor(new java.awt.Color(TOOL_OUTLINE.getRed(), TOOL_OUTLINE.getGreen(), TOOL_OUTLINE.getBlue(), 70));
                 g2.setStroke(new java.awt.BasicStroke(Math.max(2f, wide), java.awt.BasicStroke.CAP_ROUND, java.awt.BasicStroke.JOIN_ROUND));
                 g2.draw(path);
+                g2.setColor(TOOL_OUTLINE);
             }
-            g2.setColor(TOOL_OUTLINE);
             g2.setStroke(new java.awt.BasicStroke(2f, java.awt.BasicStroke.CAP_ROUND, java.awt.BasicStroke.JOIN_ROUND));
             g2.draw(path);
         } finally {
             g2.dispose();
         }
+    }
+
+    private static java.awt.geom.Path2D path(double[] xs, double[] ys, boolean closed) {
+        java.awt.geom.Path2D.Double path = new java.awt.geom.Path2D.Double();
+        path.moveTo(xs[0], ys[0]);
+        for (int i = 1; i < xs.length; i++) {
+            path.lineTo(xs[i], ys[i]);
+        }
+        if (closed) {
+            path.closePath();
+        }
+        return path;
     }
 
     /** Whether a sculpted figure is drawn from live buffers. */
