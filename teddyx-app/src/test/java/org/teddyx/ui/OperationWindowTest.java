@@ -37,8 +37,7 @@ class OperationWindowTest {
     @BeforeEach
     void open(TestInfo info) throws Exception {
         Displays.require();
-        out = Path.of("target", "ui-test", info.getTestMethod().orElseThrow().getName()).toAbsolutePath();
-        Files.createDirectories(out);
+        out = WindowDriver.freshFolder(info);
         driver = new WindowDriver();
         window = WindowDriver.openOnSample(new StrokeToFigure());
         driver.focus(window);

@@ -60,16 +60,7 @@ class TeddyWindowTest {
     @BeforeEach
     void open(TestInfo info) throws Exception {
         Displays.require();
-        out = Path.of("target", "ui-test", info.getTestMethod().orElseThrow().getName()).toAbsolutePath();
-        // A fresh folder each run: a file left from an earlier run would bring up "Replace it?".
-        if (Files.exists(out)) {
-            try (java.util.stream.Stream<Path> old = Files.walk(out)) {
-                for (Path p : old.sorted(java.util.Comparator.reverseOrder()).toList()) {
-                    Files.delete(p);
-                }
-            }
-        }
-        Files.createDirectories(out);
+        out = WindowDriver.freshFolder(info);
         driver = new WindowDriver();
         pipeline = new RecordingPipeline(new StrokeToFigure());
         window = WindowDriver.openOnSample(pipeline);

@@ -54,6 +54,23 @@ final class WindowDriver {
         return window;
     }
 
+    /**
+     * An empty folder for {@code info}'s test's files and screenshots, under target/ui-test: a
+     * file left from an earlier run would bring up "Replace it?".
+     */
+    static java.nio.file.Path freshFolder(org.junit.jupiter.api.TestInfo info) throws java.io.IOException {
+        java.nio.file.Path out = java.nio.file.Path.of("target", "ui-test", info.getTestMethod().orElseThrow().getName()).toAbsolutePath();
+        if (java.nio.file.Files.exists(out)) {
+            try (java.util.stream.Stream<java.nio.file.Path> old = java.nio.file.Files.walk(out)) {
+                for (java.nio.file.Path p : old.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                    java.nio.file.Files.delete(p);
+                }
+            }
+        }
+        java.nio.file.Files.createDirectories(out);
+        return out;
+    }
+
     /** Disposes of a window a test opened; nothing when it never opened. */
     static void close(TeddyWindow window) throws Exception {
         if (window != null) {

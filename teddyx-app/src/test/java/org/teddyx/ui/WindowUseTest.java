@@ -43,15 +43,7 @@ class WindowUseTest {
     @BeforeEach
     void open(TestInfo info) throws Exception {
         Displays.require();
-        out = Path.of("target", "ui-test", info.getTestMethod().orElseThrow().getName()).toAbsolutePath();
-        if (Files.exists(out)) {
-            try (java.util.stream.Stream<Path> old = Files.walk(out)) {
-                for (Path p : old.sorted(java.util.Comparator.reverseOrder()).toList()) {
-                    Files.delete(p);
-                }
-            }
-        }
-        Files.createDirectories(out);
+        out = WindowDriver.freshFolder(info);
         preference = new DevicePreference(out.resolve("device.properties"));
         driver = new WindowDriver();
         pipeline = new RecordingPipeline(new StrokeToFigure());
