@@ -41,6 +41,8 @@ public final class TeddyWindow extends JFrame {
     static final int PREVIEW_DELAY_MS = 150;
     /** What the figure of the stroke on the pad is called, and what it becomes when that stroke goes. */
     static final String FIGURE_OF_STROKE = "the figure of the stroke";
+    /** The width the window opens at when the screen has room: the status of a figure fits in two lines. */
+    static final int DEFAULT_WIDTH = 1240;
     static final String FIGURE_OF_CLEARED_STROKE = "the figure of the cleared stroke";
     static final String FIGURE_OF_PREVIOUS_STROKE = "the figure of the previous stroke";
 
@@ -141,7 +143,20 @@ public final class TeddyWindow extends JFrame {
         setStatus("Draw a closed stroke in the sketchpad; the Mesh Viewing Pane shows " + shown.source()
                 + ". Drag there to rotate, wheel to zoom.");
         pack();
+        fitDefaultWidth();
         setLocationByPlatform(true);
+    }
+
+    /**
+     * The packed width is the two panes' (about 1,000 pixels), where a figure's quality figures
+     * take three lines of the status bar: open wider, so that they take two, when the screen has
+     * room, and never wider than the screen.
+     */
+    private void fitDefaultWidth() {
+        java.awt.Rectangle screen = getGraphicsConfiguration() == null
+                ? new java.awt.Rectangle(DEFAULT_WIDTH, getHeight())
+                : java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds();
+        setSize(Math.max(getWidth(), Math.min(DEFAULT_WIDTH, screen.width)), Math.min(getHeight(), screen.height));
     }
 
     private static JPanel titled(String title, java.awt.Component body, java.awt.Component footer) {

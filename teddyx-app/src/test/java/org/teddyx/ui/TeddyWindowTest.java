@@ -310,8 +310,12 @@ class TeddyWindowTest {
         assertFalse(onEdt(roundness::isEnabled), "roundness shapes the chordal inflation only");
         screenshot("panel-with-poisson-inflation");
 
+        // Counted, as for the Poisson figure: the build starts after the preview's delay, so "not building" alone
+        // can be seen before it starts, with the Poisson figure still on screen.
+        int poissonCalls = pipeline.calls.size();
         driver.choose(inflation, InflationKind.CHORDAL);
-        await("the chordal figure again", () -> panel.parameters().inflation() == InflationKind.CHORDAL && !window.building()
+        await("the chordal figure again", () -> panel.parameters().inflation() == InflationKind.CHORDAL
+                && pipeline.calls.size() > poissonCalls && !window.building()
                 && window.viewer().mesh() == pipeline.lastFigure);
         assertEquals(chordal, window.viewer().mesh());
         assertTrue(onEdt(roundness::isEnabled));

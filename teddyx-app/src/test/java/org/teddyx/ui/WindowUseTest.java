@@ -291,6 +291,28 @@ class WindowUseTest {
     }
 
     @Test
+    void atTheDefaultSize_aFiguresStatusTakesAtMostTwoLines_andTheParametersFitInTwoRows() throws Exception {
+        drawFigure(150, 110);
+        String said = window.statusText();
+        assertTrue(said.startsWith("Figure of ") && said.contains("dihedral"), said);
+        javax.swing.JTextArea area = window.statusBar().messageArea();
+        await("the status laid out", () -> area.getHeight() >= area.getPreferredSize().height);
+        int lines = onEdt(() -> {
+            int lineHeight = area.getFontMetrics(area.getFont()).getHeight();
+            java.awt.geom.Rectangle2D first = area.modelToView2D(0), last = area.modelToView2D(area.getText().length());
+            return 1 + (int) Math.round((last.getY() - first.getY()) / lineHeight);
+        });
+        assertTrue(lines <= 2, "the figure's status in " + lines + " lines: " + said);
+        // The figure label on the right is whole: its preferred width is what it was given.
+        javax.swing.JLabel figure = onEdt(() -> WindowDriver.find(window.statusBar(), javax.swing.JLabel.class).get(0));
+        assertTrue(onEdt(figure::getWidth) >= onEdt(() -> figure.getPreferredSize().width), window.figureInfo());
+        // The parameter panel is not squeezed: every control has at least its preferred width.
+        javax.swing.JPanel panel = window.parameterPanel();
+        assertTrue(onEdt(panel::getWidth) >= onEdt(() -> panel.getPreferredSize().width), "the parameter panel fits");
+        ImageIO.write(driver.capture(window), "png", out.resolve("default-size.png").toFile());
+    }
+
+    @Test
     void choosingNoDevice_saysSo_andIsRememberedForTheNextStart() throws Exception {
         onEdt(() -> {
             window.enableDevices(preference, DeviceKind.MOUSE);
