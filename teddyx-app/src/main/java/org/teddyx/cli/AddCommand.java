@@ -46,7 +46,7 @@ final class AddCommand implements Command {
     private JoinDepth depth = JoinDepth.FRONT;
 
     @Option(names = "--blend", paramLabel = "R", converter = OptionValues.BlendRadius.class,
-            description = "the seam's blend radius (default 3 % of the figure's diagonal; 0: a sharp seam)")
+            description = "the seam's blend radius (default 3 %% of the figure's diagonal; 0: a sharp seam)")
     private double blend = Double.NaN;
 
     @Mixin

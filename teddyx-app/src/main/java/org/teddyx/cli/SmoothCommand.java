@@ -35,7 +35,7 @@ final class SmoothCommand implements Command {
     private Path scribbleFile;
 
     @Option(names = "--radius", paramLabel = "R", converter = OptionValues.SmoothingRadius.class,
-            description = "the brush radius (default 5 % of the figure's x-y diagonal)")
+            description = "the brush radius (default 5 %% of the figure's x-y diagonal)")
     private double radius = Double.NaN;
 
     @Option(names = "--rounds", paramLabel = "K", converter = OptionValues.SmoothingRounds.class,

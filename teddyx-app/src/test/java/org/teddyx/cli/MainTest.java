@@ -34,6 +34,20 @@ class MainTest {
     void everyCommandsHelpPrintsItsSynopsisAndSucceeds() {
         List<CommandSpec> all = everyCommand();
         assertEquals(Main.commands().size() + 5, all.size(), "every command and the five benchmarks");
+        // picocli warns on the process's own stderr (a description with a lone '%' is a format
+        // string it cannot format), past the streams a command is given: listen there too.
+        java.io.PrintStream stderr = System.err;
+        java.io.ByteArrayOutputStream warnings = new java.io.ByteArrayOutputStream();
+        System.setErr(new java.io.PrintStream(warnings, true, java.nio.charset.StandardCharsets.UTF_8));
+        try {
+            everyHelp(all);
+        } finally {
+            System.setErr(stderr);
+        }
+        assertEquals("", warnings.toString(java.nio.charset.StandardCharsets.UTF_8), "nothing on the process's stderr");
+    }
+
+    private static void everyHelp(List<CommandSpec> all) {
         for (CommandSpec c : all) {
             String name = Main.commandName(c);
             List<String> args = new ArrayList<>(List.of(name.split(" ")));
