@@ -92,7 +92,7 @@ final class InflateCommand implements Command {
         header.put("generator", "teddyx inflate");
         header.put("stroke", String.valueOf(stroke.getFileName()));
         header.putAll(options.describe());
-        boolean axis = options.inflationKind() == InflationKind.CHORDAL;  // the Poisson inflation has no axis to be rough along
+        boolean axis = !Double.isNaN(inflated.roughness());  // the Poisson and disc inflations have no axis to be rough along
         if (axis) {
             header.put("roughness", format(inflated.roughness()));
             header.put("sleeve roughness", format(inflated.sleeveRoughness()));

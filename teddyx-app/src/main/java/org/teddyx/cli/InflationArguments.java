@@ -26,7 +26,7 @@ final class InflationArguments {
             description = "the elevation factor: heights are F times the chordal axis's distances (the thesis uses 1 to 4)")
     double elevation = InflationOptions.DEFAULT.elevation();
 
-    @Option(names = "--elevation-mode", paramLabel = "thesis|teddy", description = "how the heights are taken (default thesis)")
+    @Option(names = "--elevation-mode", paramLabel = "thesis|teddy", description = "how the heights are taken (default thesis; teddy on the default route: from the stroke's medial radius, a sphere from a circle)")
     ElevationMode mode = InflationOptions.DEFAULT.mode();
 
     @Option(names = "--roundness", paramLabel = "N", converter = OptionValues.Roundness.class,

@@ -44,8 +44,9 @@ class InflateCommandTest {
     @Test
     void writesAClosedMeshWithNormalsAndTheParametersInTheHeader(@TempDir Path dir) throws Exception {
         Path obj = dir.resolve("arms.obj");
+        // The thesis's route: its figure is the chordal arcs', so its header has their roughness.
         Result r = run(new InflateCommand(BUILT_IN), "arms.json", "--elevation", "2", "--elevation-mode", "teddy",
-                "--roundness", "3", "--iterations", "5", "--report", "-o", obj.toString());
+                "--roundness", "3", "--iterations", "5", "--faithful", "--report", "-o", obj.toString());
         assertEquals(0, r.status(), r.err());
         String text = Files.readString(obj);
         for (String expected : List.of("# TeddyX", "# generator = teddyx inflate", "# stroke = arms.json", "# elevation = 2.0",
@@ -61,6 +62,19 @@ class InflateCommandTest {
         try (var files = Files.list(dir)) {
             assertEquals(1, files.count(), "no temporary file left behind");
         }
+    }
+
+    @Test
+    void teddysModeOnTheDefaultRoute_saysItsHeightsComeFromTheMedialRadius_andReportsNoAxisRoughness(@TempDir Path dir)
+            throws Exception {
+        Path obj = dir.resolve("arms.obj");
+        Result r = run(new InflateCommand(BUILT_IN), "arms.json", "--elevation-mode", "teddy", "--report", "-o", obj.toString());
+        assertEquals(0, r.status(), r.err());
+        String text = Files.readString(obj);
+        assertTrue(text.contains("# elevation-mode = teddy") && text.contains("# heights = medial radius"), text.substring(0, 600));
+        assertFalse(text.contains("# roughness = "), "no chordal arcs, no roughness along them");
+        assertFalse(r.out().contains("roughness "), r.out());
+        MeshChecker.assertWellFormed(ObjReader.read(obj).mesh(), "the figure");
     }
 
     @Test

@@ -90,6 +90,9 @@ public record FigureOptions(TriangulationMethod method, InflationKind inflationK
             m.put("elevation", Double.toString(inflation.elevation()));
         }
         m.put("route", route.word());
+        if (TeddyPipeline.roundTeddy(this)) {
+            m.put("heights", "medial radius (Teddy's round profile, no chordal arcs)");
+        }
         if (route == Route.BEAUTIFIED) {
             m.put("remeshing", String.format(Locale.ROOT, "isotropic, %d rounds, %d fairing steps%s", remesh.iterations(),
                     remesh.fairingSteps(), remesh.edgeLength() > 0 ? ", edge length " + remesh.edgeLength() : ""));

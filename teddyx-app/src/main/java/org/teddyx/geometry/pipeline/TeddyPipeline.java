@@ -3,6 +3,8 @@ package org.teddyx.geometry.pipeline;
 import java.util.Optional;
 import org.teddyx.geometry.chordal.ChordalAxis;
 import org.teddyx.geometry.chordal.Pruning;
+import org.teddyx.geometry.disc.DiscInflation;
+import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.FlatFigures;
 import org.teddyx.geometry.inflation.InflatedFigure;
 import org.teddyx.geometry.inflation.Inflation;
@@ -85,12 +87,25 @@ public final class TeddyPipeline {
      */
     public static final int BEAUTIFIED_MIN_ROUNDNESS = 16;
 
+    /**
+     * Whether the options ask for Teddy's round figure made well: the chordal inflation in Teddy's
+     * elevation mode, round (roundness above 0), on the beautified route. Its heights then come
+     * from the stroke's medial radius ({@link DiscInflation}), which the chordal axis only
+     * approximates, so that a circle gives a sphere; the thesis's mode and route keep the arcs.
+     */
+    public static boolean roundTeddy(FigureOptions options) {
+        return options.inflationKind() == InflationKind.CHORDAL && options.route() == Route.BEAUTIFIED
+                && options.inflation().mode() == ElevationMode.TEDDY && options.inflation().roundness() > 0;
+    }
+
     /** The 3D half of the pipeline: a flat figure inflated, smoothed, beautified and refined as the options say. */
     public static Shaped shape(PlanarFigure planar, FigureOptions options) {
         InflationOptions inflation = options.inflation();
         InflatedFigure inflated;
         if (options.inflationKind() == InflationKind.POISSON) {
             inflated = InflatedFigure.withoutAxis(PoissonInflation.inflate(planar, inflation.elevation()));
+        } else if (roundTeddy(options)) {
+            inflated = InflatedFigure.withoutAxis(DiscInflation.inflate(planar, inflation.elevation()));
         } else {
             if (options.route() == Route.BEAUTIFIED && inflation.roundness() > 0) {
                 inflation = inflation.withRoundness(Math.max(BEAUTIFIED_MIN_ROUNDNESS, inflation.roundness()));

@@ -8,7 +8,6 @@ import java.util.Map;
 import org.teddyx.geometry.Point2;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.stroke.Stroke;
-import org.teddyx.geometry.triangulation.Triangle;
 import org.teddyx.geometry.triangulation.Triangulation;
 import org.teddyx.mesh.TriangleMesh;
 
@@ -46,7 +45,7 @@ public final class PoissonInflation {
      * The rim of a flat figure as a polygon, walked along its rim edges (an edge between two
      * boundary points that only one triangle has), in the flat figure's frame.
      */
-    static Stroke rim(PlanarFigure figure) {
+    public static Stroke rim(PlanarFigure figure) {
         int n = figure.pointCount();
         Map<Long, Integer> count = new HashMap<>();
         for (int t = 0; t < figure.triangleCount(); t++) {
@@ -99,34 +98,13 @@ public final class PoissonInflation {
         }
         PoissonDomain domain = PoissonDomain.of(polygon, spacing);
         Triangulation t = domain.triangulation();
-        int m = domain.boundaryPoints(), n = t.points().size(), inner = n - m;
+        int m = domain.boundaryPoints(), n = t.points().size();
         double[] f = PoissonSolver.solve(t, m, SOURCE);
-        // Vertices: the stroke's points, the inner points above, the inner points below.
-        double[] xyz = new double[3 * (m + 2 * inner)];
-        List<Point2> pts = t.points();
-        for (int i = 0; i < n; i++) {
-            double h = i < m ? 0 : elevation * Math.sqrt(Math.max(0, f[i]));
-            put(xyz, i, pts.get(i), h, negateY);
-            if (i >= m) {
-                put(xyz, i + inner, pts.get(i), -h, negateY);
-            }
+        double[] heights = new double[n];
+        for (int i = m; i < n; i++) {
+            heights[i] = elevation * Math.sqrt(Math.max(0, f[i]));
         }
-        List<Triangle> tris = t.triangles();
-        int[] out = new int[6 * tris.size()];
-        int k = 0;
-        // The CDT's triangles are counter-clockwise in the polygon's frame; once y is negated they
-        // turn clockwise. The upper half faces +z, the lower half -z.
-        for (Triangle tri : tris) {
-            out[k++] = tri.a();
-            out[k++] = negateY ? tri.c() : tri.b();
-            out[k++] = negateY ? tri.b() : tri.c();
-        }
-        for (Triangle tri : tris) {
-            out[k++] = below(tri.a(), m, inner);
-            out[k++] = below(negateY ? tri.b() : tri.c(), m, inner);
-            out[k++] = below(negateY ? tri.c() : tri.b(), m, inner);
-        }
-        return new TriangleMesh(xyz, out);
+        return RaisedDomain.mirrored(t, m, heights, negateY);
     }
 
     /** The most points the resampled stroke may have: a sliver of a stroke has a long rim and next to no area. */
@@ -145,15 +123,5 @@ public final class PoissonInflation {
             perimeter += Math.hypot(polygon.x(j) - polygon.x(i), polygon.y(j) - polygon.y(i));
         }
         return Math.max(Math.sqrt(Math.abs(twice) / 2 / (Math.sqrt(3) / 4 * TARGET_TRIANGLES)), perimeter / MAX_RIM_POINTS);
-    }
-
-    private static int below(int v, int m, int inner) {
-        return v < m ? v : v + inner;
-    }
-
-    private static void put(double[] xyz, int v, Point2 p, double z, boolean negateY) {
-        xyz[3 * v] = p.x();
-        xyz[3 * v + 1] = negateY ? -p.y() : p.y();
-        xyz[3 * v + 2] = z;
     }
 }

@@ -1,0 +1,127 @@
+package org.teddyx.geometry.disc;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.teddyx.geometry.Point2;
+import org.teddyx.geometry.TestPolygons;
+import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.geometry.inflation.InflationOptions;
+import org.teddyx.geometry.inflation.PlanarFigure;
+import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
+import org.teddyx.geometry.stroke.Stroke;
+import org.teddyx.mesh.MeshQuality;
+import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.testing.FigureStrokes;
+import org.teddyx.testing.MeshChecker;
+import org.teddyx.testing.TestFigures;
+
+/**
+ * The disc inflation, Teddy's round figure from the stroke's medial radius: the radius against
+ * the discs a circle, a strip and a square have by construction, a sphere from a circle and a
+ * round tube from a strip, and the beautified figure of Teddy's mode smooth on random blobs.
+ */
+class DiscInflationTest {
+    private static final FigureOptions TEDDY = FigureOptions.DEFAULT.withInflation(InflationOptions.DEFAULT.withMode(ElevationMode.TEDDY));
+
+    private static Stroke polygon(double[][] corners, double spacing) {
+        List<Point2> out = new ArrayList<>();
+        for (int i = 0; i < corners.length; i++) {
+            double[] a = corners[i], b = corners[(i + 1) % corners.length];
+            int pieces = (int) Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / spacing);
+            for (int k = 0; k < pieces; k++) {
+                double t = k / (double) pieces;
+                out.add(new Point2(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])));
+            }
+        }
+        return Stroke.of(out);
+    }
+
+    @Test
+    void theMedialRadiusIsTheCirclesRadius_aStripsHalfWidth_andShrinksIntoASquaresCorner() {
+        MedialRadius circle = MedialRadius.of(FigureStrokes.circle(200, 50));
+        for (int i = 0; i < 200; i++) {
+            assertEquals(50, circle.radius(i), 0.05, "circle point " + i);
+        }
+        // A 400 x 40 strip: along the middle of its long sides the largest disc is the strip's width.
+        Stroke strip = polygon(new double[][] {{0, 0}, {400, 0}, {400, 40}, {0, 40}}, 2);
+        MedialRadius s = MedialRadius.of(strip);
+        for (int i = 0; i < strip.size(); i++) {
+            if (strip.x(i) > 40 && strip.x(i) < 360) {
+                assertEquals(20, s.radius(i), 1e-6, "strip point " + i + " at " + strip.point(i));
+            }
+        }
+        // A square's side: the disc touching a point at distance u from a corner is the one that also
+        // touches the other side there, radius u, until it reaches the half side.
+        Stroke square = polygon(new double[][] {{0, 0}, {100, 0}, {100, 100}, {0, 100}}, 1);
+        MedialRadius q = MedialRadius.of(square);
+        for (int i = 0; i < square.size(); i++) {
+            double x = square.x(i), y = square.y(i);
+            if (y == 0 && x > 2 && x < 98) {
+                assertEquals(Math.min(50, Math.min(x, 100 - x)), q.radius(i), 1e-6, "square point at " + x);
+            }
+        }
+    }
+
+    @Test
+    void aCircleInflatesToASphere_andAStripToARoundTube() {
+        TriangleMesh ball = DiscInflation.inflate(FigureStrokes.circle(120, 100), 1, 5);
+        MeshChecker.assertWellFormed(ball, "circle");
+        assertTrue(TestFigures.radialError(ball, 100) < 0.005, "radial error " + TestFigures.radialError(ball, 100));
+        // Away from its ends, a strip of half width 20 is a tube of radius 20 about its middle line.
+        TriangleMesh tube = DiscInflation.inflate(polygon(new double[][] {{0, 0}, {400, 0}, {400, 40}, {0, 40}}, 2), 1, 2);
+        MeshChecker.assertWellFormed(tube, "strip");
+        int inMiddle = 0;
+        for (int v = 0; v < tube.vertexCount(); v++) {
+            if (tube.x(v) > 80 && tube.x(v) < 320) {
+                double r = Math.hypot(tube.y(v) - 20, tube.z(v));
+                assertEquals(20, r, 0.2, "vertex " + v + " at x " + tube.x(v));
+                inMiddle++;
+            }
+        }
+        assertTrue(inMiddle > 1000, inMiddle + " vertices in the middle");
+    }
+
+    @Test
+    void theElevationScalesTheHeightsAlone() {
+        Stroke circle = FigureStrokes.circle(120, 100);
+        TriangleMesh one = DiscInflation.inflate(circle, 1, 5), two = DiscInflation.inflate(circle, 2.5, 5);
+        assertEquals(one.vertexCount(), two.vertexCount());
+        for (int v = 0; v < one.vertexCount(); v++) {
+            assertEquals(one.x(v), two.x(v), 0);
+            assertEquals(one.y(v), two.y(v), 0);
+            assertEquals(2.5 * one.z(v), two.z(v), 1e-9 * 100);
+        }
+    }
+
+    @Test
+    void teddysModeOnTheDefaultRoute_givesASphereFromACircle_withinOnePercent() {
+        PlanarFigure circle = TestPolygons.flatFigure(FigureStrokes.circle(120, 100));
+        assertTrue(TeddyPipeline.roundTeddy(TEDDY));
+        TriangleMesh m = TeddyPipeline.shape(circle, TEDDY).mesh();
+        MeshChecker.assertWellFormed(m, "circle");
+        assertTrue(TestFigures.radialError(m, 100) < 0.01, "radial error " + TestFigures.radialError(m, 100));
+        // The thesis's route keeps the chordal arcs, several per cent off.
+        TriangleMesh faithful = TeddyPipeline.shape(circle, TEDDY.faithful()).mesh();
+        assertTrue(TestFigures.radialError(faithful, 100) > 0.03, "faithful radial error " + TestFigures.radialError(faithful, 100));
+    }
+
+    @Test
+    void teddysModeOnTheDefaultRoute_isSmoothOnRandomBlobs_dihedralP99AtMost15Degrees() {
+        // The chordal arcs' beautified figure reached a dihedral p99 of 12.0-18.5 degrees on such blobs.
+        for (FigureStrokes.Named blob : FigureStrokes.blobs(1, 12)) {
+            TriangleMesh m = TeddyPipeline.shape(TestPolygons.flatFigure(blob.stroke()), TEDDY).mesh();
+            MeshChecker.assertWellFormed(m, blob.name());
+            MeshQuality q = MeshQuality.of(m);
+            assertTrue(q.dihedralP99() <= 15, blob.name() + ": " + q.describe());
+            assertTrue(q.dihedralMax() <= 40, blob.name() + ": " + q.describe());
+            assertTrue(q.minAngleP5() >= 25, blob.name() + ": " + q.describe());
+            assertTrue(q.edgeSpread() <= 0.35, blob.name() + ": " + q.describe());
+            assertEquals(0, q.invertedFaces(), blob.name());
+        }
+    }
+}
