@@ -29,6 +29,16 @@ public final class Extrusion {
      */
     public static Extruded extrude(TriangleMesh figure, double[] baseX, double[] baseY, double[] silhouetteX, double[] silhouetteY,
             boolean back) {
+        return build(figure, baseX, baseY, silhouetteX, silhouetteY, back, false);
+    }
+
+    /**
+     * The extrusion, or with {@code dig} Teddy's digging ({@link Digging}): the same hole, axis,
+     * sweep and joint, the sweep going into the figure instead of out of it, and its own test
+     * of where the swept surface may lie.
+     */
+    static Extruded build(TriangleMesh figure, double[] baseX, double[] baseY, double[] silhouetteX, double[] silhouetteY,
+            boolean back, boolean dig) {
         try {
             HalfEdgeMesh.of(figure);
         } catch (NonManifoldMeshException e) {
@@ -37,9 +47,13 @@ public final class Extrusion {
         BaseLoop loop = BaseLoop.of(baseX, baseY);
         BaseHole hole = BaseHole.open(figure, loop, back);
         SilhouetteAxis axis = SilhouetteAxis.of(silhouetteX, silhouetteY, loop, hole.spacing);
-        SweptPart part = SweptPart.sweep(hole.p, hole.rim, hole.spacing, axis);
+        SweptPart part = SweptPart.sweep(hole.p, hole.rim, hole.spacing, axis, dig);
         int old = hole.p.length / 3, added = part.positions.length / 3;
-        requireOutside(part.positions, hole.shadow);
+        if (dig) {
+            Digging.requireWithin(part.positions, part.lifted, hole.shadow, 0.5 * hole.spacing);
+        } else {
+            requireOutside(part.positions, hole.shadow);
+        }
         double[] positions = Arrays.copyOf(hole.p, hole.p.length + part.positions.length);
         System.arraycopy(part.positions, 0, positions, hole.p.length, part.positions.length);
         int[] triangles = Arrays.copyOf(hole.triangles, hole.triangles.length + part.triangles.length);

@@ -23,6 +23,8 @@ final class SilhouetteAxis {
     /** How many of the stroke's points are tried as its tip, and at how many pairs each. */
     static final int TIP_CANDIDATES = 400;
     static final int TIP_PAIRS = 64;
+    /** The shortest side a tip may leave, as a share of the other. */
+    static final double SIDE_SHARE = 0.3;
 
     /** The pairs: left[j] on the stroke's first side, right[j] on its second, j = 0 at the base. */
     final double[] lx;
@@ -101,23 +103,38 @@ final class SilhouetteAxis {
      * The tip: the point that splits the stroke into the two sides that pair best, those whose
      * pairs are shortest in all (a tip placed wrongly pairs points across the part, not around
      * it). Where the stroke turns, the farthest point from the base is not its tip; this is.
-     * At most {@link #TIP_CANDIDATES} points, evenly spread, are tried.
+     * At most {@link #TIP_CANDIDATES} points, evenly spread, are tried, each splitting the stroke
+     * into sides no shorter than {@link #SIDE_SHARE} of each other: on a stroke wider than it is
+     * tall (a shallow bump, a cavity's profile) a point by one end would pair every point of the
+     * stroke with that end, a fan shorter in all than the pairs across.
      */
     private static int tip(double[] x, double[] y) {
-        int n = x.length, stride = Math.max(1, (n - 2) / TIP_CANDIDATES), best = 1;
-        double bestCost = Double.POSITIVE_INFINITY;
+        int n = x.length, stride = Math.max(1, (n - 2) / TIP_CANDIDATES);
+        double[] along = new double[n];
+        for (int i = 1; i < n; i++) {
+            along[i] = along[i - 1] + Math.hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
+        }
+        double total = along[n - 1];
+        // The best balanced tip, or (a stroke of a few long segments may have none) the best of all.
+        int best = -1, bestAny = 1;
+        double bestCost = Double.POSITIVE_INFINITY, bestAnyCost = Double.POSITIVE_INFINITY;
         for (int i = 1; i < n - 1; i += stride) {
             double[][] l = resample(side(x, y, 0, i), TIP_PAIRS), r = resample(side(x, y, n - 1, i), TIP_PAIRS);
             double cost = 0;
             for (int j = 0; j < TIP_PAIRS; j++) {
                 cost += Math.hypot(r[0][j] - l[0][j], r[1][j] - l[1][j]);
             }
-            if (cost < bestCost) {
+            if (cost < bestAnyCost) {
+                bestAnyCost = cost;
+                bestAny = i;
+            }
+            double first = along[i], second = total - along[i];
+            if (Math.min(first, second) >= SIDE_SHARE * Math.max(first, second) && cost < bestCost) {
                 bestCost = cost;
                 best = i;
             }
         }
-        return best;
+        return best >= 0 ? best : bestAny;
     }
 
     /** The stroke from point {@code from} to point {@code tip}, in that order. */

@@ -26,26 +26,35 @@ final class SweptPart {
     final int[] triangles;
     /** How far the cap's apex lies from the base's centre. */
     final double reach;
+    /** How many of the new vertices (the first) make the rings that rise from the rim to the lift. */
+    final int lifted;
 
-    private SweptPart(double[] positions, int[] triangles, double reach) {
+    private SweptPart(double[] positions, int[] triangles, double reach, int lifted) {
         this.positions = positions;
         this.triangles = triangles;
         this.reach = reach;
+        this.lifted = lifted;
     }
 
     /**
-     * Sweeps the rim {@code rim} of positions {@code p} (edge length {@code spacing}) along {@code axis}.
+     * Sweeps the rim {@code rim} of positions {@code p} (edge length {@code spacing}) along
+     * {@code axis}, out of the figure, or into it when {@code inward} (Teddy's digging: the same
+     * sweep along the facing direction turned round, so the same triangles, running the same way,
+     * face into the cavity, out of the solid that is left).
      *
      * @throws InvalidExtrusionException when the rim seen along the base's facing direction
      * crosses itself, or the silhouette bends more sharply than its width
      */
-    static SweptPart sweep(double[] p, int[] rim, double spacing, SilhouetteAxis axis) {
+    static SweptPart sweep(double[] p, int[] rim, double spacing, SilhouetteAxis axis, boolean inward) {
         int m = rim.length;
         double perimeter = 0;
         for (int i = 0; i < m; i++) {
             perimeter += distance(p, rim[i], rim[(i + 1) % m]);
         }
         double[] c = centre(p, rim, perimeter), n = facing(p, rim, c);
+        if (inward) {
+            n = new double[] {-n[0], -n[1], -n[2]};
+        }
         // The silhouette's frame: e along its ends (the base seen edge-on), f out towards its tip.
         double w0 = axis.width(0), ex = (axis.rx[0] - axis.lx[0]) / w0, ey = (axis.ry[0] - axis.ly[0]) / w0;
         double mx0 = axis.midX(0), my0 = axis.midY(0);
@@ -144,7 +153,7 @@ final class SweptPart {
         int first = p.length / 3;
         int[] t = stitch(p, rim, perimeter, ring, k, rings, first);
         double reach = Math.sqrt(Math.pow(apex[0] - c[0], 2) + Math.pow(apex[1] - c[1], 2) + Math.pow(apex[2] - c[2], 2));
-        return new SweptPart(at, t, reach);
+        return new SweptPart(at, t, reach, lifts * k);
     }
 
     /** The rim's centre: the mean of its points, weighted by the length of rim each stands for. */

@@ -83,6 +83,31 @@ final class Drawn {
         throw new IllegalStateException("no base loop fits inside " + figure);
     }
 
+    /**
+     * The same base loop with a cavity's profile for its silhouette instead of an arm: from one
+     * side of the loop to the opposite side, a round-bottomed U {@code depth} deep and narrowing
+     * by {@code taper} (the CLI's strokes: which side of its ends it goes to does not matter).
+     */
+    Drawn cavity(double depth, double taper) {
+        double sx0 = silX[0], sy0 = silY[0], sx1 = silX[silX.length - 1], sy1 = silY[silY.length - 1];
+        double half = 0.5 * Math.hypot(sx1 - sx0, sy1 - sy0);
+        double ex = (sx1 - sx0) / (2 * half), ey = (sy1 - sy0) / (2 * half);
+        double mx = 0.5 * (sx0 + sx1), my = 0.5 * (sy0 + sy1);
+        double fx = -ey, fy = ex;
+        int k = 30;
+        double[] px = new double[2 * k + 1], py = new double[2 * k + 1];
+        for (int i = 0; i <= k; i++) {
+            double t = (double) i / k;
+            double hw = half * (1 - taper * t) * Math.sqrt(Math.max(0, 1 - Math.pow(t, 6)));
+            double ax = mx + t * depth * fx, ay = my + t * depth * fy;
+            px[i] = ax - hw * ex;
+            py[i] = ay - hw * ey;
+            px[2 * k - i] = ax + hw * ex;
+            py[2 * k - i] = ay + hw * ey;
+        }
+        return new Drawn(baseX, baseY, px, py, depth, foot);
+    }
+
     /** The farthest distance of the new part's vertices (numbered last) from the foot. */
     double partReach(Extruded e) {
         TriangleMesh m = e.mesh();
