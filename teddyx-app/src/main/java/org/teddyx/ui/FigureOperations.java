@@ -7,6 +7,9 @@ import org.teddyx.geometry.cutting.Cut;
 import org.teddyx.geometry.cutting.CutSide;
 import org.teddyx.geometry.cutting.Cutting;
 import org.teddyx.geometry.cutting.InvalidCutException;
+import org.teddyx.geometry.extrusion.Digging;
+import org.teddyx.geometry.extrusion.Extruded;
+import org.teddyx.geometry.extrusion.Extrusion;
 import org.teddyx.geometry.joining.Join;
 import org.teddyx.geometry.joining.JoinDepth;
 import org.teddyx.geometry.joining.Joining;
@@ -87,24 +90,26 @@ final class FigureOperations {
     /**
      * Teddy's extrusion over the view: {@code base} (a closed loop drawn over the figure) and
      * {@code silhouette} (from one side of it out and back), both in pane pixels of the view
-     * {@code camera} drew. Call on the Event Dispatch Thread.
+     * {@code camera} drew; a silhouette that stays inside the loop goes into the figure and digs
+     * a cavity instead (Teddy's digging). Call on the Event Dispatch Thread.
      */
     void extrude(TriangleMesh figure, double[][] base, double[][] silhouette, CameraMatrices camera, int width, int height) {
         submit("Extrusion refused: ", () -> extruded(figure, base, silhouette, camera, width, height), () -> { });
     }
 
-    /** The extrusion itself, with no window involved: in the view's frame, as the cut. */
+    /** The extrusion (or the digging) itself, with no window involved: in the view's frame, as the cut. */
     static Applied extruded(TriangleMesh figure, double[][] base, double[][] silhouette, CameraMatrices camera, int width, int height) {
         ViewFrame frame = ViewFrame.of(camera);
         double[][] b = frame.strokeInView(base[0], base[1], width, height);
         double[][] s = frame.strokeInView(silhouette[0], silhouette[1], width, height);
-        org.teddyx.geometry.extrusion.Extruded e = org.teddyx.geometry.extrusion.Extrusion.extrude(frame.toView(figure), b[0], b[1],
-                s[0], s[1], false);
+        boolean dig = Digging.goesInward(b[0], b[1], s[0], s[1]);
+        Extruded e = dig ? Digging.dig(frame.toView(figure), b[0], b[1], s[0], s[1], false)
+                : Extrusion.extrude(frame.toView(figure), b[0], b[1], s[0], s[1], false);
         TriangleMesh after = frame.fromView(e.mesh());
         double grown = 100 * (MeshQuality.volume(after) / MeshQuality.volume(figure) - 1);
         return new Applied(figure, after, String.format(Locale.ROOT,
-                "Extruded a part of %d triangles from a rim of %d vertices, the volume %+.1f %%. Ctrl+Z undoes it.",
-                e.newTriangles(), e.rimVertices(), grown), "extruded");
+                "%s of %d triangles from a rim of %d vertices, the volume %+.1f %%. Ctrl+Z undoes it.",
+                dig ? "Dug a cavity" : "Extruded a part", e.newTriangles(), e.rimVertices(), grown), dig ? "dug" : "extruded");
     }
 
     /**

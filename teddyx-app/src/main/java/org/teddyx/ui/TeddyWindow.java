@@ -369,7 +369,7 @@ public final class TeddyWindow extends JFrame {
             case SMOOTH -> "Smooth: scribble over a crease or a cut's rim to smooth it away. Right-drag turns the figure; "
                     + "Ctrl+T ends smoothing.";
             case EXTRUDE -> "Extrude: draw a closed loop on the figure, then the new part's silhouette from one side of it out "
-                    + "and back to the other (the part seen from the side). Ctrl+T ends extruding.";
+                    + "and back to the other (the part seen from the side); one kept inside the loop digs a cavity. Ctrl+T ends extruding.";
         });
     }
 

@@ -67,6 +67,39 @@ class FigureOperationsTest {
     }
 
     @Test
+    void aSilhouetteLeavingTheLoop_pullsAPartOut_andOneKeptInsideIt_digsACavityTowardsTheBall() {
+        TriangleMesh ball = Shapes.icosphere(4, 1);
+        CameraMatrices cam = camera(ball, true);
+        double[] c = new double[4];
+        cam.project(0, 0, 0, W, H, c);
+        double cx = c[0], cy = H - c[1], px = ViewFrame.of(cam).pixelsPerUnit(H), r = 0.3 * px;
+        double[][] loop = new double[2][48];
+        for (int i = 0; i < 48; i++) {
+            loop[0][i] = cx + r * Math.cos(2 * Math.PI * i / 48);
+            loop[1][i] = cy + r * Math.sin(2 * Math.PI * i / 48);
+        }
+        // Both from the loop's left to its right: one rising 0.5 above it, one dipping 0.2 into it.
+        double[][] out = new double[2][31], in = new double[2][31];
+        for (int i = 0; i <= 30; i++) {
+            double t = Math.PI * i / 30;
+            out[0][i] = in[0][i] = cx - r * Math.cos(t);
+            out[1][i] = cy - 0.5 * px * Math.sin(t) - r;
+            in[1][i] = cy + 0.2 * px * Math.sin(t);
+        }
+        out[1][0] = out[1][30] = cy;
+        FigureOperations.Applied pulled = FigureOperations.extruded(ball, loop, out, cam, W, H);
+        FigureOperations.Applied dug = FigureOperations.extruded(ball, loop, in, cam, W, H);
+        MeshChecker.assertWellFormed(pulled.after(), "the ball with a part");
+        MeshChecker.assertWellFormed(dug.after(), "the ball with a cavity");
+        double v = MeshQuality.volume(ball);
+        assertTrue(MeshQuality.volume(pulled.after()) > v, "a part adds volume");
+        assertTrue(MeshQuality.volume(dug.after()) < v, "a cavity takes volume away");
+        assertTrue(dug.status().startsWith("Dug a cavity"), dug.status());
+        assertEquals("dug", dug.verb());
+        assertEquals("extruded", pulled.verb());
+    }
+
+    @Test
     void aStrokeBesideTheFigure_isRefusedInOneLine_andTheFigureIsUntouched() {
         TriangleMesh ball = Shapes.icosphere(3, 1);
         CameraMatrices cam = camera(ball, true);

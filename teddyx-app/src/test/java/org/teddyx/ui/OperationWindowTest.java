@@ -271,4 +271,44 @@ class OperationWindowTest {
         driver.ctrl(KeyEvent.VK_Z, false);
         await("the figure before the extrusion", () -> window.viewer().mesh() == original);
     }
+
+    @Test
+    void aLoopOnTheFigureThenASilhouetteKeptInsideIt_digsACavityIntoTheFigure_andUndoFillsItIn() throws Exception {
+        driver.ctrl(KeyEvent.VK_0, true);
+        TriangleMesh original = window.viewer().mesh();
+        CameraMatrices camera = choose(KeyEvent.VK_U);
+        MeshViewPane viewer = window.viewer();
+        int w = onEdt(viewer::getWidth), h = onEdt(viewer::getHeight);
+        double[] c = new double[4];
+        double[] b = original.bounds();
+        camera.project((b[0] + b[3]) / 2, (b[1] + b[4]) / 2, b[5], w, h, c);
+        double cx = c[0], cy = h - c[1], r = 24;
+        double[] loop = new double[2 * 40];
+        for (int i = 0; i < 40; i++) {
+            double a = 2 * Math.PI * i / 40 * 0.97;
+            loop[2 * i] = Math.round(cx + r * Math.cos(a));
+            loop[2 * i + 1] = Math.round(cy + r * Math.sin(a));
+        }
+        dragOverView(loop);
+        await("the loop kept for its silhouette", () -> window.statusText().startsWith("Now the silhouette"));
+        // From the loop's left, 16 pixels down into it and back up to its right: the cavity seen from the side.
+        double[] profile = new double[2 * 31];
+        for (int i = 0; i <= 30; i++) {
+            double t = Math.PI * i / 30;
+            profile[2 * i] = Math.round(cx - r * Math.cos(t));
+            profile[2 * i + 1] = Math.round(cy + 16 * Math.sin(t));
+        }
+        dragOverView(profile);
+        await("the dug figure", () -> !window.operating() && window.shownFigure().source().startsWith("the dug figure"));
+        TriangleMesh dug = window.viewer().mesh();
+        ImageIO.write(driver.capture(window), "png", out.resolve("dug.png").toFile());
+        MeshChecker.assertWellFormed(dug, "the dug figure");
+        assertTrue(MeshQuality.volume(dug) < MeshQuality.volume(original), "the cavity takes volume away");
+        assertTrue(window.statusText().startsWith("Dug a cavity"), window.statusText());
+        // The base faces the viewer, so the cavity goes away from it: nothing new comes nearer the viewer.
+        org.teddyx.render.ViewFrame frame = org.teddyx.render.ViewFrame.of(camera);
+        assertTrue(frame.toView(dug).bounds()[5] <= frame.toView(original).bounds()[5] + 1e-6, "no part stands out");
+        driver.ctrl(KeyEvent.VK_Z, false);
+        await("the figure before the digging", () -> window.viewer().mesh() == original);
+    }
 }
