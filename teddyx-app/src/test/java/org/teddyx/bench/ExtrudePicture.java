@@ -73,7 +73,7 @@ public final class ExtrudePicture {
     }
 
     /** The figure turned back into the sketch's frame (y down), the one the drawing shows upright. */
-    private static TriangleMesh sketchFrame(TriangleMesh m) {
+    static TriangleMesh sketchFrame(TriangleMesh m) {
         double[] p = m.positions();
         for (int i = 0; i < p.length; i += 3) {
             p[i + 1] = -p[i + 1];

@@ -47,6 +47,32 @@ class ExtrudeCommandTest {
     }
 
     @Test
+    void digDigsAWellIntoTheBallAsDeepAsTheSilhouetteAndAWellThroughItIsABadInputInOneLine() throws Exception {
+        Path ball = dir.resolve("ball.obj"), base = dir.resolve("base.dat"), well = dir.resolve("well.dat"), out = dir.resolve("out.obj");
+        ObjWriter.write(Icosphere.create(4, 1), Map.of(), ball);
+        Files.writeString(base, circle(0.3));
+        // The well seen from the side: from the base's two ends 0.8 into the ball, round-bottomed.
+        Files.writeString(well, "-0.3 0\n-0.3 0.6\n-0.2 0.75\n0 0.8\n0.2 0.75\n0.3 0.6\n0.3 0\n");
+        String[] r = CliRun.run("extrude", ball.toString(), base.toString(), well.toString(), "--dig", "--report", "-o", out.toString());
+        assertEquals("0", r[0], r[2]);
+        assertTrue(r[1].contains("dug into the front") && r[1].contains("a cavity of") && r[1].contains("closed manifold, genus 0"), r[1]);
+        TriangleMesh dug = ObjReader.read(out).mesh();
+        MeshChecker.assertWellFormed(dug, "the ball with a well");
+        assertTrue(MeshQuality.volume(dug) < MeshQuality.volume(ObjReader.read(ball).mesh()));
+        // Nothing stands out: the ball's top is the well's lip, lowered a little by the rounding.
+        assertTrue(dug.bounds()[5] < Math.sqrt(1 - 0.09) + 0.01, "the top " + dug.bounds()[5]);
+        assertTrue(Files.readString(out).contains("# dig = true"));
+
+        Path through = dir.resolve("through.dat"), none = dir.resolve("none.obj");
+        Files.writeString(through, "-0.3 0\n-0.3 1.9\n0 2.1\n0.3 1.9\n0.3 0\n");
+        r = CliRun.run("extrude", ball.toString(), base.toString(), through.toString(), "--dig", "-o", none.toString());
+        assertEquals("2", r[0]);
+        assertTrue(r[2].contains("through.dat") && r[2].contains("would break through"), r[2]);
+        assertEquals(1, r[2].lines().count(), r[2]);
+        assertFalse(Files.exists(none));
+    }
+
+    @Test
     void aBaseBesideTheFigureAMissingSilhouetteOrACorruptFileIsABadInputInOneLine() throws Exception {
         Path ball = dir.resolve("ball.obj"), base = dir.resolve("base.dat"), arm = dir.resolve("arm.dat"), out = dir.resolve("out.obj");
         ObjWriter.write(Icosphere.create(3, 1), Map.of(), ball);
