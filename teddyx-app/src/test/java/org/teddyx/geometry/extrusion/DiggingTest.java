@@ -51,8 +51,8 @@ class DiggingTest {
                 MeshQuality q = MeshQuality.of(e.mesh());
                 worstDihedral = Math.max(worstDihedral, q.dihedralMax());
                 worstP5 = Math.min(worstP5, q.minAngleP5());
-                assertTrue(q.dihedralMax() < 80, what + ": largest dihedral angle " + q.dihedralMax());
-                assertTrue(q.minAngleP5() > 15, what + ": smallest-angle p5 " + q.minAngleP5());
+                assertTrue(q.dihedralMax() < 70, what + ": largest dihedral angle " + q.dihedralMax());
+                assertTrue(q.minAngleP5() > 20, what + ": smallest-angle p5 " + q.minAngleP5());
             }
         }
         System.out.printf("dug %d, refused %d; largest dihedral %.1f, smallest-angle p5 %.1f%n", dug, refused, worstDihedral, worstP5);
