@@ -3,6 +3,7 @@
  * surface and a silhouette stroke pull a new part out of the figure. {@code Extrusion} is the
  * entry point, {@code BaseLoop} the loop in the x-y plane, {@code BaseHole} the surface opened
  * inside it, {@code SilhouetteAxis} the silhouette's skeleton and widths, {@code SweptPart} the
- * base ring swept along it to a rounded cap, {@code JointSmoothing} the blend where it joins.
+ * base ring swept along it to a rounded cap, {@code JointSmoothing} the blend where it joins;
+ * {@code Digging} the same strokes swept into the figure, Teddy's digging.
  */
 package org.teddyx.geometry.extrusion;
