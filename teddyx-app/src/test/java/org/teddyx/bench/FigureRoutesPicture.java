@@ -10,6 +10,8 @@ import java.util.Locale;
 import java.util.Random;
 import javax.imageio.ImageIO;
 import org.teddyx.figures.MeshDrawing;
+import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.pipeline.Figure;
 import org.teddyx.geometry.pipeline.FigureOptions;
 import org.teddyx.geometry.pipeline.InflationKind;
@@ -22,11 +24,14 @@ import org.teddyx.samples.Samples;
 
 /**
  * The picture of docs/inflation.md: the teddy bear, a pen blob and the corpus's bird, each on the
- * faithful route above the beautified one and the beautified Poisson inflation below, flat-shaded (smooth shading hides facets), with their
+ * faithful route above the beautified one, then Teddy's elevation mode beautified (the disc
+ * inflation) and the beautified Poisson inflation below, flat-shaded (smooth shading hides facets), with their
  * quality figures. Runs on the test classpath:
  * {@code java -cp ... org.teddyx.bench.FigureRoutesPicture OUT.png [SHARED_DIR]}.
  */
 public final class FigureRoutesPicture {
+    private static final int ROWS = 4;
+
     private FigureRoutesPicture() {}
 
     public static void main(String[] args) throws Exception {
@@ -35,7 +40,7 @@ public final class FigureRoutesPicture {
             StrokeFiles.read(shared.resolve("corpus/polygons/bird.dat"))};
         String[] names = {"teddy (sample)", "pen blob, 300 points", "bird.dat (corpus)"};
         int w = 420, h = 360, label = 36;
-        BufferedImage grid = new BufferedImage(3 * w, 3 * (h + label), BufferedImage.TYPE_INT_RGB);
+        BufferedImage grid = new BufferedImage(3 * w, ROWS * (h + label), BufferedImage.TYPE_INT_RGB);
         Graphics2D g = grid.createGraphics();
         g.setColor(Color.WHITE);
         g.fillRect(0, 0, grid.getWidth(), grid.getHeight());
@@ -45,15 +50,18 @@ public final class FigureRoutesPicture {
         double c = Math.cos(Math.toRadians(-35)), s = Math.sin(Math.toRadians(-35));
         double[] rotation = {1, 0, 0, 0, c, s, 0, -s, c};
         for (int i = 0; i < strokes.length; i++) {
-            for (int row = 0; row < 3; row++) {
+            for (int row = 0; row < ROWS; row++) {
                 FigureOptions options = row == 0 ? FigureOptions.DEFAULT.faithful()
-                        : row == 1 ? FigureOptions.DEFAULT : FigureOptions.DEFAULT.withInflationKind(InflationKind.POISSON);
+                        : row == 1 ? FigureOptions.DEFAULT
+                        : row == 2 ? FigureOptions.DEFAULT.withInflation(InflationOptions.DEFAULT.withMode(ElevationMode.TEDDY))
+                        : FigureOptions.DEFAULT.withInflationKind(InflationKind.POISSON);
                 Figure figure = TeddyPipeline.build(strokes[i], -1, true, options);
                 MeshQuality q = MeshQuality.of(figure.mesh());
                 int top = row * (h + label);
                 g.drawImage(MeshDrawing.draw(figure.mesh(), w, h, rotation, false), i * w, top + label, null);
                 g.setColor(Color.BLACK);
-                g.drawString(names[i] + ", " + options.inflationKind().word() + ", " + options.route().word(), i * w + 8, top + 14);
+                g.drawString(names[i] + ", " + options.inflationKind().word() + (row == 2 ? " (teddy mode: disc)" : "") + ", "
+                        + options.route().word(), i * w + 8, top + 14);
                 g.drawString(String.format(Locale.ROOT, "dihedral p99 %.0f, max %.0f; min angle p5 %.0f deg; %d faces",
                         q.dihedralP99(), q.dihedralMax(), q.minAngleP5(), q.triangles()), i * w + 8, top + 30);
             }
