@@ -9,7 +9,6 @@ import javax.swing.SwingUtilities;
 import org.teddyx.falcon.HDAL;
 import org.teddyx.feel.DeviceKind;
 import org.teddyx.feel.DevicePreference;
-import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.io.InputFile;
 import org.teddyx.io.InputFileException;
 import org.teddyx.io.Quoted;
@@ -158,12 +157,6 @@ final class GuiCommand implements Command {
     }
 
     private static SketchedStroke sampleStroke() {
-        Stroke s = SampleFigure.stroke();
-        double[] xy = new double[2 * s.size()];
-        for (int i = 0; i < s.size(); i++) {
-            xy[2 * i] = s.x(i);
-            xy[2 * i + 1] = s.y(i);
-        }
-        return new SketchedStroke(xy);
+        return SketchedStroke.of(SampleFigure.stroke());
     }
 }

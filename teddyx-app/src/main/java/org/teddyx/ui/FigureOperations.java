@@ -12,7 +12,6 @@ import org.teddyx.geometry.joining.JoinDepth;
 import org.teddyx.geometry.joining.Joining;
 import org.teddyx.geometry.joining.NewPart;
 import org.teddyx.geometry.scribble.ScribbleSmoothing;
-import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.Vec3;
@@ -146,16 +145,11 @@ final class FigureOperations {
     }
 
     /**
-     * The joining itself, with no window involved: the stroke, drawn on the pad (y down), is a
-     * closed stroke in the figure's x-y plane with y up, as the pipeline turns a stroke's figure.
+     * The joining itself, with no window involved: the stroke, drawn on the pad as the figure's
+     * own stroke was, makes its part where the pipeline puts that stroke's figure.
      */
     static Applied joined(TriangleMesh figure, SketchedStroke stroke, JoinDepth depth) {
-        double[] x = new double[stroke.pointCount()], y = new double[stroke.pointCount()];
-        for (int i = 0; i < x.length; i++) {
-            x[i] = stroke.x(i);
-            y[i] = -stroke.y(i);
-        }
-        TriangleMesh part = NewPart.of(Stroke.of(x, y, null), -1);
+        TriangleMesh part = NewPart.ofSketch(stroke.stroke(), -1);
         Join join = Joining.join(figure, part, depth, Joining.defaultBlend(figure));
         double grown = 100 * (MeshQuality.volume(join.mesh()) / MeshQuality.volume(figure) - 1);
         return new Applied(figure, join.mesh(), String.format(Locale.ROOT,

@@ -18,7 +18,7 @@ public final class JsonStrokeFiles implements org.teddyx.ui.StrokeFiles {
 
     @Override
     public void save(SketchedStroke stroke, Path file) throws IOException {
-        StrokeFiles.write(file, StrokeToFigure.toStroke(stroke));
+        StrokeFiles.write(file, stroke.stroke());
     }
 
     @Override
@@ -29,13 +29,9 @@ public final class JsonStrokeFiles implements org.teddyx.ui.StrokeFiles {
         } catch (InvalidStrokeException e) {
             throw new IOException(e.getMessage(), e); // already names the file and line
         }
-        double[] xy = new double[2 * s.size()];
-        for (int i = 0; i < s.size(); i++) {
-            xy[2 * i] = s.x(i);
-            xy[2 * i + 1] = s.y(i);
-        }
         try {
-            return new SketchedStroke(xy);
+            // The file's lines stay behind: the window names a point by its place on the pad.
+            return SketchedStroke.of(Stroke.of(s.xs(), s.ys(), null));
         } catch (IllegalArgumentException e) {
             throw new IOException(file.getFileName() + ": " + e.getMessage(), e);
         }

@@ -1,29 +1,65 @@
 package org.teddyx.ui;
 
-import java.util.Arrays;
+import org.teddyx.geometry.stroke.Stroke;
 
 /**
- * The points the mouse recorded on the sketchpad for one stroke, in drawing order, in the pad's
- * pixels (x right, y down, as the thesis's determinant test assumes). The stroke is closed
- * implicitly: the last point joins the first. Filtering (the thesis's minimum spacing) is the
- * pipeline's job; the pad only drops repeats of the same pixel.
+ * The stroke on the sketchpad: a view of the pipeline's {@link Stroke}, which it holds as it is
+ * (no copy), with what the pad adds to it (the check that every coordinate is finite, and the
+ * fitting of a sample into the pad). The pad's pixels are the stroke's own coordinates (x right,
+ * y down, as the thesis's determinant test assumes), so a stroke drawn here goes to the pipeline,
+ * to a file and back without changing form; the figure turns y up once, in the flat figure
+ * ({@code FlatFigures}). The stroke is closed implicitly: the last point joins the first.
+ * Filtering (the thesis's minimum spacing) is the pipeline's job; the pad only drops repeats of
+ * the same pixel.
  */
-public record SketchedStroke(double[] xy) {
-    public SketchedStroke {
+public final class SketchedStroke {
+    private final Stroke stroke;
+
+    /** The stroke through the pad's points, x, y pairs in drawing order. */
+    public SketchedStroke(double[] xy) {
+        this(fromPairs(xy));
+    }
+
+    private SketchedStroke(Stroke stroke) {
+        for (int i = 0; i < stroke.size(); i++) {
+            if (!Double.isFinite(stroke.x(i)) || !Double.isFinite(stroke.y(i))) {
+                double bad = Double.isFinite(stroke.x(i)) ? stroke.y(i) : stroke.x(i);
+                throw new IllegalArgumentException("stroke point " + i + " has a non-finite coordinate " + bad);
+            }
+        }
+        this.stroke = stroke;
+    }
+
+    /** {@code stroke} on the pad, as it is. */
+    public static SketchedStroke of(Stroke stroke) {
+        return new SketchedStroke(stroke);
+    }
+
+    private static Stroke fromPairs(double[] xy) {
         if (xy.length % 2 != 0) {
             throw new IllegalArgumentException("stroke coordinates come in x, y pairs; got " + xy.length + " numbers");
         }
-        for (int i = 0; i < xy.length; i++) {
-            if (!Double.isFinite(xy[i])) {
-                throw new IllegalArgumentException("stroke point " + (i / 2) + " has a non-finite coordinate " + xy[i]);
-            }
+        double[] xs = new double[xy.length / 2], ys = new double[xy.length / 2];
+        for (int i = 0; i < xs.length; i++) {
+            xs[i] = xy[2 * i];
+            ys[i] = xy[2 * i + 1];
         }
-        xy = xy.clone();
+        return Stroke.of(xs, ys, null);
     }
 
-    @Override
+    /** The stroke itself, for the pipeline and the stroke files. */
+    public Stroke stroke() {
+        return stroke;
+    }
+
+    /** A copy of the points as x, y pairs. */
     public double[] xy() {
-        return xy.clone();
+        double[] xy = new double[2 * stroke.size()];
+        for (int i = 0; i < stroke.size(); i++) {
+            xy[2 * i] = stroke.x(i);
+            xy[2 * i + 1] = stroke.y(i);
+        }
+        return xy;
     }
 
     /**
@@ -43,34 +79,34 @@ public record SketchedStroke(double[] xy) {
         double pad = margin * Math.min(width, height);
         double scale = Math.min((width - 2 * pad) / Math.max(maxX - minX, 1e-300), (height - 2 * pad) / Math.max(maxY - minY, 1e-300));
         double cx = (minX + maxX) / 2, cy = (minY + maxY) / 2;
-        double[] out = new double[xy.length];
+        double[] xs = new double[pointCount()], ys = new double[pointCount()];
         for (int i = 0; i < pointCount(); i++) {
-            out[2 * i] = width / 2 + (x(i) - cx) * scale;
-            out[2 * i + 1] = height / 2 + (y(i) - cy) * scale;
+            xs[i] = width / 2 + (x(i) - cx) * scale;
+            ys[i] = height / 2 + (y(i) - cy) * scale;
         }
-        return new SketchedStroke(out);
+        return new SketchedStroke(Stroke.of(xs, ys, null));
     }
 
     public int pointCount() {
-        return xy.length / 2;
+        return stroke.size();
     }
 
     public double x(int i) {
-        return xy[2 * i];
+        return stroke.x(i);
     }
 
     public double y(int i) {
-        return xy[2 * i + 1];
+        return stroke.y(i);
     }
 
     @Override
     public boolean equals(Object o) {
-        return o instanceof SketchedStroke s && Arrays.equals(xy, s.xy);
+        return o instanceof SketchedStroke s && stroke.equals(s.stroke);
     }
 
     @Override
     public int hashCode() {
-        return Arrays.hashCode(xy);
+        return stroke.hashCode();
     }
 
     @Override

@@ -29,7 +29,7 @@ public final class StrokeToFigure implements FigurePipeline {
     public FigureResult build(SketchedStroke sketched, FigureParameters parameters) throws InvalidStrokeException {
         Figure figure;
         try {
-            figure = TeddyPipeline.build(toStroke(sketched), -1, parameters.repair(), parameters.figureOptions());
+            figure = TeddyPipeline.build(sketched.stroke(), -1, parameters.repair(), parameters.figureOptions());
         } catch (org.teddyx.geometry.stroke.InvalidStrokeException e) {
             double[] where = e.where().map(p -> new double[] {p.x(), p.y()}).orElse(null);
             // The window says "invalid stroke:" itself, as the thesis's message does.
@@ -48,15 +48,6 @@ public final class StrokeToFigure implements FigurePipeline {
         overlays.add(StageOverlay.ofSegments(StageOverlay.Stage.CHORDAL_AXIS, axis(figure.initialAxis().orElseGet(() -> ChordalAxis.of(cdt)))));
         overlays.add(StageOverlay.ofTriangles(StageOverlay.Stage.PRUNED_TRIANGULATION, triangles(pruned.points(), pruned.triangles())));
         return new FigureResult(overlays, figure.mesh(), MeshQuality.of(figure.mesh()).brief());
-    }
-
-    static Stroke toStroke(SketchedStroke s) {
-        double[] xs = new double[s.pointCount()], ys = new double[s.pointCount()];
-        for (int i = 0; i < xs.length; i++) {
-            xs[i] = s.x(i);
-            ys[i] = s.y(i);
-        }
-        return Stroke.of(xs, ys, null);
     }
 
     private static double[] outline(Stroke p) {

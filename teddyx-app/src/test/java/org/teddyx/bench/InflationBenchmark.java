@@ -42,7 +42,6 @@ public class InflationBenchmark {
 
     PlanarFigure figure;
     double[] spine;
-    double[] heights;
     List<AxisCurve> curves;
     TriangleMesh mesh;
 
@@ -51,7 +50,6 @@ public class InflationBenchmark {
         figure = TestFigures.sleeveOfAbout(points);
         InflationOptions o = InflationOptions.DEFAULT;
         spine = Inflation.raise(figure, o);
-        heights = Elevation.heights(figure, o.mode(), o.elevation());
         curves = Inflation.curves(figure);
         mesh = Inflation.inflate(figure, o).mesh();
     }
@@ -73,7 +71,7 @@ public class InflationBenchmark {
 
     @Benchmark
     public TriangleMesh meshConstruction() {
-        return MeshConstruction.build(figure, heights, InflationOptions.DEFAULT.roundness());
+        return MeshConstruction.build(figure, spine, InflationOptions.DEFAULT.roundness());
     }
 
     @Benchmark

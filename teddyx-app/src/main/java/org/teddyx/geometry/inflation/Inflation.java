@@ -23,7 +23,7 @@ public final class Inflation {
             spine = BSplineSmoothing.smooth(curves, spine, options.iterations());
             kept = FoldGuard.unfold(figure, spine);
         }
-        TriangleMesh mesh = MeshConstruction.build(figure, planar(spine), heights(spine), options.roundness());
+        TriangleMesh mesh = MeshConstruction.build(figure, spine, options.roundness());
         return new InflatedFigure(mesh, spine, curves, HumpRoughness.of(curves, spine), HumpRoughness.ofSleeves(curves, spine), kept);
     }
 
@@ -42,22 +42,5 @@ public final class Inflation {
     /** The curves of the figure's chordal axis, split at its junction and terminal points. */
     public static List<AxisCurve> curves(PlanarFigure figure) {
         return AxisCurves.split(figure.pointCount(), figure.axisEdges(), new int[0]);
-    }
-
-    private static double[] planar(double[] spine) {
-        double[] xy = new double[spine.length / 3 * 2];
-        for (int p = 0; p < xy.length / 2; p++) {
-            xy[2 * p] = spine[3 * p];
-            xy[2 * p + 1] = spine[3 * p + 1];
-        }
-        return xy;
-    }
-
-    private static double[] heights(double[] spine) {
-        double[] h = new double[spine.length / 3];
-        for (int p = 0; p < h.length; p++) {
-            h[p] = spine[3 * p + 2];
-        }
-        return h;
     }
 }

@@ -17,8 +17,8 @@ import org.teddyx.mesh.TriangleMesh;
  */
 public final class MeshConstruction {
     private final PlanarFigure figure;
-    private final double[] xy;
-    private final double[] heights;
+    /** x, y and height of every point of the figure, three numbers a point (the inflation's spine). */
+    private final double[] spine;
     private final int roundness;
     private final EdgeTable edges;
     private final int[] pointVertex;
@@ -30,10 +30,9 @@ public final class MeshConstruction {
     private int[] faces;
     private int faceCount;
 
-    private MeshConstruction(PlanarFigure figure, double[] xy, double[] heights, int roundness) {
+    private MeshConstruction(PlanarFigure figure, double[] spine, int roundness) {
         this.figure = figure;
-        this.xy = xy;
-        this.heights = heights;
+        this.spine = spine;
         this.roundness = roundness;
         this.edges = EdgeTable.of(figure.triangles());
         this.pointVertex = new int[figure.pointCount()];
@@ -50,33 +49,29 @@ public final class MeshConstruction {
     }
 
     /**
-     * The closed mesh of {@code figure} with chordal point {@code p} at height {@code heights[p]}
-     * above and below the plane.
+     * The closed mesh of {@code figure} raised by its spine: point {@code p} at
+     * ({@code spine[3p]}, {@code spine[3p + 1]}) in the plane (the figure's own point, or where the
+     * B-spline smoothing moved it, which the caller has made sure leaves every triangle
+     * counter-clockwise, as {@link FoldGuard} does), a chordal point {@code spine[3p + 2]} above
+     * and below the plane, a boundary point in it.
      *
      * @param roundness the number of points inserted into each arc (0: straight edges)
      */
-    public static TriangleMesh build(PlanarFigure figure, double[] heights, int roundness) {
-        return build(figure, figure.xy(), heights, roundness);
-    }
-
-    /**
-     * As {@link #build(PlanarFigure, double[], int)} with the points moved to {@code xy}, which the
-     * caller has made sure leaves every triangle counter-clockwise (as {@link FoldGuard} does).
-     */
-    static TriangleMesh build(PlanarFigure figure, double[] xy, double[] heights, int roundness) {
+    public static TriangleMesh build(PlanarFigure figure, double[] spine, int roundness) {
         if (roundness < 0) {
             throw new IllegalArgumentException("roundness must be at least 0, got " + roundness);
         }
-        if (heights.length != figure.pointCount()) {
-            throw new IllegalArgumentException(heights.length + " heights for " + figure.pointCount() + " points");
+        if (spine.length != 3 * figure.pointCount()) {
+            throw new IllegalArgumentException(spine.length / 3 + " spine points for " + figure.pointCount() + " points");
         }
-        for (int p = 0; p < heights.length; p++) {
-            if (figure.isChordal(p) ? !(heights[p] > 0) || !Double.isFinite(heights[p]) : heights[p] != 0) {
+        for (int p = 0; p < figure.pointCount(); p++) {
+            double h = spine[3 * p + 2];
+            if (figure.isChordal(p) ? !(h > 0) || !Double.isFinite(h) : h != 0) {
                 throw new IllegalArgumentException((figure.isChordal(p) ? "chordal" : "boundary") + " point " + p
-                        + " has height " + heights[p]);
+                        + " has height " + h);
             }
         }
-        return new MeshConstruction(figure, xy, heights, roundness).build();
+        return new MeshConstruction(figure, spine, roundness).build();
     }
 
     private TriangleMesh build() {
@@ -104,9 +99,9 @@ public final class MeshConstruction {
         positions = new double[3 * total];
         for (int p = 0; p < figure.pointCount(); p++) {
             pointVertex[p] = vertexCount;
-            add(xy[2 * p], xy[2 * p + 1], heights[p]);
+            add(spine[3 * p], spine[3 * p + 1], spine[3 * p + 2]);
             if (figure.isChordal(p)) {
-                add(xy[2 * p], xy[2 * p + 1], -heights[p]);
+                add(spine[3 * p], spine[3 * p + 1], -spine[3 * p + 2]);
             }
         }
         for (int e = 0; e < edges.size(); e++) {
@@ -116,8 +111,8 @@ public final class MeshConstruction {
             int boundary = figure.isChordal(edges.low(e)) ? edges.high(e) : edges.low(e);
             int chordal = edges.low(e) + edges.high(e) - boundary;
             arcStart[e] = vertexCount;
-            double bx = xy[2 * boundary], by = xy[2 * boundary + 1];
-            double cx = xy[2 * chordal], cy = xy[2 * chordal + 1], h = heights[chordal];
+            double bx = spine[3 * boundary], by = spine[3 * boundary + 1];
+            double cx = spine[3 * chordal], cy = spine[3 * chordal + 1], h = spine[3 * chordal + 2];
             for (int side = 0; side < 2; side++) {
                 double sign = side == 0 ? 1 : -1;
                 for (int i = 1; i <= roundness; i++) {

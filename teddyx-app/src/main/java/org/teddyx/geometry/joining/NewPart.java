@@ -7,17 +7,19 @@ import org.teddyx.geometry.stroke.StrokePreparation;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
- * The part a closed stroke drawn in a figure's own x-y plane makes: the pipeline's figure of it
- * with the default options ({@code TeddyPipeline.build}'s preparation, then its stages), lying
- * over the stroke. The pipeline reads a stroke in the
- * sketchpad's frame (y down) and turns its figure y up ({@code FlatFigures}), so the stroke goes
- * in with its y negated and the part comes out with its shadow on the stroke itself, centred on
- * z = 0 (not moved to the origin as an export would move it).
+ * The part a closed stroke makes: the pipeline's figure of it with the default options
+ * ({@code TeddyPipeline.build}'s preparation, then its stages), lying over the stroke in the
+ * figure's own x-y plane, centred on z = 0 (not moved to the origin as an export would move it).
+ * The pipeline reads a stroke in the sketchpad's frame (y down) and turns its figure y up (in the
+ * flat figure), so a stroke drawn on the pad ({@link #ofSketch}) goes in as it is, and a stroke
+ * given in the figure's plane ({@link #of}, the {@code add} command's file) goes in mirrored.
  */
 public final class NewPart {
     private NewPart() {}
 
     /**
+     * The part of a stroke given in the figure's x-y plane (y up).
+     *
      * @param minDistance the stroke filter's spacing (negative: the default, 0: the points as given)
      * @throws org.teddyx.geometry.stroke.InvalidStrokeException when the stroke is not a usable closed stroke
      */
@@ -33,5 +35,16 @@ public final class NewPart {
             lines[i] = polygon.line(i);
         }
         return TeddyPipeline.ofPolygon(Stroke.of(polygon.xs(), ys, lines), FigureOptions.DEFAULT).mesh();
+    }
+
+    /**
+     * The part of a stroke drawn on the sketchpad as the figure's own stroke was (y down): where
+     * the pipeline puts that stroke's figure, which is where the figure's plane has it.
+     *
+     * @param minDistance the stroke filter's spacing (negative: the default, 0: the points as given)
+     * @throws org.teddyx.geometry.stroke.InvalidStrokeException when the stroke is not a usable closed stroke
+     */
+    public static TriangleMesh ofSketch(Stroke sketched, double minDistance) {
+        return TeddyPipeline.build(sketched, minDistance, true, FigureOptions.DEFAULT).mesh();
     }
 }

@@ -17,7 +17,8 @@ import org.teddyx.mesh.TriangleMesh;
  * ({@link PoissonSolver}) on an even triangulation of its inside ({@link PoissonDomain}); each
  * inner point raised to {@code elevation * sqrt(f)} and mirrored below, the stroke's points
  * shared by both halves at height 0. The figure is closed, its rim the stroke, and its frame the
- * chordal inflation's: x as drawn, y up (the sketchpad's y negated), z towards the viewer.
+ * rim's own (x, y) with z towards the viewer: the pipeline hands it the flat figure's rim, already
+ * y up, so nothing here turns it.
  */
 public final class PoissonInflation {
     /** The source term: with 4, a disc of radius R gets f = R^2 - r^2 and so a sphere. */
@@ -39,7 +40,7 @@ public final class PoissonInflation {
      */
     public static TriangleMesh inflate(PlanarFigure figure, double elevation) {
         Stroke rim = rim(figure);
-        return inflate(rim, elevation, spacing(rim), false);
+        return inflate(rim, elevation, spacing(rim));
     }
 
     /**
@@ -84,16 +85,12 @@ public final class PoissonInflation {
     }
 
     /**
-     * The figure of a validated stroke with its inside meshed at the given spacing.
+     * The figure of a validated polygon with its inside meshed at the given spacing, in the
+     * polygon's own frame.
      *
      * @throws IllegalArgumentException when the elevation or the spacing is not positive and finite
      */
     public static TriangleMesh inflate(Stroke polygon, double elevation, double spacing) {
-        return inflate(polygon, elevation, spacing, true);
-    }
-
-    /** The figure, the polygon's y negated (sketchpad coordinates) or kept (a y-up frame already). */
-    private static TriangleMesh inflate(Stroke polygon, double elevation, double spacing, boolean negateY) {
         if (!(elevation > 0) || !Double.isFinite(elevation)) {
             throw new IllegalArgumentException("the elevation must be positive and finite, got " + elevation);
         }
@@ -106,25 +103,25 @@ public final class PoissonInflation {
         List<Point2> pts = t.points();
         for (int i = 0; i < n; i++) {
             double h = i < m ? 0 : elevation * Math.sqrt(Math.max(0, f[i]));
-            put(xyz, i, pts.get(i), h, negateY);
+            put(xyz, i, pts.get(i), h);
             if (i >= m) {
-                put(xyz, i + inner, pts.get(i), -h, negateY);
+                put(xyz, i + inner, pts.get(i), -h);
             }
         }
         List<Triangle> tris = t.triangles();
         int[] out = new int[6 * tris.size()];
         int k = 0;
-        // The CDT's triangles are counter-clockwise in the polygon's frame; once y is negated they
-        // turn clockwise. The upper half faces +z, the lower half -z.
+        // The CDT's triangles are counter-clockwise: the upper half faces +z as they are, the
+        // lower half, turned, faces -z.
         for (Triangle tri : tris) {
             out[k++] = tri.a();
-            out[k++] = negateY ? tri.c() : tri.b();
-            out[k++] = negateY ? tri.b() : tri.c();
+            out[k++] = tri.b();
+            out[k++] = tri.c();
         }
         for (Triangle tri : tris) {
             out[k++] = below(tri.a(), m, inner);
-            out[k++] = below(negateY ? tri.b() : tri.c(), m, inner);
-            out[k++] = below(negateY ? tri.c() : tri.b(), m, inner);
+            out[k++] = below(tri.c(), m, inner);
+            out[k++] = below(tri.b(), m, inner);
         }
         return new TriangleMesh(xyz, out);
     }
@@ -151,9 +148,9 @@ public final class PoissonInflation {
         return v < m ? v : v + inner;
     }
 
-    private static void put(double[] xyz, int v, Point2 p, double z, boolean negateY) {
+    private static void put(double[] xyz, int v, Point2 p, double z) {
         xyz[3 * v] = p.x();
-        xyz[3 * v + 1] = negateY ? -p.y() : p.y();
+        xyz[3 * v + 1] = p.y();
         xyz[3 * v + 2] = z;
     }
 }

@@ -7,7 +7,9 @@ import org.teddyx.geometry.Point2;
 
 /**
  * A stroke: the ordered points of a press / drag / release on the sketchpad, closed into a loop
- * (the last point joins the first). Coordinates are the sketchpad's, y downward. Segment
+ * (the last point joins the first). Coordinates are the sketchpad's, y downward, from the pad,
+ * the stroke files and the samples alike, through every 2D stage; the flat figure alone turns
+ * them y up for the 3D figure ({@code FlatFigures}). Segment
  * {@code i} runs from point {@code i} to point {@code i + 1} (modulo the size).
  *
  * <p>A stroke may carry, for each point, the line of the file it was read from, so that an error

@@ -114,7 +114,12 @@ class PoissonInflationTest {
     void theFlatFiguresRimGivesTheStrokesFigure_inTheFlatFiguresFrame() {
         for (FigureStrokes.Named s : FigureStrokes.samples()) {
             Stroke polygon = StrokePreparation.prepare(s.stroke(), -1, true);
-            TriangleMesh fromStroke = PoissonInflation.inflate(polygon, 1);
+            // The flat figure is the polygon turned y up: its rim inflates as the turned polygon does.
+            double[] up = polygon.ys();
+            for (int i = 0; i < up.length; i++) {
+                up[i] = -up[i];
+            }
+            TriangleMesh fromStroke = PoissonInflation.inflate(Stroke.of(polygon.xs(), up, null), 1);
             TriangleMesh fromFlat = PoissonInflation.inflate(org.teddyx.geometry.pipeline.TeddyPipeline.flat(polygon), 1);
             MeshChecker.assertWellFormed(fromFlat, s.name());
             double a = org.teddyx.mesh.MeshQuality.volume(fromStroke), b = org.teddyx.mesh.MeshQuality.volume(fromFlat);
