@@ -2,9 +2,7 @@ package org.teddyx.geometry.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -336,15 +334,21 @@ class FigureFingerprintTest {
     private static final String PART = "c07671da5064fdba";
 
     @Test
-    void theFiguresCommandWritesTheSamePicturesByteForByte(@TempDir Path dir) throws IOException {
+    void theFiguresCommandWritesTheSamePicturesByteForByte(@TempDir Path dir) throws IOException, InterruptedException {
         List<String> got = new ArrayList<>();
         for (String method : new String[] {"exact", "thesis"}) {
             Path sub = dir.resolve(method);
             Files.createDirectories(sub);
-            ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
-            int status = Main.run(new String[] {"figures", "--method", method, "-o", sub.toString()},
-                    new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
-            assertEquals(0, status, err.toString(StandardCharsets.UTF_8));
+            // In a JVM of its own with no display: with one (the CI's Xvfb) the shaded 3D
+            // illustrations (20, 22, 23, 25, 26) are rendered by OpenGL, whose pixels depend on the
+            // machine's driver; without, in software, the same bytes everywhere.
+            ProcessBuilder command = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                    "-Djava.awt.headless=true", "-cp", System.getProperty("java.class.path"), Main.class.getName(),
+                    "figures", "--method", method, "-o", sub.toString());
+            command.environment().remove("DISPLAY");
+            Process p = command.redirectErrorStream(true).redirectOutput(dir.resolve(method + ".log").toFile()).start();
+            int status = p.waitFor();
+            assertEquals(0, status, Files.readString(dir.resolve(method + ".log"), StandardCharsets.UTF_8));
             try (Stream<Path> files = Files.list(sub)) {
                 for (Path f : files.sorted().toList()) {
                     got.add(method + "/" + f.getFileName() + " " + Long.toHexString(fingerprint(Files.readAllBytes(f))));
