@@ -95,6 +95,6 @@ public final class DiscInflation {
             double d = dist[i], r = Math.max(rho[i], d);
             heights[i] = elevation * Math.sqrt(d * (2 * r - d));
         }
-        return RaisedDomain.mirrored(t, m, heights, false);
+        return RaisedDomain.mirrored(t, m, heights);
     }
 }

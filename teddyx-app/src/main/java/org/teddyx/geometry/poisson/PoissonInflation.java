@@ -16,7 +16,8 @@ import org.teddyx.mesh.TriangleMesh;
  * ({@link PoissonSolver}) on an even triangulation of its inside ({@link PoissonDomain}); each
  * inner point raised to {@code elevation * sqrt(f)} and mirrored below, the stroke's points
  * shared by both halves at height 0. The figure is closed, its rim the stroke, and its frame the
- * chordal inflation's: x as drawn, y up (the sketchpad's y negated), z towards the viewer.
+ * rim's own (x, y) with z towards the viewer: the pipeline hands it the flat figure's rim, already
+ * y up, so nothing here turns it.
  */
 public final class PoissonInflation {
     /** The source term: with 4, a disc of radius R gets f = R^2 - r^2 and so a sphere. */
@@ -38,7 +39,7 @@ public final class PoissonInflation {
      */
     public static TriangleMesh inflate(PlanarFigure figure, double elevation) {
         Stroke rim = rim(figure);
-        return inflate(rim, elevation, spacing(rim), false);
+        return inflate(rim, elevation, spacing(rim));
     }
 
     /**
@@ -83,16 +84,12 @@ public final class PoissonInflation {
     }
 
     /**
-     * The figure of a validated stroke with its inside meshed at the given spacing.
+     * The figure of a validated polygon with its inside meshed at the given spacing, in the
+     * polygon's own frame.
      *
      * @throws IllegalArgumentException when the elevation or the spacing is not positive and finite
      */
     public static TriangleMesh inflate(Stroke polygon, double elevation, double spacing) {
-        return inflate(polygon, elevation, spacing, true);
-    }
-
-    /** The figure, the polygon's y negated (sketchpad coordinates) or kept (a y-up frame already). */
-    private static TriangleMesh inflate(Stroke polygon, double elevation, double spacing, boolean negateY) {
         if (!(elevation > 0) || !Double.isFinite(elevation)) {
             throw new IllegalArgumentException("the elevation must be positive and finite, got " + elevation);
         }
@@ -104,7 +101,7 @@ public final class PoissonInflation {
         for (int i = m; i < n; i++) {
             heights[i] = elevation * Math.sqrt(Math.max(0, f[i]));
         }
-        return RaisedDomain.mirrored(t, m, heights, negateY);
+        return RaisedDomain.mirrored(t, m, heights);
     }
 
     /** The most points the resampled stroke may have: a sliver of a stroke has a long rim and next to no area. */

@@ -17,10 +17,10 @@ public final class RaisedDomain {
 
     /**
      * The closed figure of {@code t} with point {@code i} at {@code heights[i]} above and below
-     * the plane (the first {@code boundary} points, on the stroke, at 0), the triangulation's y
-     * negated (sketchpad coordinates) or kept (a y-up frame already).
+     * the plane (the first {@code boundary} points, on the stroke, at 0), in the triangulation's
+     * own frame.
      */
-    public static TriangleMesh mirrored(Triangulation t, int boundary, double[] heights, boolean negateY) {
+    public static TriangleMesh mirrored(Triangulation t, int boundary, double[] heights) {
         int m = boundary, n = t.points().size(), inner = n - m;
         if (heights.length != n) {
             throw new IllegalArgumentException(heights.length + " heights for " + n + " points");
@@ -30,25 +30,25 @@ public final class RaisedDomain {
         List<Point2> pts = t.points();
         for (int i = 0; i < n; i++) {
             double h = i < m ? 0 : heights[i];
-            put(xyz, i, pts.get(i), h, negateY);
+            put(xyz, i, pts.get(i), h);
             if (i >= m) {
-                put(xyz, i + inner, pts.get(i), -h, negateY);
+                put(xyz, i + inner, pts.get(i), -h);
             }
         }
         List<Triangle> tris = t.triangles();
         int[] out = new int[6 * tris.size()];
         int k = 0;
-        // The CDT's triangles are counter-clockwise in the polygon's frame; once y is negated they
-        // turn clockwise. The upper half faces +z, the lower half -z.
+        // The CDT's triangles are counter-clockwise: the upper half faces +z as they are, the
+        // lower half, turned, faces -z.
         for (Triangle tri : tris) {
             out[k++] = tri.a();
-            out[k++] = negateY ? tri.c() : tri.b();
-            out[k++] = negateY ? tri.b() : tri.c();
+            out[k++] = tri.b();
+            out[k++] = tri.c();
         }
         for (Triangle tri : tris) {
             out[k++] = below(tri.a(), m, inner);
-            out[k++] = below(negateY ? tri.b() : tri.c(), m, inner);
-            out[k++] = below(negateY ? tri.c() : tri.b(), m, inner);
+            out[k++] = below(tri.c(), m, inner);
+            out[k++] = below(tri.b(), m, inner);
         }
         return new TriangleMesh(xyz, out);
     }
@@ -57,9 +57,9 @@ public final class RaisedDomain {
         return v < m ? v : v + inner;
     }
 
-    private static void put(double[] xyz, int v, Point2 p, double z, boolean negateY) {
+    private static void put(double[] xyz, int v, Point2 p, double z) {
         xyz[3 * v] = p.x();
-        xyz[3 * v + 1] = negateY ? -p.y() : p.y();
+        xyz[3 * v + 1] = p.y();
         xyz[3 * v + 2] = z;
     }
 }
