@@ -2,20 +2,21 @@ package org.teddyx.mesh;
 
 /**
  * Where an exported figure lands in another program (Blender, MeshLab, a slicer). A figure made
- * from a sketch is in the sketchpad's pixel coordinates, whose y grows downward, a few hundred
- * units from the origin; other programs opened it off-centre and upside down. So it is centred
- * (its bounding box's centre on the origin) and turned so the sketch's up is +y, by a half turn
- * about the x axis (y and z both negated): a rotation, not a mirror, so the triangles still face
- * outward. A figure read from a file is already in its author's frame and stays where it is, so
- * saving or refining a file gives it back in place. Either is scaled uniformly when a size is
- * asked for, about its box's centre, so its longest side has that length.
+ * from a sketch is already y up (the flat figure negates the sketchpad's downward y, so the top of
+ * the pad is +y and the figure faces +z, towards the one who drew it), but it lies a few hundred
+ * units from the origin, where the stroke was on the pad: it is centred (its bounding box's centre
+ * on the origin), and neither turned nor mirrored. A figure read from a file is already in its
+ * author's frame and stays where it is, so saving or refining a file gives it back in place.
+ * Either is scaled uniformly when a size is asked for, about its box's centre, so its longest side
+ * has that length.
  */
 public final class ExportPlacement {
     private ExportPlacement() {}
 
     /**
-     * {@code mesh} centred and turned y-up when it is {@code fromSketch} (left in place otherwise) and, unless {@code size} is NaN, scaled so that its
-     * longest side is {@code size}; its colours and triangles unchanged.
+     * {@code mesh} centred when it is {@code fromSketch} (left in place otherwise) and, unless
+     * {@code size} is NaN, scaled so that its longest side is {@code size}; its colours and
+     * triangles unchanged.
      */
     public static TriangleMesh place(TriangleMesh mesh, double size, boolean fromSketch) {
         double[] b = mesh.bounds();
@@ -24,14 +25,13 @@ public final class ExportPlacement {
         if (!fromSketch && s == 1) {
             return mesh;
         }
-        double turn = fromSketch ? -1 : 1;
         // A file's figure keeps its place: scaled about its centre, which stays put.
         double ox = fromSketch ? 0 : cx, oy = fromSketch ? 0 : cy, oz = fromSketch ? 0 : cz;
         double[] p = mesh.positions();
         for (int i = 0; i < p.length; i += 3) {
             p[i] = ox + s * (p[i] - cx);
-            p[i + 1] = oy + turn * s * (p[i + 1] - cy);
-            p[i + 2] = oz + turn * s * (p[i + 2] - cz);
+            p[i + 1] = oy + s * (p[i + 1] - cy);
+            p[i + 2] = oz + s * (p[i + 2] - cz);
         }
         return mesh.withPositions(p);
     }
@@ -46,18 +46,5 @@ public final class ExportPlacement {
     public static double longestSide(TriangleMesh mesh) {
         double[] b = mesh.bounds();
         return Math.max(b[3] - b[0], Math.max(b[4] - b[1], b[5] - b[2]));
-    }
-
-    /** Turns corner normals as {@link #place} turns the figure (scaling leaves directions alone); null stays null. */
-    public static float[] placeNormals(float[] cornerNormals, boolean fromSketch) {
-        if (cornerNormals == null || !fromSketch) {
-            return cornerNormals; // none, or a figure left unturned: its normals as they are
-        }
-        float[] n = cornerNormals.clone();
-        for (int i = 0; i < n.length; i += 3) {
-            n[i + 1] = -n[i + 1];
-            n[i + 2] = -n[i + 2];
-        }
-        return n;
     }
 }

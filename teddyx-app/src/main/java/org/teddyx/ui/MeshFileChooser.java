@@ -48,7 +48,7 @@ final class MeshFileChooser {
     /**
      * Where and how to save, or null when cancelled.
      *
-     * @param fromSketch the figure is in the sketchpad's frame (see {@link MeshExport#fromSketch})
+     * @param fromSketch the figure was made from a sketch (see {@link MeshExport#fromSketch})
      */
     Choice save(Component parent, String title, boolean fromSketch) {
         JFileChooser chooser = chooser(title);

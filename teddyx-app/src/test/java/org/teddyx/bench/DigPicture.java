@@ -22,21 +22,17 @@ public final class DigPicture {
                 Double.NaN, true);
         TriangleMesh eyes = teddy;
         for (double x : new double[] {-45, 45}) {
-            double[][] base = ExtrudePicture.circle(x, EYE_Y, 18), socket = ExtrudePicture.arm(x, EYE_Y, 18, 30, 0, 0);
+            double[][] base = ExtrudePicture.circle(x, EYE_Y, 18), socket = ExtrudePicture.arm(x, EYE_Y, 18, -30, 0, 0);
             eyes = Digging.dig(eyes, base[0], base[1], socket[0], socket[1], false).mesh();
         }
-        double[][] base = ExtrudePicture.circle(0, 40, 22), navel = ExtrudePicture.arm(0, 40, 22, 80, 0.3, 0);
+        double[][] base = ExtrudePicture.circle(0, -40, 22), navel = ExtrudePicture.arm(0, -40, 22, -80, 0.3, 0);
         TriangleMesh withNavel = Digging.dig(eyes, base[0], base[1], navel[0], navel[1], false).mesh();
         TriangleMesh[] meshes = {teddy, eyes, withNavel};
         String[] names = {"the teddy bear", "two eye sockets dug into its face", "and a navel 80 deep"};
-        double[][] turns = {{0, -30}, {180, -10}, {150, 10}};
-        TriangleMesh[] drawn = new TriangleMesh[meshes.length];
-        for (int i = 0; i < meshes.length; i++) {
-            drawn[i] = ExtrudePicture.sketchFrame(meshes[i]);
-        }
-        PictureRow.write(drawn, names, turns, PictureRow::largestDihedral, Path.of(args[0]));
+        double[][] turns = {{0, -30}, {0, -10}, {30, 10}};
+        PictureRow.write(meshes, names, turns, PictureRow::largestDihedral, Path.of(args[0]));
     }
 
     /** The eyes' height in the figure file's frame. */
-    static final double EYE_Y = -130;
+    static final double EYE_Y = 130;
 }

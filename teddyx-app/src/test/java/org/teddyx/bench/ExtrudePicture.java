@@ -18,20 +18,16 @@ public final class ExtrudePicture {
     private ExtrudePicture() {}
 
     public static void main(String[] args) throws Exception {
-        // As ./teddyx inflate writes it: centred, the sketch's up as +y, so the strokes are the docs' own.
+        // As ./teddyx inflate writes it: centred, the sketch's up as +y, facing +z, so the strokes are the docs' own.
         TriangleMesh teddy = ExportPlacement.place(TeddyPipeline.build(Samples.stroke("teddy"), -1, true, FigureOptions.DEFAULT).mesh(),
                 Double.NaN, true);
         double[][] snout = snout(), tail = tail();
-        TriangleMesh withSnout = Extrusion.extrude(teddy, circle(0, -115, 22)[0], circle(0, -115, 22)[1], snout[0], snout[1], false).mesh();
-        TriangleMesh withTail = Extrusion.extrude(withSnout, circle(0, 70, 28)[0], circle(0, 70, 28)[1], tail[0], tail[1], true).mesh();
+        TriangleMesh withSnout = Extrusion.extrude(teddy, circle(0, 115, 22)[0], circle(0, 115, 22)[1], snout[0], snout[1], false).mesh();
+        TriangleMesh withTail = Extrusion.extrude(withSnout, circle(0, -70, 28)[0], circle(0, -70, 28)[1], tail[0], tail[1], true).mesh();
         TriangleMesh[] meshes = {teddy, withSnout, withTail};
         String[] names = {"the teddy bear", "a snout pulled out of its front", "and a tail out of its back"};
-        double[][] turns = {{0, -30}, {-70, -15}, {120, -20}};
-        TriangleMesh[] drawn = new TriangleMesh[meshes.length];
-        for (int i = 0; i < meshes.length; i++) {
-            drawn[i] = sketchFrame(meshes[i]);
-        }
-        PictureRow.write(drawn, names, turns, PictureRow::largestDihedral, Path.of(args[0]));
+        double[][] turns = {{0, -30}, {70, -15}, {-120, -20}};
+        PictureRow.write(meshes, names, turns, PictureRow::largestDihedral, Path.of(args[0]));
     }
 
     /** A circle of 32 points. */
@@ -44,18 +40,19 @@ public final class ExtrudePicture {
         return out;
     }
 
-    /** The snout seen from the side: out of the base's ends, (-22, -115) and (22, -115), 50 units to a round tip. */
+    /** The snout seen from the side: out of the base's ends, (-22, 115) and (22, 115), 50 units to a round tip. */
     static double[][] snout() {
-        return arm(0, -115, 22, 50, 0.3, 0);
+        return arm(0, 115, 22, -50, 0.3, 0);
     }
 
     /** The tail seen from the side: 110 units out of the back, tapering and bending 50 units aside. */
     static double[][] tail() {
-        return arm(0, 70, 28, 110, 0.4, 50);
+        return arm(0, -70, 28, -110, 0.4, 50);
     }
 
     /**
-     * An arm drawn up (+y) from the base's ends (cx - half, cy) and (cx + half, cy): its sides
+     * An arm drawn along y ({@code length} units, down for a negative one) from the base's ends
+     * (cx - half, cy) and (cx + half, cy): its sides
      * taper by {@code taper} and bend {@code lean} aside (as t squared), rounded at the tip.
      */
     static double[][] arm(double cx, double cy, double half, double length, double taper, double lean) {
@@ -71,15 +68,4 @@ public final class ExtrudePicture {
         }
         return out;
     }
-
-    /** The figure turned back into the sketch's frame (y down), the one the drawing shows upright. */
-    static TriangleMesh sketchFrame(TriangleMesh m) {
-        double[] p = m.positions();
-        for (int i = 0; i < p.length; i += 3) {
-            p[i + 1] = -p[i + 1];
-            p[i + 2] = -p[i + 2];
-        }
-        return m.withPositions(p);
-    }
-
 }

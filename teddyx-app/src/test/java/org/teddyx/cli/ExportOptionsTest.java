@@ -30,6 +30,45 @@ class ExportOptionsTest {
     }
 
     @Test
+    void aSketchedFigureIsExportedAsDrawn_theTopOfThePadAtPlusY() throws Exception {
+        // A triangle drawn point up on the pad (y grows downward there): apex (100, 0), base at y = 200.
+        java.util.List<org.teddyx.geometry.Point2> points = new java.util.ArrayList<>();
+        for (int i = 0; i < 40; i++) {
+            points.add(new org.teddyx.geometry.Point2(100 - 100 * i / 40.0, 200 * i / 40.0));
+        }
+        for (int i = 0; i < 40; i++) {
+            points.add(new org.teddyx.geometry.Point2(200 * i / 40.0, 200));
+        }
+        for (int i = 0; i < 40; i++) {
+            points.add(new org.teddyx.geometry.Point2(200 - 100 * i / 40.0, 200 - 200 * i / 40.0));
+        }
+        Path stroke = dir.resolve("apex.json"), obj = dir.resolve("apex.obj");
+        StrokeFiles.write(stroke, org.teddyx.geometry.stroke.Stroke.of(points));
+        String[] r = CliRun.run("inflate", stroke.toString(), "-o", obj.toString());
+        assertEquals("0", r[0], r[2]);
+        SpecMeshReaders.Read m = SpecMeshReaders.obj(obj);
+        double[] b = SpecMeshReaders.bounds(m);
+        double h = b[4] - b[1];
+        // The apex is the figure's narrow end: near the top (+y) the figure is narrow, near the bottom wide.
+        double topWidth = widthBetween(m, b[4] - 0.1 * h, b[4]), bottomWidth = widthBetween(m, b[1], b[1] + 0.1 * h);
+        assertTrue(topWidth < 0.3 * bottomWidth, "narrow at +y (" + topWidth + "), wide at -y (" + bottomWidth + ")");
+        assertTrue(SpecMeshReaders.signedVolume(m) > 0, "outward");
+    }
+
+    /** The x extent of the vertices with y between {@code lo} and {@code hi}. */
+    private static double widthBetween(SpecMeshReaders.Read m, double lo, double hi) {
+        double min = Double.POSITIVE_INFINITY, max = Double.NEGATIVE_INFINITY;
+        double[] xyz = m.xyz();
+        for (int i = 0; i < xyz.length; i += 3) {
+            if (xyz[i + 1] >= lo && xyz[i + 1] <= hi) {
+                min = Math.min(min, xyz[i]);
+                max = Math.max(max, xyz[i]);
+            }
+        }
+        return max - min;
+    }
+
+    @Test
     void inflateWritesTheFormatItsOutputNamesCentredAndAtTheAskedSize() throws Exception {
         Path stroke = teddy();
         Path stl = dir.resolve("teddy.stl"), ply = dir.resolve("teddy.out"), obj = dir.resolve("teddy.obj");
@@ -72,12 +111,12 @@ class ExportOptionsTest {
         assertEquals(sphere.vertexCount(), refined.vertexCount());
         int top = 0, bottom = 0;
         for (int v = 0; v < refined.vertexCount(); v++) {
-            // Writing in.ply turned the sketch-frame sphere over (the painted +z half went to -z); refine
-            // takes a file in its own frame and does not turn it again.
-            if (refined.z(v) < -0.3 && refined.color(v) == 0xc04020) {
+            // Writing in.ply centred the sphere without turning it; refine takes a file in its own
+            // frame and leaves it there: the painted +z half is still at +z.
+            if (refined.z(v) > 0.3 && refined.color(v) == 0xc04020) {
                 top++;
             }
-            if (refined.z(v) > 0.3 && refined.color(v) == 0x2040c0) {
+            if (refined.z(v) < -0.3 && refined.color(v) == 0x2040c0) {
                 bottom++;
             }
         }

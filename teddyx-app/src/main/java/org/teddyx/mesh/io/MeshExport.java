@@ -16,7 +16,7 @@ import org.teddyx.mesh.TriangleMesh;
  * placement so it can be undone.
  *
  * @param size the longest side in the file's units (millimetres for STL), or NaN to keep the size
- * @param fromSketch the figure is in the sketchpad's coordinates (y down), not a file's own
+ * @param fromSketch the figure was made from a sketch (it lies where the stroke lay on the pad), not read from a file in its own frame
  */
 public record MeshExport(MeshFormat format, boolean objColors, double size, boolean fromSketch) {
     /** The default for a sketched figure written to {@code target}: the format its extension names (else OBJ), no OBJ colours, the size kept. */
@@ -45,11 +45,11 @@ public record MeshExport(MeshFormat format, boolean objColors, double size, bool
         double[] b = mesh.bounds();
         double s = ExportPlacement.scale(mesh, size);
         header.put("placement", fromSketch ? String.format(Locale.ROOT,
-                "centred (the box's centre %.6g %.6g %.6g moved to the origin), turned y-up (y and z negated), scaled by %.6g",
+                "centred (the box's centre %.6g %.6g %.6g moved to the origin), scaled by %.6g",
                 (b[0] + b[3]) / 2, (b[1] + b[4]) / 2, (b[2] + b[5]) / 2, s)
                 : String.format(Locale.ROOT, "in place, scaled by %.6g about the box's centre", s));
         switch (format) {
-            case OBJ -> ObjWriter.write(placed, ExportPlacement.placeNormals(cornerNormals, fromSketch), header, objColors, target);
+            case OBJ -> ObjWriter.write(placed, cornerNormals, header, objColors, target);
             case PLY -> PlyWriter.write(placed, header, target);
             case STL -> StlWriter.write(placed, target);
         }

@@ -74,15 +74,17 @@ class MeshExportInteropTest {
         }
         assertEquals(200, b[3] - b[0], 1e-3, "the size is kept without --size");
         assertEquals(300, b[4] - b[1], 1e-3);
-        // The vertex lowest on the sketchpad (largest pixel y: y grows downward) is the lowest in the file.
+        // A sketched figure is y up already (the pipeline turns the pad's downward y): centred, not
+        // turned, its lowest vertex is the lowest in the file, and it faces the way it did.
         int lowest = 0;
         for (int v = 0; v < m.vertexCount(); v++) {
-            if (m.y(v) > m.y(lowest)) {
+            if (m.y(v) < m.y(lowest)) {
                 lowest = v;
             }
         }
         assertEquals(b[1], r.xyz()[3 * lowest + 1], 1e-3, "y up, as the sketch");
-        assertTrue(SpecMeshReaders.signedVolume(r) > 0, "a half turn, not a mirror: still outward");
+        assertEquals(m.z(lowest) - (m.bounds()[2] + m.bounds()[5]) / 2, r.xyz()[3 * lowest + 2], 1e-3, "not turned about x");
+        assertTrue(SpecMeshReaders.signedVolume(r) > 0, "not mirrored: still outward");
     }
 
     @Test
@@ -102,7 +104,7 @@ class MeshExportInteropTest {
     }
 
     @Test
-    void anObjKeepsItsOwnCornerNormalsTurnedWithASketchedFigureAndAsTheyAreForAFilesFigure() throws Exception {
+    void anObjKeepsItsOwnCornerNormals_forASketchedFigureAsForAFilesFigure() throws Exception {
         TriangleMesh m = TestFigures.cubeSphere(2);
         float[] normals = new float[9 * m.triangleCount()];
         double[] n = new double[3];
@@ -114,15 +116,12 @@ class MeshExportInteropTest {
                 }
             }
         }
-        Path kept = dir.resolve("kept.obj"), turned = dir.resolve("turned.obj");
+        Path kept = dir.resolve("kept.obj"), sketched = dir.resolve("sketched.obj");
         MeshExport.forFile(kept).fromFile().write(m, normals, Map.of(), kept);
-        MeshExport.forFile(turned).write(m, normals, Map.of(), turned);
+        MeshExport.forFile(sketched).write(m, normals, Map.of(), sketched);
         assertArrayEquals(normals, ObjReader.read(kept).cornerNormals());
-        float[] t = ObjReader.read(turned).cornerNormals();
-        for (int i = 0; i < normals.length; i += 3) {
-            assertArrayEquals(new float[] {normals[i], -normals[i + 1], -normals[i + 2]}, new float[] {t[i], t[i + 1], t[i + 2]},
-                    "the half turn about x turns the normals with the figure");
-        }
+        // Centring moves a figure without turning it, so its normals stay as they are.
+        assertArrayEquals(normals, ObjReader.read(sketched).cornerNormals());
     }
 
     @Test
