@@ -70,7 +70,7 @@ final class ForceShapingFaces {
     /**
      * The runs of triangles ({@link OdeChunk#subStart()}) whose bounding sphere the cursor
      * reaches: chunk, run there, and the order of an upper bound of their triangles' depths
-     * ({@link #key}); {@code sortedRuns} lists those left by that bound. A run is expanded into
+     * ({@link #key}); {@code sortedRuns} lists those left (see {@link #inBoundOrder}). A run is expanded into
      * candidates only when its bound could beat the best depth so far ({@code runState}
      * {@link #UNEXPANDED} before, {@link #EXPANDED} after, {@link #DEAD} once all of it is grouped
      * or out of reach).
@@ -79,6 +79,15 @@ final class ForceShapingFaces {
     private int[] runIndex = new int[128], runState = new int[128], sortedRuns = new int[128];
     private long[] runBound = new long[128], byBound = new long[128];
     private int runs;
+    /**
+     * Whether {@code sortedRuns} lists all the runs left in the order of their bounds. A pass
+     * reads them in that order and stops at the first that cannot beat the best so far, so the
+     * first pass, whose best starts at the last tick's leaders measured again, needs in order
+     * only the few runs whose bound beats that: it reads no other (they come after them, and the
+     * first of them stops it). The rest are sorted after its group has taken out most of them:
+     * in the same order as a sort of all of them at once, so the same runs are read.
+     */
+    private boolean inBoundOrder;
     /**
      * The candidates: the triangles of an expanded run whose bounding sphere and plane the cursor
      * reaches and that no leader groups, as bits of the run's {@code runMask} (bit {@code i}: the
@@ -216,6 +225,9 @@ final class ForceShapingFaces {
                     seed = k;
                 }
             }
+            if (!inBoundOrder) {
+                sortRunsUpTo(best);
+            }
             for (int q = 0; q < runs; q++) {
                 int run = sortedRuns[q];
                 if (runBound[run] > best) {
@@ -245,6 +257,9 @@ final class ForceShapingFaces {
                 break;
             }
             group(keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1]);
+            if (!inBoundOrder) {
+                sortRunsUpTo(OUT); // the runs the first group left, now all of them
+            }
         }
         // This tick's leaders seed the next one's search.
         seedModel = model;
@@ -345,7 +360,7 @@ final class ForceShapingFaces {
                     continue;
                 }
             }
-            sortedRuns[live++] = run; // the runs left, still in bound order
+            sortedRuns[live++] = run; // the runs left, in the order they were in
         }
         runs = live;
     }
@@ -451,15 +466,38 @@ final class ForceShapingFaces {
                 runState[runs] = UNEXPANDED;
                 runMask[runs] = 0;
                 runBound[runs] = key(upper);
-                byBound[runs] = runBound[runs] | runs;
                 runs++;
             }
         }
-        // Into the bound order at once: the runs arrive in the tree's order, not the bound's.
-        Arrays.sort(byBound, 0, runs);
+        // Left in the tree's order: the first pass, which starts from the last tick's leaders,
+        // reads the few runs whose bound can beat them whatever the order, and its group then
+        // takes out most of the rest before they are sorted (see select).
+        for (int q = 0; q < runs; q++) {
+            sortedRuns[q] = q;
+        }
+        inBoundOrder = false;
+    }
+
+    /**
+     * Puts the runs left whose bound is at most {@code limit} first, in the order of their bounds
+     * (the smallest first, equal ones by index, as a sort of all of them would), and the others
+     * after them in any order; once {@code limit} is {@link #OUT} all of them are in order.
+     */
+    private void sortRunsUpTo(long limit) {
+        int hot = 0, cold = runs;
+        for (int q = 0; q < runs; q++) {
+            int run = sortedRuns[q];
+            if (runBound[run] <= limit) {
+                byBound[hot++] = runBound[run] | run;
+            } else {
+                byBound[--cold] = run;
+            }
+        }
+        Arrays.sort(byBound, 0, hot);
         for (int q = 0; q < runs; q++) {
             sortedRuns[q] = (int) byBound[q];
         }
+        inBoundOrder = hot == runs;
     }
 
     /**
