@@ -78,6 +78,12 @@ final class ForceShapingFaces {
     private OdeChunk[] runChunk = new OdeChunk[128];
     private int[] runIndex = new int[128], runState = new int[128], sortedRuns = new int[128];
     private long[] runBound = new long[128], byBound = new long[128];
+    /**
+     * Per run, its cone ({@link OdeChunk#subCones()}: axis, cosine, sine) copied side by side:
+     * each new leader's group tests the cone of every run left, and reading them here spares a
+     * trip through each run's chunk to its own array.
+     */
+    private double[] runCone = new double[5 * 128];
     private int runs;
     /**
      * Whether {@code sortedRuns} lists all the runs left in the order of their bounds. A pass
@@ -334,8 +340,8 @@ final class ForceShapingFaces {
                 continue;
             }
             OdeChunk chunk = runChunk[run];
-            double[] cones = chunk.subCones();
-            int k = 5 * runIndex[run];
+            double[] cones = runCone;
+            int k = 5 * run;
             double cosAxis = Vec3.dot(lx, ly, lz, cones[k], cones[k + 1], cones[k + 2]);
             double cosHalf = cones[k + 3], sinHalf = cones[k + 4];
             // Wholly within: cos(axis angle) >= cos(angle - half); wholly beyond: cos(axis angle)
@@ -456,6 +462,7 @@ final class ForceShapingFaces {
                     runState = Arrays.copyOf(runState, n);
                     runMask = Arrays.copyOf(runMask, n);
                     runBound = Arrays.copyOf(runBound, n);
+                    runCone = Arrays.copyOf(runCone, 5 * n);
                     sortedRuns = Arrays.copyOf(sortedRuns, n);
                     byBound = Arrays.copyOf(byBound, n);
                     bound = Arrays.copyOf(bound, SLOTS * n);
@@ -463,6 +470,7 @@ final class ForceShapingFaces {
                 }
                 runChunk[runs] = chunk;
                 runIndex[runs] = k;
+                System.arraycopy(cones, 5 * k, runCone, 5 * runs, 5);
                 runState[runs] = UNEXPANDED;
                 runMask[runs] = 0;
                 runBound[runs] = key(upper);
