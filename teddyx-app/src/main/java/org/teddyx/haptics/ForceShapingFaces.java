@@ -70,7 +70,7 @@ final class ForceShapingFaces {
     /**
      * The runs of triangles ({@link OdeChunk#subStart()}) whose bounding sphere the cursor
      * reaches: chunk, run there, and the order of an upper bound of their triangles' depths
-     * ({@link #key}); {@code sortedRuns} lists those left by that bound. A run is expanded into
+     * ({@link #key}); {@code sortedRuns} lists those left (see {@link #inBoundOrder}). A run is expanded into
      * candidates only when its bound could beat the best depth so far ({@code runState}
      * {@link #UNEXPANDED} before, {@link #EXPANDED} after, {@link #DEAD} once all of it is grouped
      * or out of reach).
@@ -78,7 +78,22 @@ final class ForceShapingFaces {
     private OdeChunk[] runChunk = new OdeChunk[128];
     private int[] runIndex = new int[128], runState = new int[128], sortedRuns = new int[128];
     private long[] runBound = new long[128], byBound = new long[128];
+    /**
+     * Per run, its cone ({@link OdeChunk#subCones()}: axis, cosine, sine) copied side by side:
+     * each new leader's group tests the cone of every run left, and reading them here spares a
+     * trip through each run's chunk to its own array.
+     */
+    private double[] runCone = new double[5 * 128];
     private int runs;
+    /**
+     * Whether {@code sortedRuns} lists all the runs left in the order of their bounds. A pass
+     * reads them in that order and stops at the first that cannot beat the best so far, so the
+     * first pass, whose best starts at the last tick's leaders measured again, needs in order
+     * only the few runs whose bound beats that: it reads no other (they come after them, and the
+     * first of them stops it). The rest are sorted after its group has taken out most of them:
+     * in the same order as a sort of all of them at once, so the same runs are read.
+     */
+    private boolean inBoundOrder;
     /**
      * The candidates: the triangles of an expanded run whose bounding sphere and plane the cursor
      * reaches and that no leader groups, as bits of the run's {@code runMask} (bit {@code i}: the
@@ -216,6 +231,9 @@ final class ForceShapingFaces {
                     seed = k;
                 }
             }
+            if (!inBoundOrder) {
+                sortRunsUpTo(best);
+            }
             for (int q = 0; q < runs; q++) {
                 int run = sortedRuns[q];
                 if (runBound[run] > best) {
@@ -245,6 +263,9 @@ final class ForceShapingFaces {
                 break;
             }
             group(keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1]);
+            if (!inBoundOrder) {
+                sortRunsUpTo(OUT); // the runs the first group left, now all of them
+            }
         }
         // This tick's leaders seed the next one's search.
         seedModel = model;
@@ -319,8 +340,8 @@ final class ForceShapingFaces {
                 continue;
             }
             OdeChunk chunk = runChunk[run];
-            double[] cones = chunk.subCones();
-            int k = 5 * runIndex[run];
+            double[] cones = runCone;
+            int k = 5 * run;
             double cosAxis = Vec3.dot(lx, ly, lz, cones[k], cones[k + 1], cones[k + 2]);
             double cosHalf = cones[k + 3], sinHalf = cones[k + 4];
             // Wholly within: cos(axis angle) >= cos(angle - half); wholly beyond: cos(axis angle)
@@ -345,7 +366,7 @@ final class ForceShapingFaces {
                     continue;
                 }
             }
-            sortedRuns[live++] = run; // the runs left, still in bound order
+            sortedRuns[live++] = run; // the runs left, in the order they were in
         }
         runs = live;
     }
@@ -441,6 +462,7 @@ final class ForceShapingFaces {
                     runState = Arrays.copyOf(runState, n);
                     runMask = Arrays.copyOf(runMask, n);
                     runBound = Arrays.copyOf(runBound, n);
+                    runCone = Arrays.copyOf(runCone, 5 * n);
                     sortedRuns = Arrays.copyOf(sortedRuns, n);
                     byBound = Arrays.copyOf(byBound, n);
                     bound = Arrays.copyOf(bound, SLOTS * n);
@@ -448,18 +470,42 @@ final class ForceShapingFaces {
                 }
                 runChunk[runs] = chunk;
                 runIndex[runs] = k;
+                System.arraycopy(cones, 5 * k, runCone, 5 * runs, 5);
                 runState[runs] = UNEXPANDED;
                 runMask[runs] = 0;
                 runBound[runs] = key(upper);
-                byBound[runs] = runBound[runs] | runs;
                 runs++;
             }
         }
-        // Into the bound order at once: the runs arrive in the tree's order, not the bound's.
-        Arrays.sort(byBound, 0, runs);
+        // Left in the tree's order: the first pass, which starts from the last tick's leaders,
+        // reads the few runs whose bound can beat them whatever the order, and its group then
+        // takes out most of the rest before they are sorted (see select).
+        for (int q = 0; q < runs; q++) {
+            sortedRuns[q] = q;
+        }
+        inBoundOrder = false;
+    }
+
+    /**
+     * Puts the runs left whose bound is at most {@code limit} first, in the order of their bounds
+     * (the smallest first, equal ones by index, as a sort of all of them would), and the others
+     * after them in any order; once {@code limit} is {@link #OUT} all of them are in order.
+     */
+    private void sortRunsUpTo(long limit) {
+        int hot = 0, cold = runs;
+        for (int q = 0; q < runs; q++) {
+            int run = sortedRuns[q];
+            if (runBound[run] <= limit) {
+                byBound[hot++] = runBound[run] | run;
+            } else {
+                byBound[--cold] = run;
+            }
+        }
+        Arrays.sort(byBound, 0, hot);
         for (int q = 0; q < runs; q++) {
             sortedRuns[q] = (int) byBound[q];
         }
+        inBoundOrder = hot == runs;
     }
 
     /**
