@@ -26,28 +26,32 @@ public final class IsotropicRemesher {
     static final int TARGET_TRIANGLES = 8000;
 
     private final HalfEdgeMesh mesh;
-    private final NearestSurface surface;
+    private NearestSurface surface;
     private final Silhouette silhouette;
-    private final double length, high2, low2;
+    /** The uniform length: the sizes' scale, the grids' cell. */
+    private final double length;
     private final int maxVertices;
     private boolean[] rim;
+    /** Each vertex's target edge length; an edge's target is the mean of its two ends'. */
+    private double[] size;
 
     private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
 
     private IsotropicRemesher(TriangleMesh input, double length, boolean withRim) {
         this.mesh = HalfEdgeMesh.of(input);
         this.length = length;
-        this.high2 = sq(4.0 / 3 * length);
-        this.low2 = sq(4.0 / 5 * length);
+        this.size = new double[mesh.vertexSlots()];
+        Arrays.fill(size, length);
         this.surface = new NearestSurface(input, length);
         this.silhouette = withRim ? Silhouette.of(input, length) : null;
         this.rim = new boolean[mesh.vertexSlots()];
         for (int v = 0; v < rim.length && withRim; v++) {
             rim[v] = silhouette.isRimVertex(v);
         }
-        // A guard against runaway splitting: far more vertices than the surface needs at this length (bounded,
-        // since the derived length never asks for more than MAX_TRIANGLES).
-        this.maxVertices = Math.max(4 * input.vertexCount(), (int) (8 * area(input) / (0.433 * length * length)));
+        // A guard against runaway splitting: far more vertices than the surface needs at the shortest length
+        // (bounded, since the derived length never asks for more than MAX_TRIANGLES).
+        double shortest = CurvatureSizing.MIN_RATIO * length;
+        this.maxVertices = Math.max(4 * input.vertexCount(), (int) (8 * area(input) / (0.433 * shortest * shortest)));
     }
 
     /**
@@ -56,7 +60,8 @@ public final class IsotropicRemesher {
      */
     public static TriangleMesh remesh(TriangleMesh figure, RemeshOptions options) {
         double length = options.edgeLength() > 0 ? options.edgeLength() : targetEdgeLength(figure);
-        return run(new IsotropicRemesher(figure, length, true), options, figure);
+        int adaptive = options.edgeLength() > 0 ? 0 : options.triangles();
+        return run(new IsotropicRemesher(figure, length, true), options, adaptive, figure);
     }
 
     /**
@@ -68,11 +73,22 @@ public final class IsotropicRemesher {
         if (!(options.edgeLength() > 0)) {
             throw new IllegalArgumentException("a surface without a rim needs an edge length, not " + options.edgeLength());
         }
-        return run(new IsotropicRemesher(surface, options.edgeLength(), false), options, surface);
+        return run(new IsotropicRemesher(surface, options.edgeLength(), false), options, 0, surface);
     }
 
-    private static TriangleMesh run(IsotropicRemesher r, RemeshOptions options, TriangleMesh figure) {
+    /**
+     * The rounds; with a budget of {@code adaptive} triangles, every round from
+     * {@link #FIRST_ADAPTIVE_ROUND} on sizes the edges from the curvature of the mesh the round
+     * before left, which measures the figure's shape at the resolution reached so far.
+     */
+    private static TriangleMesh run(IsotropicRemesher r, RemeshOptions options, int adaptive, TriangleMesh figure) {
         for (int i = 0; i < options.iterations(); i++) {
+            if (adaptive > 0 && i >= FIRST_ADAPTIVE_ROUND) {
+                r.size = CurvatureSizing.sizes(r.mesh, r.length, adaptive, r.size);
+            }
+            if (r.silhouette != null && i > 0 && i % SURFACE_FAIRING_EVERY == 0) {
+                r.fairTheSurface(MeshQuality.volume(figure));
+            }
             r.splitLongEdges();
             r.collapseShortEdges();
             r.equalizeValences();
@@ -80,6 +96,32 @@ public final class IsotropicRemesher {
         }
         VolumeFairing.fair(r.mesh, r.rim, options.fairingSteps(), MeshQuality.volume(figure));
         return FoldRepair.repair(r.mesh.toTriangleMesh());
+    }
+
+    /**
+     * The first round sized from the curvature: after the first surface fairing, so that the
+     * curvature measured is the figure's and not the inflation's ribs (sized from the mesh of the
+     * first round, the adaptive length refined the ribs and made them sharper).
+     */
+    static final int FIRST_ADAPTIVE_ROUND = 3;
+
+    /**
+     * Every this many rounds, the mesh is faired ({@link VolumeFairing}, {@link #SURFACE_FAIRING_STEPS}
+     * steps) and becomes the surface the later rounds project onto. Projecting onto the inflated
+     * figure to the end copied its ribs and the creases where its strips meet into every round;
+     * a finer mesh only resolved them sharper (twice the triangles left the dihedral p99 where it
+     * was), while fairing the remeshed surface, which is regular enough for the uniform Laplacian,
+     * takes them out and the next rounds keep them out.
+     */
+    static final int SURFACE_FAIRING_EVERY = 2;
+
+    /** Fairing steps each time the projection surface is renewed. */
+    static final int SURFACE_FAIRING_STEPS = 10;
+
+    /** Fairs the mesh as it is and projects onto it from now on (the rim still projects onto the stroke). */
+    private void fairTheSurface(double volume) {
+        VolumeFairing.fair(mesh, rim, SURFACE_FAIRING_STEPS, volume);
+        surface = new NearestSurface(mesh.toTriangleMesh(), length);
     }
 
     /**
@@ -120,7 +162,7 @@ public final class IsotropicRemesher {
             int edges = mesh.halfEdgeSlots() / 2;
             for (int e = 0; e < edges; e++) {
                 int h = 2 * e;
-                if (mesh.isHalfEdgeDeleted(h) || length2(h) <= high2) {
+                if (mesh.isHalfEdgeDeleted(h) || length2(h) <= high2(mesh.origin(h), mesh.target(h))) {
                     continue;
                 }
                 if (mesh.vertexCount() >= maxVertices) {
@@ -140,7 +182,11 @@ public final class IsotropicRemesher {
                 if (v >= rim.length) {
                     rim = Arrays.copyOf(rim, Math.max(v + 1, 2 * rim.length));
                 }
+                if (v >= size.length) {
+                    size = Arrays.copyOf(size, Math.max(v + 1, 2 * size.length));
+                }
                 rim[v] = onRim;
+                size[v] = (size[a] + size[b]) / 2;
                 any = true;
             }
             if (!any) {
@@ -156,7 +202,7 @@ public final class IsotropicRemesher {
         double[] to = new double[3];
         for (int e = 0; e < edges; e++) {
             int h = 2 * e;
-            if (mesh.isHalfEdgeDeleted(h) || length2(h) >= low2) {
+            if (mesh.isHalfEdgeDeleted(h) || length2(h) >= low2(mesh.origin(h), mesh.target(h))) {
                 continue;
             }
             // A rim vertex never leaves the rim: collapse the other end into it.
@@ -191,7 +237,7 @@ public final class IsotropicRemesher {
             do {
                 int w = mesh.target(h);
                 if (w != a && w != b) {
-                    if (sq(mesh.x(w) - to[0]) + sq(mesh.y(w) - to[1]) + sq(mesh.z(w) - to[2]) > high2) {
+                    if (sq(mesh.x(w) - to[0]) + sq(mesh.y(w) - to[1]) + sq(mesh.z(w) - to[2]) > high2(b, w)) {
                         return false; // the collapse would make a long edge
                     }
                     if (end == 0 && rim[w] && rim[b] && !rim[a] && w != c && w != d && mesh.findHalfEdge(b, w) < 0) {
@@ -211,7 +257,7 @@ public final class IsotropicRemesher {
             int h0 = mesh.halfEdge(a), h = h0;
             do {
                 int w = mesh.target(h);
-                if (w != b && rim[w] && distanceToSegment(a, b, w) > 0.15 * length) {
+                if (w != b && rim[w] && distanceToSegment(a, b, w) > 0.15 * (size[a] + size[b]) / 2) {
                     return false;
                 }
                 h = mesh.rotate(h);
@@ -372,6 +418,16 @@ public final class IsotropicRemesher {
     }
 
     // ---------------------------------------------------------------- small geometry
+
+    /** The squared length above which edge a-b is split: 4/3 of its target. */
+    private double high2(int a, int b) {
+        return sq(2.0 / 3 * (size[a] + size[b]));
+    }
+
+    /** The squared length below which edge a-b is collapsed: 4/5 of its target. */
+    private double low2(int a, int b) {
+        return sq(2.0 / 5 * (size[a] + size[b]));
+    }
 
     private double length2(int h) {
         int a = mesh.origin(h), b = mesh.target(h);
