@@ -86,7 +86,7 @@ public final class IsotropicRemesher {
             if (adaptive > 0 && i >= FIRST_ADAPTIVE_ROUND) {
                 r.size = CurvatureSizing.sizes(r.mesh, r.length, adaptive, r.size);
             }
-            if (r.silhouette != null && i > 0 && i % SURFACE_FAIRING_EVERY == 0) {
+            if (r.silhouette != null && (i == 2 || i == 4) && i < options.iterations()) {
                 r.fairTheSurface(MeshQuality.volume(figure));
             }
             r.splitLongEdges();
@@ -106,22 +106,105 @@ public final class IsotropicRemesher {
     static final int FIRST_ADAPTIVE_ROUND = 3;
 
     /**
-     * Every this many rounds, the mesh is faired ({@link VolumeFairing}, {@link #SURFACE_FAIRING_STEPS}
-     * steps) and becomes the surface the later rounds project onto. Projecting onto the inflated
-     * figure to the end copied its ribs and the creases where its strips meet into every round;
-     * a finer mesh only resolved them sharper (twice the triangles left the dihedral p99 where it
-     * was), while fairing the remeshed surface, which is regular enough for the uniform Laplacian,
-     * takes them out and the next rounds keep them out.
+     * After rounds 2 and 4 (of the default 8), the mesh is faired ({@link VolumeFairing},
+     * {@link #SURFACE_FAIRING_STEPS} steps) and becomes the surface the later rounds project onto.
+     * Projecting onto the inflated figure to the end copied its ribs and the creases where its
+     * strips meet into every round; a finer mesh only resolved them sharper (twice the triangles
+     * left the dihedral p99 where it was), while fairing the remeshed surface, which is regular
+     * enough for the uniform Laplacian, takes them out and the next rounds keep them out. The
+     * last rounds are left to settle the mesh on it (a third fairing at round 6 made one of the
+     * seeded notched crowns cross itself).
      */
-    static final int SURFACE_FAIRING_EVERY = 2;
-
     /** Fairing steps each time the projection surface is renewed. */
     static final int SURFACE_FAIRING_STEPS = 10;
 
-    /** Fairs the mesh as it is and projects onto it from now on (the rim still projects onto the stroke). */
+    /**
+     * Fairs the mesh as it is and projects onto it from now on (the rim still projects onto the
+     * stroke). Where the fairing turns a face by more than 45 degrees (at a deep notch or a thin
+     * tip, where the Laplacian pulls the two sides of a crease towards each other), its corners
+     * and their neighbours go back to where they were: the surface the later rounds follow must
+     * not be crumpled there, or the remeshed figure would cross itself.
+     */
     private void fairTheSurface(double volume) {
-        VolumeFairing.fair(mesh, rim, SURFACE_FAIRING_STEPS, volume);
+        double[] before = mesh.copyPositions();
+        VolumeFairing.fair(mesh, heldForFairing(), SURFACE_FAIRING_STEPS, volume);
+        boolean[] back = new boolean[mesh.vertexSlots()];
+        int turned = 0;
+        for (int f = 0; f < mesh.faceSlots(); f++) {
+            if (mesh.isFaceDeleted(f)) {
+                continue;
+            }
+            mesh.faceCross(f, before, n0);
+            mesh.faceCross(f, n1);
+            double l0 = Vec3.length(n0), l1 = Vec3.length(n1);
+            if (!(l1 > 0 && Vec3.dot(n0, n1) > Math.cos(Math.toRadians(45)) * l0 * l1)) {
+                turned++;
+                int h0 = mesh.faceHalfEdge(f), h = h0;
+                do {
+                    int v = mesh.origin(h);
+                    int g0 = mesh.halfEdge(v), g = g0;
+                    do {
+                        back[mesh.target(g)] = true;
+                        g = mesh.rotate(g);
+                    } while (g != g0);
+                    back[v] = true;
+                    h = mesh.next(h);
+                } while (h != h0);
+            }
+        }
+        if (turned > 0) {
+            double[] p = mesh.copyPositions();
+            for (int v = 0; v < back.length; v++) {
+                if (back[v]) {
+                    System.arraycopy(before, 3 * v, p, 3 * v, 3);
+                }
+            }
+            mesh.setPositions(p);
+        }
         surface = new NearestSurface(mesh.toTriangleMesh(), length);
+    }
+
+    /**
+     * The vertices the surface fairing holds still: the rim, and both ends of every edge whose
+     * faces meet at more than 60 degrees. Such a fold (the cliff the chordal inflation raises
+     * along a long straight stroke edge, a deep notch) is the inflation's own shape, not a rib;
+     * smoothed, its two sides were pulled through each other.
+     */
+    private boolean[] heldForFairing() {
+        boolean[] held = Arrays.copyOf(rim, mesh.vertexSlots());
+        boolean[] fold = new boolean[held.length];
+        double cosFold = Math.cos(Math.toRadians(60));
+        for (int e = 0; e < mesh.halfEdgeSlots() / 2; e++) {
+            int h = 2 * e;
+            if (mesh.isHalfEdgeDeleted(h)) {
+                continue;
+            }
+            mesh.faceCross(mesh.face(h), n0);
+            mesh.faceCross(mesh.face(h ^ 1), n1);
+            double l0 = Vec3.length(n0), l1 = Vec3.length(n1);
+            if (!(Vec3.dot(n0, n1) > cosFold * l0 * l1)) {
+                fold[mesh.origin(h)] = true;
+                fold[mesh.target(h)] = true;
+            }
+        }
+        // Two more rings held around each fold, so that the fairing's pull does not reach it.
+        for (int ring = 0; ring < 2; ring++) {
+            boolean[] grown = fold.clone();
+            for (int v = 0; v < fold.length; v++) {
+                if (fold[v] && !mesh.isVertexDeleted(v)) {
+                    int g0 = mesh.halfEdge(v), g = g0;
+                    do {
+                        grown[mesh.target(g)] = true;
+                        g = mesh.rotate(g);
+                    } while (g != g0);
+                }
+            }
+            fold = grown;
+        }
+        for (int v = 0; v < fold.length; v++) {
+            held[v] |= fold[v];
+        }
+        return held;
     }
 
     /**
@@ -343,7 +426,10 @@ public final class IsotropicRemesher {
             } else {
                 surface.project(target, 3 * v);
             }
-            if (movePreservesFaces(v, target, 3 * v)) {
+            // A vertex stays on its half: at a thin tip the nearest point of the surface may lie on
+            // the other sheet, and a vertex that jumped there would take its faces through the figure.
+            boolean sameHalf = silhouette == null || rim[v] || target[3 * v + 2] * mesh.z(v) > 0;
+            if (sameHalf && movePreservesFaces(v, target, 3 * v)) {
                 mesh.setPosition(v, target[3 * v], target[3 * v + 1], target[3 * v + 2]);
             }
         }
