@@ -1,0 +1,42 @@
+package org.teddyx.geometry.remesh;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.geometry.inflation.InflationOptions;
+import org.teddyx.geometry.inflation.PlanarFigure;
+import org.teddyx.geometry.pipeline.FigureOptions;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
+import org.teddyx.geometry.stroke.StrokePreparation;
+import org.teddyx.mesh.MeshQuality;
+import org.teddyx.testing.FigureStrokes;
+
+/**
+ * The curvature-adaptive sizing against one length over the whole figure, on real pen blobs in
+ * the thesis's elevation mode, whose flatter figures bend sharply along the rim: the sized figure
+ * meets the dihedral bound (p99 at most 15 degrees, with half a degree of margin) that the uniform
+ * one misses, within the same triangle budget and the edge-length spread bound.
+ */
+class CurvatureSizingTest {
+    @Test
+    void sizingFromCurvatureBringsTheDihedralP99OfThesisModeBlobsUnderTheBoundThatOneLengthMisses() {
+        FigureOptions sized = FigureOptions.DEFAULT.withInflation(InflationOptions.DEFAULT.withMode(ElevationMode.THESIS));
+        FigureOptions uniform = sized.withRemesh(RemeshOptions.DEFAULT.withUniformSizing());
+        List<FigureStrokes.Named> blobs = FigureStrokes.blobs(1, 6);
+        int uniformMisses = 0;
+        for (FigureStrokes.Named blob : blobs) {
+            PlanarFigure figure = TeddyPipeline.flat(StrokePreparation.prepare(blob.stroke(), -1, true));
+            MeshQuality a = MeshQuality.of(TeddyPipeline.shape(figure, sized).mesh());
+            MeshQuality u = MeshQuality.of(TeddyPipeline.shape(figure, uniform).mesh());
+            assertTrue(a.dihedralP99() <= 15.5, blob.name() + ": sized dihedral p99 " + a.dihedralP99());
+            assertTrue(a.dihedralP99() < u.dihedralP99(), blob.name() + ": sized p99 " + a.dihedralP99() + ", uniform " + u.dihedralP99());
+            assertTrue(a.dihedralMax() <= 60, blob.name() + ": sized dihedral max " + a.dihedralMax());
+            assertTrue(a.edgeSpread() <= 0.35, blob.name() + ": edge-length spread " + a.edgeSpread());
+            assertTrue(a.triangles() <= 15_000, blob.name() + ": " + a.triangles() + " triangles");
+            uniformMisses += u.dihedralP99() > 15 ? 1 : 0;
+        }
+        assertTrue(uniformMisses >= blobs.size() / 2, "one length missed the bound on only " + uniformMisses + " of " + blobs.size());
+    }
+}
