@@ -16,12 +16,14 @@ import org.teddyx.mesh.Vec3;
 final class CurvatureSizing {
     /**
      * The shortest length allowed, as a fraction of the uniform one. With the longest, it keeps
-     * the edge-length spread (std / mean) within its bound of 0.35: a range of 0.3 to 1.6 sized
-     * the thin limbs better but spread the lengths to 0.6 (docs/inflation.md).
+     * the edge-length spread (std / mean) low: a range of 0.3 to 1.6 sized the thin limbs better
+     * but spread the lengths to 0.6, over the bound of 0.35; 0.6 to 1.25 spread them to 0.25-0.35,
+     * and a sculpted region, which mixes the figure's lengths with its own, then went over the bound
+     * (docs/inflation.md).
      */
-    static final double MIN_RATIO = 0.6;
+    static final double MIN_RATIO = 0.75;
     /** The longest length allowed, as a multiple of the uniform one. */
-    static final double MAX_RATIO = 1.25;
+    static final double MAX_RATIO = 1.15;
     /** How fast the length may grow away from a short one: per unit of distance along an edge. */
     static final double GRADATION = 0.2;
 

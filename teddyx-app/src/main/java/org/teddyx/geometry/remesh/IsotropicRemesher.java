@@ -11,7 +11,9 @@ import org.teddyx.mesh.Vec3;
  * multiresolution modeling"): for a target edge length L, split edges longer than 4/3 L, collapse
  * edges shorter than 4/5 L, flip edges to bring valences towards 6, relax every vertex towards the
  * area-weighted centroid of its triangles within its tangent plane, and project it back onto the
- * figure it started from; a few rounds, then {@link VolumeFairing}.
+ * figure it started from; a few rounds, then {@link VolumeFairing}. By default the target varies
+ * over the figure with its curvature ({@link CurvatureSizing}), and the later rounds project onto
+ * the remeshed figure faired, which has none of the inflation's ribs.
  *
  * <p>The silhouette is the stroke: vertices on the rim (z = 0) stay on the rim polyline, rim
  * edges are split on it and collapsed only along it, and no other edge may join two rim vertices,
