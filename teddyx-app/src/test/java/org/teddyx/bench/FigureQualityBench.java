@@ -15,6 +15,7 @@ import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.pipeline.FigureOptions;
 import org.teddyx.geometry.pipeline.InflationKind;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
+import org.teddyx.geometry.remesh.RemeshOptions;
 import org.teddyx.geometry.stroke.InvalidStrokeException;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.stroke.StrokePreparation;
@@ -41,8 +42,9 @@ public final class FigureQualityBench {
     public static void main(String[] args) throws Exception {
         Path shared = Path.of(args.length > 0 ? args[0] : System.getProperty("teddyx.shared", "../shared"));
         FigureOptions poisson = FigureOptions.DEFAULT.withInflationKind(InflationKind.POISSON);
+        FigureOptions sized = FigureOptions.DEFAULT.withRemesh(RemeshOptions.DEFAULT.withAdaptiveTriangles(RemeshOptions.ADAPTIVE_TRIANGLES));
         run(shared, List.of(new Route("faithful", FigureOptions.DEFAULT.faithful()), new Route("beautified", FigureOptions.DEFAULT),
-                new Route("poisson", poisson.faithful()), new Route("poisson+b", poisson)));
+                new Route("sized", sized), new Route("poisson", poisson.faithful()), new Route("poisson+b", poisson)));
     }
 
     /** Measures every stroke family on every route and prints the tables. */

@@ -11,9 +11,10 @@ import org.teddyx.mesh.Vec3;
  * multiresolution modeling"): for a target edge length L, split edges longer than 4/3 L, collapse
  * edges shorter than 4/5 L, flip edges to bring valences towards 6, relax every vertex towards the
  * area-weighted centroid of its triangles within its tangent plane, and project it back onto the
- * figure it started from; a few rounds, then {@link VolumeFairing}. By default the target varies
- * over the figure with its curvature ({@link CurvatureSizing}), and the later rounds project onto
- * the remeshed figure faired, which has none of the inflation's ribs.
+ * figure it started from; a few rounds, then {@link VolumeFairing}. With a triangle budget
+ * ({@link RemeshOptions#withAdaptiveTriangles}) the target varies over the figure with its
+ * curvature ({@link CurvatureSizing}), and the later rounds project onto the remeshed figure
+ * faired, which has none of the inflation's ribs.
  *
  * <p>The silhouette is the stroke: vertices on the rim (z = 0) stay on the rim polyline, rim
  * edges are split on it and collapsed only along it, and no other edge may join two rim vertices,
@@ -34,12 +35,14 @@ public final class IsotropicRemesher {
     private final double length;
     private final int maxVertices;
     private boolean[] rim;
+    /** Whether a vertex may move only within its half of the figure (with the adaptive sizing and its surface fairing). */
+    private final boolean keepHalves;
     /** Each vertex's target edge length; an edge's target is the mean of its two ends'. */
     private double[] size;
 
     private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
 
-    private IsotropicRemesher(TriangleMesh input, double length, boolean withRim) {
+    private IsotropicRemesher(TriangleMesh input, double length, boolean withRim, boolean adaptive) {
         this.mesh = HalfEdgeMesh.of(input);
         this.length = length;
         this.size = new double[mesh.vertexSlots()];
@@ -52,7 +55,8 @@ public final class IsotropicRemesher {
         }
         // A guard against runaway splitting: far more vertices than the surface needs at the shortest length
         // (bounded, since the derived length never asks for more than MAX_TRIANGLES).
-        double shortest = CurvatureSizing.MIN_RATIO * length;
+        double shortest = adaptive ? CurvatureSizing.MIN_RATIO * length : length;
+        this.keepHalves = adaptive && withRim;
         this.maxVertices = Math.max(4 * input.vertexCount(), (int) (8 * area(input) / (0.433 * shortest * shortest)));
     }
 
@@ -63,7 +67,7 @@ public final class IsotropicRemesher {
     public static TriangleMesh remesh(TriangleMesh figure, RemeshOptions options) {
         double length = options.edgeLength() > 0 ? options.edgeLength() : targetEdgeLength(figure);
         int adaptive = options.edgeLength() > 0 ? 0 : options.triangles();
-        return run(new IsotropicRemesher(figure, length, true), options, adaptive, figure);
+        return run(new IsotropicRemesher(figure, length, true, adaptive > 0), options, adaptive, figure);
     }
 
     /**
@@ -75,7 +79,7 @@ public final class IsotropicRemesher {
         if (!(options.edgeLength() > 0)) {
             throw new IllegalArgumentException("a surface without a rim needs an edge length, not " + options.edgeLength());
         }
-        return run(new IsotropicRemesher(surface, options.edgeLength(), false), options, 0, surface);
+        return run(new IsotropicRemesher(surface, options.edgeLength(), false, false), options, 0, surface);
     }
 
     /**
@@ -88,7 +92,7 @@ public final class IsotropicRemesher {
             if (adaptive > 0 && i >= FIRST_ADAPTIVE_ROUND) {
                 r.size = CurvatureSizing.sizes(r.mesh, r.length, adaptive, r.size);
             }
-            if (r.silhouette != null && (i == 2 || i == 4) && i < options.iterations()) {
+            if (adaptive > 0 && r.silhouette != null && (i == 2 || i == 4)) {
                 r.fairTheSurface(MeshQuality.volume(figure));
             }
             r.splitLongEdges();
@@ -430,7 +434,7 @@ public final class IsotropicRemesher {
             }
             // A vertex stays on its half: at a thin tip the nearest point of the surface may lie on
             // the other sheet, and a vertex that jumped there would take its faces through the figure.
-            boolean sameHalf = silhouette == null || rim[v] || target[3 * v + 2] * mesh.z(v) > 0;
+            boolean sameHalf = !keepHalves || rim[v] || target[3 * v + 2] * mesh.z(v) > 0;
             if (sameHalf && movePreservesFaces(v, target, 3 * v)) {
                 mesh.setPosition(v, target[3 * v], target[3 * v + 1], target[3 * v + 2]);
             }

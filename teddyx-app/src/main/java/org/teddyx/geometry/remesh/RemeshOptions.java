@@ -11,13 +11,15 @@ package org.teddyx.geometry.remesh;
  */
 public record RemeshOptions(double edgeLength, int iterations, int fairingSteps, int triangles) {
     /**
-     * A curvature-adaptive length derived from the figure for about {@link #ADAPTIVE_TRIANGLES}
-     * triangles, 8 rounds, 10 fairing steps (enough to smooth the inflation's ribs away, see
-     * docs/inflation.md).
+     * One length derived from the figure, 8 rounds, 10 fairing steps (enough to smooth the
+     * inflation's ribs away, see docs/inflation.md). The curvature-adaptive sizing
+     * ({@link #withAdaptiveTriangles}, with {@link #ADAPTIVE_TRIANGLES}) meets the dihedral bounds
+     * on far more pen blobs, but one of the seeded notched crowns of the fold tests crosses itself
+     * with it, so it is not yet the default.
      */
-    public static final RemeshOptions DEFAULT = new RemeshOptions(0, 8, 10, RemeshOptions.ADAPTIVE_TRIANGLES);
+    public static final RemeshOptions DEFAULT = new RemeshOptions(0, 8, 10, 0);
 
-    /** The adaptive sizing's budget: the figures stay under 15,000 triangles with room for the rounds' overshoot. */
+    /** The adaptive sizing's usual budget: the figures stay under 15,000 triangles with room for the rounds' overshoot. */
     public static final int ADAPTIVE_TRIANGLES = 11_000;
 
     public RemeshOptions {

@@ -14,7 +14,8 @@ import org.teddyx.mesh.MeshQuality;
 import org.teddyx.testing.FigureStrokes;
 
 /**
- * The curvature-adaptive sizing against one length over the whole figure, on real pen blobs in
+ * The curvature-adaptive sizing (with its surface fairing) against one length over the whole
+ * figure projected onto the inflated surface (the default), on real pen blobs in
  * the thesis's elevation mode, whose flatter figures bend sharply along the rim: the sized figure
  * meets the dihedral bound (p99 at most 15 degrees, with half a degree of margin) that the uniform
  * one misses, within the same triangle budget and the edge-length spread bound.
@@ -22,8 +23,8 @@ import org.teddyx.testing.FigureStrokes;
 class CurvatureSizingTest {
     @Test
     void sizingFromCurvatureBringsTheDihedralP99OfThesisModeBlobsUnderTheBoundThatOneLengthMisses() {
-        FigureOptions sized = FigureOptions.DEFAULT.withInflation(InflationOptions.DEFAULT.withMode(ElevationMode.THESIS));
-        FigureOptions uniform = sized.withRemesh(RemeshOptions.DEFAULT.withUniformSizing());
+        FigureOptions uniform = FigureOptions.DEFAULT.withInflation(InflationOptions.DEFAULT.withMode(ElevationMode.THESIS));
+        FigureOptions sized = uniform.withRemesh(RemeshOptions.DEFAULT.withAdaptiveTriangles(RemeshOptions.ADAPTIVE_TRIANGLES));
         List<FigureStrokes.Named> blobs = FigureStrokes.blobs(1, 6);
         int uniformMisses = 0;
         for (FigureStrokes.Named blob : blobs) {

@@ -67,8 +67,8 @@ class IsotropicRemesherTest {
     void remeshedTrianglesAreNearlyEquilateralAndEvenlySized() {
         for (Case c : cases) {
             MeshQuality q = MeshQuality.of(c.remeshed());
-            assertTrue(q.minAngleP5() >= 25, c.name() + ": smallest angle p5 " + q.minAngleP5()); // the bound; reached 41-46
-            assertTrue(q.edgeSpread() <= 0.35, c.name() + ": edge-length spread " + q.edgeSpread()); // the bound; reached 0.16-0.31 with the curvature sizing (0.09-0.12 with one length)
+            assertTrue(q.minAngleP5() >= 25, c.name() + ": smallest angle p5 " + q.minAngleP5()); // the bound; reached 42-46
+            assertTrue(q.edgeSpread() <= 0.35, c.name() + ": edge-length spread " + q.edgeSpread()); // the bound; reached 0.09-0.12
             assertTrue(q.triangles() <= 15_000, c.name() + ": " + q.triangles() + " triangles");
         }
     }
@@ -84,10 +84,9 @@ class IsotropicRemesherTest {
 
     @Test
     void remeshedFiguresStayWithinTheDihedralBoundsReached() {
-        // The bounds asked for are p99 <= 15 and max <= 60 degrees. With the curvature sizing and
-        // the surface fairing, the worst of these figures (inflated at roundness 4) reach p99 33
-        // and max 109, at thin parts and sharp corners, where the inflation folds
-        // (docs/inflation.md; CurvatureSizingTest holds the blobs to the bound itself).
+        // The bounds asked for are p99 <= 15 and max <= 60 degrees. With one target length for the
+        // whole figure, the projection onto the inflated surface and 10 fairing steps, the worst
+        // figures reach p99 31 and max 110 (thin parts and sharp corners, docs/inflation.md).
         for (Case c : cases) {
             MeshQuality q = MeshQuality.of(c.remeshed());
             assertTrue(q.dihedralP99() <= 35, c.name() + ": dihedral p99 " + q.dihedralP99());
