@@ -11,7 +11,10 @@ import org.teddyx.mesh.Vec3;
  * multiresolution modeling"): for a target edge length L, split edges longer than 4/3 L, collapse
  * edges shorter than 4/5 L, flip edges to bring valences towards 6, relax every vertex towards the
  * area-weighted centroid of its triangles within its tangent plane, and project it back onto the
- * figure it started from; a few rounds, then {@link VolumeFairing}.
+ * figure it started from; a few rounds, then {@link VolumeFairing}. With a triangle budget
+ * ({@link RemeshOptions#withAdaptiveTriangles}) the target varies over the figure with its
+ * curvature ({@link CurvatureSizing}), and the later rounds project onto the remeshed figure
+ * faired, which has none of the inflation's ribs.
  *
  * <p>The silhouette is the stroke: vertices on the rim (z = 0) stay on the rim polyline, rim
  * edges are split on it and collapsed only along it, and no other edge may join two rim vertices,
@@ -26,28 +29,35 @@ public final class IsotropicRemesher {
     static final int TARGET_TRIANGLES = 8000;
 
     private final HalfEdgeMesh mesh;
-    private final NearestSurface surface;
+    private NearestSurface surface;
     private final Silhouette silhouette;
-    private final double length, high2, low2;
+    /** The uniform length: the sizes' scale, the grids' cell. */
+    private final double length;
     private final int maxVertices;
     private boolean[] rim;
+    /** Whether a vertex may move only within its half of the figure (with the adaptive sizing and its surface fairing). */
+    private final boolean keepHalves;
+    /** Each vertex's target edge length; an edge's target is the mean of its two ends'. */
+    private double[] size;
 
     private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
 
-    private IsotropicRemesher(TriangleMesh input, double length, boolean withRim) {
+    private IsotropicRemesher(TriangleMesh input, double length, boolean withRim, boolean adaptive) {
         this.mesh = HalfEdgeMesh.of(input);
         this.length = length;
-        this.high2 = sq(4.0 / 3 * length);
-        this.low2 = sq(4.0 / 5 * length);
+        this.size = new double[mesh.vertexSlots()];
+        Arrays.fill(size, length);
         this.surface = new NearestSurface(input, length);
         this.silhouette = withRim ? Silhouette.of(input, length) : null;
         this.rim = new boolean[mesh.vertexSlots()];
         for (int v = 0; v < rim.length && withRim; v++) {
             rim[v] = silhouette.isRimVertex(v);
         }
-        // A guard against runaway splitting: far more vertices than the surface needs at this length (bounded,
-        // since the derived length never asks for more than MAX_TRIANGLES).
-        this.maxVertices = Math.max(4 * input.vertexCount(), (int) (8 * area(input) / (0.433 * length * length)));
+        // A guard against runaway splitting: far more vertices than the surface needs at the shortest length
+        // (bounded, since the derived length never asks for more than MAX_TRIANGLES).
+        double shortest = adaptive ? CurvatureSizing.MIN_RATIO * length : length;
+        this.keepHalves = adaptive && withRim;
+        this.maxVertices = Math.max(4 * input.vertexCount(), (int) (8 * area(input) / (0.433 * shortest * shortest)));
     }
 
     /**
@@ -56,7 +66,8 @@ public final class IsotropicRemesher {
      */
     public static TriangleMesh remesh(TriangleMesh figure, RemeshOptions options) {
         double length = options.edgeLength() > 0 ? options.edgeLength() : targetEdgeLength(figure);
-        return run(new IsotropicRemesher(figure, length, true), options, figure);
+        int adaptive = options.edgeLength() > 0 ? 0 : options.triangles();
+        return run(new IsotropicRemesher(figure, length, true, adaptive > 0), options, adaptive, figure);
     }
 
     /**
@@ -68,11 +79,22 @@ public final class IsotropicRemesher {
         if (!(options.edgeLength() > 0)) {
             throw new IllegalArgumentException("a surface without a rim needs an edge length, not " + options.edgeLength());
         }
-        return run(new IsotropicRemesher(surface, options.edgeLength(), false), options, surface);
+        return run(new IsotropicRemesher(surface, options.edgeLength(), false, false), options, 0, surface);
     }
 
-    private static TriangleMesh run(IsotropicRemesher r, RemeshOptions options, TriangleMesh figure) {
+    /**
+     * The rounds; with a budget of {@code adaptive} triangles, every round from
+     * {@link #FIRST_ADAPTIVE_ROUND} on sizes the edges from the curvature of the mesh the round
+     * before left, which measures the figure's shape at the resolution reached so far.
+     */
+    private static TriangleMesh run(IsotropicRemesher r, RemeshOptions options, int adaptive, TriangleMesh figure) {
         for (int i = 0; i < options.iterations(); i++) {
+            if (adaptive > 0 && i >= FIRST_ADAPTIVE_ROUND) {
+                r.size = CurvatureSizing.sizes(r.mesh, r.length, adaptive, r.size);
+            }
+            if (adaptive > 0 && r.silhouette != null && (i == 2 || i == 4)) {
+                r.fairTheSurface(MeshQuality.volume(figure));
+            }
             r.splitLongEdges();
             r.collapseShortEdges();
             r.equalizeValences();
@@ -80,6 +102,115 @@ public final class IsotropicRemesher {
         }
         VolumeFairing.fair(r.mesh, r.rim, options.fairingSteps(), MeshQuality.volume(figure));
         return FoldRepair.repair(r.mesh.toTriangleMesh());
+    }
+
+    /**
+     * The first round sized from the curvature: after the first surface fairing, so that the
+     * curvature measured is the figure's and not the inflation's ribs (sized from the mesh of the
+     * first round, the adaptive length refined the ribs and made them sharper).
+     */
+    static final int FIRST_ADAPTIVE_ROUND = 3;
+
+    /**
+     * After rounds 2 and 4 (of the default 8), the mesh is faired ({@link VolumeFairing},
+     * {@link #SURFACE_FAIRING_STEPS} steps) and becomes the surface the later rounds project onto.
+     * Projecting onto the inflated figure to the end copied its ribs and the creases where its
+     * strips meet into every round; a finer mesh only resolved them sharper (twice the triangles
+     * left the dihedral p99 where it was), while fairing the remeshed surface, which is regular
+     * enough for the uniform Laplacian, takes them out and the next rounds keep them out. The
+     * last rounds are left to settle the mesh on it (a third fairing at round 6 made one of the
+     * seeded notched crowns cross itself).
+     */
+    /** Fairing steps each time the projection surface is renewed. */
+    static final int SURFACE_FAIRING_STEPS = 10;
+
+    /**
+     * Fairs the mesh as it is and projects onto it from now on (the rim still projects onto the
+     * stroke). Where the fairing turns a face by more than 45 degrees (at a deep notch or a thin
+     * tip, where the Laplacian pulls the two sides of a crease towards each other), its corners
+     * and their neighbours go back to where they were: the surface the later rounds follow must
+     * not be crumpled there, or the remeshed figure would cross itself.
+     */
+    private void fairTheSurface(double volume) {
+        double[] before = mesh.copyPositions();
+        VolumeFairing.fair(mesh, heldForFairing(), SURFACE_FAIRING_STEPS, volume);
+        boolean[] back = new boolean[mesh.vertexSlots()];
+        int turned = 0;
+        for (int f = 0; f < mesh.faceSlots(); f++) {
+            if (mesh.isFaceDeleted(f)) {
+                continue;
+            }
+            mesh.faceCross(f, before, n0);
+            mesh.faceCross(f, n1);
+            double l0 = Vec3.length(n0), l1 = Vec3.length(n1);
+            if (!(l1 > 0 && Vec3.dot(n0, n1) > Math.cos(Math.toRadians(45)) * l0 * l1)) {
+                turned++;
+                int h0 = mesh.faceHalfEdge(f), h = h0;
+                do {
+                    int v = mesh.origin(h);
+                    int g0 = mesh.halfEdge(v), g = g0;
+                    do {
+                        back[mesh.target(g)] = true;
+                        g = mesh.rotate(g);
+                    } while (g != g0);
+                    back[v] = true;
+                    h = mesh.next(h);
+                } while (h != h0);
+            }
+        }
+        if (turned > 0) {
+            double[] p = mesh.copyPositions();
+            for (int v = 0; v < back.length; v++) {
+                if (back[v]) {
+                    System.arraycopy(before, 3 * v, p, 3 * v, 3);
+                }
+            }
+            mesh.setPositions(p);
+        }
+        surface = new NearestSurface(mesh.toTriangleMesh(), length);
+    }
+
+    /**
+     * The vertices the surface fairing holds still: the rim, and both ends of every edge whose
+     * faces meet at more than 60 degrees. Such a fold (the cliff the chordal inflation raises
+     * along a long straight stroke edge, a deep notch) is the inflation's own shape, not a rib;
+     * smoothed, its two sides were pulled through each other.
+     */
+    private boolean[] heldForFairing() {
+        boolean[] held = Arrays.copyOf(rim, mesh.vertexSlots());
+        boolean[] fold = new boolean[held.length];
+        double cosFold = Math.cos(Math.toRadians(60));
+        for (int e = 0; e < mesh.halfEdgeSlots() / 2; e++) {
+            int h = 2 * e;
+            if (mesh.isHalfEdgeDeleted(h)) {
+                continue;
+            }
+            mesh.faceCross(mesh.face(h), n0);
+            mesh.faceCross(mesh.face(h ^ 1), n1);
+            double l0 = Vec3.length(n0), l1 = Vec3.length(n1);
+            if (!(Vec3.dot(n0, n1) > cosFold * l0 * l1)) {
+                fold[mesh.origin(h)] = true;
+                fold[mesh.target(h)] = true;
+            }
+        }
+        // Two more rings held around each fold, so that the fairing's pull does not reach it.
+        for (int ring = 0; ring < 2; ring++) {
+            boolean[] grown = fold.clone();
+            for (int v = 0; v < fold.length; v++) {
+                if (fold[v] && !mesh.isVertexDeleted(v)) {
+                    int g0 = mesh.halfEdge(v), g = g0;
+                    do {
+                        grown[mesh.target(g)] = true;
+                        g = mesh.rotate(g);
+                    } while (g != g0);
+                }
+            }
+            fold = grown;
+        }
+        for (int v = 0; v < fold.length; v++) {
+            held[v] |= fold[v];
+        }
+        return held;
     }
 
     /**
@@ -120,7 +251,7 @@ public final class IsotropicRemesher {
             int edges = mesh.halfEdgeSlots() / 2;
             for (int e = 0; e < edges; e++) {
                 int h = 2 * e;
-                if (mesh.isHalfEdgeDeleted(h) || length2(h) <= high2) {
+                if (mesh.isHalfEdgeDeleted(h) || length2(h) <= high2(mesh.origin(h), mesh.target(h))) {
                     continue;
                 }
                 if (mesh.vertexCount() >= maxVertices) {
@@ -140,7 +271,11 @@ public final class IsotropicRemesher {
                 if (v >= rim.length) {
                     rim = Arrays.copyOf(rim, Math.max(v + 1, 2 * rim.length));
                 }
+                if (v >= size.length) {
+                    size = Arrays.copyOf(size, Math.max(v + 1, 2 * size.length));
+                }
                 rim[v] = onRim;
+                size[v] = (size[a] + size[b]) / 2;
                 any = true;
             }
             if (!any) {
@@ -156,7 +291,7 @@ public final class IsotropicRemesher {
         double[] to = new double[3];
         for (int e = 0; e < edges; e++) {
             int h = 2 * e;
-            if (mesh.isHalfEdgeDeleted(h) || length2(h) >= low2) {
+            if (mesh.isHalfEdgeDeleted(h) || length2(h) >= low2(mesh.origin(h), mesh.target(h))) {
                 continue;
             }
             // A rim vertex never leaves the rim: collapse the other end into it.
@@ -191,7 +326,7 @@ public final class IsotropicRemesher {
             do {
                 int w = mesh.target(h);
                 if (w != a && w != b) {
-                    if (sq(mesh.x(w) - to[0]) + sq(mesh.y(w) - to[1]) + sq(mesh.z(w) - to[2]) > high2) {
+                    if (sq(mesh.x(w) - to[0]) + sq(mesh.y(w) - to[1]) + sq(mesh.z(w) - to[2]) > high2(b, w)) {
                         return false; // the collapse would make a long edge
                     }
                     if (end == 0 && rim[w] && rim[b] && !rim[a] && w != c && w != d && mesh.findHalfEdge(b, w) < 0) {
@@ -211,7 +346,7 @@ public final class IsotropicRemesher {
             int h0 = mesh.halfEdge(a), h = h0;
             do {
                 int w = mesh.target(h);
-                if (w != b && rim[w] && distanceToSegment(a, b, w) > 0.15 * length) {
+                if (w != b && rim[w] && distanceToSegment(a, b, w) > 0.15 * (size[a] + size[b]) / 2) {
                     return false;
                 }
                 h = mesh.rotate(h);
@@ -297,7 +432,10 @@ public final class IsotropicRemesher {
             } else {
                 surface.project(target, 3 * v);
             }
-            if (movePreservesFaces(v, target, 3 * v)) {
+            // A vertex stays on its half: at a thin tip the nearest point of the surface may lie on
+            // the other sheet, and a vertex that jumped there would take its faces through the figure.
+            boolean sameHalf = !keepHalves || rim[v] || target[3 * v + 2] * mesh.z(v) > 0;
+            if (sameHalf && movePreservesFaces(v, target, 3 * v)) {
                 mesh.setPosition(v, target[3 * v], target[3 * v + 1], target[3 * v + 2]);
             }
         }
@@ -372,6 +510,16 @@ public final class IsotropicRemesher {
     }
 
     // ---------------------------------------------------------------- small geometry
+
+    /** The squared length above which edge a-b is split: 4/3 of its target. */
+    private double high2(int a, int b) {
+        return sq(2.0 / 3 * (size[a] + size[b]));
+    }
+
+    /** The squared length below which edge a-b is collapsed: 4/5 of its target. */
+    private double low2(int a, int b) {
+        return sq(2.0 / 5 * (size[a] + size[b]));
+    }
 
     private double length2(int h) {
         int a = mesh.origin(h), b = mesh.target(h);
