@@ -230,24 +230,34 @@ class OperationWindowTest {
         driver.drag(window.viewer(), xy);
     }
 
+    /** Where the front of {@code m}'s bounding box's middle is on the view, in pixels from its top left. */
+    private double[] frontCentre(CameraMatrices camera, TriangleMesh m) throws Exception {
+        int w = onEdt(window.viewer()::getWidth), h = onEdt(window.viewer()::getHeight);
+        double[] c = new double[4], b = m.bounds();
+        camera.project((b[0] + b[3]) / 2, (b[1] + b[4]) / 2, b[5], w, h, c);
+        return new double[] {c[0], h - c[1]};
+    }
+
+    /** A loop of {@code n} whole-pixel points round (cx, cy), stopping just short of closing, as a hand draws it. */
+    private static double[] loop(double cx, double cy, double r, int n) {
+        double[] loop = new double[2 * n];
+        for (int i = 0; i < n; i++) {
+            double a = 2 * Math.PI * i / n * 0.97;
+            loop[2 * i] = Math.round(cx + r * Math.cos(a));
+            loop[2 * i + 1] = Math.round(cy + r * Math.sin(a));
+        }
+        return loop;
+    }
+
     @Test
     void aLoopOnTheFigureThenASilhouette_extrudeAPartTowardsTheViewer_asFarAsDrawn() throws Exception {
         driver.ctrl(KeyEvent.VK_0, true); // the front view: the figure as its stroke was drawn
         TriangleMesh original = window.viewer().mesh();
         CameraMatrices camera = choose(KeyEvent.VK_U);
-        MeshViewPane viewer = window.viewer();
-        int w = onEdt(viewer::getWidth), h = onEdt(viewer::getHeight);
-        double[] c = new double[4];
-        double[] b = original.bounds();
-        camera.project((b[0] + b[3]) / 2, (b[1] + b[4]) / 2, b[5], w, h, c);
-        double cx = c[0], cy = h - c[1], r = 18;
-        double[] loop = new double[2 * 36];
-        for (int i = 0; i < 36; i++) {
-            double a = 2 * Math.PI * i / 36 * 0.97;
-            loop[2 * i] = Math.round(cx + r * Math.cos(a));
-            loop[2 * i + 1] = Math.round(cy + r * Math.sin(a));
-        }
-        dragOverView(loop);
+        int h = onEdt(window.viewer()::getHeight);
+        double[] centre = frontCentre(camera, original);
+        double cx = centre[0], cy = centre[1], r = 18;
+        dragOverView(loop(cx, cy, r, 36));
         await("the loop kept for its silhouette", () -> window.statusText().startsWith("Now the silhouette"));
         // From the loop's left, up 70 pixels to a rounded tip, down to its right: the part seen from the side.
         double[] arm = new double[2 * 31];
@@ -277,19 +287,10 @@ class OperationWindowTest {
         driver.ctrl(KeyEvent.VK_0, true);
         TriangleMesh original = window.viewer().mesh();
         CameraMatrices camera = choose(KeyEvent.VK_U);
-        MeshViewPane viewer = window.viewer();
-        int w = onEdt(viewer::getWidth), h = onEdt(viewer::getHeight);
-        double[] c = new double[4];
-        double[] b = original.bounds();
-        camera.project((b[0] + b[3]) / 2, (b[1] + b[4]) / 2, b[5], w, h, c);
-        double cx = c[0], cy = h - c[1], r = 24;
-        double[] loop = new double[2 * 40];
-        for (int i = 0; i < 40; i++) {
-            double a = 2 * Math.PI * i / 40 * 0.97;
-            loop[2 * i] = Math.round(cx + r * Math.cos(a));
-            loop[2 * i + 1] = Math.round(cy + r * Math.sin(a));
-        }
-        dragOverView(loop);
+        int h = onEdt(window.viewer()::getHeight);
+        double[] centre = frontCentre(camera, original);
+        double cx = centre[0], cy = centre[1], r = 24;
+        dragOverView(loop(cx, cy, r, 40));
         await("the loop kept for its silhouette", () -> window.statusText().startsWith("Now the silhouette"));
         // From the loop's left, 16 pixels down into it and back up to its right: the cavity seen from the side.
         double[] profile = new double[2 * 31];
