@@ -92,7 +92,9 @@ public final class DiscInflation {
             }
         }
         for (int i = m; i < n; i++) {
-            double d = dist[i], r = Math.max(rho[i], d);
+            // Beyond the smoothed radius (at a junction, where the distance to the stroke peaks in a
+            // cone) the height levels off at the radius instead of following that cone.
+            double r = rho[i], d = Math.min(dist[i], r);
             heights[i] = elevation * Math.sqrt(d * (2 * r - d));
         }
         return RaisedDomain.mirrored(t, m, heights);
