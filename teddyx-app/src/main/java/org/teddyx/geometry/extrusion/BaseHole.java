@@ -39,6 +39,8 @@ final class BaseHole {
     int[] rim;
     /** The mean edge length of the surface taken away. */
     double spacing;
+    /** The rim, x, y, z per point in the rim's direction, as the loop cut it. */
+    double[] outline;
     private int[] side;
     private int vertices;
 
@@ -62,7 +64,16 @@ final class BaseHole {
         h.snapNearVertices();
         h.clip();
         h.findRim();
+        h.outline = h.rimPositions();
         return h;
+    }
+
+    private double[] rimPositions() {
+        double[] out = new double[3 * rim.length];
+        for (int i = 0; i < rim.length; i++) {
+            System.arraycopy(p, 3 * rim[i], out, 3 * i, 3);
+        }
+        return out;
     }
 
     private String sheet() {

@@ -63,6 +63,25 @@ final class BaseLoop {
         return new BaseLoop(lx, ly);
     }
 
+    /**
+     * The loop moved out by {@code d}, each point along its two edges' mean outward normal.
+     *
+     * @throws InvalidExtrusionException when the moved loop crosses itself
+     */
+    BaseLoop offset(double d) {
+        int n = x.length;
+        double[] ox = new double[n], oy = new double[n];
+        for (int i = 0; i < n; i++) {
+            int a = (i + n - 1) % n, b = (i + 1) % n;
+            double ax = x[i] - x[a], ay = y[i] - y[a], bx = x[b] - x[i], by = y[b] - y[i];
+            double la = Math.hypot(ax, ay), lb = Math.hypot(bx, by);
+            double nx = ay / la + by / lb, ny = -ax / la - bx / lb, ln = Math.hypot(nx, ny);
+            ox[i] = x[i] + d * nx / ln;
+            oy[i] = y[i] + d * ny / ln;
+        }
+        return of(ox, oy);
+    }
+
     private static void reverse(double[] a) {
         for (int i = 0, j = a.length - 1; i < j; i++, j--) {
             double t = a[i];

@@ -11,12 +11,18 @@ import org.teddyx.mesh.TriangleMesh;
  * base loop drawn on the figure, seen along its z axis, and a silhouette stroke pull a new part
  * out of it. The surface inside the base loop is taken away ({@link BaseHole}); the silhouette,
  * the base seen from the side, gives the axis and widths ({@link SilhouetteAxis}); the rim is
- * swept along that axis to a rounded cap ({@link SweptPart}) and stitched to the hole's rim,
- * and the joint is smoothed ({@link JointSmoothing}). The result is closed and of the figure's
+ * swept along that axis to a rounded cap ({@link SweptPart}) and stitched, in a fillet, to the
+ * rim of a hole one edge length wider, and the joint is smoothed ({@link JointSmoothing}). The result is closed and of the figure's
  * genus; a painted figure keeps its colours, the new part taking the rim's mean colour.
  */
 public final class Extrusion {
     private Extrusion() {}
+
+    /**
+     * How far, in edge lengths seen along z, the hole reaches past the base loop: the band the
+     * part's first rings cross in a fillet, from the figure's surface up to the part's outline.
+     */
+    static final double FILLET = 1;
 
     /**
      * Extrudes a closed, manifold figure from the base loop (baseX, baseY) on its front surface
@@ -46,13 +52,21 @@ public final class Extrusion {
         }
         BaseLoop loop = BaseLoop.of(baseX, baseY);
         BaseHole hole = BaseHole.open(figure, loop, back);
+        double[] outline = hole.outline;
+        try {
+            BaseHole wide = BaseHole.open(figure, loop.offset(FILLET * hole.spacing), back);
+            wide.spacing = hole.spacing;
+            hole = wide;
+        } catch (InvalidExtrusionException e) {
+            // the wider loop leaves the figure or crosses itself: the part stands on the loop's own rim
+        }
         SilhouetteAxis axis = SilhouetteAxis.of(silhouetteX, silhouetteY, loop, hole.spacing);
-        SweptPart part = SweptPart.sweep(hole.p, hole.rim, hole.spacing, axis, dig);
+        SweptPart part = SweptPart.sweep(hole.p, hole.rim, outline, hole.spacing, axis, dig);
         int old = hole.p.length / 3, added = part.positions.length / 3;
         if (dig) {
             Digging.requireWithin(part.positions, part.lifted, hole.shadow, 0.5 * hole.spacing);
         } else {
-            requireOutside(part.positions, hole.shadow);
+            requireOutside(part.positions, part.lifted, hole.shadow);
         }
         double[] positions = Arrays.copyOf(hole.p, hole.p.length + part.positions.length);
         System.arraycopy(part.positions, 0, positions, hole.p.length, part.positions.length);
@@ -78,10 +92,12 @@ public final class Extrusion {
     /**
      * Refuses a part that runs into the figure: one of its vertices lies inside the figure as it
      * was. (The rings rise out of the hole along the base's facing direction, so only a
-     * silhouette that bends back towards the figure brings them there.)
+     * silhouette that bends back towards the figure brings them there.) The fillet's rings, the
+     * first {@code lifted}, are left out: they leave the hole's rim along the surface taken away,
+     * and over a convex surface lie a hair inside it, as its chords do.
      */
-    private static void requireOutside(double[] part, FigureShadow figure) {
-        for (int v = 0; v < part.length / 3; v++) {
+    private static void requireOutside(double[] part, int lifted, FigureShadow figure) {
+        for (int v = lifted; v < part.length / 3; v++) {
             double x = part[3 * v], y = part[3 * v + 1], z = part[3 * v + 2];
             if (figure.inside(x, y, z)) {
                 throw new InvalidExtrusionException(String.format(Locale.ROOT,

@@ -11,8 +11,9 @@ import org.teddyx.geometry.stroke.StrokeValidator;
  * base's centre, along its facing direction (the mean normal of the surface taken away) and
  * along the line between the silhouette's ends, as it lies on the base. The ring is the rim,
  * evenly resampled and laid flat across that facing direction; the sweep starts just above the
- * rim's highest point, so the first rings rise straight out of the hole (lifted from the rim in
- * steps of the figure's edge length), then each pair of the silhouette's sides places a ring: at
+ * outline's highest point. The hole reaches a band past the outline, and the first rings cross it
+ * in a fillet (in steps of the figure's edge length): leaving the hole's rim along the surface,
+ * towards the outline, and curving up to the lift; then each pair of the silhouette's sides places a ring: at
  * its middle, turned with it, scaled by its width over the base's. Where the rest of the
  * silhouette is no longer than half its width the cap begins: half an ellipsoid over the last
  * ring reaching to the silhouette's tip. The rings are joined in the rim's own order, the first
@@ -37,7 +38,8 @@ final class SweptPart {
     }
 
     /**
-     * Sweeps the rim {@code rim} of positions {@code p} (edge length {@code spacing}) along
+     * Sweeps the part's outline {@code outline} (x, y, z per point, in the rim's direction) out of
+     * the hole's rim {@code hole} of positions {@code p} (edge length {@code spacing}) along
      * {@code axis}, out of the figure, or into it when {@code inward} (Teddy's digging: the same
      * sweep along the facing direction turned round, so the same triangles, running the same way,
      * face into the cavity, out of the solid that is left).
@@ -45,13 +47,13 @@ final class SweptPart {
      * @throws InvalidExtrusionException when the rim seen along the base's facing direction
      * crosses itself, or the silhouette bends more sharply than its width
      */
-    static SweptPart sweep(double[] p, int[] rim, double spacing, SilhouetteAxis axis, boolean inward) {
-        int m = rim.length;
-        double perimeter = 0;
-        for (int i = 0; i < m; i++) {
-            perimeter += distance(p, rim[i], rim[(i + 1) % m]);
+    static SweptPart sweep(double[] p, int[] hole, double[] outline, double spacing, SilhouetteAxis axis, boolean inward) {
+        int[] own = new int[outline.length / 3];
+        for (int i = 0; i < own.length; i++) {
+            own[i] = i;
         }
-        double[] c = centre(p, rim, perimeter), n = facing(p, rim, c);
+        double perimeter = perimeter(outline, own);
+        double[] c = centre(outline, own, perimeter), n = facing(outline, own, c);
         if (inward) {
             n = new double[] {-n[0], -n[1], -n[2]};
         }
@@ -71,7 +73,7 @@ final class SweptPart {
         double[] b3 = cross(n, e3);
         // The ring: the rim resampled evenly, in (alpha, beta, gamma) on (E, n, B) about the centre.
         int k = Math.max(8, (int) Math.round(perimeter / spacing));
-        double[] ring = resampleLoop(p, rim, perimeter, k);
+        double[] ring = resampleLoop(outline, own, perimeter, k);
         double[] alpha = new double[k], beta = new double[k], gamma = new double[k];
         double aMin = Double.POSITIVE_INFINITY, aMax = Double.NEGATIVE_INFINITY, gMin = Double.POSITIVE_INFINITY,
                 gMax = Double.NEGATIVE_INFINITY, bMin = Double.POSITIVE_INFINITY, bMax = Double.NEGATIVE_INFINITY;
@@ -106,7 +108,53 @@ final class SweptPart {
         int capFrom = capStart(axis, widen, spacing);
         axis.requireUnfolded(widen, capFrom);
 
-        int lifts = Math.max(1, (int) Math.ceil((h0 - bMin) / spacing));
+        // The hole's rim, started where it is nearest the ring's first point, resampled as the ring.
+        // Both loops are read by their angle about the part's axis, seen along n, so that each
+        // point of the ring leaves from the point of the hole's rim straight outside it.
+        double turn = 0;
+        for (int v = 0; v < k; v++) {
+            int w = (v + 1) % k;
+            turn += (alpha[v] - ac) * (gamma[w] - gc) - (alpha[w] - ac) * (gamma[v] - gc);
+        }
+        double sense = turn >= 0 ? 1 : -1, angle0 = Math.atan2(gamma[0] - gc, alpha[0] - ac);
+        double[] ringShare = new double[k + 1];
+        for (int v = 1; v < k; v++) {
+            ringShare[v] = share(Math.atan2(gamma[v] - gc, alpha[v] - ac), angle0, sense);
+        }
+        ringShare[k] = 1;
+        int hm = hole.length, start = 0;
+        double[] hs = new double[hm];
+        for (int i = 0; i < hm; i++) {
+            double[] d = {p[3 * hole[i]] - c[0], p[3 * hole[i] + 1] - c[1], p[3 * hole[i] + 2] - c[2]};
+            hs[i] = share(Math.atan2(dot(d, b3) - gc, dot(d, e3) - ac), angle0, sense);
+            start = hs[i] < hs[start] ? i : start;
+        }
+        int[] rim = new int[hm];
+        double[] rimShare = new double[hm + 1];
+        for (int i = 0; i < hm; i++) {
+            rim[i] = hole[(start + i) % hm];
+            rimShare[i] = hs[(start + i) % hm];
+        }
+        rimShare[hm] = 1;
+        double[] foot = new double[3 * k];
+        for (int v = 0, i = 0; v < k; v++) {
+            while (i + 1 < hm && rimShare[i + 1] < ringShare[v]) {
+                i++;
+            }
+            double lo = i == 0 && ringShare[v] < rimShare[0] ? rimShare[hm - 1] - 1 : rimShare[i];
+            int a = i == 0 && ringShare[v] < rimShare[0] ? rim[hm - 1] : rim[i], b = a == rim[i] ? rim[(i + 1) % hm] : rim[0];
+            double hi = a == rim[i] ? rimShare[i + 1] : rimShare[0];
+            double u = hi > lo ? Math.min(1, Math.max(0, (ringShare[v] - lo) / (hi - lo))) : 0;
+            for (int q = 0; q < 3; q++) {
+                foot[3 * v + q] = p[3 * a + q] + u * (p[3 * b + q] - p[3 * a + q]);
+            }
+        }
+        double band = 0;
+        for (int v = 0; v < k; v++) {
+            band = Math.max(band, Math.sqrt(Math.pow(foot[3 * v] - ring[3 * v], 2) + Math.pow(foot[3 * v + 1] - ring[3 * v + 1], 2)
+                    + Math.pow(foot[3 * v + 2] - ring[3 * v + 2], 2)));
+        }
+        int lifts = Math.max(2, (int) Math.ceil((band + h0 - bMin) / spacing));
         int sweeps = capFrom;
         double[] dJ = frame.direction(axis.rx[capFrom] - axis.lx[capFrom], axis.ry[capFrom] - axis.ly[capFrom]);
         double wJ = axis.width(capFrom);
@@ -127,8 +175,10 @@ final class SweptPart {
             double t = (double) i / lifts;
             for (int v = 0; v < k; v++) {
                 for (int q = 0; q < 3; q++) {
+                    // A fillet: a quadratic Bezier from the hole's rim, leaving it towards the
+                    // part's outline (along the figure's surface), to the lift, arriving along n.
                     double flat = origin[q] + (alpha[v] - ac) * e3[q] + (gamma[v] - gc) * b3[q];
-                    at[3 * (r * k + v) + q] = (1 - t) * ring[3 * v + q] + t * flat;
+                    at[3 * (r * k + v) + q] = (1 - t) * (1 - t) * foot[3 * v + q] + 2 * t * (1 - t) * ring[3 * v + q] + t * t * flat;
                 }
             }
         }
@@ -151,9 +201,23 @@ final class SweptPart {
             at[3 * rings * k + q] = apex[q];
         }
         int first = p.length / 3;
-        int[] t = stitch(p, rim, perimeter, ring, k, rings, first);
+        int[] t = stitch(rim, rimShare, ringShare, k, rings, first);
         double reach = Math.sqrt(Math.pow(apex[0] - c[0], 2) + Math.pow(apex[1] - c[1], 2) + Math.pow(apex[2] - c[2], 2));
         return new SweptPart(at, t, reach, lifts * k);
+    }
+
+    private static double perimeter(double[] p, int[] loop) {
+        double sum = 0;
+        for (int i = 0; i < loop.length; i++) {
+            sum += distance(p, loop[i], loop[(i + 1) % loop.length]);
+        }
+        return sum;
+    }
+
+    /** The share of a turn from angle0 to angle, turning with {@code sense}, in [0, 1). */
+    private static double share(double angle, double angle0, double sense) {
+        double s = sense * (angle - angle0) / (2 * Math.PI);
+        return s - Math.floor(s);
     }
 
     /** The rim's centre: the mean of its points, weighted by the length of rim each stands for. */
@@ -217,17 +281,13 @@ final class SweptPart {
      * to the next, the last to the apex; each band runs against the ring before it, as the rim's
      * kept triangles run along it.
      */
-    private static int[] stitch(double[] p, int[] rim, double perimeter, double[] ring, int k, int rings, int first) {
+    private static int[] stitch(int[] rim, double[] shareX, double[] ringShare, int k, int rings, int first) {
         int m = rim.length;
         int[] t = new int[3 * (m + k + 2 * k * (rings - 1) + k)];
         int f = 0;
-        double[] shareX = new double[m + 1];
-        for (int i = 1; i <= m; i++) {
-            shareX[i] = shareX[i - 1] + distance(p, rim[i - 1], rim[i % m]) / perimeter;
-        }
         int i = 0, j = 0;
         while (i < m || j < k) {
-            boolean advanceRim = j == k || i < m && shareX[i + 1] <= (double) (j + 1) / k;
+            boolean advanceRim = j == k || i < m && shareX[i + 1] <= ringShare[j + 1];
             if (advanceRim) {
                 f = triangle(t, f, rim[(i + 1) % m], rim[i], first + j % k);
                 i++;

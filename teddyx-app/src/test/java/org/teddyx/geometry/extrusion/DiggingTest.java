@@ -51,7 +51,7 @@ class DiggingTest {
                 MeshQuality q = MeshQuality.of(e.mesh());
                 worstDihedral = Math.max(worstDihedral, q.dihedralMax());
                 worstP5 = Math.min(worstP5, q.minAngleP5());
-                assertTrue(q.dihedralMax() < 70, what + ": largest dihedral angle " + q.dihedralMax());
+                assertTrue(q.dihedralMax() < 60, what + ": largest dihedral angle " + q.dihedralMax());
                 assertTrue(q.minAngleP5() > 20, what + ": smallest-angle p5 " + q.minAngleP5());
             }
         }

@@ -22,7 +22,7 @@ class ExtrusionTest {
     void randomBasesAndSilhouettesOverInflatedBlobsGiveAClosedGenusZeroFigureThatGrowsAndReachesAsFarAsTheSilhouette() {
         Random random = new Random(5);
         for (FigureStrokes.Named blob : FigureStrokes.blobs(13, 10)) {
-            requireSoundExtrusion(random, blob, 1, 0.05, 70);
+            requireSoundExtrusion(random, blob, 1, 0.05, 60);
         }
     }
 
@@ -31,7 +31,7 @@ class ExtrusionTest {
         // Bases up to 21 % of the figure's x-y diagonal, arms up to 77 % of it, bending up to half their length aside.
         Random random = new Random(17);
         for (FigureStrokes.Named blob : FigureStrokes.blobs(29, 6)) {
-            requireSoundExtrusion(random, blob, 2.5, 0.08, 80);
+            requireSoundExtrusion(random, blob, 2.5, 0.08, 60);
         }
     }
 
