@@ -143,7 +143,7 @@ final class SweptPart {
             }
             double lo = i == 0 && ringShare[v] < rimShare[0] ? rimShare[hm - 1] - 1 : rimShare[i];
             int a = i == 0 && ringShare[v] < rimShare[0] ? rim[hm - 1] : rim[i], b = a == rim[i] ? rim[(i + 1) % hm] : rim[0];
-            double hi = a == rim[i] ? rimShare[i + 1] : rimShare[0];
+            double hi = a != rim[i] ? rimShare[0] : i + 1 < hm ? rimShare[i + 1] : 1 + rimShare[0];
             double u = hi > lo ? Math.min(1, Math.max(0, (ringShare[v] - lo) / (hi - lo))) : 0;
             for (int q = 0; q < 3; q++) {
                 foot[3 * v + q] = p[3 * a + q] + u * (p[3 * b + q] - p[3 * a + q]);
