@@ -368,6 +368,13 @@ public final class IsotropicRemesher {
 
     private void equalizeValences() {
         int edges = mesh.halfEdgeSlots() / 2;
+        // Each vertex's valence, counted once and kept as the flips change it (a flip takes an edge
+        // from a and b and gives one to c and d): walking the rings for every edge took an eighth
+        // of the remeshing.
+        int[] valence = new int[mesh.vertexSlots()];
+        for (int v = 0; v < valence.length; v++) {
+            valence[v] = mesh.isVertexDeleted(v) ? 0 : mesh.valence(v);
+        }
         for (int e = 0; e < edges; e++) {
             int h = 2 * e;
             if (mesh.isHalfEdgeDeleted(h)) {
@@ -378,11 +385,15 @@ public final class IsotropicRemesher {
             if (rim[a] && rim[b] || rim[c] && rim[d]) {
                 continue; // a rim edge stays; a new edge must not join two rim vertices
             }
-            int va = mesh.valence(a), vb = mesh.valence(b), vc = mesh.valence(c), vd = mesh.valence(d);
+            int va = valence[a], vb = valence[b], vc = valence[c], vd = valence[d];
             int before = sq(va - 6) + sq(vb - 6) + sq(vc - 6) + sq(vd - 6);
             int after = sq(va - 7) + sq(vb - 7) + sq(vc - 5) + sq(vd - 5);
             if (after < before && mesh.isFlipOk(h) && flipKeepsShape(a, b, c, d)) {
                 mesh.flip(h);
+                valence[a]--;
+                valence[b]--;
+                valence[c]++;
+                valence[d]++;
             }
         }
     }
