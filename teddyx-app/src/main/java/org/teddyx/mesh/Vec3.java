@@ -45,6 +45,11 @@ public final class Vec3 {
         return Math.sqrt(a[i] * a[i] + a[i + 1] * a[i + 1] + a[i + 2] * a[i + 2]);
     }
 
+    /** The distance between the vectors at {@code i} and {@code j} of the flat array {@code a}. */
+    public static double distance(double[] a, int i, int j) {
+        return length(a[i] - a[j], a[i + 1] - a[j + 1], a[i + 2] - a[j + 2]);
+    }
+
     /** a x b into {@code dest[0..2]}. */
     public static void cross(double ax, double ay, double az, double bx, double by, double bz, double[] dest) {
         dest[0] = ay * bz - az * by;

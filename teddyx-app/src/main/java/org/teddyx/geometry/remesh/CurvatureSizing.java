@@ -132,9 +132,8 @@ final class CurvatureSizing {
                 continue;
             }
             int a = mesh.origin(h), b = mesh.target(h);
-            double d = Vec3.length(p[3 * a] - p[3 * b], p[3 * a + 1] - p[3 * b + 1], p[3 * a + 2] - p[3 * b + 2]);
-            double dn = Vec3.length(normal[3 * a] - normal[3 * b], normal[3 * a + 1] - normal[3 * b + 1],
-                    normal[3 * a + 2] - normal[3 * b + 2]);
+            double d = Vec3.distance(p, 3 * a, 3 * b);
+            double dn = Vec3.distance(normal, 3 * a, 3 * b);
             if (d > 0) {
                 double k = dn / d;
                 kappa[a] = Math.max(kappa[a], k);
@@ -187,7 +186,7 @@ final class CurvatureSizing {
                     continue;
                 }
                 int a = mesh.origin(h), b = mesh.target(h);
-                double d = Vec3.length(p[3 * a] - p[3 * b], p[3 * a + 1] - p[3 * b + 1], p[3 * a + 2] - p[3 * b + 2]);
+                double d = Vec3.distance(p, 3 * a, 3 * b);
                 double limit = GRADATION * d;
                 if (size[a] > size[b] + limit) {
                     size[a] = size[b] + limit;
