@@ -59,6 +59,22 @@ public final class ViewFrame {
         return new double[][] {x, y};
     }
 
+    /** A point (x, y, z) of the figure's own frame in the view's frame. */
+    public double[] pointToView(double x, double y, double z) {
+        return transform(modelView, new double[] {x, y, z});
+    }
+
+    /** A point (x, y, z) of the view's frame in the figure's own frame. */
+    public double[] pointFromView(double x, double y, double z) {
+        return transform(inverse, new double[] {x, y, z});
+    }
+
+    /** A direction of the figure's own frame in the view's frame (turned, not moved). */
+    public double[] directionToView(double x, double y, double z) {
+        return new double[] {modelView[0] * x + modelView[4] * y + modelView[8] * z, modelView[1] * x + modelView[5] * y + modelView[9] * z,
+            modelView[2] * x + modelView[6] * y + modelView[10] * z};
+    }
+
     /** How many pane pixels of a pane {@code height} pixels high one unit of the view's x-y plane spans. */
     public double pixelsPerUnit(int height) {
         return camera.projection()[5] * height / 2;

@@ -10,6 +10,7 @@ import org.teddyx.geometry.cutting.InvalidCutException;
 import org.teddyx.geometry.extrusion.Digging;
 import org.teddyx.geometry.extrusion.Extruded;
 import org.teddyx.geometry.extrusion.Extrusion;
+import org.teddyx.geometry.extrusion.TurnedSilhouette;
 import org.teddyx.geometry.joining.Join;
 import org.teddyx.geometry.joining.JoinDepth;
 import org.teddyx.geometry.joining.Joining;
@@ -87,28 +88,62 @@ final class FigureOperations {
     }
 
     /**
-     * Teddy's extrusion over the view: {@code base} (a closed loop drawn over the figure) and
-     * {@code silhouette} (from one side of it out and back), both in pane pixels of the view
-     * {@code camera} drew; a silhouette that stays inside the loop goes into the figure and digs
-     * a cavity instead (Teddy's digging). Call on the Event Dispatch Thread.
+     * Teddy's extrusion over the view: {@code base} (a closed loop drawn over the figure in the
+     * view {@code baseCamera} drew) and {@code silhouette} (from one side of it out and back, in
+     * the view {@code camera} drew), both in pane pixels. Drawn in the loop's own view, a
+     * silhouette that stays inside the loop digs a cavity instead (Teddy's digging); drawn after
+     * turning the figure, it is the part seen from the side ({@link TurnedSilhouette}). Call on
+     * the Event Dispatch Thread.
      */
-    void extrude(TriangleMesh figure, double[][] base, double[][] silhouette, CameraMatrices camera, int width, int height) {
-        submit("Extrusion refused: ", () -> extruded(figure, base, silhouette, camera, width, height), () -> { });
+    void extrude(TriangleMesh figure, double[][] base, CameraMatrices baseCamera, double[][] silhouette, CameraMatrices camera,
+            int width, int height) {
+        submit("Extrusion refused: ", () -> extruded(figure, base, baseCamera, silhouette, camera, width, height), () -> { });
     }
 
-    /** The extrusion (or the digging) itself, with no window involved: in the view's frame, as the cut. */
-    static Applied extruded(TriangleMesh figure, double[][] base, double[][] silhouette, CameraMatrices camera, int width, int height) {
-        ViewFrame frame = ViewFrame.of(camera);
+    /**
+     * How far, in degrees, the view may turn between the loop and the silhouette and still be the
+     * loop's own view: a hand on the mouse turns it a little without meaning to.
+     */
+    static final double SAME_VIEW_DEGREES = 10;
+
+    /** The extrusion (or the digging) itself, with no window involved: in the loop's view's frame, as the cut. */
+    static Applied extruded(TriangleMesh figure, double[][] base, CameraMatrices baseCamera, double[][] silhouette, CameraMatrices camera,
+            int width, int height) {
+        ViewFrame frame = ViewFrame.of(baseCamera);
         double[][] b = frame.strokeInView(base[0], base[1], width, height);
-        double[][] s = frame.strokeInView(silhouette[0], silhouette[1], width, height);
-        boolean dig = Digging.goesInward(b[0], b[1], s[0], s[1]);
-        Extruded e = dig ? Digging.dig(frame.toView(figure), b[0], b[1], s[0], s[1], false)
-                : Extrusion.extrude(frame.toView(figure), b[0], b[1], s[0], s[1], false);
+        TriangleMesh seen = frame.toView(figure);
+        double[] sx, sy;
+        boolean dig;
+        double[] sight = sightIn(frame, camera, width, height);
+        if (sight[2] < -Math.cos(Math.toRadians(SAME_VIEW_DEGREES))) {
+            double[][] s = frame.strokeInView(silhouette[0], silhouette[1], width, height);
+            sx = s[0];
+            sy = s[1];
+            dig = Digging.goesInward(b[0], b[1], sx, sy);
+        } else {
+            // Each pixel's line of sight in the turned view, where it leaves the near plane, in the loop's frame.
+            double[] points = new double[3 * silhouette[0].length];
+            for (int i = 0; i < silhouette[0].length; i++) {
+                double[] ray = camera.ray(silhouette[0][i] + 0.5, height - silhouette[1][i] - 0.5, width, height);
+                System.arraycopy(frame.pointToView(ray[0], ray[1], ray[2]), 0, points, 3 * i, 3);
+            }
+            TurnedSilhouette.Reading r = TurnedSilhouette.read(seen, b[0], b[1], points, sight);
+            sx = r.xs();
+            sy = r.ys();
+            dig = r.inward();
+        }
+        Extruded e = dig ? Digging.dig(seen, b[0], b[1], sx, sy, false) : Extrusion.extrude(seen, b[0], b[1], sx, sy, false);
         TriangleMesh after = frame.fromView(e.mesh());
         double grown = 100 * (MeshQuality.volume(after) / MeshQuality.volume(figure) - 1);
         return new Applied(figure, after, String.format(Locale.ROOT,
                 "%s of %d triangles from a rim of %d vertices, the volume %+.1f %%. Ctrl+Z undoes it.",
                 dig ? "Dug a cavity" : "Extruded a part", e.newTriangles(), e.rimVertices(), grown), dig ? "dug" : "extruded");
+    }
+
+    /** The line of sight of the view {@code camera} drew, as a unit direction in {@code frame}. */
+    private static double[] sightIn(ViewFrame frame, CameraMatrices camera, int width, int height) {
+        double[] ray = camera.ray(0.5 * width, 0.5 * height, width, height);
+        return frame.directionToView(ray[3], ray[4], ray[5]);
     }
 
     /**

@@ -65,6 +65,8 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
     private transient volatile double overlayBrush;
     /** A stroke drawn over the view that waits for the next one (an extrusion's base), in pane pixels. */
     private transient volatile double[][] pendingStroke;
+    /** The same base lifted onto the figure (its own frame), drawn where the turned view shows it. */
+    private transient volatile double[] pendingLoop;
     /** The outline's colour: a cyan the clay and the background never take, so it is seen (and found) on both. */
     static final java.awt.Color TOOL_OUTLINE = new java.awt.Color(0, 200, 225);
     private final transient AtomicLong frames = new AtomicLong();
@@ -264,6 +266,15 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
         repaint();
     }
 
+    /**
+     * Keeps the loop {@code xyz} (points of the figure's own frame, x, y, z each) drawn over the
+     * view wherever the view turns, until replaced; {@code null} removes it.
+     */
+    public void setPendingLoop(double[] xyz) {
+        this.pendingLoop = xyz;
+        repaint();
+    }
+
     /** Whether strokes over the view are taken (and the view is orthographic). */
     public boolean takesOverlayStrokes() {
         return strokeInput != null;
@@ -337,11 +348,24 @@ public final class MeshViewPane extends GLJPanel implements GLEventListener {
         }
     }
 
+    /** Points of the figure's frame in pane pixels of the view {@code camera} draws: {x...}, {y...}. */
+    private double[][] projected(double[] xyz, CameraMatrices camera) {
+        int n = xyz.length / 3, w = Math.max(1, getWidth()), h = Math.max(1, getHeight());
+        double[][] out = new double[2][n];
+        double[] c = new double[4];
+        for (int i = 0; i < n; i++) {
+            camera.project(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], w, h, c);
+            out[0][i] = c[0] - 0.5;
+            out[1][i] = h - c[1] - 0.5;
+        }
+        return out;
+    }
+
     /** Draws the stroke being drawn over the view in the tool outline's cyan, with its brush's reach when it has one. */
     private void paintOverlayStroke(java.awt.Graphics g) {
         java.util.List<java.awt.Point> stroke = overlayStroke;
         CameraMatrices camera = lastCamera;
-        double[][] pending = pendingStroke;
+        double[][] pending = pendingLoop != null && camera != null ? projected(pendingLoop, camera) : pendingStroke;
         boolean drawing = stroke != null && !stroke.isEmpty();
         if (!drawing && (pending == null || pending[0].length < 2)) {
             return;

@@ -17,11 +17,14 @@ import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import javax.swing.WindowConstants;
 import org.teddyx.Version;
+import org.teddyx.geometry.extrusion.InvalidExtrusionException;
+import org.teddyx.geometry.extrusion.TurnedSilhouette;
 import org.teddyx.geometry.halfedge.NonManifoldMeshException;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.render.CursorSnapshot;
 import org.teddyx.render.MeshBuffers;
+import org.teddyx.render.ViewFrame;
 import org.teddyx.ui.StageOverlay.Stage;
 
 /**
@@ -371,6 +374,7 @@ public final class TeddyWindow extends JFrame {
         operation = op;
         pendingBase = null;
         viewer.setPendingStroke(null);
+        viewer.setPendingLoop(null);
         menus.operationChosen(op);
         if (op == null) {
             viewer.setOverlayStrokeInput(null, 0);
@@ -417,21 +421,45 @@ public final class TeddyWindow extends JFrame {
                 pendingBase = new double[][] {px, py};
                 pendingCamera = camera;
                 viewer.setPendingStroke(pendingBase);
+                viewer.setPendingLoop(liftedBase(shown.mesh(), pendingBase, camera, width, height));
                 setStatus("Now the silhouette: from one side of the loop out to the part's tip and back to the other side, "
-                        + "in this view.");
+                        + "in this view; or turn the figure (right-drag) and draw the part as seen from the side.");
                 return;
             }
             double[][] base = pendingBase;
             org.teddyx.render.CameraMatrices baseCamera = pendingCamera;
             pendingBase = null;
             viewer.setPendingStroke(null);
+            viewer.setPendingLoop(null);
             setStatus("Extruding the part...");
-            // Both strokes in the base's view: the silhouette is read as the part seen from the side.
-            operations.extrude(shown.mesh(), base, new double[][] {px, py}, baseCamera, width, height);
+            // In the base's view the silhouette stands for the part seen from the side; in a turned view it is that side view.
+            operations.extrude(shown.mesh(), base, baseCamera, new double[][] {px, py}, camera, width, height);
             return;
         }
         setStatus(op == FigureOperations.Operation.CUT ? "Cutting the figure..." : "Smoothing the figure...");
         operations.run(op, shown.mesh(), px, py, camera, width, height, shift);
+    }
+
+    /**
+     * The extrusion's base loop (pane pixels of the view {@code camera} drew) lifted onto the
+     * figure's front, in the figure's frame, so the pane can keep it on the figure as the view
+     * turns; {@code null} when it lies over too little of the figure (the pixels are drawn then).
+     */
+    private static double[] liftedBase(TriangleMesh figure, double[][] base, org.teddyx.render.CameraMatrices camera, int width,
+            int height) {
+        ViewFrame frame = ViewFrame.of(camera);
+        double[][] b = frame.strokeInView(base[0], base[1], width, height);
+        double[] onFront;
+        try {
+            onFront = TurnedSilhouette.lift(frame.toView(figure), b[0], b[1]);
+        } catch (InvalidExtrusionException e) {
+            return null;
+        }
+        double[] out = new double[onFront.length];
+        for (int i = 0; i < out.length; i += 3) {
+            System.arraycopy(frame.pointFromView(onFront[i], onFront[i + 1], onFront[i + 2]), 0, out, i, 3);
+        }
+        return out;
     }
 
     private void operationApplied(FigureOperations.Applied a) {

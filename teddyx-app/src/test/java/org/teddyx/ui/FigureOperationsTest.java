@@ -87,8 +87,8 @@ class FigureOperationsTest {
             in[1][i] = cy + 0.2 * px * Math.sin(t);
         }
         out[1][0] = out[1][30] = cy;
-        FigureOperations.Applied pulled = FigureOperations.extruded(ball, loop, out, cam, W, H);
-        FigureOperations.Applied dug = FigureOperations.extruded(ball, loop, in, cam, W, H);
+        FigureOperations.Applied pulled = FigureOperations.extruded(ball, loop, cam, out, cam, W, H);
+        FigureOperations.Applied dug = FigureOperations.extruded(ball, loop, cam, in, cam, W, H);
         MeshChecker.assertWellFormed(pulled.after(), "the ball with a part");
         MeshChecker.assertWellFormed(dug.after(), "the ball with a cavity");
         double v = MeshQuality.volume(ball);
@@ -97,6 +97,62 @@ class FigureOperationsTest {
         assertTrue(dug.status().startsWith("Dug a cavity"), dug.status());
         assertEquals("dug", dug.verb());
         assertEquals("extruded", pulled.verb());
+    }
+
+    @Test
+    void aSilhouetteDrawnAfterTurningTheFigureSideOn_pullsAPartOutAsFarAsDrawn_orDigsOneIn() {
+        TriangleMesh ball = Shapes.icosphere(4, 1);
+        CameraMatrices cam = camera(ball, true);
+        ViewFrame frame = ViewFrame.of(cam);
+        double[] c = new double[4];
+        cam.project(0, 0, 0, W, H, c);
+        double cx = c[0] - 0.5, cy = H - c[1] - 0.5, px = frame.pixelsPerUnit(H), r = 0.3 * px;
+        double[][] loop = new double[2][48];
+        for (int i = 0; i < 48; i++) {
+            loop[0][i] = cx + r * Math.cos(2 * Math.PI * i / 48);
+            loop[1][i] = cy + r * Math.sin(2 * Math.PI * i / 48);
+        }
+        // The loop faces the first view's eye; its rim lies sqrt(1 - 0.09) out from the centre.
+        double[] o = frame.pointFromView(0, 0, 0), f = frame.pointFromView(0, 0, 1), x = frame.pointFromView(0, 1, 0);
+        double[] facing = {f[0] - o[0], f[1] - o[1], f[2] - o[2]}, across = {x[0] - o[0], x[1] - o[1], x[2] - o[2]};
+        double rim = Math.sqrt(1 - 0.09);
+        // Turned a quarter about the first view's vertical: the loop is seen edge on, its ends across
+        // it along that vertical.
+        CameraMatrices side = CameraMatrices.fit(ball.bounds(),
+                ViewPose.threeQuarter().turnedBy(org.teddyx.render.Arcball.axisAngle(0, 1, 0, Math.toRadians(90))), W, H, true);
+        double v = MeshQuality.volume(ball);
+        for (double height : new double[] {0.8, -0.6}) {
+            // A half circle from one side of the rim to the other, standing 'height' along the facing direction.
+            double[][] drawn = new double[2][31];
+            for (int i = 0; i <= 30; i++) {
+                double t = Math.PI * i / 30, a = -0.3 * Math.cos(t), h = rim + height * Math.sin(t);
+                double[] p = new double[4];
+                side.project(a * across[0] + h * facing[0], a * across[1] + h * facing[1], a * across[2] + h * facing[2], W, H, p);
+                drawn[0][i] = p[0] - 0.5;
+                drawn[1][i] = H - p[1] - 0.5;
+            }
+            FigureOperations.Applied applied = FigureOperations.extruded(ball, loop, cam, drawn, side, W, H);
+            TriangleMesh m = applied.after();
+            MeshChecker.assertWellFormed(m, "the ball after a silhouette " + height + " drawn side on");
+            double reach = height > 0 ? Double.NEGATIVE_INFINITY : Double.POSITIVE_INFINITY;
+            for (int i = 0; i < m.vertexCount(); i++) {
+                double along = m.x(i) * facing[0] + m.y(i) * facing[1] + m.z(i) * facing[2];
+                // Near the part's axis, on the loop's side of the ball.
+                if (along > 0 && Math.hypot(m.x(i) - along * facing[0], Math.hypot(m.y(i) - along * facing[1], m.z(i) - along * facing[2])) < 0.3) {
+                    reach = height > 0 ? Math.max(reach, along) : Math.min(reach, along);
+                }
+            }
+            if (height > 0) {
+                assertEquals("extruded", applied.verb());
+                assertTrue(MeshQuality.volume(m) > v, "a part adds volume");
+                assertEquals(rim + height, reach, 0.05, "the part's tip as far out as drawn in the side view");
+            } else {
+                assertEquals("dug", applied.verb());
+                assertTrue(MeshQuality.volume(m) < v, "a cavity takes volume away");
+                assertEquals(rim + height, reach, 0.05, "the cavity's floor as deep as drawn in the side view (the ball's own surface "
+                        + "on the axis is out at 1)");
+            }
+        }
     }
 
     @Test

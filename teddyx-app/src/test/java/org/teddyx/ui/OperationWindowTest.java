@@ -283,6 +283,94 @@ class OperationWindowTest {
     }
 
     @Test
+    void aLoopOnTheFigure_thenTheViewTurned_thenASilhouetteDrawnAsThePartSeenFromTheSide_extrudesItAsFarAsDrawn() throws Exception {
+        driver.ctrl(KeyEvent.VK_0, true);
+        TriangleMesh original = window.viewer().mesh();
+        CameraMatrices camera = choose(KeyEvent.VK_U);
+        int w = onEdt(window.viewer()::getWidth), h = onEdt(window.viewer()::getHeight);
+        double[] centre = frontCentre(camera, original);
+        double cx = centre[0], cy = centre[1], r = 18;
+        dragOverView(loop(cx, cy, r, 36));
+        await("the loop kept for its silhouette", () -> window.statusText().startsWith("Now the silhouette"));
+        // Turn the figure aside with the right button, about the view's vertical, and wait for the turned frame.
+        long frames = window.viewer().framesDrawn();
+        double[] turn = new double[2 * 21];
+        for (int i = 0; i <= 20; i++) {
+            turn[2 * i] = Math.round(0.5 * w - 0.3 * w * i / 20);
+            turn[2 * i + 1] = Math.round(0.5 * h);
+        }
+        driver.rightDrag(window.viewer(), turn);
+        await("a turned frame", () -> window.viewer().framesDrawn() > frames);
+        CameraMatrices side = window.viewer().lastCamera();
+        ImageIO.write(driver.capture(window), "png", out.resolve("loop-turned.png").toFile());
+        org.teddyx.render.ViewFrame front = org.teddyx.render.ViewFrame.of(camera);
+        double[] facing = front.pointFromView(0, 0, 1), o = front.pointFromView(0, 0, 0);
+        for (int q = 0; q < 3; q++) {
+            facing[q] -= o[q];
+        }
+        org.teddyx.render.ViewFrame turned = org.teddyx.render.ViewFrame.of(side);
+        double[] sight = turned.directionToView(facing[0], facing[1], facing[2]);
+        assertTrue(Math.abs(sight[2]) < Math.cos(Math.toRadians(30)), "the view turned at least 30 degrees, its facing at " + sight[2]);
+        // The part seen from the side: from the loop's top to its bottom (the view's vertical stays across the
+        // loop as the view turns about it), standing 'rise' units out along the loop's facing direction.
+        double unit = front.pixelsPerUnit(h), rise = 60 / unit, half = r / unit;
+        double[] bottom = frontPoint(front, original, cx, cy + r), top = frontPoint(front, original, cx, cy - r);
+        double[] arm = new double[2 * 31];
+        for (int i = 0; i <= 30; i++) {
+            double t = Math.PI * i / 30, s = 0.5 - 0.5 * Math.cos(t), up = rise * Math.sin(t) * Math.min(1, 3 * Math.sin(t));
+            double[] p = new double[4];
+            side.project(top[0] + s * (bottom[0] - top[0]) + up * facing[0], top[1] + s * (bottom[1] - top[1]) + up * facing[1],
+                    top[2] + s * (bottom[2] - top[2]) + up * facing[2], w, h, p);
+            arm[2 * i] = Math.round(p[0]);
+            arm[2 * i + 1] = Math.round(h - p[1]);
+        }
+        dragOverView(arm);
+        await("the extruded figure", () -> !window.operating() && window.shownFigure().source().startsWith("the extruded figure"));
+        TriangleMesh extruded = window.viewer().mesh();
+        ImageIO.write(driver.capture(window), "png", out.resolve("extruded-turned.png").toFile());
+        MeshChecker.assertWellFormed(extruded, "the figure extruded from a turned view");
+        assertTrue(MeshQuality.volume(extruded) > MeshQuality.volume(original), "the part adds volume");
+        assertTrue(window.statusText().startsWith("Extruded a part"), window.statusText());
+        // Out along the loop's facing direction (the front view's viewer), as far as the silhouette rose in the turned view.
+        double before = front.toView(original).bounds()[5], after = front.toView(extruded).bounds()[5];
+        double baseDepth = frontDepthInView(front, original, cx, cy);
+        assertEquals(rise, after - baseDepth, 0.25 * rise + half,
+                "the part's tip " + (after - baseDepth) + " out of the base, drawn " + rise + " (the figure's front was " + (before - baseDepth) + ")");
+        driver.ctrl(KeyEvent.VK_Z, false);
+        await("the figure before the extrusion", () -> window.viewer().mesh() == original);
+    }
+
+    /** The point of {@code m}'s front under pane pixel (px, py) of the front view, in the figure's frame. */
+    private double[] frontPoint(org.teddyx.render.ViewFrame front, TriangleMesh m, double px, double py) throws Exception {
+        int w = onEdt(window.viewer()::getWidth), h = onEdt(window.viewer()::getHeight);
+        double[][] xy = front.strokeInView(new double[] {px}, new double[] {py}, w, h);
+        double z = frontDepth(front.toView(m), xy[0][0], xy[1][0]);
+        return front.pointFromView(xy[0][0], xy[1][0], z);
+    }
+
+    /** How far towards the front view's viewer {@code m}'s front lies under pane pixel (px, py). */
+    private double frontDepthInView(org.teddyx.render.ViewFrame front, TriangleMesh m, double px, double py) throws Exception {
+        int w = onEdt(window.viewer()::getWidth), h = onEdt(window.viewer()::getHeight);
+        double[][] xy = front.strokeInView(new double[] {px}, new double[] {py}, w, h);
+        return frontDepth(front.toView(m), xy[0][0], xy[1][0]);
+    }
+
+    /** The largest z of {@code seen}'s triangles over (x, y). */
+    private static double frontDepth(TriangleMesh seen, double x, double y) {
+        double best = Double.NEGATIVE_INFINITY;
+        for (int t = 0; t < seen.triangleCount(); t++) {
+            int a = seen.corner(t, 0), b = seen.corner(t, 1), c = seen.corner(t, 2);
+            double d = (seen.x(b) - seen.x(a)) * (seen.y(c) - seen.y(a)) - (seen.x(c) - seen.x(a)) * (seen.y(b) - seen.y(a));
+            double u = ((x - seen.x(a)) * (seen.y(c) - seen.y(a)) - (seen.x(c) - seen.x(a)) * (y - seen.y(a))) / d;
+            double v = ((seen.x(b) - seen.x(a)) * (y - seen.y(a)) - (x - seen.x(a)) * (seen.y(b) - seen.y(a))) / d;
+            if (d != 0 && u >= 0 && v >= 0 && u + v <= 1) {
+                best = Math.max(best, seen.z(a) + u * (seen.z(b) - seen.z(a)) + v * (seen.z(c) - seen.z(a)));
+            }
+        }
+        return best;
+    }
+
+    @Test
     void aLoopOnTheFigureThenASilhouetteKeptInsideIt_digsACavityIntoTheFigure_andUndoFillsItIn() throws Exception {
         driver.ctrl(KeyEvent.VK_0, true);
         TriangleMesh original = window.viewer().mesh();

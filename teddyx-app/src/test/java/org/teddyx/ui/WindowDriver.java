@@ -138,16 +138,25 @@ final class WindowDriver {
 
     /** Presses at the first pad point, drags through the others and releases; points in the component's pixels. */
     void drag(Component c, double[] xy) throws Exception {
+        drag(c, xy, InputEvent.BUTTON1_DOWN_MASK);
+    }
+
+    /** The same with the right button (which turns the view while a stroke operation is chosen). */
+    void rightDrag(Component c, double[] xy) throws Exception {
+        drag(c, xy, InputEvent.BUTTON3_DOWN_MASK);
+    }
+
+    private void drag(Component c, double[] xy, int button) throws Exception {
         Point p = onScreen(c, xy[0], xy[1]);
         robot.mouseMove(p.x, p.y);
         robot.waitForIdle();
-        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mousePress(button);
         for (int i = 2; i < xy.length; i += 2) {
             p = onScreen(c, xy[i], xy[i + 1]);
             robot.mouseMove(p.x, p.y);
             robot.delay(6);
         }
-        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(button);
         robot.waitForIdle();
     }
 
