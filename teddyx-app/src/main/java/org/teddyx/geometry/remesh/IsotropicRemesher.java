@@ -67,8 +67,24 @@ public final class IsotropicRemesher {
     public static TriangleMesh remesh(TriangleMesh figure, RemeshOptions options) {
         double length = options.edgeLength() > 0 ? options.edgeLength() : targetEdgeLength(figure);
         int adaptive = options.edgeLength() > 0 ? 0 : options.triangles();
-        return run(new IsotropicRemesher(figure, length, true, adaptive > 0), options, adaptive, figure);
+        TriangleMesh out = run(new IsotropicRemesher(figure, length, true, adaptive > 0), options, adaptive, figure);
+        // The derived length can overshoot the budget: on a sliver of a stroke, the rim and the ban
+        // on edges across it between rim vertices keep more vertices than its area asks for (and
+        // the count falls more slowly than the length's square). Then again, longer in proportion,
+        // a few times at most.
+        for (int retry = 0; retry < RETRIES && options.edgeLength() <= 0 && out.triangleCount() > BUDGET; retry++) {
+            length *= Math.sqrt((double) out.triangleCount() / RETRY_TRIANGLES);
+            out = run(new IsotropicRemesher(figure, length, true, adaptive > 0), options, adaptive, figure);
+        }
+        return out;
     }
+
+    /** The most triangles a figure remeshed at a derived length may have (the figure bound of docs/inflation.md). */
+    static final int BUDGET = 15_000;
+    /** What the second try at a longer length aims at, when the first went over {@link #BUDGET}. */
+    static final int RETRY_TRIANGLES = 11_000;
+    /** How many times the length is made longer to meet the budget. */
+    static final int RETRIES = 4;
 
     /**
      * A closed surface that has no rim to keep (a joined figure, whose parts' rims are gone

@@ -175,4 +175,19 @@ class IsotropicRemesherTest {
         double[] b = m.bounds();
         return Math.max(b[3] - b[0], Math.max(b[4] - b[1], b[5] - b[2]));
     }
+
+    @Test
+    void aSliverOfAStrokeStaysWithinTheTriangleBudgetInBothModes() {
+        // A quad 110 long and 0.3 wide (the corpus's deadly_quad, scaled): its area asks for short
+        // edges, and its rim and the ban on edges across it kept 17,800 triangles in Teddy's mode.
+        org.teddyx.geometry.stroke.Stroke sliver = org.teddyx.geometry.stroke.Stroke.of(new double[] {0, 10, 110, 100},
+                new double[] {0, 0, 0.3, 0.3}, null);
+        for (ElevationMode mode : ElevationMode.values()) {
+            TriangleMesh m = org.teddyx.geometry.pipeline.TeddyPipeline.build(sliver,
+                    org.teddyx.geometry.pipeline.FigureOptions.DEFAULT.withInflation(InflationOptions.DEFAULT.withMode(mode))).mesh();
+            assertTrue(m.triangleCount() <= IsotropicRemesher.BUDGET, mode + ": " + m.triangleCount() + " triangles");
+            MeshQuality q = MeshQuality.of(m);
+            assertTrue(q.closed() && q.manifold() && q.genus() == 0, mode + ": closed, manifold, genus 0");
+        }
+    }
 }
