@@ -39,6 +39,11 @@ public final class IsotropicRemesher {
     private final boolean keepHalves;
     /** Each vertex's target edge length; an edge's target is the mean of its two ends'. */
     private double[] size;
+    /**
+     * Each vertex's triangle of the projection surface at its last projection, or -1: the first
+     * bound of its next search (a split's new vertex starts from its edge's first end's).
+     */
+    private int[] lastTriangle;
 
     private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
 
@@ -48,6 +53,8 @@ public final class IsotropicRemesher {
         this.size = new double[mesh.vertexSlots()];
         Arrays.fill(size, length);
         this.surface = new NearestSurface(input, length);
+        this.lastTriangle = new int[mesh.vertexSlots()];
+        Arrays.fill(lastTriangle, -1);
         this.silhouette = withRim ? Silhouette.of(input, length) : null;
         this.rim = new boolean[mesh.vertexSlots()];
         for (int v = 0; v < rim.length && withRim; v++) {
@@ -168,6 +175,7 @@ public final class IsotropicRemesher {
             mesh.setPositions(p);
         }
         surface = new NearestSurface(mesh.toTriangleMesh(), length);
+        Arrays.fill(lastTriangle, -1);
     }
 
     /**
@@ -274,6 +282,12 @@ public final class IsotropicRemesher {
                 if (v >= size.length) {
                     size = Arrays.copyOf(size, Math.max(v + 1, 2 * size.length));
                 }
+                if (v >= lastTriangle.length) {
+                    int old = lastTriangle.length;
+                    lastTriangle = Arrays.copyOf(lastTriangle, Math.max(v + 1, 2 * old));
+                    Arrays.fill(lastTriangle, old, lastTriangle.length, -1);
+                }
+                lastTriangle[v] = lastTriangle[a];
                 rim[v] = onRim;
                 size[v] = (size[a] + size[b]) / 2;
                 any = true;
@@ -441,7 +455,7 @@ public final class IsotropicRemesher {
             if (rim[v]) {
                 silhouette.project(target, 3 * v);
             } else {
-                surface.project(target, 3 * v);
+                lastTriangle[v] = surface.project(target, 3 * v, lastTriangle[v]);
             }
             // A vertex stays on its half: at a thin tip the nearest point of the surface may lie on
             // the other sheet, and a vertex that jumped there would take its faces through the figure.

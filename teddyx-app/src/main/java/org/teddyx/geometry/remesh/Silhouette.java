@@ -16,6 +16,8 @@ final class Silhouette {
     private final UniformGrid grid;
     private final double[] q = new double[3];
     private final double[] scratch = new double[3];
+    /** Made once: a method reference made per query allocated an object each time. */
+    private final UniformGrid.Distance measure = this::squaredDistance;
 
     private Silhouette(double[] p, int[] segments, boolean[] onRim, double cell) {
         this.p = p;
@@ -72,7 +74,7 @@ final class Silhouette {
         q[0] = xyz[at];
         q[1] = xyz[at + 1];
         q[2] = xyz[at + 2];
-        int s = grid.nearest(q[0], q[1], q[2], this::squaredDistance);
+        int s = grid.nearest(q[0], q[1], q[2], measure);
         if (s >= 0) {
             Segments.closest(p, 3 * segments[2 * s], 3 * segments[2 * s + 1], q, scratch);
             xyz[at] = scratch[0];

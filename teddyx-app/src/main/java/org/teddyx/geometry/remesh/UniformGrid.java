@@ -23,6 +23,8 @@ final class UniformGrid {
     private final int[] items;
     /** The query that last measured each item, so that an item in many cells is measured once per query. */
     private final int[] seen;
+    /** An absolute margin for squared distances, far above their rounding at this grid's size. */
+    private final double roundingMargin;
     private int query;
 
     /**
@@ -47,6 +49,7 @@ final class UniformGrid {
             size *= 1.5;
         }
         this.cell = size;
+        this.roundingMargin = sq(1e-9 * extent);
         this.x0 = lo[0];
         this.y0 = lo[1];
         this.z0 = lo[2];
@@ -90,10 +93,27 @@ final class UniformGrid {
 
     /** The item nearest to (x, y, z) by {@code distance}, or -1 when there are none. */
     int nearest(double x, double y, double z, Distance distance) {
+        return nearest(x, y, z, distance, -1);
+    }
+
+    /**
+     * The item nearest to (x, y, z) by {@code distance}, or -1 when there are none, searched with
+     * {@code hint} (an item, or -1) as the first bound: the remesher's vertex moves a little each
+     * round, so the triangle it went to last time is nearly always the nearest or close to it.
+     * Items measure against the hint's distance from the start, so that most stop at their cheap
+     * lower bound. The item returned is the one the search without a hint returns: the cells and
+     * items are visited in the same order and the first item strictly nearer than every one
+     * before it is kept; only items farther than the hint (by more than rounding) go unmeasured,
+     * and the nearest is never one of them; the search ends at the same ring, since it ends only
+     * once something as near as the hint is found.
+     */
+    int nearest(double x, double y, double z, Distance distance, int hint) {
         int cx = ix(x), cy = iy(y), cz = iz(z);
         query++;
         int best = -1;
-        double bestSquared = Double.POSITIVE_INFINITY;
+        double hinted = hint >= 0 ? distance.squared(hint, Double.POSITIVE_INFINITY) : Double.POSITIVE_INFINITY;
+        // A margin above the hint's distance that rounding in a distance or its lower bound cannot cross.
+        double bestSquared = hint >= 0 ? hinted + hinted * 1e-6 + roundingMargin : Double.POSITIVE_INFINITY;
         int rings = Math.max(nx, Math.max(ny, nz));
         for (int r = 0; r <= rings; r++) {
             for (int a = Math.max(0, cx - r); a <= Math.min(nx - 1, cx + r); a++) {
@@ -110,7 +130,7 @@ final class UniformGrid {
                             int item = items[s];
                             if (seen[item] != query) {
                                 seen[item] = query;
-                                double d = distance.squared(item, bestSquared);
+                                double d = item == hint ? hinted : distance.squared(item, bestSquared);
                                 if (d < bestSquared) {
                                     bestSquared = d;
                                     best = item;
@@ -122,7 +142,7 @@ final class UniformGrid {
             }
             // Every point outside the searched block of cells is at least this far from the query.
             double reach = Math.min(free(x, x0, cx, r, nx), Math.min(free(y, y0, cy, r, ny), free(z, z0, cz, r, nz)));
-            if (best >= 0 && bestSquared <= reach * reach) {
+            if (best >= 0 && bestSquared <= reach * reach && bestSquared <= hinted) {
                 break;
             }
         }
@@ -153,6 +173,10 @@ final class UniformGrid {
 
     private int iz(double z) {
         return clamp((int) Math.floor((z - z0) / cell), nz);
+    }
+
+    private static double sq(double v) {
+        return v * v;
     }
 
     private static int clamp(int i, int n) {

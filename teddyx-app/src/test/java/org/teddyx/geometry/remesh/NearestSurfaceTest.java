@@ -1,5 +1,6 @@
 package org.teddyx.geometry.remesh;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.Random;
@@ -7,7 +8,7 @@ import org.junit.jupiter.api.Test;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.testing.TestFigures;
 
-/** The grid search against the brute force over every triangle. */
+/** The grid search against the brute force over every triangle, and against itself without a hint. */
 class NearestSurfaceTest {
     @Test
     void theNearestPointFoundThroughTheGridIsTheNearestOfAllTriangles() {
@@ -21,6 +22,47 @@ class NearestSurfaceTest {
             double[] found = q.clone();
             surface.project(found, 0);
             assertEquals(bruteForce(mesh, q), distance(found, q), 1e-12, "query " + i);
+        }
+    }
+
+    @Test
+    void aHintNeverChangesTheTriangleOrThePointFound() {
+        TriangleMesh mesh = TestFigures.ellipsoid(3, 2, 1, 0.5);
+        NearestSurface surface = new NearestSurface(mesh, 0.1);
+        Random random = new Random(11);
+        int triangles = mesh.triangleCount();
+        for (int i = 0; i < 5000; i++) {
+            double scale = i % 10 == 0 ? 3 : 1.1;
+            double[] q = {scale * (2 * random.nextDouble() - 1) * 2, scale * (2 * random.nextDouble() - 1), scale * (2 * random.nextDouble() - 1) * 0.5};
+            // Some queries on the surface itself (at a corner, where several triangles tie).
+            if (i % 7 == 0) {
+                int v = mesh.corner(random.nextInt(triangles), random.nextInt(3));
+                q = new double[] {mesh.x(v), mesh.y(v), mesh.z(v)};
+            }
+            double[] plain = q.clone();
+            int found = surface.project(plain, 0, -1);
+            // The hint: the answer itself, a neighbour of it, or any triangle at all.
+            int hint = i % 3 == 0 ? found : i % 3 == 1 ? Math.min(triangles - 1, found + 1) : random.nextInt(triangles);
+            double[] hinted = q.clone();
+            assertEquals(found, surface.project(hinted, 0, hint), "query " + i + " with hint " + hint);
+            assertArrayEquals(plain, hinted, 0.0, "query " + i);
+        }
+    }
+
+    @Test
+    void theNearestPointIsTrianglePointsToTheLastBit() {
+        TriangleMesh mesh = TestFigures.ellipsoid(3, 2, 1, 0.5);
+        NearestSurface surface = new NearestSurface(mesh, 10);
+        double[] p = mesh.positions();
+        Random random = new Random(13);
+        double[] expected = new double[3], scratch = new double[3];
+        for (int i = 0; i < 5000; i++) {
+            double[] q = {4 * random.nextDouble() - 2, 3 * random.nextDouble() - 1.5, 2 * random.nextDouble() - 1};
+            int t = surface.project(q.clone(), 0, -1);
+            TrianglePoints.closest(p, 3 * mesh.corner(t, 0), 3 * mesh.corner(t, 1), 3 * mesh.corner(t, 2), q, expected, scratch);
+            double[] moved = q.clone();
+            surface.project(moved, 0, -1);
+            assertArrayEquals(expected, moved, 0.0, "query " + i);
         }
     }
 
