@@ -321,7 +321,7 @@ public final class IsotropicRemesher {
     /** Whether collapsing g (a into b) is safe; writes where b goes into {@code to}. */
     private boolean collapseOk(int g, double[] to) {
         int a = mesh.origin(g), b = mesh.target(g);
-        if (rim[a] && !rim[b] || !mesh.isCollapseOk(g)) {
+        if (rim[a] && !rim[b]) {
             return false;
         }
         if (rim[b]) {
@@ -366,7 +366,9 @@ public final class IsotropicRemesher {
                 h = mesh.rotate(h);
             } while (h != h0);
         }
-        return true;
+        // The link condition last, the dearest check (a ring walk of b for each of a's neighbours);
+        // all the checks are tests without side effects, so their order leaves the answer as it was.
+        return mesh.isCollapseOk(g);
     }
 
     /** Whether triangle (v, w, p), with v moved to {@code to}, keeps within 60 degrees of its normal and a positive area. */
