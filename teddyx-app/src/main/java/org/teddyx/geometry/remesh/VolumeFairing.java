@@ -24,38 +24,61 @@ final class VolumeFairing {
             return;
         }
         double[] taper = rimTaper(mesh, rim, RIM_RINGS);
-        for (int s = 0; s < steps; s++) {
-            laplacianStep(mesh, rim, LAMBDA, taper);
-            laplacianStep(mesh, rim, MU, taper);
-        }
-        restoreVolume(mesh, rim, taper, volume);
-    }
-
-    private static void laplacianStep(HalfEdgeMesh mesh, boolean[] rim, double lambda, double[] taper) {
+        // The connectivity stays while the vertices move: each free vertex's one-ring is listed
+        // once, in the order its ring is walked, and the steps go back and forth between two
+        // copies of the positions instead of two new ones a step (the same sums, in the same order).
         int slots = mesh.vertexSlots();
-        double[] p = mesh.copyPositions();
-        double[] out = p.clone();
+        int[] start = new int[slots + 1];
+        int[] ring = new int[Math.max(16, mesh.halfEdgeSlots() / 2 * 2)];
+        int n = 0;
         for (int v = 0; v < slots; v++) {
+            start[v] = n;
             if (mesh.isVertexDeleted(v) || rim[v]) {
                 continue;
             }
-            double sx = 0, sy = 0, sz = 0;
-            int n = 0;
             int h0 = mesh.halfEdge(v), h = h0;
             do {
-                int w = mesh.target(h);
+                if (n == ring.length) {
+                    ring = Arrays.copyOf(ring, 2 * n);
+                }
+                ring[n++] = mesh.target(h);
+                h = mesh.rotate(h);
+            } while (h != h0);
+        }
+        start[slots] = n;
+        double[] p = mesh.copyPositions();
+        double[] out = p.clone();
+        for (int s = 0; s < steps; s++) {
+            laplacianStep(start, ring, LAMBDA, taper, p, out);
+            laplacianStep(start, ring, MU, taper, out, p);
+        }
+        mesh.setPositions(p);
+        restoreVolume(mesh, rim, taper, volume);
+    }
+
+    /**
+     * One uniform-Laplacian step from {@code p} into {@code out}, which holds the same positions
+     * as {@code p} at every vertex that does not move (the rim, deleted slots).
+     */
+    private static void laplacianStep(int[] start, int[] ring, double lambda, double[] taper, double[] p, double[] out) {
+        for (int v = 0; v + 1 < start.length; v++) {
+            int from = start[v], to = start[v + 1];
+            if (from == to) {
+                continue;
+            }
+            double sx = 0, sy = 0, sz = 0;
+            for (int i = from; i < to; i++) {
+                int w = ring[i];
                 sx += p[3 * w];
                 sy += p[3 * w + 1];
                 sz += p[3 * w + 2];
-                n++;
-                h = mesh.rotate(h);
-            } while (h != h0);
+            }
+            int n = to - from;
             double factor = lambda * taper[v];
-            out[3 * v] += factor * (sx / n - p[3 * v]);
-            out[3 * v + 1] += factor * (sy / n - p[3 * v + 1]);
-            out[3 * v + 2] += factor * (sz / n - p[3 * v + 2]);
+            out[3 * v] = p[3 * v] + factor * (sx / n - p[3 * v]);
+            out[3 * v + 1] = p[3 * v + 1] + factor * (sy / n - p[3 * v + 1]);
+            out[3 * v + 2] = p[3 * v + 2] + factor * (sz / n - p[3 * v + 2]);
         }
-        mesh.setPositions(out);
     }
 
     /**
