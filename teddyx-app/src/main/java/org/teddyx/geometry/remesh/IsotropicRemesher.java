@@ -253,11 +253,22 @@ public final class IsotropicRemesher {
 
     // ---------------------------------------------------------------- split
 
+    /**
+     * Passes over the edges in index order, splitting each long one, until a pass splits none.
+     * The first pass measures every edge; a later one only those the pass before split or passed
+     * over at the rim, and the edges it made: a split moves no vertex and changes no other edge's
+     * ends, so every other edge is as short as it was measured (the same splits, in the same order,
+     * as measuring every edge on every pass).
+     */
     private void splitLongEdges() {
+        int[] list = new int[0], next = new int[64];
+        int listed = -1; // every edge
         for (int pass = 0; pass < 8; pass++) {
             boolean any = false;
             int edges = mesh.halfEdgeSlots() / 2;
-            for (int e = 0; e < edges; e++) {
+            int kept = 0;
+            for (int i = 0; listed < 0 ? i < edges : i < listed; i++) {
+                int e = listed < 0 ? i : list[i];
                 int h = 2 * e;
                 if (mesh.isHalfEdgeDeleted(h) || length2(h) <= high2(mesh.origin(h), mesh.target(h))) {
                     continue;
@@ -265,11 +276,15 @@ public final class IsotropicRemesher {
                 if (mesh.vertexCount() >= maxVertices) {
                     return;
                 }
+                if (kept == next.length) {
+                    next = Arrays.copyOf(next, 2 * kept);
+                }
+                next[kept++] = e;
                 int a = mesh.origin(h), b = mesh.target(h);
                 int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(h ^ 1));
                 boolean onRim = rim[a] && rim[b];
                 if (onRim && (rim[c] || rim[d])) {
-                    continue; // the new spokes would join two rim vertices off the rim
+                    continue; // the new spokes would join two rim vertices off the rim (a split beside it may change that)
                 }
                 double[] m = {(mesh.x(a) + mesh.x(b)) / 2, (mesh.y(a) + mesh.y(b)) / 2, (mesh.z(a) + mesh.z(b)) / 2};
                 if (onRim) {
@@ -295,6 +310,17 @@ public final class IsotropicRemesher {
             if (!any) {
                 return;
             }
+            int made = mesh.halfEdgeSlots() / 2;
+            if (kept + made - edges > next.length) {
+                next = Arrays.copyOf(next, kept + made - edges);
+            }
+            for (int e = edges; e < made; e++) {
+                next[kept++] = e;
+            }
+            int[] swap = list;
+            list = next;
+            next = swap.length >= 64 ? swap : new int[64];
+            listed = kept;
         }
     }
 
