@@ -90,7 +90,7 @@ final class NearestSurface {
      * the same order, the tests compare them), written over scalars: the interior's projection
      * first, else the nearest of the sides a-b, b-c, c-a, a later side only when strictly nearer.
      */
-    double closest(int t, double x, double y, double z, double[] out) {
+    private double closest(int t, double x, double y, double z, double[] out) {
         int a = 3 * f[3 * t], b = 3 * f[3 * t + 1], c = 3 * f[3 * t + 2];
         double ax = p[a], ay = p[a + 1], az = p[a + 2];
         double ux = p[b] - ax, uy = p[b + 1] - ay, uz = p[b + 2] - az;
