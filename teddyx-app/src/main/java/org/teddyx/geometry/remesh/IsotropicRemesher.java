@@ -39,6 +39,11 @@ public final class IsotropicRemesher {
     private final boolean keepHalves;
     /** Each vertex's target edge length; an edge's target is the mean of its two ends'. */
     private double[] size;
+    /**
+     * Each vertex's triangle of the projection surface at its last projection, or -1: the first
+     * bound of its next search (a split's new vertex starts from its edge's first end's).
+     */
+    private int[] lastTriangle;
 
     private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
 
@@ -48,6 +53,8 @@ public final class IsotropicRemesher {
         this.size = new double[mesh.vertexSlots()];
         Arrays.fill(size, length);
         this.surface = new NearestSurface(input, length);
+        this.lastTriangle = new int[mesh.vertexSlots()];
+        Arrays.fill(lastTriangle, -1);
         this.silhouette = withRim ? Silhouette.of(input, length) : null;
         this.rim = new boolean[mesh.vertexSlots()];
         for (int v = 0; v < rim.length && withRim; v++) {
@@ -184,6 +191,7 @@ public final class IsotropicRemesher {
             mesh.setPositions(p);
         }
         surface = new NearestSurface(mesh.toTriangleMesh(), length);
+        Arrays.fill(lastTriangle, -1);
     }
 
     /**
@@ -261,11 +269,22 @@ public final class IsotropicRemesher {
 
     // ---------------------------------------------------------------- split
 
+    /**
+     * Passes over the edges in index order, splitting each long one, until a pass splits none.
+     * The first pass measures every edge; a later one only those the pass before split or passed
+     * over at the rim, and the edges it made: a split moves no vertex and changes no other edge's
+     * ends, so every other edge is as short as it was measured (the same splits, in the same order,
+     * as measuring every edge on every pass).
+     */
     private void splitLongEdges() {
+        int[] list = new int[0], next = new int[64];
+        int listed = -1; // every edge
         for (int pass = 0; pass < 8; pass++) {
             boolean any = false;
             int edges = mesh.halfEdgeSlots() / 2;
-            for (int e = 0; e < edges; e++) {
+            int kept = 0;
+            for (int i = 0; listed < 0 ? i < edges : i < listed; i++) {
+                int e = listed < 0 ? i : list[i];
                 int h = 2 * e;
                 if (mesh.isHalfEdgeDeleted(h) || length2(h) <= high2(mesh.origin(h), mesh.target(h))) {
                     continue;
@@ -273,11 +292,15 @@ public final class IsotropicRemesher {
                 if (mesh.vertexCount() >= maxVertices) {
                     return;
                 }
+                if (kept == next.length) {
+                    next = Arrays.copyOf(next, 2 * kept);
+                }
+                next[kept++] = e;
                 int a = mesh.origin(h), b = mesh.target(h);
                 int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(h ^ 1));
                 boolean onRim = rim[a] && rim[b];
                 if (onRim && (rim[c] || rim[d])) {
-                    continue; // the new spokes would join two rim vertices off the rim
+                    continue; // the new spokes would join two rim vertices off the rim (a split beside it may change that)
                 }
                 double[] m = {(mesh.x(a) + mesh.x(b)) / 2, (mesh.y(a) + mesh.y(b)) / 2, (mesh.z(a) + mesh.z(b)) / 2};
                 if (onRim) {
@@ -290,6 +313,12 @@ public final class IsotropicRemesher {
                 if (v >= size.length) {
                     size = Arrays.copyOf(size, Math.max(v + 1, 2 * size.length));
                 }
+                if (v >= lastTriangle.length) {
+                    int old = lastTriangle.length;
+                    lastTriangle = Arrays.copyOf(lastTriangle, Math.max(v + 1, 2 * old));
+                    Arrays.fill(lastTriangle, old, lastTriangle.length, -1);
+                }
+                lastTriangle[v] = lastTriangle[a];
                 rim[v] = onRim;
                 size[v] = (size[a] + size[b]) / 2;
                 any = true;
@@ -297,6 +326,17 @@ public final class IsotropicRemesher {
             if (!any) {
                 return;
             }
+            int made = mesh.halfEdgeSlots() / 2;
+            if (kept + made - edges > next.length) {
+                next = Arrays.copyOf(next, kept + made - edges);
+            }
+            for (int e = edges; e < made; e++) {
+                next[kept++] = e;
+            }
+            int[] swap = list;
+            list = next;
+            next = swap.length >= 64 ? swap : new int[64];
+            listed = kept;
         }
     }
 
@@ -323,7 +363,7 @@ public final class IsotropicRemesher {
     /** Whether collapsing g (a into b) is safe; writes where b goes into {@code to}. */
     private boolean collapseOk(int g, double[] to) {
         int a = mesh.origin(g), b = mesh.target(g);
-        if (rim[a] && !rim[b] || !mesh.isCollapseOk(g)) {
+        if (rim[a] && !rim[b]) {
             return false;
         }
         if (rim[b]) {
@@ -368,7 +408,9 @@ public final class IsotropicRemesher {
                 h = mesh.rotate(h);
             } while (h != h0);
         }
-        return true;
+        // The link condition last, the dearest check (a ring walk of b for each of a's neighbours);
+        // all the checks are tests without side effects, so their order leaves the answer as it was.
+        return mesh.isCollapseOk(g);
     }
 
     /** Whether triangle (v, w, p), with v moved to {@code to}, keeps within 60 degrees of its normal and a positive area. */
@@ -457,7 +499,7 @@ public final class IsotropicRemesher {
             if (rim[v]) {
                 silhouette.project(target, 3 * v);
             } else {
-                surface.project(target, 3 * v);
+                lastTriangle[v] = surface.project(target, 3 * v, lastTriangle[v]);
             }
             // A vertex stays on its half: at a thin tip the nearest point of the surface may lie on
             // the other sheet, and a vertex that jumped there would take its faces through the figure.
