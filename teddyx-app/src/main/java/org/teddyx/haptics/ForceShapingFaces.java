@@ -1,6 +1,7 @@
 package org.teddyx.haptics;
 
 import java.util.Arrays;
+import org.teddyx.haptics.collision.ChunkBounds;
 import org.teddyx.haptics.collision.ChunkModel;
 import org.teddyx.haptics.collision.CollisionModel;
 import org.teddyx.haptics.collision.Contacts;
@@ -84,7 +85,15 @@ final class ForceShapingFaces {
      * trip through each run's chunk to its own array.
      */
     private double[] runCone = new double[5 * 128];
-    private int runs;
+    /** The runs left ({@code sortedRuns}' length), and the run slots taken this tick. */
+    private int runs, slots;
+    /**
+     * The chunks the cursor reaches whose runs are not bounded yet ({@link #findChunks}): their
+     * place among the chunk tree's hits, and the order of an upper bound of their triangles' depths.
+     */
+    private int[] pendingChunk = new int[64];
+    private long[] pendingBound = new long[64];
+    private int pending;
     /**
      * Whether {@code sortedRuns} lists all the runs left in the order of their bounds. A pass
      * reads them in that order and stops at the first that cannot beat the best so far, so the
@@ -192,7 +201,7 @@ final class ForceShapingFaces {
     int select(ChunkModel model, double x, double y, double z, double radius) {
         model.toOde(x, y, z, centre);
         double px = centre[0], py = centre[1], pz = centre[2], r = radius * model.odeScale;
-        findRuns(model, model.chunksNear(x, y, z, radius), px, py, pz, r);
+        findChunks(model, model.chunksNear(x, y, z, radius), px, py, pz, r);
         count = 0;
         keptCount = 0;
         if (model != seedModel) {
@@ -231,6 +240,9 @@ final class ForceShapingFaces {
                     seed = k;
                 }
             }
+            if (pending > 0) {
+                boundRunsUpTo(model, best, px, py, pz, r); // the first pass: the chunks that could beat the seeds
+            }
             if (!inBoundOrder) {
                 sortRunsUpTo(best);
             }
@@ -261,6 +273,10 @@ final class ForceShapingFaces {
                 keepSeed(seed);
             } else {
                 break;
+            }
+            if (pending > 0) {
+                // The chunks the first pass did not need: those of the new leader's group whole are out.
+                boundRunsBeyond(model, keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1], px, py, pz, r);
             }
             group(keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1]);
             if (!inBoundOrder) {
@@ -346,7 +362,7 @@ final class ForceShapingFaces {
             double cosHalf = cones[k + 3], sinHalf = cones[k + 4];
             // Wholly within: cos(axis angle) >= cos(angle - half); wholly beyond: cos(axis angle)
             // < cos(angle + half). Margins for rounding.
-            if (cosHalf > cosParallel && cosAxis >= cosParallel * cosHalf + sinParallel * sinHalf + 1e-9) {
+            if (ChunkBounds.coneWithin(cosAxis, cosHalf, sinHalf, cosParallel, sinParallel)) {
                 runState[run] = DEAD;
                 continue;
             }
@@ -416,72 +432,109 @@ final class ForceShapingFaces {
     }
 
     /**
-     * Finds the runs whose bounding sphere the cursor reaches, with an upper bound of their
-     * triangles' depths, and sorts them by it. In front of every triangle of a run (its normal
-     * cone and sphere show it), no triangle is deeper than {@code r} less the distance to the
-     * run's sphere; otherwise GIMPACT may report {@code r} plus the distance behind, so the bound
-     * is {@code r} plus the farthest the run reaches.
+     * Finds the chunks the cursor can touch, with an upper bound of their triangles' depths from
+     * their bounds in the model's one array ({@link ChunkBounds}); their runs are bounded later,
+     * as the first search needs them ({@link #boundRunsUpTo}) or once the first group has taken
+     * out the chunks wholly within its angle ({@link #boundRunsBeyond}). At 1.3M triangles most
+     * chunks under the cursor are of the first group, so most runs are never bounded, and the
+     * chunks' own arrays never read.
      */
-    private void findRuns(ChunkModel model, int chunks, double px, double py, double pz, double r) {
+    private void findChunks(ChunkModel model, int chunks, double px, double py, double pz, double r) {
         runs = 0;
+        slots = 0;
+        pending = 0;
+        double[] b = model.chunkBounds();
+        if (pendingChunk.length < chunks) {
+            pendingChunk = new int[Math.max(chunks, 2 * pendingChunk.length)];
+            pendingBound = new long[pendingChunk.length];
+        }
         for (int h = 0; h < chunks; h++) {
-            OdeChunk chunk = model.hitChunk(h);
-            float[] sp = chunk.subSpheres(), slabs = chunk.subSlabs();
-            double[] cones = chunk.subCones();
-            for (int k = 0; k < chunk.runs(); k++) {
-                double dx = px - sp[4 * k], dy = py - sp[4 * k + 1], dz = pz - sp[4 * k + 2], rad = sp[4 * k + 3];
-                double d2 = Vec3.lengthSquared(dx, dy, dz);
-                if (d2 > (r + rad) * (r + rad)) {
-                    continue;
-                }
-                double d = Math.sqrt(d2);
-                // In front of every triangle: (p - c) within 90 degrees less the half-angle of
-                // the axis, by a margin that covers the triangles' offsets from the centre.
-                double cosAxis = d > 0 ? Vec3.dot(cones[5 * k], cones[5 * k + 1], cones[5 * k + 2], dx, dy, dz) / d : -1;
-                double sinAxis = Math.sqrt(Math.max(0, 1 - cosAxis * cosAxis));
-                double cosTotal = cosAxis * cones[5 * k + 3] - sinAxis * cones[5 * k + 4];
-                boolean inFront = cosAxis > 0 && cones[5 * k + 3] > 0 && d * cosTotal > rad + 1e-9 * r;
-                double upper;
-                if (inFront) {
-                    // The run lies in a slab across its axis and within its sphere: the centre is
-                    // at least (h - slab) from it along the axis and (q - rad) across.
-                    double height = d * cosAxis, q = d * sinAxis;
-                    double along = Math.max(0, height - slabs[k]), across = Math.max(0, q - rad);
-                    upper = r - Math.max(Math.max(0, d - rad), Math.sqrt(along * along + across * across));
-                } else {
-                    upper = r + d + rad;
-                }
-                upper += 1e-9 * r;
-                if (!(upper > 0)) {
-                    continue; // nothing in it can touch (and a negative depth has no place in the order)
-                }
-                if (runs == runChunk.length) {
-                    int n = 2 * runs;
-                    runChunk = Arrays.copyOf(runChunk, n);
-                    runIndex = Arrays.copyOf(runIndex, n);
-                    runState = Arrays.copyOf(runState, n);
-                    runMask = Arrays.copyOf(runMask, n);
-                    runBound = Arrays.copyOf(runBound, n);
-                    runCone = Arrays.copyOf(runCone, 5 * n);
-                    sortedRuns = Arrays.copyOf(sortedRuns, n);
-                    byBound = Arrays.copyOf(byBound, n);
-                    bound = Arrays.copyOf(bound, SLOTS * n);
-                    order = Arrays.copyOf(order, SLOTS * n);
-                }
-                runChunk[runs] = chunk;
-                runIndex[runs] = k;
-                System.arraycopy(cones, 5 * k, runCone, 5 * runs, 5);
-                runState[runs] = UNEXPANDED;
-                runMask[runs] = 0;
-                runBound[runs] = key(upper);
-                runs++;
+            int at = ChunkBounds.STRIDE * model.hitIndex(h);
+            double upper = ChunkBounds.depthAbove(b[at], b[at + 1], b[at + 2], b[at + ChunkBounds.RADIUS], b[at + ChunkBounds.AXIS],
+                    b[at + ChunkBounds.AXIS + 1], b[at + ChunkBounds.AXIS + 2], b[at + ChunkBounds.COS], b[at + ChunkBounds.SIN],
+                    b[at + ChunkBounds.SLAB], px, py, pz, r);
+            if (!(upper > 0)) {
+                continue; // nothing in it can touch
+            }
+            pendingChunk[pending] = h;
+            pendingBound[pending++] = key(upper);
+        }
+        inBoundOrder = false;
+    }
+
+    /**
+     * Bounds the runs of the chunks still pending whose bound is at most {@code limit} (so that
+     * a triangle of theirs could come before or equal a candidate of order {@code limit}) and
+     * leaves the others pending.
+     */
+    private void boundRunsUpTo(ChunkModel model, long limit, double px, double py, double pz, double r) {
+        int left = 0;
+        for (int j = 0; j < pending; j++) {
+            if (pendingBound[j] <= limit) {
+                addRuns(model.hitChunk(pendingChunk[j]), px, py, pz, r);
+            } else {
+                pendingChunk[left] = pendingChunk[j];
+                pendingBound[left++] = pendingBound[j];
             }
         }
-        // Left in the tree's order: the first pass, which starts from the last tick's leaders,
-        // reads the few runs whose bound can beat them whatever the order, and its group then
-        // takes out most of the rest before they are sorted (see select).
-        for (int q = 0; q < runs; q++) {
-            sortedRuns[q] = q;
+        pending = left;
+    }
+
+    /**
+     * Bounds the runs of every chunk still pending, but for those whose cone of normals lies
+     * wholly within the parallel angle of the leader of normal (lx, ly, lz): its group takes
+     * every triangle of theirs, so they are done with.
+     */
+    private void boundRunsBeyond(ChunkModel model, double lx, double ly, double lz, double px, double py, double pz, double r) {
+        double[] b = model.chunkBounds();
+        for (int j = 0; j < pending; j++) {
+            int h = pendingChunk[j], at = ChunkBounds.STRIDE * model.hitIndex(h);
+            double cosAxis = Vec3.dot(lx, ly, lz, b[at + ChunkBounds.AXIS], b[at + ChunkBounds.AXIS + 1], b[at + ChunkBounds.AXIS + 2]);
+            if (!ChunkBounds.coneWithin(cosAxis, b[at + ChunkBounds.COS], b[at + ChunkBounds.SIN], cosParallel, sinParallel)) {
+                addRuns(model.hitChunk(h), px, py, pz, r);
+            }
+        }
+        pending = 0;
+    }
+
+    /**
+     * Adds the runs of {@code chunk} whose bounding sphere the cursor reaches to the runs left,
+     * with an upper bound of their triangles' depths ({@link ChunkBounds#depthAbove}, from the
+     * run's sphere, cone and slab).
+     */
+    private void addRuns(OdeChunk chunk, double px, double py, double pz, double r) {
+        float[] sp = chunk.subSpheres(), slabs = chunk.subSlabs();
+        double[] cones = chunk.subCones();
+        for (int k = 0; k < chunk.runs(); k++) {
+            double upper = ChunkBounds.depthAbove(sp[4 * k], sp[4 * k + 1], sp[4 * k + 2], sp[4 * k + 3], cones[5 * k], cones[5 * k + 1],
+                    cones[5 * k + 2], cones[5 * k + 3], cones[5 * k + 4], slabs[k], px, py, pz, r);
+            if (!(upper > 0)) {
+                continue; // nothing in it can touch (and a negative depth has no place in the order)
+            }
+            if (slots == runChunk.length) {
+                int n = 2 * slots;
+                runChunk = Arrays.copyOf(runChunk, n);
+                runIndex = Arrays.copyOf(runIndex, n);
+                runState = Arrays.copyOf(runState, n);
+                runMask = Arrays.copyOf(runMask, n);
+                runBound = Arrays.copyOf(runBound, n);
+                runCone = Arrays.copyOf(runCone, 5 * n);
+                sortedRuns = Arrays.copyOf(sortedRuns, n);
+                byBound = Arrays.copyOf(byBound, n);
+                bound = Arrays.copyOf(bound, SLOTS * n);
+                order = Arrays.copyOf(order, SLOTS * n);
+            }
+            int run = slots++;
+            runChunk[run] = chunk;
+            runIndex[run] = k;
+            System.arraycopy(cones, 5 * k, runCone, 5 * run, 5);
+            runState[run] = UNEXPANDED;
+            runMask[run] = 0;
+            runBound[run] = key(upper);
+            // Appended in the tree's order: the first pass, which starts from the last tick's
+            // leaders, reads the few runs whose bound can beat them whatever the order, and its
+            // group then takes out most of the rest before they are sorted (see select).
+            sortedRuns[runs++] = run;
         }
         inBoundOrder = false;
     }

@@ -1,5 +1,6 @@
 package org.teddyx.haptics;
 
+import org.teddyx.haptics.collision.ChunkBounds;
 import org.teddyx.haptics.collision.ChunkModel;
 import org.teddyx.haptics.collision.Contacts;
 import org.teddyx.haptics.collision.GimpactDepth;
@@ -79,7 +80,11 @@ final class ProxySurroundings {
         model.toOde(x, y, z, ode);
         double px = ode[0], py = ode[1], pz = ode[2], r = radius * s, limit = (radius - touch) * s;
         int chunks = bounded ? model.chunksNear(x, y, z, radius) : model.geomCount();
+        double[] chunkBounds = model.chunkBounds();
         for (int h = 0; h < chunks; h++) {
+            if (bounded && chunkFarther(chunkBounds, model.hitIndex(h), px, py, pz, limit)) {
+                continue;
+            }
             OdeChunk chunk = bounded ? model.hitChunk(h) : model.chunk(h);
             float[] spheres = chunk.spheres(), runSpheres = chunk.subSpheres(), slabs = chunk.subSlabs();
             double[] cones = chunk.subCones();
@@ -134,7 +139,11 @@ final class ProxySurroundings {
         model.toOde(x, y, z, ode);
         double px = ode[0], py = ode[1], pz = ode[2], r = reach * s;
         int chunks = bounded ? model.chunksNear(x, y, z, reach) : model.geomCount();
+        double[] chunkBounds = model.chunkBounds();
         for (int h = 0; h < chunks; h++) {
+            if (bounded && chunkFarther(chunkBounds, model.hitIndex(h), px, py, pz, r)) {
+                continue; // none of its runs is read: its triangles all lie beyond the reach
+            }
             OdeChunk chunk = bounded ? model.hitChunk(h) : model.chunk(h);
             near[h] = chunk;
             float[] runSpheres = chunk.subSpheres(), slabs = chunk.subSlabs();
@@ -148,6 +157,17 @@ final class ProxySurroundings {
                 }
             }
         }
+    }
+
+    /**
+     * Whether every triangle of chunk {@code k} lies farther than {@code reach} (ode4j's units)
+     * from (px, py, pz), by a margin for rounding: the chunk's cylinder ({@link ChunkBounds}) lies
+     * that far, read from the model's one array of chunk bounds. The box tree's test of the
+     * chunk's box is looser by about the chunk's size on a curved surface; the cylinder passes
+     * over a chunk before any of its runs is bounded from the chunk's own arrays.
+     */
+    private static boolean chunkFarther(double[] chunkBounds, int k, double px, double py, double pz, double reach) {
+        return ChunkBounds.distanceBelow(chunkBounds, ChunkBounds.STRIDE * k, px, py, pz) > reach * (1 + 1e-9);
     }
 
     /**

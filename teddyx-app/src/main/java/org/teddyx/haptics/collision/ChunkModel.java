@@ -16,12 +16,18 @@ public abstract class ChunkModel extends CollisionModel {
     private final OdeChunk[] chunks;
     private final int[] stack = new int[64];
     private final int[] hits;
+    /** Every chunk's {@link ChunkBounds}, side by side in the chunks' order. */
+    private final double[] bounds;
 
     ChunkModel(TriangleMesh mesh, Sidedness sidedness, double[] frame, ChunkIndex index, OdeChunk[] chunks) {
         super(mesh, sidedness, frame);
         this.index = index;
         this.chunks = chunks;
         this.hits = new int[chunks.length];
+        this.bounds = new double[ChunkBounds.STRIDE * chunks.length];
+        for (int k = 0; k < chunks.length; k++) {
+            System.arraycopy(chunks[k].bounds(), 0, bounds, ChunkBounds.STRIDE * k, ChunkBounds.STRIDE);
+        }
     }
 
     /**
@@ -35,6 +41,20 @@ public abstract class ChunkModel extends CollisionModel {
     /** The {@code i}th chunk the last {@link #chunksNear} found. */
     public final OdeChunk hitChunk(int i) {
         return chunks[hits[i]];
+    }
+
+    /** The {@code i}th chunk the last {@link #chunksNear} found, as its index in the model ({@link #chunk}). */
+    public final int hitIndex(int i) {
+        return hits[i];
+    }
+
+    /**
+     * Every chunk's {@link ChunkBounds}, {@link ChunkBounds#STRIDE} doubles each, chunk {@code k}'s
+     * from {@code STRIDE * k}: one array, so that a search reads the bounds of the chunks near the
+     * cursor from one stretch of memory. Not to be written.
+     */
+    public final double[] chunkBounds() {
+        return bounds;
     }
 
     /** Chunk {@code k} of the model, {@code 0 <= k < }{@link #geomCount()}. */

@@ -31,9 +31,11 @@ import org.teddyx.mesh.Vec3;
  * @param subSlabs per run, how far its corners lie at most from the plane through its sphere's
  *     centre across its cone's axis (rounded up): a nearly flat patch is a thin slab, which bounds
  *     how near the cursor's centre can come to it far better than its sphere does
+ * @param bounds the same three for the whole chunk ({@link ChunkBounds}), which its model keeps
+ *     beside those of its other chunks
  */
 public record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] triangles, float[] spheres, float[] planes, int[] subStart,
-        float[] subSpheres, double[] subCones, float[] subSlabs) {
+        float[] subSpheres, double[] subCones, float[] subSlabs, double[] bounds) {
     /** Triangles per run at most: a patch small enough that its normals span a few degrees. */
     public static final int RUN = 16;
 
@@ -46,7 +48,7 @@ public record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] tri
      * The cone around the normals of triangles {@code [lo, hi)} of {@code planes}, written at
      * {@code out[at..at + 5)}; a half-angle of pi when they have no clear axis.
      */
-    private static void cone(float[] planes, int lo, int hi, double[] out, int at) {
+    static void cone(float[] planes, int lo, int hi, double[] out, int at) {
         double ax = 0, ay = 0, az = 0;
         for (int i = lo; i < hi; i++) {
             ax += planes[12 * i];
@@ -239,7 +241,8 @@ public record OdeChunk(DTriMesh geom, float[] vertices, int[] corners, int[] tri
                 }
                 subSlabs[k] = Math.nextUp((float) (slab * (1 + 1e-6) + 1e-6 * subSpheres[4 * k + 3]));
             }
-            return new OdeChunk(geom, positions, corners, triangles, spheres, planes, subStart, subSpheres, subCones, subSlabs);
+            return new OdeChunk(geom, positions, corners, triangles, spheres, planes, subStart, subSpheres, subCones, subSlabs,
+                    ChunkBounds.of(positions, corners, planes));
         }
 
         /** Splits {@code order[lo, hi)} into runs of at most {@link #RUN}, writing their starts from {@code runs}; returns the runs so far. */
