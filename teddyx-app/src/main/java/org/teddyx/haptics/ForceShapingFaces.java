@@ -219,6 +219,7 @@ final class ForceShapingFaces {
         while (keptCount < MAX_KEPT) {
             if (keptCount == PASSES_BEFORE_SORTING) {
                 // A rough surface with many directions: each pass would cost as much as sorting.
+                boundRunsUpTo(model, OUT, px, py, pz, r);
                 finishBySorting(model, px, py, pz, r);
                 break;
             }
@@ -241,7 +242,7 @@ final class ForceShapingFaces {
                 }
             }
             if (pending > 0) {
-                boundRunsUpTo(model, best, px, py, pz, r); // the first pass: the chunks that could beat the seeds
+                boundRunsUpTo(model, best, px, py, pz, r); // the chunks that could beat the best so far
             }
             if (!inBoundOrder) {
                 sortRunsUpTo(best);
@@ -275,8 +276,8 @@ final class ForceShapingFaces {
                 break;
             }
             if (pending > 0) {
-                // The chunks the first pass did not need: those of the new leader's group whole are out.
-                boundRunsBeyond(model, keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1], px, py, pz, r);
+                // The chunks no pass has needed yet: those of the new leader's group whole are out.
+                dropChunksWithin(model, keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1]);
             }
             group(keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1]);
             if (!inBoundOrder) {
@@ -433,11 +434,10 @@ final class ForceShapingFaces {
 
     /**
      * Finds the chunks the cursor can touch, with an upper bound of their triangles' depths from
-     * their bounds in the model's one array ({@link ChunkBounds}); their runs are bounded later,
-     * as the first search needs them ({@link #boundRunsUpTo}) or once the first group has taken
-     * out the chunks wholly within its angle ({@link #boundRunsBeyond}). At 1.3M triangles most
-     * chunks under the cursor are of the first group, so most runs are never bounded, and the
-     * chunks' own arrays never read.
+     * their bounds in the model's one array ({@link ChunkBounds}). Their runs are bounded only
+     * when a search needs them, as their bound beats the best so far ({@link #boundRunsUpTo});
+     * a chunk whose normals all lie within a leader's angle is grouped whole before that
+     * ({@link #dropChunksWithin}), its runs never bounded, its own arrays never read.
      */
     private void findChunks(ChunkModel model, int chunks, double px, double py, double pz, double r) {
         runs = 0;
@@ -481,20 +481,21 @@ final class ForceShapingFaces {
     }
 
     /**
-     * Bounds the runs of every chunk still pending, but for those whose cone of normals lies
-     * wholly within the parallel angle of the leader of normal (lx, ly, lz): its group takes
-     * every triangle of theirs, so they are done with.
+     * Drops the chunks still pending whose cone of normals lies wholly within the parallel angle
+     * of the leader of normal (lx, ly, lz): its group takes every triangle of theirs.
      */
-    private void boundRunsBeyond(ChunkModel model, double lx, double ly, double lz, double px, double py, double pz, double r) {
+    private void dropChunksWithin(ChunkModel model, double lx, double ly, double lz) {
         double[] b = model.chunkBounds();
+        int left = 0;
         for (int j = 0; j < pending; j++) {
-            int h = pendingChunk[j], at = ChunkBounds.STRIDE * model.hitIndex(h);
+            int at = ChunkBounds.STRIDE * model.hitIndex(pendingChunk[j]);
             double cosAxis = Vec3.dot(lx, ly, lz, b[at + ChunkBounds.AXIS], b[at + ChunkBounds.AXIS + 1], b[at + ChunkBounds.AXIS + 2]);
             if (!ChunkBounds.coneWithin(cosAxis, b[at + ChunkBounds.COS], b[at + ChunkBounds.SIN], cosParallel, sinParallel)) {
-                addRuns(model.hitChunk(h), px, py, pz, r);
+                pendingChunk[left] = pendingChunk[j];
+                pendingBound[left++] = pendingBound[j];
             }
         }
-        pending = 0;
+        pending = left;
     }
 
     /**
