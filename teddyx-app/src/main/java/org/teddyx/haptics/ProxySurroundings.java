@@ -27,8 +27,14 @@ final class ProxySurroundings {
     static final int MAX_PLANES = 32;
     /** Two planes whose directions are this close (cosine) are one plane, at the nearer gap. */
     static final double SAME_DIRECTION = 1 - 1e-6;
-    /** Runs measured first, the nearest by their bounds: some 64 triangles, enough for the planes kept to fill. */
-    private static final int FIRST_RUNS = 4;
+    /**
+     * Runs measured first, the nearest by their bounds: some 128 triangles, so that the planes
+     * kept fill with the nearest ones and the farthest of them is about the cursor's contact
+     * before any other run is read. With the nearest four first (some 64 triangles), the planes
+     * filled with triangles off to the side, and 254 triangles a move were measured at 1.3M
+     * triangles, 101 at 82k (now 78 and 74; docs/haptics.md).
+     */
+    static final int FIRST_RUNS = 8;
 
     private final boolean bounded;
     private final boolean tight;
@@ -46,7 +52,8 @@ final class ProxySurroundings {
     private int[] runChunk = new int[0], runIndex = new int[0];
     private double[] runBound = new double[0];
     /** The gathered runs nearest the point, nearest first: measured before the others. */
-    private final int[] nearest = new int[FIRST_RUNS];
+    private final int[] nearest;
+    private final int firstRuns;
     private int nearRuns;
     /** The ball (mesh frame) those runs hold every triangle within, and the model they are of. */
     private ChunkModel aroundModel, sizedFor;
@@ -66,8 +73,19 @@ final class ProxySurroundings {
      *     peer the proxy is measured against; the same planes either way
      */
     ProxySurroundings(boolean bounded, boolean tight) {
+        this(bounded, tight, FIRST_RUNS);
+    }
+
+    /**
+     * As {@link #ProxySurroundings(boolean, boolean)}, the nearest {@code firstRuns} runs measured
+     * first (the peer that reads four first, as before, finds the same planes, but for the order
+     * of ones equally near).
+     */
+    ProxySurroundings(boolean bounded, boolean tight, int firstRuns) {
         this.bounded = bounded;
         this.tight = tight;
+        this.firstRuns = firstRuns;
+        this.nearest = new int[firstRuns];
     }
 
     /**
@@ -216,8 +234,8 @@ final class ProxySurroundings {
         int firsts = 0;
         for (int j = 0; j < nearRuns; j++) {
             double b = runBound[j];
-            if (firsts < FIRST_RUNS || b < runBound[nearest[firsts - 1]]) {
-                int at = firsts < FIRST_RUNS ? firsts++ : firsts - 1;
+            if (firsts < firstRuns || b < runBound[nearest[firsts - 1]]) {
+                int at = firsts < firstRuns ? firsts++ : firsts - 1;
                 while (at > 0 && runBound[nearest[at - 1]] > b) {
                     nearest[at] = nearest[at - 1];
                     at--;

@@ -8,7 +8,9 @@ import org.junit.jupiter.api.Test;
 import org.teddyx.haptics.collision.ChunkModel;
 import org.teddyx.haptics.collision.CollisionModel;
 import org.teddyx.haptics.collision.Contacts;
+import org.teddyx.falcon.DeviceCapabilities;
 import org.teddyx.mesh.Icosphere;
+import org.teddyx.mesh.Shapes;
 import org.teddyx.mesh.TriangleMesh;
 
 /** The proxy's bounded search of the mesh around it loses nothing: brute force and ode4j's contacts agree with it. */
@@ -84,6 +86,62 @@ class ProxySurroundingsTest {
             compared += n > 0 ? 1 : 0;
         }
         assertTrue(compared > 1000, "points with planes compared: " + compared);
+    }
+
+    @Test
+    void readingTheNearestRunsFirst_movesTheProxyAsReadingTheNearestFourDid_within1e9Newton() {
+        // The peer is the search as it was: the nearest four runs read first. The app reads eight
+        // first, which measures a third of the triangles at 1.3M, and may offer two equally near
+        // planes in another order; along the bench's lap, with noise and jumps (LapFingerprint's
+        // laps), the spring force k (proxy - device) must agree within 1e-9 N.
+        HapticSettings settings = HapticSettings.defaults(ForceModel.PROXY);
+        double worst = 0;
+        int held = 0;
+        for (int level = 5; level <= 6; level++) {
+            for (int bumpy = 0; bumpy < 2; bumpy++) {
+                TriangleMesh mesh = Shapes.icosphere(level, 1);
+                if (bumpy == 1) {
+                    mesh = ForceShapingFacesTest.bumpy(mesh, 0.01, 3);
+                }
+                ViewTransform view = ViewTransform.fit(mesh.bounds(), DeviceCapabilities.NOVINT_FALCON,
+                        new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.8);
+                ChunkModel model = (ChunkModel) CollisionModel.prepare(mesh);
+                double[] path = SlidePath.lap(mesh, view, settings.cursorRadius(), 0.001, 2500);
+                double radius = settings.cursorRadius() / view.scale();
+                VirtualProxy app = new VirtualProxy(new Contacts(256), new ProxySurroundings(true, true, ProxySurroundings.FIRST_RUNS), true);
+                VirtualProxy peer = new VirtualProxy(new Contacts(256), new ProxySurroundings(true, true, 4), true);
+                Random random = new Random(10L * level + bumpy);
+                double[] g = new double[3], centre = mesh.bounds();
+                int n = path.length / 3;
+                for (int tick = -100; tick < 2 * n; tick++) {
+                    int lap = tick / n, i = tick % n, k = lap == 1 && i % 97 == 0 ? (i + 20) % n : i;
+                    if (tick < 0) {
+                        // In from outside, as a hand comes (the proxy is placed only clear of the figure).
+                        view.toMesh(path[0], path[1], path[2], g);
+                        double out = 1.5 - 0.5 * Math.min(1, (tick + 100) / 80.0);
+                        for (int j = 0; j < 3; j++) {
+                            double c = (centre[j] + centre[j + 3]) / 2;
+                            g[j] = c + out * (g[j] - c);
+                        }
+                    } else {
+                        double[] noisy = new double[3];
+                        for (int j = 0; j < 3; j++) {
+                            noisy[j] = path[3 * k + j] + (lap == 1 ? 0.0003 * (random.nextDouble() - 0.5) : 0);
+                        }
+                        view.toMesh(noisy[0], noisy[1], noisy[2], g);
+                    }
+                    boolean a = app.update(model, g[0], g[1], g[2], radius), b = peer.update(model, g[0], g[1], g[2], radius);
+                    assertEquals(b, a, "placed, L" + level + " bumpy " + bumpy + " tick " + tick);
+                    if (a) {
+                        double apart = Math.hypot(Math.hypot(app.x() - peer.x(), app.y() - peer.y()), app.z() - peer.z());
+                        worst = Math.max(worst, settings.stiffness() * apart * view.scale());
+                        held += Math.hypot(Math.hypot(app.x() - g[0], app.y() - g[1]), app.z() - g[2]) > 0.01 * radius ? 1 : 0;
+                    }
+                }
+            }
+        }
+        assertTrue(worst <= 1e-9, "spring forces apart by " + worst + " N");
+        assertTrue(held > 10_000, "ticks with the proxy held back by the surface: " + held);
     }
 
     /** A random point at {@code distance} times the unit sphere's radius from its centre. */
