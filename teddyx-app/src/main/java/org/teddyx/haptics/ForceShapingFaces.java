@@ -23,11 +23,12 @@ import org.teddyx.mesh.Vec3;
  * steps, on its very floats, in double) and orders triangles as the filter does (deeper first,
  * equal depths by face index). The greedy grouping follows: the first in that order among the
  * triangles not yet grouped leads a new group, which takes every ungrouped triangle within the
- * parallel angle of it. Upper bounds of the depth, for runs of 16 nearby triangles
- * ({@link OdeChunk#subStart()}: their sphere and slab) and for single triangles (their plane and
- * sphere), spare expanding the runs and measuring the triangles that cannot come first; each
- * search starts from the last tick's leaders; a cone around each run's normals lets a whole run
- * be grouped at once. ode4j then collides the sphere with the leaders, and its contacts give the
+ * parallel angle of it. Upper bounds of the depth, for whole chunks ({@link ChunkBounds}), for
+ * runs of 16 nearby triangles ({@link OdeChunk#subStart()}: their sphere and slab) and for single
+ * triangles (their plane and sphere), spare bounding the runs, expanding them and measuring the
+ * triangles that cannot come first; each search starts from the last tick's leaders; a cone
+ * around each chunk's and each run's normals lets a whole chunk or run be grouped at once. The
+ * leaders are those of the filter's order whatever order the runs are read in. ode4j then collides the sphere with the leaders, and its contacts give the
  * depths the force is made of; the filter, run on them, finds each in a group of its own.
  *
  * <p>So the force is the filter's over ode4j's contacts of every triangle, but for one thing:
@@ -99,8 +100,8 @@ final class ForceShapingFaces {
      * reads them in that order and stops at the first that cannot beat the best so far, so the
      * first pass, whose best starts at the last tick's leaders measured again, needs in order
      * only the few runs whose bound beats that: it reads no other (they come after them, and the
-     * first of them stops it). The rest are sorted after its group has taken out most of them:
-     * in the same order as a sort of all of them at once, so the same runs are read.
+     * first of them stops it). The rest are sorted after its group has taken out most of them.
+     * (The order only decides how soon a pass can stop: the leaders are the filter's in any.)
      */
     private boolean inBoundOrder;
     /**
