@@ -1,6 +1,7 @@
 package org.teddyx.haptics;
 
 import java.util.Arrays;
+import org.teddyx.haptics.collision.ChunkBounds;
 import org.teddyx.haptics.collision.ChunkModel;
 import org.teddyx.haptics.collision.CollisionModel;
 import org.teddyx.haptics.collision.Contacts;
@@ -22,11 +23,12 @@ import org.teddyx.mesh.Vec3;
  * steps, on its very floats, in double) and orders triangles as the filter does (deeper first,
  * equal depths by face index). The greedy grouping follows: the first in that order among the
  * triangles not yet grouped leads a new group, which takes every ungrouped triangle within the
- * parallel angle of it. Upper bounds of the depth, for runs of 16 nearby triangles
- * ({@link OdeChunk#subStart()}: their sphere and slab) and for single triangles (their plane and
- * sphere), spare expanding the runs and measuring the triangles that cannot come first; each
- * search starts from the last tick's leaders; a cone around each run's normals lets a whole run
- * be grouped at once. ode4j then collides the sphere with the leaders, and its contacts give the
+ * parallel angle of it. Upper bounds of the depth, for whole chunks ({@link ChunkBounds}), for
+ * runs of 16 nearby triangles ({@link OdeChunk#subStart()}: their sphere and slab) and for single
+ * triangles (their plane and sphere), spare bounding the runs, expanding them and measuring the
+ * triangles that cannot come first; each search starts from the last tick's leaders; a cone
+ * around each chunk's and each run's normals lets a whole chunk or run be grouped at once. The
+ * leaders are those of the filter's order whatever order the runs are read in. ode4j then collides the sphere with the leaders, and its contacts give the
  * depths the force is made of; the filter, run on them, finds each in a group of its own.
  *
  * <p>So the force is the filter's over ode4j's contacts of every triangle, but for one thing:
@@ -84,14 +86,22 @@ final class ForceShapingFaces {
      * trip through each run's chunk to its own array.
      */
     private double[] runCone = new double[5 * 128];
-    private int runs;
+    /** The runs left ({@code sortedRuns}' length), and the run slots taken this tick. */
+    private int runs, slots;
+    /**
+     * The chunks the cursor reaches whose runs are not bounded yet ({@link #findChunks}): their
+     * place among the chunk tree's hits, and the order of an upper bound of their triangles' depths.
+     */
+    private int[] pendingChunk = new int[64];
+    private long[] pendingBound = new long[64];
+    private int pending;
     /**
      * Whether {@code sortedRuns} lists all the runs left in the order of their bounds. A pass
      * reads them in that order and stops at the first that cannot beat the best so far, so the
      * first pass, whose best starts at the last tick's leaders measured again, needs in order
      * only the few runs whose bound beats that: it reads no other (they come after them, and the
-     * first of them stops it). The rest are sorted after its group has taken out most of them:
-     * in the same order as a sort of all of them at once, so the same runs are read.
+     * first of them stops it). The rest are sorted after its group has taken out most of them.
+     * (The order only decides how soon a pass can stop: the leaders are the filter's in any.)
      */
     private boolean inBoundOrder;
     /**
@@ -192,7 +202,7 @@ final class ForceShapingFaces {
     int select(ChunkModel model, double x, double y, double z, double radius) {
         model.toOde(x, y, z, centre);
         double px = centre[0], py = centre[1], pz = centre[2], r = radius * model.odeScale;
-        findRuns(model, model.chunksNear(x, y, z, radius), px, py, pz, r);
+        findChunks(model, model.chunksNear(x, y, z, radius), px, py, pz, r);
         count = 0;
         keptCount = 0;
         if (model != seedModel) {
@@ -210,6 +220,7 @@ final class ForceShapingFaces {
         while (keptCount < MAX_KEPT) {
             if (keptCount == PASSES_BEFORE_SORTING) {
                 // A rough surface with many directions: each pass would cost as much as sorting.
+                boundRunsUpTo(model, OUT, px, py, pz, r);
                 finishBySorting(model, px, py, pz, r);
                 break;
             }
@@ -230,6 +241,9 @@ final class ForceShapingFaces {
                     bestFace = seedFace[k];
                     seed = k;
                 }
+            }
+            if (pending > 0) {
+                boundRunsUpTo(model, best, px, py, pz, r); // the chunks that could beat the best so far
             }
             if (!inBoundOrder) {
                 sortRunsUpTo(best);
@@ -261,6 +275,10 @@ final class ForceShapingFaces {
                 keepSeed(seed);
             } else {
                 break;
+            }
+            if (pending > 0) {
+                // The chunks no pass has needed yet: those of the new leader's group whole are out.
+                dropChunksWithin(model, keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1]);
             }
             group(keptNx[keptCount - 1], keptNy[keptCount - 1], keptNz[keptCount - 1]);
             if (!inBoundOrder) {
@@ -346,7 +364,7 @@ final class ForceShapingFaces {
             double cosHalf = cones[k + 3], sinHalf = cones[k + 4];
             // Wholly within: cos(axis angle) >= cos(angle - half); wholly beyond: cos(axis angle)
             // < cos(angle + half). Margins for rounding.
-            if (cosHalf > cosParallel && cosAxis >= cosParallel * cosHalf + sinParallel * sinHalf + 1e-9) {
+            if (ChunkBounds.coneWithin(cosAxis, cosHalf, sinHalf, cosParallel, sinParallel)) {
                 runState[run] = DEAD;
                 continue;
             }
@@ -416,72 +434,109 @@ final class ForceShapingFaces {
     }
 
     /**
-     * Finds the runs whose bounding sphere the cursor reaches, with an upper bound of their
-     * triangles' depths, and sorts them by it. In front of every triangle of a run (its normal
-     * cone and sphere show it), no triangle is deeper than {@code r} less the distance to the
-     * run's sphere; otherwise GIMPACT may report {@code r} plus the distance behind, so the bound
-     * is {@code r} plus the farthest the run reaches.
+     * Finds the chunks the cursor can touch, with an upper bound of their triangles' depths from
+     * their bounds in the model's one array ({@link ChunkBounds}). Their runs are bounded only
+     * when a search needs them, as their bound beats the best so far ({@link #boundRunsUpTo});
+     * a chunk whose normals all lie within a leader's angle is grouped whole before that
+     * ({@link #dropChunksWithin}), its runs never bounded, its own arrays never read.
      */
-    private void findRuns(ChunkModel model, int chunks, double px, double py, double pz, double r) {
+    private void findChunks(ChunkModel model, int chunks, double px, double py, double pz, double r) {
         runs = 0;
+        slots = 0;
+        pending = 0;
+        double[] b = model.chunkBounds();
+        if (pendingChunk.length < chunks) {
+            pendingChunk = new int[Math.max(chunks, 2 * pendingChunk.length)];
+            pendingBound = new long[pendingChunk.length];
+        }
         for (int h = 0; h < chunks; h++) {
-            OdeChunk chunk = model.hitChunk(h);
-            float[] sp = chunk.subSpheres(), slabs = chunk.subSlabs();
-            double[] cones = chunk.subCones();
-            for (int k = 0; k < chunk.runs(); k++) {
-                double dx = px - sp[4 * k], dy = py - sp[4 * k + 1], dz = pz - sp[4 * k + 2], rad = sp[4 * k + 3];
-                double d2 = Vec3.lengthSquared(dx, dy, dz);
-                if (d2 > (r + rad) * (r + rad)) {
-                    continue;
-                }
-                double d = Math.sqrt(d2);
-                // In front of every triangle: (p - c) within 90 degrees less the half-angle of
-                // the axis, by a margin that covers the triangles' offsets from the centre.
-                double cosAxis = d > 0 ? Vec3.dot(cones[5 * k], cones[5 * k + 1], cones[5 * k + 2], dx, dy, dz) / d : -1;
-                double sinAxis = Math.sqrt(Math.max(0, 1 - cosAxis * cosAxis));
-                double cosTotal = cosAxis * cones[5 * k + 3] - sinAxis * cones[5 * k + 4];
-                boolean inFront = cosAxis > 0 && cones[5 * k + 3] > 0 && d * cosTotal > rad + 1e-9 * r;
-                double upper;
-                if (inFront) {
-                    // The run lies in a slab across its axis and within its sphere: the centre is
-                    // at least (h - slab) from it along the axis and (q - rad) across.
-                    double height = d * cosAxis, q = d * sinAxis;
-                    double along = Math.max(0, height - slabs[k]), across = Math.max(0, q - rad);
-                    upper = r - Math.max(Math.max(0, d - rad), Math.sqrt(along * along + across * across));
-                } else {
-                    upper = r + d + rad;
-                }
-                upper += 1e-9 * r;
-                if (!(upper > 0)) {
-                    continue; // nothing in it can touch (and a negative depth has no place in the order)
-                }
-                if (runs == runChunk.length) {
-                    int n = 2 * runs;
-                    runChunk = Arrays.copyOf(runChunk, n);
-                    runIndex = Arrays.copyOf(runIndex, n);
-                    runState = Arrays.copyOf(runState, n);
-                    runMask = Arrays.copyOf(runMask, n);
-                    runBound = Arrays.copyOf(runBound, n);
-                    runCone = Arrays.copyOf(runCone, 5 * n);
-                    sortedRuns = Arrays.copyOf(sortedRuns, n);
-                    byBound = Arrays.copyOf(byBound, n);
-                    bound = Arrays.copyOf(bound, SLOTS * n);
-                    order = Arrays.copyOf(order, SLOTS * n);
-                }
-                runChunk[runs] = chunk;
-                runIndex[runs] = k;
-                System.arraycopy(cones, 5 * k, runCone, 5 * runs, 5);
-                runState[runs] = UNEXPANDED;
-                runMask[runs] = 0;
-                runBound[runs] = key(upper);
-                runs++;
+            int at = ChunkBounds.STRIDE * model.hitIndex(h);
+            double upper = ChunkBounds.depthAbove(b[at], b[at + 1], b[at + 2], b[at + ChunkBounds.RADIUS], b[at + ChunkBounds.AXIS],
+                    b[at + ChunkBounds.AXIS + 1], b[at + ChunkBounds.AXIS + 2], b[at + ChunkBounds.COS], b[at + ChunkBounds.SIN],
+                    b[at + ChunkBounds.SLAB], px, py, pz, r);
+            if (!(upper > 0)) {
+                continue; // nothing in it can touch
+            }
+            pendingChunk[pending] = h;
+            pendingBound[pending++] = key(upper);
+        }
+        inBoundOrder = false;
+    }
+
+    /**
+     * Bounds the runs of the chunks still pending whose bound is at most {@code limit} (so that
+     * a triangle of theirs could come before or equal a candidate of order {@code limit}) and
+     * leaves the others pending.
+     */
+    private void boundRunsUpTo(ChunkModel model, long limit, double px, double py, double pz, double r) {
+        int left = 0;
+        for (int j = 0; j < pending; j++) {
+            if (pendingBound[j] <= limit) {
+                addRuns(model.hitChunk(pendingChunk[j]), px, py, pz, r);
+            } else {
+                pendingChunk[left] = pendingChunk[j];
+                pendingBound[left++] = pendingBound[j];
             }
         }
-        // Left in the tree's order: the first pass, which starts from the last tick's leaders,
-        // reads the few runs whose bound can beat them whatever the order, and its group then
-        // takes out most of the rest before they are sorted (see select).
-        for (int q = 0; q < runs; q++) {
-            sortedRuns[q] = q;
+        pending = left;
+    }
+
+    /**
+     * Drops the chunks still pending whose cone of normals lies wholly within the parallel angle
+     * of the leader of normal (lx, ly, lz): its group takes every triangle of theirs.
+     */
+    private void dropChunksWithin(ChunkModel model, double lx, double ly, double lz) {
+        double[] b = model.chunkBounds();
+        int left = 0;
+        for (int j = 0; j < pending; j++) {
+            int at = ChunkBounds.STRIDE * model.hitIndex(pendingChunk[j]);
+            double cosAxis = Vec3.dot(lx, ly, lz, b[at + ChunkBounds.AXIS], b[at + ChunkBounds.AXIS + 1], b[at + ChunkBounds.AXIS + 2]);
+            if (!ChunkBounds.coneWithin(cosAxis, b[at + ChunkBounds.COS], b[at + ChunkBounds.SIN], cosParallel, sinParallel)) {
+                pendingChunk[left] = pendingChunk[j];
+                pendingBound[left++] = pendingBound[j];
+            }
+        }
+        pending = left;
+    }
+
+    /**
+     * Adds the runs of {@code chunk} whose bounding sphere the cursor reaches to the runs left,
+     * with an upper bound of their triangles' depths ({@link ChunkBounds#depthAbove}, from the
+     * run's sphere, cone and slab).
+     */
+    private void addRuns(OdeChunk chunk, double px, double py, double pz, double r) {
+        float[] sp = chunk.subSpheres(), slabs = chunk.subSlabs();
+        double[] cones = chunk.subCones();
+        for (int k = 0; k < chunk.runs(); k++) {
+            double upper = ChunkBounds.depthAbove(sp[4 * k], sp[4 * k + 1], sp[4 * k + 2], sp[4 * k + 3], cones[5 * k], cones[5 * k + 1],
+                    cones[5 * k + 2], cones[5 * k + 3], cones[5 * k + 4], slabs[k], px, py, pz, r);
+            if (!(upper > 0)) {
+                continue; // nothing in it can touch (and a negative depth has no place in the order)
+            }
+            if (slots == runChunk.length) {
+                int n = 2 * slots;
+                runChunk = Arrays.copyOf(runChunk, n);
+                runIndex = Arrays.copyOf(runIndex, n);
+                runState = Arrays.copyOf(runState, n);
+                runMask = Arrays.copyOf(runMask, n);
+                runBound = Arrays.copyOf(runBound, n);
+                runCone = Arrays.copyOf(runCone, 5 * n);
+                sortedRuns = Arrays.copyOf(sortedRuns, n);
+                byBound = Arrays.copyOf(byBound, n);
+                bound = Arrays.copyOf(bound, SLOTS * n);
+                order = Arrays.copyOf(order, SLOTS * n);
+            }
+            int run = slots++;
+            runChunk[run] = chunk;
+            runIndex[run] = k;
+            System.arraycopy(cones, 5 * k, runCone, 5 * run, 5);
+            runState[run] = UNEXPANDED;
+            runMask[run] = 0;
+            runBound[run] = key(upper);
+            // Appended in the tree's order: the first pass, which starts from the last tick's
+            // leaders, reads the few runs whose bound can beat them whatever the order, and its
+            // group then takes out most of the rest before they are sorted (see select).
+            sortedRuns[runs++] = run;
         }
         inBoundOrder = false;
     }

@@ -1,5 +1,6 @@
 package org.teddyx.haptics;
 
+import org.teddyx.haptics.collision.ChunkBounds;
 import org.teddyx.haptics.collision.ChunkModel;
 import org.teddyx.haptics.collision.Contacts;
 import org.teddyx.haptics.collision.GimpactDepth;
@@ -26,8 +27,14 @@ final class ProxySurroundings {
     static final int MAX_PLANES = 32;
     /** Two planes whose directions are this close (cosine) are one plane, at the nearer gap. */
     static final double SAME_DIRECTION = 1 - 1e-6;
-    /** Runs measured first, the nearest by their bounds: some 64 triangles, enough for the planes kept to fill. */
-    private static final int FIRST_RUNS = 4;
+    /**
+     * Runs measured first, the nearest by their bounds: some 128 triangles, so that the planes
+     * kept fill with the nearest ones and the farthest of them is about the cursor's contact
+     * before any other run is read. With the nearest four first (some 64 triangles), the planes
+     * filled with triangles off to the side, and 254 triangles a move were measured at 1.3M
+     * triangles, 101 at 82k (now 78 and 74; docs/haptics.md).
+     */
+    static final int FIRST_RUNS = 8;
 
     private final boolean bounded;
     private final boolean tight;
@@ -45,7 +52,8 @@ final class ProxySurroundings {
     private int[] runChunk = new int[0], runIndex = new int[0];
     private double[] runBound = new double[0];
     /** The gathered runs nearest the point, nearest first: measured before the others. */
-    private final int[] nearest = new int[FIRST_RUNS];
+    private final int[] nearest;
+    private final int firstRuns;
     private int nearRuns;
     /** The ball (mesh frame) those runs hold every triangle within, and the model they are of. */
     private ChunkModel aroundModel, sizedFor;
@@ -65,8 +73,19 @@ final class ProxySurroundings {
      *     peer the proxy is measured against; the same planes either way
      */
     ProxySurroundings(boolean bounded, boolean tight) {
+        this(bounded, tight, FIRST_RUNS);
+    }
+
+    /**
+     * As {@link #ProxySurroundings(boolean, boolean)}, the nearest {@code firstRuns} runs measured
+     * first (the peer that reads four first, as before, finds the same planes, but for the order
+     * of ones equally near).
+     */
+    ProxySurroundings(boolean bounded, boolean tight, int firstRuns) {
         this.bounded = bounded;
         this.tight = tight;
+        this.firstRuns = firstRuns;
+        this.nearest = new int[firstRuns];
     }
 
     /**
@@ -79,7 +98,11 @@ final class ProxySurroundings {
         model.toOde(x, y, z, ode);
         double px = ode[0], py = ode[1], pz = ode[2], r = radius * s, limit = (radius - touch) * s;
         int chunks = bounded ? model.chunksNear(x, y, z, radius) : model.geomCount();
+        double[] chunkBounds = model.chunkBounds();
         for (int h = 0; h < chunks; h++) {
+            if (bounded && chunkFarther(chunkBounds, model.hitIndex(h), px, py, pz, limit)) {
+                continue;
+            }
             OdeChunk chunk = bounded ? model.hitChunk(h) : model.chunk(h);
             float[] spheres = chunk.spheres(), runSpheres = chunk.subSpheres(), slabs = chunk.subSlabs();
             double[] cones = chunk.subCones();
@@ -134,7 +157,11 @@ final class ProxySurroundings {
         model.toOde(x, y, z, ode);
         double px = ode[0], py = ode[1], pz = ode[2], r = reach * s;
         int chunks = bounded ? model.chunksNear(x, y, z, reach) : model.geomCount();
+        double[] chunkBounds = model.chunkBounds();
         for (int h = 0; h < chunks; h++) {
+            if (bounded && chunkFarther(chunkBounds, model.hitIndex(h), px, py, pz, r)) {
+                continue; // none of its runs is read: its triangles all lie beyond the reach
+            }
             OdeChunk chunk = bounded ? model.hitChunk(h) : model.chunk(h);
             near[h] = chunk;
             float[] runSpheres = chunk.subSpheres(), slabs = chunk.subSlabs();
@@ -148,6 +175,17 @@ final class ProxySurroundings {
                 }
             }
         }
+    }
+
+    /**
+     * Whether every triangle of chunk {@code k} lies farther than {@code reach} (ode4j's units)
+     * from (px, py, pz), by a margin for rounding: the chunk's cylinder ({@link ChunkBounds}) lies
+     * that far, read from the model's one array of chunk bounds. The box tree's test of the
+     * chunk's box is looser by about the chunk's size on a curved surface; the cylinder passes
+     * over a chunk before any of its runs is bounded from the chunk's own arrays.
+     */
+    private static boolean chunkFarther(double[] chunkBounds, int k, double px, double py, double pz, double reach) {
+        return ChunkBounds.distanceBelow(chunkBounds, ChunkBounds.STRIDE * k, px, py, pz) > reach * (1 + 1e-9);
     }
 
     /**
@@ -196,8 +234,8 @@ final class ProxySurroundings {
         int firsts = 0;
         for (int j = 0; j < nearRuns; j++) {
             double b = runBound[j];
-            if (firsts < FIRST_RUNS || b < runBound[nearest[firsts - 1]]) {
-                int at = firsts < FIRST_RUNS ? firsts++ : firsts - 1;
+            if (firsts < firstRuns || b < runBound[nearest[firsts - 1]]) {
+                int at = firsts < firstRuns ? firsts++ : firsts - 1;
                 while (at > 0 && runBound[nearest[at - 1]] > b) {
                     nearest[at] = nearest[at - 1];
                     at--;
