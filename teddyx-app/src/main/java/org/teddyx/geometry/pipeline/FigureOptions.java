@@ -3,6 +3,7 @@ package org.teddyx.geometry.pipeline;
 import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
+import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.remesh.RemeshOptions;
@@ -90,8 +91,9 @@ public record FigureOptions(TriangulationMethod method, InflationKind inflationK
             m.put("elevation", Double.toString(inflation.elevation()));
         }
         m.put("route", route.word());
-        if (TeddyPipeline.roundTeddy(this)) {
-            m.put("heights", "medial radius (Teddy's round profile, no chordal arcs)");
+        if (TeddyPipeline.fromMedialRadius(this)) {
+            m.put("heights", inflation.mode() == ElevationMode.TEDDY ? "medial radius (Teddy's round profile, no chordal arcs)"
+                    : "medial radius scaled to the thesis's measure (a round profile, no chordal arcs)");
         }
         if (route == Route.BEAUTIFIED) {
             m.put("remeshing", String.format(Locale.ROOT, "isotropic, %d rounds, %d fairing steps%s", remesh.iterations(),

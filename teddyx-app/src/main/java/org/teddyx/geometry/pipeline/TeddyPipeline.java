@@ -4,7 +4,6 @@ import java.util.Optional;
 import org.teddyx.geometry.chordal.ChordalAxis;
 import org.teddyx.geometry.chordal.Pruning;
 import org.teddyx.geometry.disc.DiscInflation;
-import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.FlatFigures;
 import org.teddyx.geometry.inflation.InflatedFigure;
 import org.teddyx.geometry.inflation.Inflation;
@@ -80,22 +79,15 @@ public final class TeddyPipeline {
     public record Shaped(InflatedFigure inflated, TriangleMesh mesh) { }
 
     /**
-     * The fewest points in each sleeve arc the beautified route inflates with (unless the arcs are
-     * straight, roundness 0). The remeshing projects onto the inflated surface, so it copies its
-     * kinks: with the default 4 points an arc turns 18 degrees at each, and the remeshed figure
-     * kept a crease of about that along the rim; with 16 they are finer arcs of the same ellipses.
-     */
-    public static final int BEAUTIFIED_MIN_ROUNDNESS = 16;
-
-    /**
-     * Whether the options ask for Teddy's round figure made well: the chordal inflation in Teddy's
-     * elevation mode, round (roundness above 0), on the beautified route. Its heights then come
+     * Whether the options ask for a round chordal figure made well: the chordal inflation, round
+     * (roundness above 0), on the beautified route, in either elevation mode. Its heights then come
      * from the stroke's medial radius ({@link DiscInflation}), which the chordal axis only
-     * approximates, so that a circle gives a sphere; the thesis's mode and route keep the arcs.
+     * approximates, so that in Teddy's mode a circle gives a sphere, and in the thesis's mode the
+     * figure keeps the thesis's measure at the axis without its humps; the thesis's route keeps the arcs.
      */
-    public static boolean roundTeddy(FigureOptions options) {
+    public static boolean fromMedialRadius(FigureOptions options) {
         return options.inflationKind() == InflationKind.CHORDAL && options.route() == Route.BEAUTIFIED
-                && options.inflation().mode() == ElevationMode.TEDDY && options.inflation().roundness() > 0;
+                && options.inflation().roundness() > 0;
     }
 
     /** The 3D half of the pipeline: a flat figure inflated, smoothed, beautified and refined as the options say. */
@@ -104,12 +96,9 @@ public final class TeddyPipeline {
         InflatedFigure inflated;
         if (options.inflationKind() == InflationKind.POISSON) {
             inflated = InflatedFigure.withoutAxis(PoissonInflation.inflate(planar, inflation.elevation()));
-        } else if (roundTeddy(options)) {
-            inflated = InflatedFigure.withoutAxis(DiscInflation.inflate(planar, inflation.elevation()));
+        } else if (fromMedialRadius(options)) {
+            inflated = InflatedFigure.withoutAxis(DiscInflation.inflate(planar, inflation.elevation(), inflation.mode()));
         } else {
-            if (options.route() == Route.BEAUTIFIED && inflation.roundness() > 0) {
-                inflation = inflation.withRoundness(Math.max(BEAUTIFIED_MIN_ROUNDNESS, inflation.roundness()));
-            }
             inflated = Inflation.inflate(planar, inflation);
         }
         TriangleMesh mesh = inflated.mesh();

@@ -9,10 +9,13 @@ import org.junit.jupiter.api.Test;
 import org.teddyx.geometry.Point2;
 import org.teddyx.geometry.TestPolygons;
 import org.teddyx.geometry.inflation.ElevationMode;
+import org.teddyx.geometry.inflation.InflatedFigure;
+import org.teddyx.geometry.inflation.Inflation;
 import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.pipeline.FigureOptions;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
+import org.teddyx.geometry.smoothing.AxisCurve;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
@@ -23,10 +26,12 @@ import org.teddyx.testing.TestFigures;
 /**
  * The disc inflation, Teddy's round figure from the stroke's medial radius: the radius against
  * the discs a circle, a strip and a square have by construction, a sphere from a circle and a
- * round tube from a strip, and the beautified figure of Teddy's mode smooth on random blobs.
+ * round tube from a strip, and the beautified figure of Teddy's mode smooth on random blobs; the
+ * thesis's mode as smooth, as high as the thesis's arcs along the axis.
  */
 class DiscInflationTest {
     private static final FigureOptions TEDDY = FigureOptions.DEFAULT.withInflation(InflationOptions.DEFAULT.withMode(ElevationMode.TEDDY));
+    private static final FigureOptions THESIS = FigureOptions.DEFAULT.withInflation(InflationOptions.DEFAULT.withMode(ElevationMode.THESIS));
 
     private static Stroke polygon(double[][] corners, double spacing) {
         List<Point2> out = new ArrayList<>();
@@ -101,7 +106,7 @@ class DiscInflationTest {
     @Test
     void teddysModeOnTheDefaultRoute_givesASphereFromACircle_withinOnePercent() {
         PlanarFigure circle = TestPolygons.flatFigure(FigureStrokes.circle(120, 100));
-        assertTrue(TeddyPipeline.roundTeddy(TEDDY));
+        assertTrue(TeddyPipeline.fromMedialRadius(TEDDY));
         TriangleMesh m = TeddyPipeline.shape(circle, TEDDY).mesh();
         MeshChecker.assertWellFormed(m, "circle");
         assertTrue(TestFigures.radialError(m, 100) < 0.01, "radial error " + TestFigures.radialError(m, 100));
@@ -123,5 +128,91 @@ class DiscInflationTest {
             assertTrue(q.edgeSpread() <= 0.35, blob.name() + ": " + q.describe());
             assertEquals(0, q.invertedFaces(), blob.name());
         }
+    }
+
+    @Test
+    void theLoweredProfileIsTheBallAtRatioOne_levelAtItsRatioOfTheRadius_andRoundAtTheRim() {
+        for (double d = 0; d <= 10; d += 0.5) {
+            assertEquals(Math.sqrt(d * (20 - d)), DiscInflation.lowered(d, 10, 1), 1e-12, "ratio 1 at " + d);
+        }
+        for (double s : new double[] {0.3, 0.45, 0.6, 0.7, 0.9}) {
+            assertEquals(10 * s, DiscInflation.lowered(10, 10, s), 1e-12, "the top at ratio " + s);
+            // Level at the top: the height a hair below it is the top's to second order.
+            assertEquals(10 * s, DiscInflation.lowered(10 - 1e-4, 10, s), 1e-6, "level top at ratio " + s);
+            // Near the stroke h^2 = 2 c d, with c the radius of curvature: sqrt(s) r, not the quarter
+            // ellipse's s^2 r (held lower below s = 0.51, where the profile would otherwise fall before the top).
+            double h = DiscInflation.lowered(1e-6, 10, s), c = h * h / (2 * 1e-6);
+            assertEquals(s > 0.51 ? 10 * Math.sqrt(s) : 10 * (s * s + s * s / 0.5625), c, 1e-3 * 10, "rim radius at ratio " + s);
+            assertTrue(c > 10 * s * s, "rounder than the quarter ellipse at ratio " + s);
+            double previous = 0;
+            for (double d = 0.01; d <= 10; d += 0.01) {
+                double now = DiscInflation.lowered(d, 10, s);
+                assertTrue(now >= previous, "rises at " + d + " for ratio " + s);
+                previous = now;
+            }
+        }
+    }
+
+    @Test
+    void theThesissModeOnTheDefaultRoute_isSmoothOnRandomBlobs_dihedralP99AtMost15Degrees() {
+        // The chordal arcs' beautified figure reached a dihedral p99 of 15.6-19.9 degrees on such blobs.
+        assertTrue(TeddyPipeline.fromMedialRadius(THESIS));
+        for (FigureStrokes.Named blob : FigureStrokes.blobs(1, 12)) {
+            TriangleMesh m = TeddyPipeline.shape(TestPolygons.flatFigure(blob.stroke()), THESIS).mesh();
+            MeshChecker.assertWellFormed(m, blob.name());
+            MeshQuality q = MeshQuality.of(m);
+            assertTrue(q.dihedralP99() <= 15, blob.name() + ": " + q.describe());
+            assertTrue(q.dihedralMax() <= 40, blob.name() + ": " + q.describe());
+            assertTrue(q.minAngleP5() >= 25, blob.name() + ": " + q.describe());
+            assertTrue(q.edgeSpread() <= 0.35, blob.name() + ": " + q.describe());
+            assertEquals(0, q.invertedFaces(), blob.name());
+        }
+    }
+
+    @Test
+    void theThesissModeOnTheDefaultRoute_standsAsHighAsTheThesissArcsAlongTheAxis_onAverage() {
+        List<FigureStrokes.Named> strokes = new ArrayList<>(FigureStrokes.samples());
+        strokes.addAll(FigureStrokes.blobs(1, 6));
+        int measured = 0;
+        for (FigureStrokes.Named named : strokes) {
+            PlanarFigure figure = TestPolygons.flatFigure(named.stroke());
+            // The oracle: the thesis's own chordal heights, raised and B-spline smoothed as its route does.
+            InflatedFigure arcs = Inflation.inflate(figure, InflationOptions.DEFAULT);
+            TriangleMesh raised = TeddyPipeline.shape(figure, THESIS).inflated().mesh();
+            double sum = 0;
+            int k = 0;
+            for (AxisCurve c : arcs.curves()) {
+                // The sleeve: not the two points next to a junction or a terminal fan, which set heights of their own.
+                for (int i = 2; i < c.size() - 2; i++) {
+                    int p = c.point(i);
+                    sum += heightAbove(raised, figure.x(p), figure.y(p)) / arcs.spine()[3 * p + 2];
+                    k++;
+                }
+            }
+            if (k == 0) {
+                continue;
+            }
+            assertEquals(1, sum / k, 0.1, named.name() + ": mean ratio of the heights along the axis over " + k + " points");
+            measured++;
+        }
+        assertTrue(measured >= 8, measured + " strokes with a sleeve");
+    }
+
+    /** The height of the upper half of a raised figure above (x, y), read on the face over it. */
+    private static double heightAbove(TriangleMesh m, double x, double y) {
+        for (int t = 0; t < m.triangleCount(); t++) {
+            int a = m.corner(t, 0), b = m.corner(t, 1), c = m.corner(t, 2);
+            if (m.z(a) < 0 || m.z(b) < 0 || m.z(c) < 0 || m.z(a) + m.z(b) + m.z(c) == 0) {
+                continue;
+            }
+            double det = (m.y(b) - m.y(c)) * (m.x(a) - m.x(c)) + (m.x(c) - m.x(b)) * (m.y(a) - m.y(c));
+            double la = ((m.y(b) - m.y(c)) * (x - m.x(c)) + (m.x(c) - m.x(b)) * (y - m.y(c))) / det;
+            double lb = ((m.y(c) - m.y(a)) * (x - m.x(c)) + (m.x(a) - m.x(c)) * (y - m.y(c))) / det;
+            double lc = 1 - la - lb;
+            if (la >= -1e-9 && lb >= -1e-9 && lc >= -1e-9) {
+                return la * m.z(a) + lb * m.z(b) + lc * m.z(c);
+            }
+        }
+        throw new AssertionError("no face above (" + x + ", " + y + ")");
     }
 }

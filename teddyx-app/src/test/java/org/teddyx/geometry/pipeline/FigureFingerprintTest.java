@@ -36,12 +36,14 @@ import org.teddyx.testing.FigureStrokes;
 class FigureFingerprintTest {
     // Taken from the code before the change, in the order of figures(); the "beautified teddy" ones
     // again when Teddy's mode on the default route took its heights from the medial radius (the
-    // disc inflation), a change of the figure on purpose.
+    // disc inflation), a change of the figure on purpose, and the "beautified thesis" ones (with
+    // PART, the teddy sample in the thesis's mode on the default route) when the thesis's mode
+    // followed it, its heights lowered by the thesis's measure.
     private static final List<String> FIGURES = List.of(
             "ten-point faithful thesis ef7ea7b23a4860b2 d1c39a71fc839859 d1c39a71fc839859",
             "ten-point faithful teddy e214bb7dfffb976d b33b25b4d0f2908d b33b25b4d0f2908d",
             "ten-point faithful poisson 735e014098faf4f5 fdbe60ed8805ca03 fdbe60ed8805ca03",
-            "ten-point beautified thesis ef7ea7b23a4860b2 4db82b468f34efe7 9366f61eb562e969",
+            "ten-point beautified thesis 735e014098faf4f5 7d1d2c560b50800f 45f08c736bb1073f",
             "ten-point beautified teddy 735e014098faf4f5 63cda1a97cdb6a27 e2a1b1e292b148df",
             "ten-point beautified poisson 735e014098faf4f5 fdbe60ed8805ca03 9307118182ee406a",
             "ten-point thesis cdt f01dae32fb25151c 7d6b0bf2d437c08a 7d6b0bf2d437c08a",
@@ -49,7 +51,7 @@ class FigureFingerprintTest {
             "teddy faithful thesis 3e5d2d37ec3a44f2 66b06f63d26199d8 66b06f63d26199d8",
             "teddy faithful teddy 4a28954acfe031eb fd4a9d2fc80edc34 fd4a9d2fc80edc34",
             "teddy faithful poisson 7eb6a7e19b314dda e27dada7331a7b00 e27dada7331a7b00",
-            "teddy beautified thesis 3e5d2d37ec3a44f2 499f6e29d215cf8e c07671da5064fdba",
+            "teddy beautified thesis 7eb6a7e19b314dda 15c0fc2e924c4f4c 323465c3ac51ec7f",
             "teddy beautified teddy 7eb6a7e19b314dda c135f890648afed4 4c55bd4f25f589d",
             "teddy beautified poisson 7eb6a7e19b314dda e27dada7331a7b00 7ad93a431265fa71",
             "teddy thesis cdt 1a3be436b470c468 f1e300d6b8302767 f1e300d6b8302767",
@@ -57,7 +59,7 @@ class FigureFingerprintTest {
             "bean faithful thesis fc752c1c0921028e a375b2b3f00c4be a375b2b3f00c4be",
             "bean faithful teddy 704c513f4306b94d 6eed7e3db74f3c5a 6eed7e3db74f3c5a",
             "bean faithful poisson 6ade472efba112cd 58465820e6f7c79c 58465820e6f7c79c",
-            "bean beautified thesis fc752c1c0921028e 8971aaa0a96d8d31 dec7ac9451068deb",
+            "bean beautified thesis 6ade472efba112cd f68e89bf1e4a3354 17ca10e29e46c71f",
             "bean beautified teddy 6ade472efba112cd a06da727c0d51b2c dd414f8f427a6744",
             "bean beautified poisson 6ade472efba112cd 58465820e6f7c79c d3c17e5d0c9aa73a",
             "bean thesis cdt 7038b73b3ee74c73 c4ddda8ec33b44ff c4ddda8ec33b44ff",
@@ -65,7 +67,7 @@ class FigureFingerprintTest {
             "elongated faithful thesis ff5cad731894b2a6 4e9bb5e3e7515172 4e9bb5e3e7515172",
             "elongated faithful teddy 10e8be096562c184 89febd1d8c19a1c2 89febd1d8c19a1c2",
             "elongated faithful poisson d173126b53dc0c01 8c21f0f02a3b3bdf 8c21f0f02a3b3bdf",
-            "elongated beautified thesis ff5cad731894b2a6 2cfda49d8a89e8d4 206ae5e89777735c",
+            "elongated beautified thesis d173126b53dc0c01 5f3d4bda10dfa9e3 7acdf10c09a7359",
             "elongated beautified teddy d173126b53dc0c01 2e95aa9aed0d73cf f13df3388ecf913a",
             "elongated beautified poisson d173126b53dc0c01 8c21f0f02a3b3bdf 6660a0e6d31b27a0",
             "elongated thesis cdt f1a4edabbcb4ac84 26ca607f5b767c2a 26ca607f5b767c2a",
@@ -73,7 +75,7 @@ class FigureFingerprintTest {
             "blob.json faithful thesis 7ccd3739c7d1743 d296b6a5a2cc6ab4 d296b6a5a2cc6ab4",
             "blob.json faithful teddy f41e78c8d0a85c27 ad9cdb75c7944974 ad9cdb75c7944974",
             "blob.json faithful poisson e8ff6ec8df0c7407 4523751e67c67b07 4523751e67c67b07",
-            "blob.json beautified thesis 7ccd3739c7d1743 778701b4ef4234c4 f41dc9ef482fe633",
+            "blob.json beautified thesis e8ff6ec8df0c7407 fb2221ec50044a27 7538a3179e8111a",
             "blob.json beautified teddy e8ff6ec8df0c7407 75772a43c4335b87 678f18512b0e0c5d",
             "blob.json beautified poisson e8ff6ec8df0c7407 4523751e67c67b07 643e562dadaf05ed",
             "blob.json thesis cdt 58e6dcba04edb836 3654bf06d85ccb22 3654bf06d85ccb22",
@@ -81,7 +83,7 @@ class FigureFingerprintTest {
             "corner-loops.json faithful thesis 2a1c4c67279121d9 30f0f1f9c33109f9 30f0f1f9c33109f9",
             "corner-loops.json faithful teddy 14e5b90d93106deb c1a6c03153a28e9d c1a6c03153a28e9d",
             "corner-loops.json faithful poisson 762e9ccf1e5b672f b8969d5a54fddd9f b8969d5a54fddd9f",
-            "corner-loops.json beautified thesis 2a1c4c67279121d9 66a6465e723d1272 ea556df75cd77bac",
+            "corner-loops.json beautified thesis 762e9ccf1e5b672f 72497342d9175ac3 a4cdd8b5bf9d2de7",
             "corner-loops.json beautified teddy 762e9ccf1e5b672f 61c6556185788a3f 1058a2270067759e",
             "corner-loops.json beautified poisson 762e9ccf1e5b672f b8969d5a54fddd9f fb84de6bf57b480a",
             "corner-loops.json thesis cdt 828d1ccfc3024a35 3c8b84db46410b03 3c8b84db46410b03",
@@ -97,7 +99,7 @@ class FigureFingerprintTest {
             "overshoot.json faithful thesis 4f32a576bcab5192 2e73754eb99cf6e5 2e73754eb99cf6e5",
             "overshoot.json faithful teddy cacf5927c4043fb1 4ca53c1ea7ad4c75 4ca53c1ea7ad4c75",
             "overshoot.json faithful poisson 1700c19a80ab0ec0 e4dfb51ade7c7654 e4dfb51ade7c7654",
-            "overshoot.json beautified thesis 4f32a576bcab5192 f0f4f3521b2c64e4 dedc3d58c1274bac",
+            "overshoot.json beautified thesis 1700c19a80ab0ec0 85c7a4c787daf80 1ea0ce21f9f6d594",
             "overshoot.json beautified teddy 1700c19a80ab0ec0 1bdddc9c6d6c2cc4 e087307e43cff3da",
             "overshoot.json beautified poisson 1700c19a80ab0ec0 e4dfb51ade7c7654 91b5cd20fa15a0a9",
             "overshoot.json thesis cdt b3a16f975b7eff7 4f82a01d675f37c0 4f82a01d675f37c0",
@@ -105,7 +107,7 @@ class FigureFingerprintTest {
             "blob 21/0 (218 points) faithful thesis 7c396c0a19e835ce d5837fbf5946c87e d5837fbf5946c87e",
             "blob 21/0 (218 points) faithful teddy e92dcd09394e71eb 528797ca3105e1c6 528797ca3105e1c6",
             "blob 21/0 (218 points) faithful poisson 6c9c7548c8ad5328 29d22cad621f87d4 29d22cad621f87d4",
-            "blob 21/0 (218 points) beautified thesis 7c396c0a19e835ce f80252c1e4ea1d68 3f83619d6053bcd6",
+            "blob 21/0 (218 points) beautified thesis 6c9c7548c8ad5328 8a3fa88ce6868acc 80d27edde517374d",
             "blob 21/0 (218 points) beautified teddy 6c9c7548c8ad5328 da9b4d88a54199a0 ca1627d7443bd257",
             "blob 21/0 (218 points) beautified poisson 6c9c7548c8ad5328 29d22cad621f87d4 6ba206b322bb0c23",
             "blob 21/0 (218 points) thesis cdt fab206a56d202a37 62cbc3855bc685 62cbc3855bc685",
@@ -113,7 +115,7 @@ class FigureFingerprintTest {
             "blob 21/1 (250 points) faithful thesis 1a550044756fa26a cee19ce242802d89 cee19ce242802d89",
             "blob 21/1 (250 points) faithful teddy e2df1038e3bdafde 558cbfc13bd71c1 558cbfc13bd71c1",
             "blob 21/1 (250 points) faithful poisson b304ae570cf60918 39a07d0a734ccd11 39a07d0a734ccd11",
-            "blob 21/1 (250 points) beautified thesis 1a550044756fa26a 6603eafc12e133bc 70434ce4e62f42c1",
+            "blob 21/1 (250 points) beautified thesis b304ae570cf60918 4151ccc29d342029 e0a28c8a3e5b3440",
             "blob 21/1 (250 points) beautified teddy b304ae570cf60918 805f3275aa1a8331 4734c2928421e10c",
             "blob 21/1 (250 points) beautified poisson b304ae570cf60918 39a07d0a734ccd11 6348422f3ffe7e48",
             "blob 21/1 (250 points) thesis cdt 2b34692175f26b51 f2ae0b53eaa793fc f2ae0b53eaa793fc",
@@ -121,7 +123,7 @@ class FigureFingerprintTest {
             "blob 21/2 (223 points) faithful thesis 6d3e6727186ede9c e82281cc0cf23bee e82281cc0cf23bee",
             "blob 21/2 (223 points) faithful teddy 41db336d54f4119c ccb3a70a70382396 ccb3a70a70382396",
             "blob 21/2 (223 points) faithful poisson 576b3a33d30c5b4d e5e72669eebcffab e5e72669eebcffab",
-            "blob 21/2 (223 points) beautified thesis 6d3e6727186ede9c 4e6d54d715c212f6 9609e3f0f4752be0",
+            "blob 21/2 (223 points) beautified thesis 576b3a33d30c5b4d 4f84f9c87df6ed67 d0febb8964968cb6",
             "blob 21/2 (223 points) beautified teddy 576b3a33d30c5b4d c7fb775262227d1f edf756b08341b95b",
             "blob 21/2 (223 points) beautified poisson 576b3a33d30c5b4d e5e72669eebcffab b6a7c4d2ede991a0",
             "blob 21/2 (223 points) thesis cdt a5c47720673c551f 876490c7125ea8fd 876490c7125ea8fd",
@@ -129,7 +131,7 @@ class FigureFingerprintTest {
             "pen 40 faithful thesis d5209e1bd3582dd1 77599a760e7d4572 77599a760e7d4572",
             "pen 40 faithful teddy 3e227bd98e953f53 82653088378246c2 82653088378246c2",
             "pen 40 faithful poisson c6459faeb1bddfcd 9ec2ddcd731e9efb 9ec2ddcd731e9efb",
-            "pen 40 beautified thesis d5209e1bd3582dd1 e8180f8d3f960e66 e392f11006b692d2",
+            "pen 40 beautified thesis c6459faeb1bddfcd 2a0f6e4ba135b007 1a48c3e0052ec5fc",
             "pen 40 beautified teddy c6459faeb1bddfcd d6efa72d985af257 e31c182487254ec5",
             "pen 40 beautified poisson c6459faeb1bddfcd 9ec2ddcd731e9efb b192f0ae894e8bbc",
             "pen 40 thesis cdt 3b1723d3956c8bef bcb12481871b0ec4 bcb12481871b0ec4",
@@ -137,7 +139,7 @@ class FigureFingerprintTest {
             "pen 150 faithful thesis a6d37272af38faad cd7bd766a2981063 cd7bd766a2981063",
             "pen 150 faithful teddy 5a0fab5d43f439bd 9916e5361675a7af 9916e5361675a7af",
             "pen 150 faithful poisson 9669492d9c5404b1 b5012da27c967f9d b5012da27c967f9d",
-            "pen 150 beautified thesis a6d37272af38faad 761599905e657b66 a46ec65d4650d8d6",
+            "pen 150 beautified thesis 9669492d9c5404b1 a15493c85bd271 1d1abd28f1e6c7c7",
             "pen 150 beautified teddy 9669492d9c5404b1 2a485ecbc60288b5 6a77b238499e070c",
             "pen 150 beautified poisson 9669492d9c5404b1 b5012da27c967f9d 50ba97c6c7506b01",
             "pen 150 thesis cdt a260dc7db05aadc6 49c43e3b7b16cd8c 49c43e3b7b16cd8c",
@@ -333,7 +335,7 @@ class FigureFingerprintTest {
         assertEquals(PART, Long.toHexString(fingerprint(NewPart.of(Stroke.of(teddy.xs(), y, null), -1))));
     }
 
-    private static final String PART = "c07671da5064fdba";
+    private static final String PART = "323465c3ac51ec7f";
 
     @Test
     void theFiguresCommandWritesTheSamePicturesByteForByte(@TempDir Path dir) throws IOException, InterruptedException {

@@ -13,6 +13,8 @@ import org.junit.jupiter.api.Test;
 import org.teddyx.geometry.TestPolygons;
 import org.teddyx.geometry.chordal.ChordalAxis;
 import org.teddyx.geometry.chordal.Pruning;
+import org.teddyx.geometry.disc.DiscInflation;
+import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.FlatFigures;
 import org.teddyx.geometry.inflation.Inflation;
 import org.teddyx.geometry.inflation.InflationOptions;
@@ -106,13 +108,14 @@ class TeddyPipelineTest {
         assertTrue(b.edgeSpread() <= 0.35 && b.edgeSpread() < f.edgeSpread(), b + " against " + f);
         double inflatedVolume = MeshQuality.volume(beautified.inflated().mesh());
         assertEquals(inflatedVolume, b.volume(), 0.002 * inflatedVolume, "the fairing keeps the volume of the surface it remeshed");
-        // ... which has finer arcs of the same ellipses than the thesis's 4 points, so a little more volume.
-        assertTrue(inflatedVolume > f.volume() && inflatedVolume < 1.03 * f.volume(), inflatedVolume + " against " + f.volume());
-        // The stages before the 3D half are the same on both routes; the beautified one inflates with finer arcs.
+        // ... which stands as high as the thesis's arcs along the axis (DiscInflationTest) with a rounder
+        // rim than their quarter ellipses, so a little more volume (8 % on this blob).
+        assertTrue(inflatedVolume > f.volume() && inflatedVolume < 1.1 * f.volume(), inflatedVolume + " against " + f.volume());
+        // The stages before the 3D half are the same on both routes; the beautified one raises the
+        // figure from the medial radius in the thesis's proportions.
         assertArrayEquals(faithful.planar().xy(), beautified.planar().xy(), 0);
-        TriangleMesh fineArcs = Inflation.inflate(faithful.planar(),
-                InflationOptions.DEFAULT.withRoundness(TeddyPipeline.BEAUTIFIED_MIN_ROUNDNESS)).mesh();
-        assertArrayEquals(fineArcs.positions(), beautified.inflated().mesh().positions(), 0);
+        TriangleMesh disc = DiscInflation.inflate(faithful.planar(), InflationOptions.DEFAULT.elevation(), ElevationMode.THESIS);
+        assertArrayEquals(disc.positions(), beautified.inflated().mesh().positions(), 0);
     }
 
     @Test
