@@ -26,7 +26,7 @@ final class InflationArguments {
             description = "the elevation factor: heights are F times the chordal axis's distances (the thesis uses 1 to 4)")
     double elevation = InflationOptions.DEFAULT.elevation();
 
-    @Option(names = "--elevation-mode", paramLabel = "thesis|teddy", description = "how the heights are taken (default thesis; teddy on the default route: from the stroke's medial radius, a sphere from a circle)")
+    @Option(names = "--elevation-mode", paramLabel = "thesis|teddy", description = "how the heights are taken (default thesis; on the default route both raise the figure from the stroke's medial radius: teddy a sphere from a circle, thesis lowered to the thesis's measure at the axis)")
     ElevationMode mode = InflationOptions.DEFAULT.mode();
 
     @Option(names = "--roundness", paramLabel = "N", converter = OptionValues.Roundness.class,

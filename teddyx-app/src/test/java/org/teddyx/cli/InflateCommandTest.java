@@ -78,6 +78,19 @@ class InflateCommandTest {
     }
 
     @Test
+    void theThesissModeOnTheDefaultRoute_saysItsHeightsComeFromTheMedialRadiusScaledToTheThesissMeasure(@TempDir Path dir)
+            throws Exception {
+        Path obj = dir.resolve("arms.obj");
+        Result r = run(new InflateCommand(BUILT_IN), "arms.json", "--report", "-o", obj.toString());
+        assertEquals(0, r.status(), r.err());
+        String text = Files.readString(obj);
+        assertTrue(text.contains("# elevation-mode = thesis") && text.contains("# heights = medial radius scaled to the thesis's measure"),
+                text.substring(0, 600));
+        assertFalse(text.contains("# roughness = "), "no chordal arcs, no roughness along them");
+        MeshChecker.assertWellFormed(ObjReader.read(obj).mesh(), "the figure");
+    }
+
+    @Test
     void theFigureIsBeautifiedUnlessFaithfulAndTheReportGivesItsQuality(@TempDir Path dir) throws Exception {
         Path plain = dir.resolve("plain.obj"), beautified = dir.resolve("beautified.obj");
         Result r0 = run(new InflateCommand(BUILT_IN), "arms.json", "--faithful", "--report", "-o", plain.toString());
