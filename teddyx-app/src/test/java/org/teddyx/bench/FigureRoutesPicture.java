@@ -24,8 +24,9 @@ import org.teddyx.samples.Samples;
 
 /**
  * The picture of docs/inflation.md: the teddy bear, a pen blob and the corpus's bird, each on the
- * faithful route above the beautified one, then Teddy's elevation mode beautified (the disc
- * inflation) and the beautified Poisson inflation below, flat-shaded (smooth shading hides facets), with their
+ * faithful route above the beautified one (the thesis's mode raised from the medial radius,
+ * lowered to the thesis's measure), then Teddy's elevation mode beautified (the disc inflation)
+ * and the beautified Poisson inflation below, flat-shaded (smooth shading hides facets), with their
  * quality figures. Runs on the test classpath:
  * {@code java -cp ... org.teddyx.bench.FigureRoutesPicture OUT.png [SHARED_DIR]}.
  */
@@ -60,7 +61,8 @@ public final class FigureRoutesPicture {
                 int top = row * (h + label);
                 g.drawImage(MeshDrawing.draw(figure.mesh(), w, h, rotation, false), i * w, top + label, null);
                 g.setColor(Color.BLACK);
-                g.drawString(names[i] + ", " + options.inflationKind().word() + (row == 2 ? " (teddy mode: disc)" : "") + ", "
+                g.drawString(names[i] + ", " + options.inflationKind().word()
+                        + (row == 1 ? " (thesis mode: lowered disc)" : row == 2 ? " (teddy mode: disc)" : "") + ", "
                         + options.route().word(), i * w + 8, top + 14);
                 g.drawString(String.format(Locale.ROOT, "dihedral p99 %.0f, max %.0f; min angle p5 %.0f deg; %d faces",
                         q.dihedralP99(), q.dihedralMax(), q.minAngleP5(), q.triangles()), i * w + 8, top + 30);
