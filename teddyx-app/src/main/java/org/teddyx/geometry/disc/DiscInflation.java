@@ -57,9 +57,9 @@ public final class DiscInflation {
 
     /**
      * The figure of a flat figure's rim in the proportions of {@code mode}: Teddy's, the ball on the
-     * medial disc; or the thesis's, that ball's heights scaled by the smoothed ratio of the thesis's
-     * measure to Teddy's at the chordal points ({@link MeasureRatio}), so the figure stands as high
-     * as the thesis's on its axis, without the jumps from one chordal point to the next.
+     * medial disc; or the thesis's, that ball {@link #lowered lowered} by the smoothed ratio of the
+     * thesis's measure to Teddy's at the chordal points ({@link MeasureRatio}), so the figure stands
+     * as high as the thesis's on its axis, without the jumps from one chordal point to the next.
      */
     public static TriangleMesh inflate(PlanarFigure figure, double elevation, ElevationMode mode) {
         Stroke rim = PoissonInflation.rim(figure);

@@ -17,16 +17,17 @@ import org.teddyx.testing.FigureStrokes;
  * The curvature-adaptive sizing (with its surface fairing) against one length over the whole
  * figure projected onto the inflated surface (the default), on real pen blobs in
  * the thesis's elevation mode, whose flatter figures bend sharply along the rim: the sized figure
- * meets the dihedral bound (p99 at most 15 degrees, with half a degree of margin) that the uniform
- * one misses, within the same triangle budget and the edge-length spread bound.
+ * meets the dihedral bound (p99 at most 15 degrees, with half a degree of margin) and bends less
+ * than the uniform one, within the same triangle budget and the edge-length spread bound. (The
+ * uniform one missed the bound on most of these blobs while the thesis's mode raised chordal arcs;
+ * raised from the lowered disc it meets it too, DiscInflationTest.)
  */
 class CurvatureSizingTest {
     @Test
-    void sizingFromCurvatureBringsTheDihedralP99OfThesisModeBlobsUnderTheBoundThatOneLengthMisses() {
+    void sizingFromCurvatureKeepsTheDihedralP99OfThesisModeBlobsUnderTheBound_andUnderOneLengths() {
         FigureOptions uniform = FigureOptions.DEFAULT.withInflation(InflationOptions.DEFAULT.withMode(ElevationMode.THESIS));
         FigureOptions sized = uniform.withRemesh(RemeshOptions.DEFAULT.withAdaptiveTriangles(RemeshOptions.ADAPTIVE_TRIANGLES));
         List<FigureStrokes.Named> blobs = FigureStrokes.blobs(1, 6);
-        int uniformMisses = 0;
         for (FigureStrokes.Named blob : blobs) {
             PlanarFigure figure = TeddyPipeline.flat(StrokePreparation.prepare(blob.stroke(), -1, true));
             MeshQuality a = MeshQuality.of(TeddyPipeline.shape(figure, sized).mesh());
@@ -36,8 +37,6 @@ class CurvatureSizingTest {
             assertTrue(a.dihedralMax() <= 60, blob.name() + ": sized dihedral max " + a.dihedralMax());
             assertTrue(a.edgeSpread() <= 0.35, blob.name() + ": edge-length spread " + a.edgeSpread());
             assertTrue(a.triangles() <= 15_000, blob.name() + ": " + a.triangles() + " triangles");
-            uniformMisses += u.dihedralP99() > 15 ? 1 : 0;
         }
-        assertTrue(uniformMisses >= blobs.size() / 2, "one length missed the bound on only " + uniformMisses + " of " + blobs.size());
     }
 }
