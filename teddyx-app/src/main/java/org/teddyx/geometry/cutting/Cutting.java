@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Map;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 import org.teddyx.geometry.halfedge.NonManifoldMeshException;
+import org.teddyx.geometry.remesh.SeamRemesher;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -46,7 +47,7 @@ public final class Cutting {
 
     /**
      * Cuts a closed, manifold figure with a stroke in its x-y plane, keeping {@code keep}'s side,
-     * the crease at the cut face's rim rounded ({@link RimRounding}).
+     * the crease at the cut face's rim remeshed onto a rounded blend ({@link SeamRemesher}).
      *
      * @throws InvalidCutException when the stroke is unusable or leaves the figure whole or empty,
      * or when the figure is not a closed manifold or the cut face would not be a simple polygon
@@ -90,9 +91,6 @@ public final class Cutting {
                 rim[v] = true;
             }
         }
-        if (rounded) {
-            RimRounding.round(positions, all, rim);
-        }
         TriangleMesh result = color == null ? new TriangleMesh(positions, all)
                 : new TriangleMesh(positions, all, faceColors(loops, face.starts(), positions.length / 3));
         try {
@@ -100,7 +98,33 @@ public final class Cutting {
         } catch (NonManifoldMeshException e) {
             throw new InvalidCutException("the cut face does not close the figure: " + e.getMessage());
         }
-        return new Cut(result, loops.size(), face.triangles().length / 3);
+        if (!rounded) {
+            return new Cut(result, loops.size(), face.triangles().length / 3);
+        }
+        SeamRemesher.Remeshed blended = SeamRemesher.remesh(result, rim, RIM_RINGS);
+        return new Cut(blended.mesh(), loops.size(), faceTriangles(blended, rim, vertices));
+    }
+
+    /**
+     * How many edge rings on each side of the rim are remeshed onto the rounded blend: enough for
+     * the widest crease (a stroke grazing the surface leaves 150 degrees between the face and the
+     * figure) to turn by a few degrees an edge.
+     */
+    static final int RIM_RINGS = 6;
+
+    /** The triangles of the remeshed cut faces: those whose corners all come from a face or its rim. */
+    private static int faceTriangles(SeamRemesher.Remeshed blended, boolean[] rim, int figureVertices) {
+        TriangleMesh m = blended.mesh();
+        int count = 0;
+        for (int t = 0; t < m.triangleCount(); t++) {
+            boolean onFace = true;
+            for (int k = 0; k < 3 && onFace; k++) {
+                int s = blended.source()[m.corner(t, k)];
+                onFace = s >= figureVertices || rim[s];
+            }
+            count += onFace ? 1 : 0;
+        }
+        return count;
     }
 
     /** Each vertex's side, with the kept side positive. */

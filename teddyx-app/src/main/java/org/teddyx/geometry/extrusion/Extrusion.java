@@ -4,6 +4,7 @@ import java.util.Arrays;
 import java.util.Locale;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 import org.teddyx.geometry.halfedge.NonManifoldMeshException;
+import org.teddyx.geometry.remesh.SeamRemesher;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -12,8 +13,8 @@ import org.teddyx.mesh.TriangleMesh;
  * out of it. The surface inside the base loop is taken away ({@link BaseHole}); the silhouette,
  * the base seen from the side, gives the axis and widths ({@link SilhouetteAxis}); the rim is
  * swept along that axis to a rounded cap ({@link SweptPart}) and stitched, in a fillet, to the
- * rim of a hole one edge length wider, and the joint is smoothed ({@link JointSmoothing}). The result is closed and of the figure's
- * genus; a painted figure keeps its colours, the new part taking the rim's mean colour.
+ * rim of a hole one edge length wider, and the joint is remeshed onto a rounded blend
+ * ({@link SeamRemesher}). The result is closed and of the figure's genus; a painted figure keeps its colours, the new part taking the rim's mean colour.
  */
 public final class Extrusion {
     private Extrusion() {}
@@ -72,22 +73,32 @@ public final class Extrusion {
         System.arraycopy(part.positions, 0, positions, hole.p.length, part.positions.length);
         int[] triangles = Arrays.copyOf(hole.triangles, hole.triangles.length + part.triangles.length);
         System.arraycopy(part.triangles, 0, triangles, hole.triangles.length, part.triangles.length);
-        JointSmoothing.smooth(positions, triangles, hole.rim);
-        TriangleMesh result;
+        TriangleMesh joined;
         if (hole.color == null) {
-            result = new TriangleMesh(positions, triangles);
+            joined = new TriangleMesh(positions, triangles);
         } else {
             int[] colors = Arrays.copyOf(hole.color, old + added);
             Arrays.fill(colors, old, old + added, meanColor(hole.color, hole.rim));
-            result = new TriangleMesh(positions, triangles, colors);
+            joined = new TriangleMesh(positions, triangles, colors);
         }
         try {
-            HalfEdgeMesh.of(result);
+            HalfEdgeMesh.of(joined);
         } catch (NonManifoldMeshException e) {
             throw new IllegalStateException("the extruded part does not close the figure: " + e.getMessage(), e);
         }
-        return new Extruded(result, hole.rim.length, added, part.triangles.length / 3, part.reach);
+        boolean[] seam = new boolean[old + added];
+        for (int v : hole.rim) {
+            seam[v] = true;
+        }
+        SeamRemesher.Remeshed blended = SeamRemesher.remesh(joined, seam, JOINT_RINGS);
+        return PartLast.of(blended, old, hole.rim.length, part.reach, hole.color == null ? -1 : meanColor(hole.color, hole.rim));
     }
+
+    /**
+     * How many edge rings on each side of the joint are remeshed onto the rounded blend: the
+     * figure's surface and the part's first rings, where it rises out of the hole.
+     */
+    static final int JOINT_RINGS = 6;
 
     /**
      * Refuses a part that runs into the figure: one of its vertices lies inside the figure as it

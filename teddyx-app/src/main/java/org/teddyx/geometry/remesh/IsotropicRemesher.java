@@ -39,6 +39,14 @@ public final class IsotropicRemesher {
     private final boolean keepHalves;
     /** Each vertex's target edge length; an edge's target is the mean of its two ends'. */
     private double[] size;
+    /**
+     * The vertices no operation may touch (a confined remeshing, {@link SeamRemesher}): they
+     * do not move, and no edge at one of them is split, collapsed or flipped, so every face
+     * whose corners are all held stays as it was. All false for a whole figure.
+     */
+    private boolean[] held;
+    /** For each vertex slot, the input vertex it is or was split from (a split takes its edge's origin's). */
+    private int[] source;
 
     private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
 
@@ -50,6 +58,9 @@ public final class IsotropicRemesher {
         this.surface = new NearestSurface(input, length);
         this.silhouette = withRim ? Silhouette.of(input, length) : null;
         this.rim = new boolean[mesh.vertexSlots()];
+        this.held = new boolean[mesh.vertexSlots()];
+        this.source = new int[mesh.vertexSlots()];
+        Arrays.setAll(source, v -> v);
         for (int v = 0; v < rim.length && withRim; v++) {
             rim[v] = silhouette.isRimVertex(v);
         }
@@ -214,6 +225,44 @@ public final class IsotropicRemesher {
     }
 
     /**
+     * A remesher of {@code input} at edge length {@code length} that leaves the {@code held}
+     * vertices, and every face of held vertices only, as they are; it has no rim and projects
+     * onto {@code input} until {@link #projectOnto} gives it another surface.
+     */
+    static IsotropicRemesher confined(TriangleMesh input, double length, boolean[] held) {
+        IsotropicRemesher r = new IsotropicRemesher(input, length, false, false);
+        System.arraycopy(held, 0, r.held, 0, held.length);
+        return r;
+    }
+
+    /** One round: split, collapse, flip, relax and project. */
+    void round() {
+        splitLongEdges();
+        collapseShortEdges();
+        equalizeValences();
+        relaxAndProject();
+    }
+
+    /** Projects onto {@code target} from now on. */
+    void projectOnto(TriangleMesh target) {
+        surface = new NearestSurface(target, length);
+    }
+
+    HalfEdgeMesh mesh() {
+        return mesh;
+    }
+
+    /** Whether vertex slot v is held. */
+    boolean isHeld(int v) {
+        return v < held.length && held[v];
+    }
+
+    /** The input vertex that vertex slot v is, or was split from. */
+    int source(int v) {
+        return source[v];
+    }
+
+    /**
      * The edge length at which the figure gets about {@link #TARGET_TRIANGLES} equilateral
      * triangles (each of area sqrt(3) / 4 L^2) if its surface is {@link #SURFACE_PER_PLANAR_AREA}
      * times the area the stroke encloses (2 for a flat figure, 4 for a sphere). The enclosed area,
@@ -258,6 +307,9 @@ public final class IsotropicRemesher {
                     return;
                 }
                 int a = mesh.origin(h), b = mesh.target(h);
+                if (held[a] || held[b]) {
+                    continue;
+                }
                 int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(h ^ 1));
                 boolean onRim = rim[a] && rim[b];
                 if (onRim && (rim[c] || rim[d])) {
@@ -274,6 +326,11 @@ public final class IsotropicRemesher {
                 if (v >= size.length) {
                     size = Arrays.copyOf(size, Math.max(v + 1, 2 * size.length));
                 }
+                if (v >= held.length) {
+                    held = Arrays.copyOf(held, Math.max(v + 1, 2 * held.length));
+                    source = Arrays.copyOf(source, Math.max(v + 1, 2 * source.length));
+                }
+                source[v] = source[a];
                 rim[v] = onRim;
                 size[v] = (size[a] + size[b]) / 2;
                 any = true;
@@ -291,7 +348,8 @@ public final class IsotropicRemesher {
         double[] to = new double[3];
         for (int e = 0; e < edges; e++) {
             int h = 2 * e;
-            if (mesh.isHalfEdgeDeleted(h) || length2(h) >= low2(mesh.origin(h), mesh.target(h))) {
+            if (mesh.isHalfEdgeDeleted(h) || length2(h) >= low2(mesh.origin(h), mesh.target(h))
+                    || held[mesh.origin(h)] || held[mesh.target(h)]) {
                 continue;
             }
             // A rim vertex never leaves the rim: collapse the other end into it.
@@ -382,8 +440,8 @@ public final class IsotropicRemesher {
             }
             int a = mesh.origin(h), b = mesh.target(h);
             int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(h ^ 1));
-            if (rim[a] && rim[b] || rim[c] && rim[d]) {
-                continue; // a rim edge stays; a new edge must not join two rim vertices
+            if (rim[a] && rim[b] || rim[c] && rim[d] || held[a] || held[b]) {
+                continue; // a rim edge stays; a new edge must not join two rim vertices; a held face stays
             }
             int va = valence[a], vb = valence[b], vc = valence[c], vd = valence[d];
             int before = sq(va - 6) + sq(vb - 6) + sq(vc - 6) + sq(vd - 6);
@@ -425,7 +483,7 @@ public final class IsotropicRemesher {
         double[] target = new double[3 * slots];
         double[] normal = new double[3];
         for (int v = 0; v < slots; v++) {
-            if (mesh.isVertexDeleted(v)) {
+            if (mesh.isVertexDeleted(v) || held[v]) {
                 continue;
             }
             if (rim[v]) {
@@ -435,7 +493,7 @@ public final class IsotropicRemesher {
             }
         }
         for (int v = 0; v < slots; v++) {
-            if (mesh.isVertexDeleted(v)) {
+            if (mesh.isVertexDeleted(v) || held[v]) {
                 continue;
             }
             if (rim[v]) {

@@ -13,6 +13,7 @@ import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.mesh.Icosphere;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.testing.EditedRegion;
 import org.teddyx.testing.FigureStrokes;
 import org.teddyx.testing.MeshChecker;
 
@@ -63,7 +64,7 @@ class CuttingTest {
     }
 
     @Test
-    void theRoundedRimSoftensTheCreaseAndTakesLittleVolume() {
+    void theRoundedRimMeetsTheFigureQualityBoundsKeepsTheRestExactlyAndTakesLittleVolume() {
         Random random = new Random(11);
         for (FigureStrokes.Named blob : FigureStrokes.blobs(5, 8)) {
             TriangleMesh figure = TeddyPipeline.build(blob.stroke(), -1, true, FigureOptions.DEFAULT).mesh();
@@ -73,13 +74,18 @@ class CuttingTest {
             MeshChecker.assertWellFormed(rounded.mesh(), blob.name() + " cut, rim rounded");
             MeshQuality before = MeshQuality.of(sharp.mesh()), after = MeshQuality.of(rounded.mesh());
             assertTrue(before.dihedralMax() > 75, blob.name() + ": a sharp cut's rim is a crease of " + before.dihedralMax());
-            // Measured on these eight: sharp 93-150 degrees, rounded 36-81 (four under 60), p99 20-44.
-            assertTrue(after.dihedralMax() < 0.7 * before.dihedralMax() && after.dihedralMax() < 85,
-                    blob.name() + ": the rim's crease of " + before.dihedralMax() + " degrees is rounded to " + after.dihedralMax());
-            assertTrue(after.dihedralP99() < 45, blob.name() + ": dihedral p99 " + after.dihedralP99());
-            assertTrue(after.minAngleP5() > 25, blob.name() + ": smallest-angle p5 " + after.minAngleP5());
+            // Measured on these eight: sharp 93-150 degrees; rounded 24-57, dihedral p99 17-33 (the
+            // blobs' own is 16-18), smallest-angle p5 42-44, spread 0.16-0.19, 92.4-99.2 % of the volume.
+            assertTrue(after.dihedralMax() < 60, blob.name() + ": the rim's crease of " + before.dihedralMax()
+                    + " degrees is rounded to " + after.dihedralMax() + ", over the bound of 60");
+            EditedRegion edited = EditedRegion.of(figure, rounded.mesh());
+            assertTrue(edited.dihedralP99() < 36, blob.name() + ": dihedral p99 over the edited region " + edited.dihedralP99());
+            assertTrue(after.dihedralP99() < 35, blob.name() + ": dihedral p99 " + after.dihedralP99());
+            assertTrue(after.minAngleP5() > 40, blob.name() + ": smallest-angle p5 " + after.minAngleP5());
+            assertTrue(after.edgeSpread() < 0.25, blob.name() + ": edge-length spread " + after.edgeSpread());
+            assertEquals(0, edited.foreignKeptFaces(), blob.name() + ": faces away from the rim are the figure's, exactly");
             double v = MeshQuality.volume(sharp.mesh());
-            assertTrue(MeshQuality.volume(rounded.mesh()) > 0.93 * v, blob.name() + ": rounding takes little volume");
+            assertTrue(MeshQuality.volume(rounded.mesh()) > 0.92 * v, blob.name() + ": rounding takes little volume");
         }
     }
 
@@ -180,7 +186,7 @@ class CuttingTest {
     }
 
     /** A stroke from outside the box to outside it across the figure, with a bend inside. */
-    private static double[][] randomStroke(Random random, double[] b) {
+    static double[][] randomStroke(Random random, double[] b) {
         double cx = 0.5 * (b[0] + b[3]), cy = 0.5 * (b[1] + b[4]), w = b[3] - b[0], h = b[4] - b[1];
         double angle = random.nextDouble() * Math.PI;
         double ox = cx + (random.nextDouble() - 0.5) * 0.3 * w, oy = cy + (random.nextDouble() - 0.5) * 0.3 * h;

@@ -13,6 +13,7 @@ import org.teddyx.mesh.Icosphere;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.testing.FigureStrokes;
+import org.teddyx.testing.EditedRegion;
 import org.teddyx.testing.MeshChecker;
 
 class ExtrusionTest {
@@ -22,7 +23,7 @@ class ExtrusionTest {
     void randomBasesAndSilhouettesOverInflatedBlobsGiveAClosedGenusZeroFigureThatGrowsAndReachesAsFarAsTheSilhouette() {
         Random random = new Random(5);
         for (FigureStrokes.Named blob : FigureStrokes.blobs(13, 10)) {
-            requireSoundExtrusion(random, blob, 1, 0.05, 60);
+            requireSoundExtrusion(random, blob, 1, 0.05, 50, 25);
         }
     }
 
@@ -31,15 +32,17 @@ class ExtrusionTest {
         // Bases up to 21 % of the figure's x-y diagonal, arms up to 77 % of it, bending up to half their length aside.
         Random random = new Random(17);
         for (FigureStrokes.Named blob : FigureStrokes.blobs(29, 6)) {
-            requireSoundExtrusion(random, blob, 2.5, 0.08, 60);
+            requireSoundExtrusion(random, blob, 2.5, 0.08, 50, 22);
         }
     }
 
     /**
      * One random extrusion is well formed, grows the figure, reaches as far as its silhouette within
-     * {@code reach} of the figure's size and has no dihedral angle over {@code crease} degrees.
+     * {@code reach} of the figure's size, has no dihedral angle over {@code crease} degrees and a
+     * smallest-angle p5 over {@code smallest}.
      */
-    private static void requireSoundExtrusion(Random random, FigureStrokes.Named blob, double bold, double reach, double crease) {
+    private static void requireSoundExtrusion(Random random, FigureStrokes.Named blob, double bold, double reach, double crease,
+            double smallest) {
         TriangleMesh figure = TeddyPipeline.build(blob.stroke(), -1, true, FigureOptions.DEFAULT).mesh();
         boolean back = random.nextBoolean();
         Drawn drawn = Drawn.random(random, figure, back, bold);
@@ -51,10 +54,16 @@ class ExtrusionTest {
         double size = diagonal(figure);
         // Measured on 40 cases of each kind: within 2.4 % of the figure's size, 4.9 % for the bold ones.
         assertEquals(drawn.reach, drawn.partReach(e), reach * size, what + ": the new part reaches as far as the silhouette");
-        // The joint is smoothed: no crease anywhere (measured: largest dihedral angle 28-62 degrees, 29-69 bold).
+        // The joint is remeshed onto a rounded blend. Measured: largest dihedral angle 43.0 at worst
+        // (58.4 before), 43.8 bold (39.2); smallest-angle p5 27.3 at least, 23.3 bold; spread 0.23
+        // at most; dihedral p99 over the edited region 30.2 at worst.
         MeshQuality q = MeshQuality.of(e.mesh());
         assertTrue(q.dihedralMax() < crease, what + ": largest dihedral angle " + q.dihedralMax());
-        assertTrue(q.minAngleP5() > 15, what + ": smallest-angle p5 " + q.minAngleP5());
+        assertTrue(q.minAngleP5() > smallest, what + ": smallest-angle p5 " + q.minAngleP5());
+        assertTrue(q.edgeSpread() < 0.25, what + ": edge-length spread " + q.edgeSpread());
+        EditedRegion edited = EditedRegion.of(figure, e.mesh());
+        assertTrue(edited.dihedralP99() < 33, what + ": dihedral p99 over the edited region " + edited.dihedralP99());
+        assertEquals(0, edited.foreignKeptFaces(), what + ": faces away from the part are the figure's, exactly");
     }
 
     @Test

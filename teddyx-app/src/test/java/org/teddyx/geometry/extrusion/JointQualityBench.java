@@ -10,7 +10,9 @@ import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.VertexRings;
+import org.teddyx.testing.EditedRegion;
 import org.teddyx.testing.FigureStrokes;
+import org.teddyx.testing.MeshChecker;
 
 /**
  * Measures the random extrusions and cavities of ExtrusionTest and DiggingTest: per case the
@@ -22,8 +24,8 @@ final class JointQualityBench {
     private JointQualityBench() {}
 
     public static void main(String[] args) {
-        double[] worst = new double[4];
-        int cases = 0;
+        double[] worst = new double[6];
+        int cases = 0, bad = 0;
         for (int kind = 0; kind < 3; kind++) {
             Random random = new Random(kind == 0 ? 5 : kind == 1 ? 17 : 11);
             double bold = kind == 1 ? 2.5 : 1;
@@ -47,9 +49,15 @@ final class JointQualityBench {
                     }
                     MeshQuality q = MeshQuality.of(e.mesh());
                     double[] region = region(e);
-                    System.out.printf(Locale.ROOT, "%s %-28s whole max %5.1f p99 %5.1f p5 %4.1f | region max %5.1f p99 %5.1f (max at ring %d, +100 in the part)%n",
+                    EditedRegion edited = EditedRegion.of(figure, e.mesh());
+                    boolean formed = MeshChecker.problems(e.mesh()).isEmpty();
+                    System.out.printf(Locale.ROOT, "%s %-22s whole max %5.1f p99 %5.1f p5 %4.1f spread %.3f | region max %5.1f p99 %5.1f (ring %d) | edited max %5.1f p99 %5.1f p5 %4.1f foreign %d %s%n",
                             kind == 0 ? "extr" : kind == 1 ? "bold" : "dig ", blob.name(), q.dihedralMax(), q.dihedralP99(), q.minAngleP5(),
-                            region[0], region[1], (int) region[2]);
+                            q.edgeSpread(), region[0], region[1], (int) region[2], edited.dihedralMax(), edited.dihedralP99(), edited.minAngleP5(),
+                            edited.foreignKeptFaces(), formed ? "ok" : "BAD");
+                    worst[4] = Math.max(worst[4], edited.dihedralP99());
+                    worst[5] = Math.max(worst[5], q.edgeSpread());
+                    bad += formed ? 0 : 1;
                     worst[0] = Math.max(worst[0], q.dihedralMax());
                     worst[1] = Math.max(worst[1], region[0]);
                     worst[2] = Math.max(worst[2], region[1]);
@@ -58,8 +66,9 @@ final class JointQualityBench {
                 }
             }
         }
-        System.out.printf(Locale.ROOT, "%d cases: whole max %.1f; region max %.1f, region p99 %.1f; smallest-angle p5 at least %.1f%n",
-                cases, worst[0], worst[1], worst[2], 180 - worst[3]);
+        System.out.printf(Locale.ROOT,
+                "%d cases, %d not well formed: whole max %.1f; region max %.1f, region p99 %.1f, edited p99 %.1f; smallest-angle p5 at least %.1f; spread at most %.3f%n",
+                cases, bad, worst[0], worst[1], worst[2], worst[4], 180 - worst[3], worst[5]);
     }
 
     /** The edited region's largest and 99th-percentile dihedral angle, and the ring (from the new part) of the largest. */
