@@ -90,7 +90,9 @@ public final class Extrusion {
         for (int v : hole.rim) {
             seam[v] = true;
         }
-        SeamRemesher.Remeshed blended = SeamRemesher.remesh(joined, seam, JOINT_RINGS);
+        boolean[] swept = new boolean[old + added];
+        Arrays.fill(swept, old, old + added, true);
+        SeamRemesher.Remeshed blended = SeamRemesher.remesh(joined, seam, JOINT_RINGS, swept);
         return PartLast.of(blended, old, hole.rim.length, part.reach, hole.color == null ? -1 : meanColor(hole.color, hole.rim));
     }
 

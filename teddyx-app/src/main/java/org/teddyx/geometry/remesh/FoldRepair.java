@@ -27,6 +27,14 @@ final class FoldRepair {
 
     /** {@code figure} with its turned-over faces unfolded, or {@code figure} itself when it has none or they do not all unfold. */
     static TriangleMesh repair(TriangleMesh figure) {
+        return repair(figure, new boolean[figure.vertexCount()]);
+    }
+
+    /**
+     * The same with the {@code held} vertices, and every face of held vertices only, left as
+     * they are (a confined remeshing's, {@link SeamRemesher}).
+     */
+    static TriangleMesh repair(TriangleMesh figure, boolean[] held) {
         boolean[] turned = MeshQuality.invertedFaces(figure);
         if (count(turned) == 0) {
             return figure;
@@ -40,7 +48,7 @@ final class FoldRepair {
         TriangleMesh now = figure;
         boolean mayFlip = true;
         for (int round = 0; round < MAX_ROUNDS && count(turned) > 0; round++) {
-            TriangleMesh flipped = mayFlip ? flipFolds(now, turned) : null;
+            TriangleMesh flipped = mayFlip ? flipFolds(now, turned, held) : null;
             boolean[] afterFlips = flipped == null ? null : MeshQuality.invertedFaces(flipped);
             if (afterFlips != null && count(afterFlips) <= count(turned)) {
                 // A flip round that does not help is followed by a smoothing one, so that flips
@@ -58,9 +66,9 @@ final class FoldRepair {
                 if (turned[t]) {
                     for (int c = 0; c < 3; c++) {
                         int v = f[3 * t + c];
-                        weight[v] = 1;
+                        weight[v] = held[v] ? 0 : 1;
                         for (int w : rings[v]) {
-                            weight[w] = 1;
+                            weight[w] = held[w] ? 0 : 1;
                         }
                     }
                 }
@@ -83,9 +91,9 @@ final class FoldRepair {
     /**
      * {@code figure} with every edge flipped across which a turned face folds onto its neighbour
      * (their normals more than 90 degrees apart) and whose other diagonal leaves the two new faces
-     * within 90 degrees of each other; {@code null} when there is no such edge.
+     * within 90 degrees of each other, neither of its ends held; {@code null} when there is no such edge.
      */
-    private static TriangleMesh flipFolds(TriangleMesh figure, boolean[] turned) {
+    private static TriangleMesh flipFolds(TriangleMesh figure, boolean[] turned, boolean[] held) {
         HalfEdgeMesh mesh = HalfEdgeMesh.of(figure); // face t is triangle t
         double[] a = new double[3], b = new double[3];
         boolean any = false;
@@ -98,7 +106,8 @@ final class FoldRepair {
                 int next = mesh.next(h);
                 mesh.faceCross(mesh.face(h), a);
                 mesh.faceCross(mesh.face(HalfEdgeMesh.twin(h)), b);
-                if (Vec3.dot(a, b) < 0 && mesh.isFlipOk(h)) {
+                boolean free = !held[mesh.origin(h)] && !held[mesh.target(h)]; // both new faces keep a free corner
+                if (free && Vec3.dot(a, b) < 0 && mesh.isFlipOk(h)) {
                     mesh.flip(h);
                     mesh.faceCross(mesh.face(h), a);
                     mesh.faceCross(mesh.face(HalfEdgeMesh.twin(h)), b);

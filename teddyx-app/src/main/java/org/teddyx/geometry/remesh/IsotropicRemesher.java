@@ -22,7 +22,8 @@ import org.teddyx.mesh.Vec3;
  * mesh's {@code isCollapseOk} / {@code isFlipOk} keep it a closed manifold of the same genus, and
  * the geometric checks here refuse a collapse that would make an edge longer than 4/3 L or turn
  * a triangle over, and a flip across a crease. The rounds are counted, never run to convergence.
- * See docs/inflation.md for the measurements.
+ * See docs/inflation.md for the measurements. {@link SeamRemesher} runs the same rounds confined
+ * to the vertices near a seam of an edited figure, the rest held.
  */
 public final class IsotropicRemesher {
     /** Triangles the derived target length aims at for a whole figure. */
@@ -45,6 +46,8 @@ public final class IsotropicRemesher {
      * whose corners are all held stays as it was. All false for a whole figure.
      */
     private boolean[] held;
+    /** Whether this is a confined remeshing (held vertices, no fold repair of the whole figure after). */
+    private boolean confined;
     /** For each vertex slot, the input vertex it is or was split from (a split takes its edge's origin's). */
     private int[] source;
 
@@ -232,6 +235,7 @@ public final class IsotropicRemesher {
     static IsotropicRemesher confined(TriangleMesh input, double length, boolean[] held) {
         IsotropicRemesher r = new IsotropicRemesher(input, length, false, false);
         System.arraycopy(held, 0, r.held, 0, held.length);
+        r.confined = true;
         return r;
     }
 
@@ -413,14 +417,31 @@ public final class IsotropicRemesher {
         return true;
     }
 
-    /** Whether triangle (v, w, p), with v moved to {@code to}, keeps within 60 degrees of its normal and a positive area. */
+    /**
+     * Whether triangle (v, w, p), with v moved to {@code to}, turns by more than 60 degrees or
+     * loses its area; in a confined remeshing also whether it becomes a sliver (twice its area
+     * under {@link #SLIVER} of its longest edge squared, a smallest angle of about 3 degrees):
+     * there no fold repair over the whole figure follows, and a collinear face would be left.
+     */
     private boolean turnsOver(int v, int w, int p, double[] to) {
         cross(mesh.x(v), mesh.y(v), mesh.z(v), w, p, n0);
         cross(to[0], to[1], to[2], w, p, n1);
         double dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
         double l0 = Vec3.length(n0), l1 = Vec3.length(n1);
-        return !(l1 > 0 && dot > 0.5 * l0 * l1);
+        if (!(l1 > 0 && dot > 0.5 * l0 * l1)) {
+            return true;
+        }
+        if (!confined) {
+            return false;
+        }
+        double wx = mesh.x(w), wy = mesh.y(w), wz = mesh.z(w), px = mesh.x(p), py = mesh.y(p), pz = mesh.z(p);
+        double longest = Math.max(sq(to[0] - wx) + sq(to[1] - wy) + sq(to[2] - wz),
+                Math.max(sq(to[0] - px) + sq(to[1] - py) + sq(to[2] - pz), sq(wx - px) + sq(wy - py) + sq(wz - pz)));
+        return l1 < SLIVER * longest;
     }
+
+    /** Twice a triangle's area over its longest edge squared below which a confined remeshing refuses to make it. */
+    static final double SLIVER = 0.05;
 
     // ---------------------------------------------------------------- flip
 

@@ -34,15 +34,27 @@ public final class SeamRemesher {
 
     /**
      * {@code figure}, a closed manifold, remeshed over the vertices fewer than {@code rings} edge
-     * rings from the {@code seam} vertices, at the mean length of their edges; closed, manifold
-     * and of the same genus.
+     * rings from the {@code seam} vertices, at {@link #SHORTER} of the mean length of their edges;
+     * closed, manifold and of the same genus.
      */
     public static Remeshed remesh(TriangleMesh figure, boolean[] seam, int rings) {
+        return remesh(figure, seam, rings, new boolean[figure.vertexCount()]);
+    }
+
+    /**
+     * The same, the {@code alsoFree} vertices remeshed too however far from the seam they lie
+     * (an extruded part, all of it new), each kept the closer to the surface as it was the
+     * further it lies from the seam.
+     */
+    public static Remeshed remesh(TriangleMesh figure, boolean[] seam, int rings, boolean[] alsoFree) {
         int n = figure.vertexCount();
         int[] ring = distances(figure, seam, rings + 1);
         boolean[] held = new boolean[n];
         for (int v = 0; v < n; v++) {
-            held[v] = ring[v] < 0 || ring[v] >= rings;
+            held[v] = !alsoFree[v] && (ring[v] < 0 || ring[v] >= rings);
+            if (!held[v]) {
+                ring[v] = Math.min(ring[v] < 0 ? rings : ring[v], rings);
+            }
         }
         double length = SHORTER * meanFreeEdge(figure, held);
         IsotropicRemesher r = IsotropicRemesher.confined(figure, length, held);
@@ -77,7 +89,9 @@ public final class SeamRemesher {
                 kept[k++] = r.isHeld(v);
             }
         }
-        return new Remeshed(mesh.toTriangleMesh(), source, kept);
+        // The remeshing's own moves, as over a whole figure, can leave a face turned over where the
+        // region crosses a fold of the figure; they are unfolded as there, the kept vertices held.
+        return new Remeshed(FoldRepair.repair(mesh.toTriangleMesh(), kept), source, kept);
     }
 
     /**
@@ -89,11 +103,14 @@ public final class SeamRemesher {
      * degrees).
      */
     static double anchorWeight(double share) {
-        double s2 = share * share;
+        double s2 = Math.min(share, MAX_SHARE) * Math.min(share, MAX_SHARE);
         return ANCHOR * s2 * s2;
     }
 
+    /** The pull's weight at the region's width from the seam. */
     static final double ANCHOR = 5;
+    /** Beyond twice the region's width (on a part remeshed whole) the pull grows no more: it keeps the vertex on the surface already. */
+    static final double MAX_SHARE = 2;
 
     /**
      * The region's target edge length over its edges' mean as they were: shorter edges turn a

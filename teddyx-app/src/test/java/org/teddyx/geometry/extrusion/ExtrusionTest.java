@@ -23,7 +23,7 @@ class ExtrusionTest {
     void randomBasesAndSilhouettesOverInflatedBlobsGiveAClosedGenusZeroFigureThatGrowsAndReachesAsFarAsTheSilhouette() {
         Random random = new Random(5);
         for (FigureStrokes.Named blob : FigureStrokes.blobs(13, 10)) {
-            requireSoundExtrusion(random, blob, 1, 0.05, 50, 25);
+            requireSoundExtrusion(random, blob, 1, 0.05, 48, 40);
         }
     }
 
@@ -32,7 +32,7 @@ class ExtrusionTest {
         // Bases up to 21 % of the figure's x-y diagonal, arms up to 77 % of it, bending up to half their length aside.
         Random random = new Random(17);
         for (FigureStrokes.Named blob : FigureStrokes.blobs(29, 6)) {
-            requireSoundExtrusion(random, blob, 2.5, 0.08, 50, 22);
+            requireSoundExtrusion(random, blob, 2.5, 0.08, 40, 38);
         }
     }
 
@@ -54,15 +54,16 @@ class ExtrusionTest {
         double size = diagonal(figure);
         // Measured on 40 cases of each kind: within 2.4 % of the figure's size, 4.9 % for the bold ones.
         assertEquals(drawn.reach, drawn.partReach(e), reach * size, what + ": the new part reaches as far as the silhouette");
-        // The joint is remeshed onto a rounded blend. Measured: largest dihedral angle 43.0 at worst
-        // (58.4 before), 43.8 bold (39.2); smallest-angle p5 27.3 at least, 23.3 bold; spread 0.23
-        // at most; dihedral p99 over the edited region 30.2 at worst.
+        // The part and the figure round its joint are remeshed onto a rounded blend. Measured:
+        // largest dihedral angle 43.0 at worst (58.4 before), 33.9 bold (39.2); smallest-angle p5
+        // 42.8 at least (was 15-20), 40.9 bold; spread 0.24 at most, 0.26 bold; dihedral p99 over
+        // the edited region 20.7 at worst, 19.0 bold (the blobs' own p99 is 16-19).
         MeshQuality q = MeshQuality.of(e.mesh());
         assertTrue(q.dihedralMax() < crease, what + ": largest dihedral angle " + q.dihedralMax());
         assertTrue(q.minAngleP5() > smallest, what + ": smallest-angle p5 " + q.minAngleP5());
-        assertTrue(q.edgeSpread() < 0.25, what + ": edge-length spread " + q.edgeSpread());
+        assertTrue(q.edgeSpread() < 0.3, what + ": edge-length spread " + q.edgeSpread());
         EditedRegion edited = EditedRegion.of(figure, e.mesh());
-        assertTrue(edited.dihedralP99() < 33, what + ": dihedral p99 over the edited region " + edited.dihedralP99());
+        assertTrue(edited.dihedralP99() < 24, what + ": dihedral p99 over the edited region " + edited.dihedralP99());
         assertEquals(0, edited.foreignKeptFaces(), what + ": faces away from the part are the figure's, exactly");
     }
 

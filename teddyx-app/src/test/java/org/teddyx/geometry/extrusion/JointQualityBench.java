@@ -50,7 +50,11 @@ final class JointQualityBench {
                     MeshQuality q = MeshQuality.of(e.mesh());
                     double[] region = region(e);
                     EditedRegion edited = EditedRegion.of(figure, e.mesh());
-                    boolean formed = MeshChecker.problems(e.mesh()).isEmpty();
+                    java.util.List<String> problems = MeshChecker.problems(e.mesh());
+                    boolean formed = problems.isEmpty();
+                    if (!formed) {
+                        System.out.println("  " + problems.get(0));
+                    }
                     System.out.printf(Locale.ROOT, "%s %-22s whole max %5.1f p99 %5.1f p5 %4.1f spread %.3f | region max %5.1f p99 %5.1f (ring %d) | edited max %5.1f p99 %5.1f p5 %4.1f foreign %d %s%n",
                             kind == 0 ? "extr" : kind == 1 ? "bold" : "dig ", blob.name(), q.dihedralMax(), q.dihedralP99(), q.minAngleP5(),
                             q.edgeSpread(), region[0], region[1], (int) region[2], edited.dihedralMax(), edited.dihedralP99(), edited.minAngleP5(),
