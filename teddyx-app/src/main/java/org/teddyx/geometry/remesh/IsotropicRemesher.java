@@ -491,6 +491,9 @@ public final class IsotropicRemesher {
         if (!(l0 > 0 && l1 > 0 && k0 > 0 && k1 > 0)) {
             return false;
         }
+        if (confined && (k0 < SLIVER * longest2(a, d, c) || k1 < SLIVER * longest2(b, c, d))) {
+            return false; // a sliver, which no fold repair of the whole figure would take out after
+        }
         double sx = n0[0] / l0 + n1[0] / l1, sy = n0[1] / l0 + n1[1] / l1, sz = n0[2] / l0 + n1[2] / l1;
         double crease = (n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2]) / (l0 * l1);
         return crease > Math.cos(Math.toRadians(30))
@@ -613,6 +616,15 @@ public final class IsotropicRemesher {
 
     private double length2(int h) {
         int a = mesh.origin(h), b = mesh.target(h);
+        return sq(mesh.x(a) - mesh.x(b)) + sq(mesh.y(a) - mesh.y(b)) + sq(mesh.z(a) - mesh.z(b));
+    }
+
+    /** The longest squared edge of triangle (a, b, c). */
+    private double longest2(int a, int b, int c) {
+        return Math.max(distance2(a, b), Math.max(distance2(b, c), distance2(c, a)));
+    }
+
+    private double distance2(int a, int b) {
         return sq(mesh.x(a) - mesh.x(b)) + sq(mesh.y(a) - mesh.y(b)) + sq(mesh.z(a) - mesh.z(b));
     }
 

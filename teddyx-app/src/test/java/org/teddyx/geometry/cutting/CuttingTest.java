@@ -74,8 +74,8 @@ class CuttingTest {
             MeshChecker.assertWellFormed(rounded.mesh(), blob.name() + " cut, rim rounded");
             MeshQuality before = MeshQuality.of(sharp.mesh()), after = MeshQuality.of(rounded.mesh());
             assertTrue(before.dihedralMax() > 75, blob.name() + ": a sharp cut's rim is a crease of " + before.dihedralMax());
-            // Measured on these eight: sharp 93-150 degrees; rounded 24-57, dihedral p99 17-33 (the
-            // blobs' own is 16-18), smallest-angle p5 42-44, spread 0.16-0.19, 92.4-99.2 % of the volume.
+            // Measured on these eight: sharp 93-150 degrees; rounded 24-55, dihedral p99 17-33 (the
+            // blobs' own is 16-18), smallest-angle p5 42-43, spread 0.16-0.19, 92.4-99.2 % of the volume.
             assertTrue(after.dihedralMax() < 60, blob.name() + ": the rim's crease of " + before.dihedralMax()
                     + " degrees is rounded to " + after.dihedralMax() + ", over the bound of 60");
             EditedRegion edited = EditedRegion.of(figure, rounded.mesh());

@@ -53,8 +53,8 @@ class DiggingTest {
                 worstDihedral = Math.max(worstDihedral, q.dihedralMax());
                 worstP5 = Math.min(worstP5, q.minAngleP5());
                 // The cavity and the figure round its lip remeshed onto a rounded blend; measured
-                // over the 39 dug: largest dihedral angle 41.2 at worst (59.8 before), smallest-angle
-                // p5 43.2 at least (21.4), spread 0.24 at most, dihedral p99 over the edited region
+                // over the 39 dug: largest dihedral angle 41.3 at worst (59.8 before), smallest-angle
+                // p5 43.3 at least (21.4), spread 0.24 at most, dihedral p99 over the edited region
                 // 26.6 at worst.
                 assertTrue(q.dihedralMax() < 45, what + ": largest dihedral angle " + q.dihedralMax());
                 assertTrue(q.minAngleP5() > 40, what + ": smallest-angle p5 " + q.minAngleP5());

@@ -55,9 +55,9 @@ class ExtrusionTest {
         // Measured on 40 cases of each kind: within 2.4 % of the figure's size, 4.9 % for the bold ones.
         assertEquals(drawn.reach, drawn.partReach(e), reach * size, what + ": the new part reaches as far as the silhouette");
         // The part and the figure round its joint are remeshed onto a rounded blend. Measured:
-        // largest dihedral angle 43.0 at worst (58.4 before), 33.9 bold (39.2); smallest-angle p5
-        // 42.8 at least (was 15-20), 40.9 bold; spread 0.24 at most, 0.26 bold; dihedral p99 over
-        // the edited region 20.7 at worst, 19.0 bold (the blobs' own p99 is 16-19).
+        // largest dihedral angle 43.0 at worst (58.4 before), 31.3 bold (39.2); smallest-angle p5
+        // 42.7 at least (was 15-20), 40.9 bold; spread 0.24 at most, 0.26 bold; dihedral p99 over
+        // the edited region 22.0 at worst, 19.1 bold (the blobs' own p99 is 16-19).
         MeshQuality q = MeshQuality.of(e.mesh());
         assertTrue(q.dihedralMax() < crease, what + ": largest dihedral angle " + q.dihedralMax());
         assertTrue(q.minAngleP5() > smallest, what + ": smallest-angle p5 " + q.minAngleP5());
