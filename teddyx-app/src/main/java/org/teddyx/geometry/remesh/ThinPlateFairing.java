@@ -18,7 +18,12 @@ import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 final class ThinPlateFairing {
     /** Iterations at most; the relative residual below stops them sooner. */
     static final int MAX_ITERATIONS = 1500;
-    private static final double TOLERANCE = 1e-10;
+    /**
+     * The relative size of the normal equations' residual at which the solve stops: on the cut's
+     * random cases 1e-10, 1e-6 and 1e-4 give the same figures to the reports' precision, 1e-6 in 59 %
+     * of 1e-10's iterations (about 175 a solve).
+     */
+    private static final double TOLERANCE = 1e-6;
 
     private final int[][] ring;
     /** The rows: the free vertices, then their held neighbours. */
