@@ -22,7 +22,8 @@ import org.teddyx.mesh.Vec3;
  * mesh's {@code isCollapseOk} / {@code isFlipOk} keep it a closed manifold of the same genus, and
  * the geometric checks here refuse a collapse that would make an edge longer than 4/3 L or turn
  * a triangle over, and a flip across a crease. The rounds are counted, never run to convergence.
- * See docs/inflation.md for the measurements.
+ * See docs/inflation.md for the measurements. {@link SeamRemesher} runs the same rounds confined
+ * to the vertices near a seam of an edited figure, the rest held.
  */
 public final class IsotropicRemesher {
     /** Triangles the derived target length aims at for a whole figure. */
@@ -44,6 +45,16 @@ public final class IsotropicRemesher {
      * bound of its next search (a split's new vertex starts from its edge's first end's).
      */
     private int[] lastTriangle;
+    /**
+     * The vertices no operation may touch (a confined remeshing, {@link SeamRemesher}): they
+     * do not move, and no edge at one of them is split, collapsed or flipped, so every face
+     * whose corners are all held stays as it was. All false for a whole figure.
+     */
+    private boolean[] held;
+    /** Whether this is a confined remeshing (held vertices, no fold repair of the whole figure after). */
+    private boolean confined;
+    /** For each vertex slot, the input vertex it is or was split from (a split takes its edge's origin's). */
+    private int[] source;
 
     private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
 
@@ -57,6 +68,9 @@ public final class IsotropicRemesher {
         Arrays.fill(lastTriangle, -1);
         this.silhouette = withRim ? Silhouette.of(input, length) : null;
         this.rim = new boolean[mesh.vertexSlots()];
+        this.held = new boolean[mesh.vertexSlots()];
+        this.source = new int[mesh.vertexSlots()];
+        Arrays.setAll(source, v -> v);
         for (int v = 0; v < rim.length && withRim; v++) {
             rim[v] = silhouette.isRimVertex(v);
         }
@@ -238,6 +252,47 @@ public final class IsotropicRemesher {
     }
 
     /**
+     * A remesher of {@code input} at edge length {@code length} that leaves the {@code held}
+     * vertices, and every face of held vertices only, as they are; it has no rim and projects
+     * onto {@code input} until {@link #projectOnto} gives it another surface.
+     */
+    static IsotropicRemesher confined(TriangleMesh input, double length, boolean[] held) {
+        IsotropicRemesher r = new IsotropicRemesher(input, length, false, false);
+        System.arraycopy(held, 0, r.held, 0, held.length);
+        r.confined = true;
+        return r;
+    }
+
+    /** One round: split, collapse, flip, relax and project. */
+    void round() {
+        splitLongEdges();
+        collapseShortEdges();
+        equalizeValences();
+        relaxAndProject();
+    }
+
+    /** Projects onto {@code target} from now on. */
+    void projectOnto(TriangleMesh target) {
+        surface = new NearestSurface(target, length);
+        // The last triangles were another surface's: no use as first bounds on this one.
+        Arrays.fill(lastTriangle, -1);
+    }
+
+    HalfEdgeMesh mesh() {
+        return mesh;
+    }
+
+    /** Whether vertex slot v is held. */
+    boolean isHeld(int v) {
+        return v < held.length && held[v];
+    }
+
+    /** The input vertex that vertex slot v is, or was split from. */
+    int source(int v) {
+        return source[v];
+    }
+
+    /**
      * The edge length at which the figure gets about {@link #TARGET_TRIANGLES} equilateral
      * triangles (each of area sqrt(3) / 4 L^2) if its surface is {@link #SURFACE_PER_PLANAR_AREA}
      * times the area the stroke encloses (2 for a flat figure, 4 for a sphere). The enclosed area,
@@ -297,6 +352,9 @@ public final class IsotropicRemesher {
                 }
                 next[kept++] = e;
                 int a = mesh.origin(h), b = mesh.target(h);
+                if (held[a] || held[b]) {
+                    continue;
+                }
                 int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(h ^ 1));
                 boolean onRim = rim[a] && rim[b];
                 if (onRim && (rim[c] || rim[d])) {
@@ -319,6 +377,11 @@ public final class IsotropicRemesher {
                     Arrays.fill(lastTriangle, old, lastTriangle.length, -1);
                 }
                 lastTriangle[v] = lastTriangle[a];
+                if (v >= held.length) {
+                    held = Arrays.copyOf(held, Math.max(v + 1, 2 * held.length));
+                    source = Arrays.copyOf(source, Math.max(v + 1, 2 * source.length));
+                }
+                source[v] = source[a];
                 rim[v] = onRim;
                 size[v] = (size[a] + size[b]) / 2;
                 any = true;
@@ -347,7 +410,8 @@ public final class IsotropicRemesher {
         double[] to = new double[3];
         for (int e = 0; e < edges; e++) {
             int h = 2 * e;
-            if (mesh.isHalfEdgeDeleted(h) || length2(h) >= low2(mesh.origin(h), mesh.target(h))) {
+            if (mesh.isHalfEdgeDeleted(h) || length2(h) >= low2(mesh.origin(h), mesh.target(h))
+                    || held[mesh.origin(h)] || held[mesh.target(h)]) {
                 continue;
             }
             // A rim vertex never leaves the rim: collapse the other end into it.
@@ -413,14 +477,31 @@ public final class IsotropicRemesher {
         return mesh.isCollapseOk(g);
     }
 
-    /** Whether triangle (v, w, p), with v moved to {@code to}, keeps within 60 degrees of its normal and a positive area. */
+    /**
+     * Whether triangle (v, w, p), with v moved to {@code to}, turns by more than 60 degrees or
+     * loses its area; in a confined remeshing also whether it becomes a sliver (twice its area
+     * under {@link #SLIVER} of its longest edge squared, a smallest angle of about 3 degrees):
+     * there no fold repair over the whole figure follows, and a collinear face would be left.
+     */
     private boolean turnsOver(int v, int w, int p, double[] to) {
         cross(mesh.x(v), mesh.y(v), mesh.z(v), w, p, n0);
         cross(to[0], to[1], to[2], w, p, n1);
         double dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
         double l0 = Vec3.length(n0), l1 = Vec3.length(n1);
-        return !(l1 > 0 && dot > 0.5 * l0 * l1);
+        if (!(l1 > 0 && dot > 0.5 * l0 * l1)) {
+            return true;
+        }
+        if (!confined) {
+            return false;
+        }
+        double wx = mesh.x(w), wy = mesh.y(w), wz = mesh.z(w), px = mesh.x(p), py = mesh.y(p), pz = mesh.z(p);
+        double longest = Math.max(sq(to[0] - wx) + sq(to[1] - wy) + sq(to[2] - wz),
+                Math.max(sq(to[0] - px) + sq(to[1] - py) + sq(to[2] - pz), sq(wx - px) + sq(wy - py) + sq(wz - pz)));
+        return l1 < SLIVER * longest;
     }
+
+    /** Twice a triangle's area over its longest edge squared below which a confined remeshing refuses to make it. */
+    static final double SLIVER = 0.05;
 
     // ---------------------------------------------------------------- flip
 
@@ -440,8 +521,8 @@ public final class IsotropicRemesher {
             }
             int a = mesh.origin(h), b = mesh.target(h);
             int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(h ^ 1));
-            if (rim[a] && rim[b] || rim[c] && rim[d]) {
-                continue; // a rim edge stays; a new edge must not join two rim vertices
+            if (rim[a] && rim[b] || rim[c] && rim[d] || held[a] || held[b]) {
+                continue; // a rim edge stays; a new edge must not join two rim vertices; a held face stays
             }
             int va = valence[a], vb = valence[b], vc = valence[c], vd = valence[d];
             int before = sq(va - 6) + sq(vb - 6) + sq(vc - 6) + sq(vd - 6);
@@ -470,6 +551,9 @@ public final class IsotropicRemesher {
         if (!(l0 > 0 && l1 > 0 && k0 > 0 && k1 > 0)) {
             return false;
         }
+        if (confined && (k0 < SLIVER * longest2(a, d, c) || k1 < SLIVER * longest2(b, c, d))) {
+            return false; // a sliver, which no fold repair of the whole figure would take out after
+        }
         double sx = n0[0] / l0 + n1[0] / l1, sy = n0[1] / l0 + n1[1] / l1, sz = n0[2] / l0 + n1[2] / l1;
         double crease = (n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2]) / (l0 * l1);
         return crease > Math.cos(Math.toRadians(30))
@@ -483,7 +567,7 @@ public final class IsotropicRemesher {
         double[] target = new double[3 * slots];
         double[] normal = new double[3];
         for (int v = 0; v < slots; v++) {
-            if (mesh.isVertexDeleted(v)) {
+            if (mesh.isVertexDeleted(v) || held[v]) {
                 continue;
             }
             if (rim[v]) {
@@ -493,7 +577,7 @@ public final class IsotropicRemesher {
             }
         }
         for (int v = 0; v < slots; v++) {
-            if (mesh.isVertexDeleted(v)) {
+            if (mesh.isVertexDeleted(v) || held[v]) {
                 continue;
             }
             if (rim[v]) {
@@ -592,6 +676,15 @@ public final class IsotropicRemesher {
 
     private double length2(int h) {
         int a = mesh.origin(h), b = mesh.target(h);
+        return sq(mesh.x(a) - mesh.x(b)) + sq(mesh.y(a) - mesh.y(b)) + sq(mesh.z(a) - mesh.z(b));
+    }
+
+    /** The longest squared edge of triangle (a, b, c). */
+    private double longest2(int a, int b, int c) {
+        return Math.max(distance2(a, b), Math.max(distance2(b, c), distance2(c, a)));
+    }
+
+    private double distance2(int a, int b) {
         return sq(mesh.x(a) - mesh.x(b)) + sq(mesh.y(a) - mesh.y(b)) + sq(mesh.z(a) - mesh.z(b));
     }
 
