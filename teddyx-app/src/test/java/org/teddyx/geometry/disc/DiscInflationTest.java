@@ -118,16 +118,7 @@ class DiscInflationTest {
     @Test
     void teddysModeOnTheDefaultRoute_isSmoothOnRandomBlobs_dihedralP99AtMost15Degrees() {
         // The chordal arcs' beautified figure reached a dihedral p99 of 12.0-18.5 degrees on such blobs.
-        for (FigureStrokes.Named blob : FigureStrokes.blobs(1, 12)) {
-            TriangleMesh m = TeddyPipeline.shape(TestPolygons.flatFigure(blob.stroke()), TEDDY).mesh();
-            MeshChecker.assertWellFormed(m, blob.name());
-            MeshQuality q = MeshQuality.of(m);
-            assertTrue(q.dihedralP99() <= 15, blob.name() + ": " + q.describe());
-            assertTrue(q.dihedralMax() <= 40, blob.name() + ": " + q.describe());
-            assertTrue(q.minAngleP5() >= 25, blob.name() + ": " + q.describe());
-            assertTrue(q.edgeSpread() <= 0.35, blob.name() + ": " + q.describe());
-            assertEquals(0, q.invertedFaces(), blob.name());
-        }
+        assertTwelveBlobsMeetTheFigureBounds(TEDDY);
     }
 
     @Test
@@ -157,8 +148,13 @@ class DiscInflationTest {
     void theThesissModeOnTheDefaultRoute_isSmoothOnRandomBlobs_dihedralP99AtMost15Degrees() {
         // The chordal arcs' beautified figure reached a dihedral p99 of 15.6-19.9 degrees on such blobs.
         assertTrue(TeddyPipeline.fromMedialRadius(THESIS));
+        assertTwelveBlobsMeetTheFigureBounds(THESIS);
+    }
+
+    /** Twelve random blobs' figures with {@code options}: well formed, dihedral p99 at most 15 and max 40, p5 25, spread 0.35. */
+    private static void assertTwelveBlobsMeetTheFigureBounds(FigureOptions options) {
         for (FigureStrokes.Named blob : FigureStrokes.blobs(1, 12)) {
-            TriangleMesh m = TeddyPipeline.shape(TestPolygons.flatFigure(blob.stroke()), THESIS).mesh();
+            TriangleMesh m = TeddyPipeline.shape(TestPolygons.flatFigure(blob.stroke()), options).mesh();
             MeshChecker.assertWellFormed(m, blob.name());
             MeshQuality q = MeshQuality.of(m);
             assertTrue(q.dihedralP99() <= 15, blob.name() + ": " + q.describe());
