@@ -27,6 +27,11 @@ class FigureBenchTest {
                 assertTrue(Integer.parseInt(m.group(4)) > 0, r[1]);
             }
         }
+        Matcher first = Pattern.compile("(?m)^the first figure of each route in this JVM \\(300 points, before the JIT has compiled it\\): "
+                + "faithful ([0-9.]+) ms, faithful, refined ([0-9.]+) ms, beautified ([0-9.]+) ms$").matcher(r[1]);
+        assertTrue(first.find(), r[1]);
+        assertTrue(Double.parseDouble(first.group(3)) > 0, r[1]);
+        assertTrue(r[1].contains("2 runs after 0 warm-ups"), r[1]);
         double beautified = smallestAngleP5(r[1], "beautified 300 points");
         double faithful = smallestAngleP5(r[1], "faithful 300 points");
         assertTrue(beautified >= 25 && beautified > faithful, r[1]);

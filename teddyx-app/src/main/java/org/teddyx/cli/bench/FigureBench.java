@@ -29,7 +29,13 @@ import picocli.CommandLine.Option;
  */
 @CommandLine.Command(name = "figure", description = "pen-up to figure for 300- and 3,000-point strokes, thesis route beside the beautified one")
 final class FigureBench implements Command {
-    static final int WARM_UPS = 3;
+    /**
+     * Figures made before the timed ones. The JIT takes some 60-70 figures to compile the
+     * remesher's loops fully: at 300 points the median of each ten beautified figures in turn went
+     * 84, 63, 58, 42, 45, 42, 44, 35, 35 ms and stayed there; after 3 warm-ups the median measured
+     * the JIT's progress, not the figure. The first figure of a fresh JVM is printed too.
+     */
+    static final int WARM_UPS = 100;
 
     @Option(names = "--runs", paramLabel = "N", converter = OptionValues.BenchRuns.class, description = "timed runs of each route")
     private int runs = 15;
@@ -45,6 +51,8 @@ final class FigureBench implements Command {
                 new Route("faithful, refined", FigureParameters.thesis().figureOptions()),
                 new Route("beautified", FigureParameters.defaults().figureOptions()));
         List<String> quality = new ArrayList<>();
+        double[] first = new double[routes.size()];
+        boolean cold = true;
         for (int points : new int[] {300, 3000}) {
             Stroke stroke = PenBlobs.of(points, new Random(7));
             double[][] ms = new double[routes.size()][runs];
@@ -54,11 +62,15 @@ final class FigureBench implements Command {
                     long t0 = System.nanoTime();
                     last[k] = TeddyPipeline.build(stroke, -1, true, routes.get(k).options());
                     long t1 = System.nanoTime();
+                    if (cold && r == -warmUps) {
+                        first[k] = (t1 - t0) / 1e6;
+                    }
                     if (r >= 0) {
                         ms[k][r] = (t1 - t0) / 1e6;
                     }
                 }
             }
+            cold = false;
             for (int k = 0; k < routes.size(); k++) {
                 double[] s = ms[k].clone();
                 Arrays.sort(s);
@@ -69,6 +81,11 @@ final class FigureBench implements Command {
                         MeshQuality.of(last[k].mesh()).describe()));
             }
         }
+        StringBuilder firsts = new StringBuilder();
+        for (int k = 0; k < routes.size(); k++) {
+            firsts.append(k == 0 ? "" : ", ").append(String.format(Locale.ROOT, "%s %.1f ms", routes.get(k).name(), first[k]));
+        }
+        out.printf(Locale.ROOT, "the first figure of each route in this JVM (300 points, before the JIT has compiled it): %s%n", firsts);
         out.printf(Locale.ROOT, "%d runs after %d warm-ups, the routes in turn on each; quality of the last figure:%n", runs, warmUps);
         quality.forEach(out::println);
         return Command.OK;
