@@ -48,10 +48,11 @@ public final class TurnedSilhouette {
         double[] facing = facing(loop);
         double side = Math.toDegrees(Math.asin(Math.min(1, length(cross(facing, d)))));
         if (side < MIN_SIDE_ANGLE_DEGREES) {
+            // Face on, from the front or (turned half round) from behind: either way the part's side is not seen.
             throw new InvalidExtrusionException(String.format(Locale.ROOT,
-                    "the view is turned too little to show the part from the side (the loop faces %.0f degrees from the line "
-                            + "of sight, at least %.0f); turn the figure further, or draw the silhouette in the loop's view",
-                    side, MIN_SIDE_ANGLE_DEGREES));
+                    "the view shows the base loop face on, not the part from the side (the loop faces %.0f degrees from the "
+                            + "line of sight, at least %.0f needed); turn the figure until the loop is seen edge on, or draw the "
+                            + "silhouette in the loop's own view", side, MIN_SIDE_ANGLE_DEGREES));
         }
         int n = silhouette.length / 3;
         double diameter = diameter(loop);

@@ -115,13 +115,18 @@ class TurnedSilhouetteTest {
     }
 
     @Test
-    void aViewTurnedTooLittleOrAStrokeAwayFromTheLoopIsRefusedInOneLine() {
+    void aViewShowingTheLoopFaceOnOrAStrokeAwayFromTheLoopIsRefusedInOneLine() {
         double a = Math.toRadians(8);
         double[] nearlyFaceOn = {0, Math.sin(a), -Math.cos(a)};
         InvalidExtrusionException e = assertThrows(InvalidExtrusionException.class,
                 () -> TurnedSilhouette.read(SPHERE, BX, BY, drawnArm(new double[] {1, 0, 0}, 0.5, nearlyFaceOn), nearlyFaceOn));
-        assertTrue(e.getMessage().contains("turned too little"), e.getMessage());
+        assertTrue(e.getMessage().contains("face on"), e.getMessage());
         assertFalse(e.getMessage().contains("\n"), e.getMessage());
+        // Turned half round, the loop is seen face on from behind: no side view either.
+        double[] behind = {0, Math.sin(a), Math.cos(a)};
+        e = assertThrows(InvalidExtrusionException.class,
+                () -> TurnedSilhouette.read(SPHERE, BX, BY, drawnArm(new double[] {1, 0, 0}, 0.5, behind), behind));
+        assertTrue(e.getMessage().contains("face on"), e.getMessage());
         double[] sight = {0, 1, 0};
         double[] away = drawnArm(new double[] {1, 0, 0}, 0.5, sight);
         away[2] += 0.6; // the first end lifted well off the rim as the side view shows it
