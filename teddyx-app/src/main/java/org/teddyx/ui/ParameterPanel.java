@@ -12,6 +12,7 @@ import javax.swing.SpinnerNumberModel;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.Smoothing;
 import org.teddyx.geometry.pipeline.InflationKind;
+import org.teddyx.geometry.pipeline.TeddyPipeline;
 import org.teddyx.geometry.triangulation.TriangulationMethod;
 
 /**
@@ -64,8 +65,8 @@ public final class ParameterPanel extends JPanel {
         elevation.setToolTipText("How far chordal points rise from the drawing plane, in mean edge lengths (thesis: 1)");
         mode.setToolTipText("thesis: mean length of the edges at a chordal point; teddy: Igarashi's mean distance to the boundary");
         roundness.setToolTipText("Subdivisions of each sleeve arc: 0 is crystalline, more is plush");
-        smoothing.setToolTipText("B-spline fitting of the chordal axis between junctions (thesis Section III)");
-        iterations.setToolTipText("How many times the B-spline fitting is repeated");
+        smoothing.setToolTipText(SMOOTHING_TIP);
+        iterations.setToolTipText(ITERATIONS_TIP);
         refinement.setToolTipText("Refine the figure on local quadric surfaces last (thesis Section III)");
         faithful.setToolTipText("The thesis's figure exactly, as inflated and B-spline smoothed (with its refinement);"
                 + " unticked, the figure is remeshed into even, well-shaped triangles and faired");
@@ -114,14 +115,27 @@ public final class ParameterPanel extends JPanel {
         return l;
     }
 
-    /** The elevation mode, roundness and smoothing shape the chordal inflation only. */
-    private void enableChordalControls(InflationKind kind, Smoothing s) {
-        boolean chordal = kind == InflationKind.CHORDAL;
+    /**
+     * The elevation mode, roundness and smoothing shape the chordal inflation only; and on the
+     * default route a round chordal figure is raised from the stroke's medial radius
+     * ({@link TeddyPipeline#fromMedialRadius}), which no B-spline fitting of the axis reaches,
+     * so the smoothing and its iterations are greyed out there too, with a tooltip saying why.
+     */
+    private void enableChordalControls(FigureParameters p) {
+        boolean chordal = p.inflation() == InflationKind.CHORDAL;
+        boolean disc = TeddyPipeline.fromMedialRadius(p.figureOptions());
         mode.setEnabled(chordal);
         roundness.setEnabled(chordal);
-        smoothing.setEnabled(chordal);
-        iterations.setEnabled(chordal && s != Smoothing.NONE);
+        smoothing.setEnabled(chordal && !disc);
+        iterations.setEnabled(chordal && !disc && p.smoothing() != Smoothing.NONE);
+        smoothing.setToolTipText(disc ? FROM_MEDIAL_RADIUS : SMOOTHING_TIP);
+        iterations.setToolTipText(disc ? FROM_MEDIAL_RADIUS : ITERATIONS_TIP);
     }
+
+    private static final String SMOOTHING_TIP = "B-spline fitting of the chordal axis between junctions (thesis Section III)";
+    private static final String ITERATIONS_TIP = "How many times the B-spline fitting is repeated";
+    private static final String FROM_MEDIAL_RADIUS = "The default route raises the figure from the stroke's medial radius, "
+            + "with no B-spline fitting of the axis; tick Thesis route (or set the roundness to 0) for the thesis's smoothing";
 
     /** Called on every change of a control (not on {@link #setParameters}). */
     public void setOnChange(Runnable r) {
@@ -153,14 +167,14 @@ public final class ParameterPanel extends JPanel {
             method.setSelectedItem(p.method());
             repair.setSelected(p.repair());
             inflation.setSelectedItem(p.inflation());
-            enableChordalControls(p.inflation(), p.smoothing());
+            enableChordalControls(p);
         } finally {
             updating = false;
         }
     }
 
     private void changed() {
-        enableChordalControls((InflationKind) inflation.getSelectedItem(), (Smoothing) smoothing.getSelectedItem());
+        enableChordalControls(parameters());
         if (!updating) {
             onChange.run();
         }
