@@ -64,7 +64,7 @@ public final class ParameterPanel extends JPanel {
         });
         elevation.setToolTipText("How far chordal points rise from the drawing plane, in mean edge lengths (thesis: 1)");
         mode.setToolTipText("thesis: mean length of the edges at a chordal point; teddy: Igarashi's mean distance to the boundary");
-        roundness.setToolTipText("Subdivisions of each sleeve arc: 0 is crystalline, more is plush");
+        roundness.setToolTipText(ROUNDNESS_TIP);
         smoothing.setToolTipText(SMOOTHING_TIP);
         iterations.setToolTipText(ITERATIONS_TIP);
         refinement.setToolTipText("Refine the figure on local quadric surfaces last (thesis Section III)");
@@ -129,9 +129,13 @@ public final class ParameterPanel extends JPanel {
         smoothing.setEnabled(chordal && !disc);
         iterations.setEnabled(chordal && !disc && p.smoothing() != Smoothing.NONE);
         smoothing.setToolTipText(disc ? FROM_MEDIAL_RADIUS : SMOOTHING_TIP);
+        roundness.setToolTipText(disc ? ROUND_FROM_MEDIAL_RADIUS : ROUNDNESS_TIP);
         iterations.setToolTipText(disc ? FROM_MEDIAL_RADIUS : ITERATIONS_TIP);
     }
 
+    private static final String ROUNDNESS_TIP = "Subdivisions of each sleeve arc: 0 is crystalline, more is plush";
+    private static final String ROUND_FROM_MEDIAL_RADIUS = "0: the crystalline chordal figure; any other value: the round figure "
+            + "raised from the stroke's medial radius (the number of arc points counts on the Thesis route)";
     private static final String SMOOTHING_TIP = "B-spline fitting of the chordal axis between junctions (thesis Section III)";
     private static final String ITERATIONS_TIP = "How many times the B-spline fitting is repeated";
     private static final String FROM_MEDIAL_RADIUS = "The default route raises the figure from the stroke's medial radius, "

@@ -39,8 +39,12 @@ class ParameterPanelTest {
             out[1] = named(panel, "iterations").isEnabled();
             out[2] = named(panel, "roundness").isEnabled();
             String tip = ((JComponent) named(panel, "smoothing")).getToolTipText();
+            String round = ((JComponent) named(panel, "roundness")).getToolTipText();
             if (!out[0] && p.inflation() == InflationKind.CHORDAL) {
                 assertTrue(tip.contains("medial radius"), tip);
+                assertTrue(round.contains("0: the crystalline chordal figure"), round);
+            } else {
+                assertTrue(round.startsWith("Subdivisions of each sleeve arc"), round);
             }
         });
         return out;
