@@ -46,44 +46,4 @@ public final class VertexRings {
             }
         }
     }
-
-    /**
-     * Smooths {@code p} in place about the seed vertices ({@code seed[v]}): the vertices within
-     * {@code rings} edge rings of them move {@code rounds} times towards their neighbours' mean,
-     * by {@code step} of the way on the seeds and less each ring further out, the rest not at all
-     * (a cut's rounded rim, an extrusion's joint).
-     */
-    public static void smoothNear(double[] p, int[][] neighbours, boolean[] seed, int rings, double step, int rounds) {
-        int n = seed.length;
-        int[] ring = new int[n];
-        java.util.Arrays.fill(ring, -1);
-        java.util.ArrayDeque<Integer> queue = new java.util.ArrayDeque<>();
-        for (int v = 0; v < n; v++) {
-            if (seed[v]) {
-                ring[v] = 0;
-                queue.add(v);
-            }
-        }
-        while (!queue.isEmpty()) {
-            int v = queue.poll();
-            if (ring[v] == rings) {
-                continue;
-            }
-            for (int w : neighbours[v]) {
-                if (ring[w] < 0) {
-                    ring[w] = ring[v] + 1;
-                    queue.add(w);
-                }
-            }
-        }
-        double[] weight = new double[n];
-        for (int v = 0; v < n; v++) {
-            weight[v] = ring[v] < 0 || ring[v] == rings ? 0 : step * (rings - ring[v]) / rings;
-        }
-        double[] next = p.clone();
-        for (int round = 0; round < rounds; round++) {
-            umbrellaStep(p, next, neighbours, weight, 1);
-            System.arraycopy(next, 0, p, 0, p.length);
-        }
-    }
 }

@@ -50,11 +50,6 @@ public final class DiscInflation {
      */
     static final int RATIO_SMOOTHING_ROUNDS = 20;
 
-    /** The figure of a flat figure's rim, in the flat figure's y-up frame, in Teddy's proportions. */
-    public static TriangleMesh inflate(PlanarFigure figure, double elevation) {
-        return inflate(figure, elevation, ElevationMode.TEDDY);
-    }
-
     /**
      * The figure of a flat figure's rim in the proportions of {@code mode}: Teddy's, the ball on the
      * medial disc; or the thesis's, that ball {@link #lowered lowered} by the smoothed ratio of the

@@ -73,12 +73,14 @@ public final class Extrusion {
         System.arraycopy(part.positions, 0, positions, hole.p.length, part.positions.length);
         int[] triangles = Arrays.copyOf(hole.triangles, hole.triangles.length + part.triangles.length);
         System.arraycopy(part.triangles, 0, triangles, hole.triangles.length, part.triangles.length);
+        // A painted figure's new part takes the rim's mean colour; -1 for a figure without colours.
+        int partColor = hole.color == null ? -1 : meanColor(hole.color, hole.rim);
         TriangleMesh joined;
         if (hole.color == null) {
             joined = new TriangleMesh(positions, triangles);
         } else {
             int[] colors = Arrays.copyOf(hole.color, old + added);
-            Arrays.fill(colors, old, old + added, meanColor(hole.color, hole.rim));
+            Arrays.fill(colors, old, old + added, partColor);
             joined = new TriangleMesh(positions, triangles, colors);
         }
         try {
@@ -93,7 +95,7 @@ public final class Extrusion {
         boolean[] swept = new boolean[old + added];
         Arrays.fill(swept, old, old + added, true);
         SeamRemesher.Remeshed blended = SeamRemesher.remesh(joined, seam, JOINT_RINGS, swept);
-        return PartLast.of(blended, old, hole.rim.length, part.reach, hole.color == null ? -1 : meanColor(hole.color, hole.rim));
+        return PartLast.of(blended, old, hole.rim.length, part.reach, partColor);
     }
 
     /**

@@ -51,7 +51,7 @@ public final class IsotropicRemesher {
      * whose corners are all held stays as it was. All false for a whole figure.
      */
     private boolean[] held;
-    /** Whether this is a confined remeshing (held vertices, no fold repair of the whole figure after). */
+    /** Whether this is a confined remeshing (held vertices; no volume fairing after, and a fold repair that unturns faces only). */
     private boolean confined;
     /** For each vertex slot, the input vertex it is or was split from (a split takes its edge's origin's). */
     private int[] source;
@@ -347,14 +347,14 @@ public final class IsotropicRemesher {
                 if (mesh.vertexCount() >= maxVertices) {
                     return;
                 }
+                int a = mesh.origin(h), b = mesh.target(h);
+                if (held[a] || held[b]) {
+                    continue; // held for the whole run: never split, so not measured again either
+                }
                 if (kept == next.length) {
                     next = Arrays.copyOf(next, 2 * kept);
                 }
                 next[kept++] = e;
-                int a = mesh.origin(h), b = mesh.target(h);
-                if (held[a] || held[b]) {
-                    continue;
-                }
                 int c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(h ^ 1));
                 boolean onRim = rim[a] && rim[b];
                 if (onRim && (rim[c] || rim[d])) {
@@ -481,7 +481,7 @@ public final class IsotropicRemesher {
      * Whether triangle (v, w, p), with v moved to {@code to}, turns by more than 60 degrees or
      * loses its area; in a confined remeshing also whether it becomes a sliver (twice its area
      * under {@link #SLIVER} of its longest edge squared, a smallest angle of about 3 degrees):
-     * there no fold repair over the whole figure follows, and a collinear face would be left.
+     * the fold repair that follows only unturns faces, so a collinear face would be left.
      */
     private boolean turnsOver(int v, int w, int p, double[] to) {
         cross(mesh.x(v), mesh.y(v), mesh.z(v), w, p, n0);
@@ -552,7 +552,7 @@ public final class IsotropicRemesher {
             return false;
         }
         if (confined && (k0 < SLIVER * longest2(a, d, c) || k1 < SLIVER * longest2(b, c, d))) {
-            return false; // a sliver, which no fold repair of the whole figure would take out after
+            return false; // a sliver, which the fold repair after (it unturns faces only) would leave
         }
         double sx = n0[0] / l0 + n1[0] / l1, sy = n0[1] / l0 + n1[1] / l1, sz = n0[2] / l0 + n1[2] / l1;
         double crease = (n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2]) / (l0 * l1);
