@@ -2,6 +2,7 @@ package org.teddyx.geometry.extrusion;
 
 import java.util.Locale;
 import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.Vec3;
 
 /**
  * A silhouette drawn after turning the figure, as Teddy's user draws it (Igarashi et al. 1999,
@@ -46,7 +47,7 @@ public final class TurnedSilhouette {
         }
         double[] loop = lift(figure, baseX, baseY);
         double[] facing = facing(loop);
-        double side = Math.toDegrees(Math.asin(Math.min(1, length(cross(facing, d)))));
+        double side = Math.toDegrees(Math.asin(Math.min(1, Vec3.length(cross(facing, d)))));
         if (side < MIN_SIDE_ANGLE_DEGREES) {
             // Face on, from the front or (turned half round) from behind: either way the part's side is not seen.
             throw new InvalidExtrusionException(String.format(Locale.ROOT,
@@ -66,19 +67,19 @@ public final class TurnedSilhouette {
                     + "they must span it, as the base seen from the side");
         }
         double[] f = cross(d, e);
-        double chordDrawn = length(flatten(sub(s1, s0), d));
+        double chordDrawn = Vec3.length(flatten(sub(s1, s0), d));
         double[] mid = {0.5 * (s0[0] + s1[0]), 0.5 * (s0[1] + s1[1]), 0.5 * (s0[2] + s1[2])};
         double[] u = new double[n], w = new double[n];
         int tip = 0;
         for (int i = 0; i < n; i++) {
             double[] r = sub(point(silhouette, i), mid);
-            u[i] = dot(r, e);
-            w[i] = dot(r, f);
+            u[i] = Vec3.dot(r, e);
+            w[i] = Vec3.dot(r, f);
             if (Math.abs(w[i]) > Math.abs(w[tip])) {
                 tip = i;
             }
         }
-        boolean inward = w[tip] * dot(f, facing) < 0;
+        boolean inward = w[tip] * Vec3.dot(f, facing) < 0;
         // Laid into the base's view about its ends on the loop.
         double ax = loop[3 * first], ay = loop[3 * first + 1], bx = loop[3 * last], by = loop[3 * last + 1];
         double chord = Math.hypot(bx - ax, by - ay);
@@ -153,7 +154,7 @@ public final class TurnedSilhouette {
         int best = -1;
         double bestDistance = Double.POSITIVE_INFINITY;
         for (int k = 0; k < loop.length / 3; k++) {
-            double dist = length(flatten(sub(point(loop, k), s), d));
+            double dist = Vec3.length(flatten(sub(point(loop, k), s), d));
             if (dist < bestDistance) {
                 bestDistance = dist;
                 best = k;
@@ -171,7 +172,7 @@ public final class TurnedSilhouette {
         double best = 0;
         for (int i = 0; i < loop.length / 3; i++) {
             for (int j = i + 1; j < loop.length / 3; j++) {
-                best = Math.max(best, length(sub(point(loop, i), point(loop, j))));
+                best = Math.max(best, Vec3.length(sub(point(loop, i), point(loop, j))));
             }
         }
         return best;
@@ -197,24 +198,18 @@ public final class TurnedSilhouette {
 
     /** {@code a} without its component along the unit {@code d}: as the view along d shows it. */
     private static double[] flatten(double[] a, double[] d) {
-        double t = dot(a, d);
+        double t = Vec3.dot(a, d);
         return new double[] {a[0] - t * d[0], a[1] - t * d[1], a[2] - t * d[2]};
     }
 
-    private static double dot(double[] a, double[] b) {
-        return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    }
-
     private static double[] cross(double[] a, double[] b) {
-        return new double[] {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-    }
-
-    private static double length(double[] a) {
-        return Math.sqrt(dot(a, a));
+        double[] out = new double[3];
+        Vec3.cross(a, b, out);
+        return out;
     }
 
     private static double[] unit(double[] a) {
-        double len = length(a);
+        double len = Vec3.length(a);
         if (!(len > 0) || !Double.isFinite(len)) {
             return null;
         }

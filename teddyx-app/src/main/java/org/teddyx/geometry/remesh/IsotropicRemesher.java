@@ -675,8 +675,7 @@ public final class IsotropicRemesher {
     }
 
     private double length2(int h) {
-        int a = mesh.origin(h), b = mesh.target(h);
-        return sq(mesh.x(a) - mesh.x(b)) + sq(mesh.y(a) - mesh.y(b)) + sq(mesh.z(a) - mesh.z(b));
+        return distance2(mesh.origin(h), mesh.target(h));
     }
 
     /** The longest squared edge of triangle (a, b, c). */
