@@ -1,10 +1,13 @@
 package org.teddyx.geometry.disc;
 
+import java.util.function.DoubleBinaryOperator;
 import org.teddyx.geometry.inflation.ElevationMode;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.poisson.PoissonDomain;
 import org.teddyx.geometry.poisson.PoissonInflation;
 import org.teddyx.geometry.poisson.RaisedDomain;
+import org.teddyx.geometry.remesh.SizeField;
+import org.teddyx.geometry.stroke.CornerRounding;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.Triangulation;
 import org.teddyx.mesh.TriangleMesh;
@@ -24,6 +27,13 @@ import org.teddyx.mesh.TriangleMesh;
  * distance to the stroke, Teddy's height there, with a level top. The radius is smoothed over the
  * inside first ({@link #RADIUS_SMOOTHING_ROUNDS}), and never taken below the distance. The inside is
  * the Poisson inflation's even domain ({@link PoissonDomain}), mirrored below ({@link RaisedDomain}).
+ *
+ * <p>A figure closes to a point at a sharp corner of its stroke, and bends round a thin limb in a
+ * few of the even domain's spacings: there no mesh of the figure's usual edge length is smooth.
+ * So the stroke's sharp corners are rounded first, by at most {@link #CORNER_DEVIATION} of the
+ * figure's size ({@link CornerRounding}); and where the radius the figure bends with is short, the
+ * domain is graded to {@link MedialSizing#PER_RADIUS} of it, and the figure carries the same
+ * lengths for the remesher ({@link Raised#sizing}). See docs/inflation.md for the measurements.
  *
  * <p>In the thesis's elevation mode the figure keeps the thesis's lower proportions: the ball's
  * height is scaled by the ratio s of the thesis's measure to Teddy's at the chordal points
@@ -57,9 +67,44 @@ public final class DiscInflation {
      * as high as the thesis's on its axis, without the jumps from one chordal point to the next.
      */
     public static TriangleMesh inflate(PlanarFigure figure, double elevation, ElevationMode mode) {
-        Stroke rim = PoissonInflation.rim(figure);
-        return inflate(rim, elevation, PoissonInflation.spacing(rim), mode == ElevationMode.THESIS ? figure : null);
+        return raise(figure, elevation, mode).mesh();
     }
+
+    /**
+     * The figure raised as {@link #inflate(PlanarFigure, double, ElevationMode)} does, with the
+     * edge lengths its shape asks for ({@link MedialSizing}).
+     */
+    public static Raised raise(PlanarFigure figure, double elevation, ElevationMode mode) {
+        Stroke rim = rounded(PoissonInflation.rim(figure));
+        double spacing = PoissonInflation.spacing(rim);
+        return inflate(rim, elevation, spacing, mode == ElevationMode.THESIS ? figure : null);
+    }
+
+    /** How far a sharp corner may be rounded, as a share of the figure's size (the larger side of its box). */
+    static final double CORNER_DEVIATION = 0.02;
+    /** The run over which a corner's turn is measured, as a share of the figure's size. */
+    static final double CORNER_WINDOW = 0.05;
+
+    /** The rim with its sharp corners rounded ({@link CornerRounding}). */
+    private static Stroke rounded(Stroke rim) {
+        double minX = Double.POSITIVE_INFINITY, maxX = Double.NEGATIVE_INFINITY, minY = minX, maxY = maxX;
+        for (int i = 0; i < rim.size(); i++) {
+            minX = Math.min(minX, rim.x(i));
+            maxX = Math.max(maxX, rim.x(i));
+            minY = Math.min(minY, rim.y(i));
+            maxY = Math.max(maxY, rim.y(i));
+        }
+        double size = Math.max(maxX - minX, maxY - minY);
+        return CornerRounding.rounded(rim, CORNER_DEVIATION * size, CORNER_WINDOW * size);
+    }
+
+    /**
+     * A figure raised from the medial radius, and the edge lengths its shape asks for.
+     *
+     * @param mesh the raised figure
+     * @param sizing a fraction of the radius the figure bends with at each place
+     */
+    public record Raised(TriangleMesh mesh, SizeField sizing) {}
 
     /**
      * The figure of a validated stroke (y up) with its inside meshed at {@code spacing}.
@@ -67,37 +112,29 @@ public final class DiscInflation {
      * @throws IllegalArgumentException when the elevation or the spacing is not positive and finite
      */
     public static TriangleMesh inflate(Stroke rim, double elevation, double spacing) {
-        return inflate(rim, elevation, spacing, null);
+        return inflate(rim, elevation, spacing, null).mesh();
     }
 
     /** The figure of {@code rim}, in the thesis's proportions at the chordal points of {@code thesis} unless it is null. */
-    private static TriangleMesh inflate(Stroke rim, double elevation, double spacing, PlanarFigure thesis) {
+    private static Raised inflate(Stroke rim, double elevation, double spacing, PlanarFigure thesis) {
         if (!(elevation > 0) || !Double.isFinite(elevation)) {
             throw new IllegalArgumentException("the elevation must be positive and finite, got " + elevation);
         }
-        PoissonDomain domain = PoissonDomain.of(rim, spacing);
-        Triangulation t = domain.triangulation();
-        int m = domain.boundaryPoints(), n = t.points().size();
-        // The domain's rim is the stroke with points put on its long edges: tell the stroke's own apart.
-        boolean[] own = new boolean[m];
-        for (int i = 0, next = 0; i < m && next < rim.size(); i++) {
-            if (t.points().get(i).equals(rim.point(next))) {
-                own[i] = true;
-                next++;
-            }
-        }
-        MedialRadius medial = MedialRadius.of(Stroke.of(t.points().subList(0, m)), own);
         MeasureRatio ratio = thesis == null ? null : MeasureRatio.of(thesis);
-        double[] heights = new double[n];
+        PoissonDomain even = PoissonDomain.of(rim, spacing);
+        Triangulation t = even.triangulation();
+        int m = even.boundaryPoints(), n = t.points().size();
+        // The domain's rim is the stroke with points put on its long edges: tell the stroke's own apart.
+        Stroke domainRim = Stroke.of(t.points().subList(0, m));
+        MedialRadius medial = MedialRadius.of(domainRim, ownPoints(domainRim, rim));
         double[] at = new double[2];
-        double[] dist = new double[n], rho = new double[n];
+        double[] rho = new double[n];
         for (int i = 0; i < n; i++) {
             if (i < m) {
                 rho[i] = medial.radius(i);
                 continue;
             }
             medial.at(t.points().get(i).x(), t.points().get(i).y(), at);
-            dist[i] = at[0];
             rho[i] = at[1];
         }
         int[] tris = t.flatTriangles();
@@ -112,13 +149,107 @@ public final class DiscInflation {
             }
             smooth(scale, tris, RATIO_SMOOTHING_ROUNDS);
         }
-        for (int i = m; i < n; i++) {
-            // Beyond the smoothed radius (at a junction, where the distance to the stroke peaks in a
-            // cone) the height levels off at the radius instead of following that cone.
-            double r = rho[i], d = Math.min(dist[i], r);
-            heights[i] = ratio == null ? elevation * Math.sqrt(d * (2 * r - d)) : elevation * lowered(d, r, scale[i]);
+        // Where the figure bends tighter than the even domain resolves (a thin limb, a rounded tip),
+        // the figure is raised over a domain graded there, with the radius and the ratio smoothed on
+        // the even one as above and carried over: rounds on a finer mesh would smooth over a shorter
+        // distance and leave the crease along the axis.
+        DoubleBinaryOperator local = localSpacing(medial, ratio, spacing);
+        if (isGraded(even, rim, spacing, local)) {
+            DomainInterpolation carried = new DomainInterpolation(t.xs(), t.ys(), tris);
+            PoissonDomain graded = PoissonDomain.graded(rim, spacing, local);
+            t = graded.triangulation();
+            m = graded.boundaryPoints();
+            n = t.points().size();
+            double[] rhoG = new double[n], scaleG = new double[n];
+            for (int i = 0; i < n; i++) {
+                double x = t.points().get(i).x(), y = t.points().get(i).y();
+                rhoG[i] = carried.at(rho, x, y);
+                scaleG[i] = ratio == null ? 0 : carried.at(scale, x, y);
+            }
+            rho = rhoG;
+            scale = scaleG;
         }
-        return RaisedDomain.mirrored(t, m, heights);
+        double[] heights = new double[n];
+        double[] px = new double[n], py = new double[n], wanted = new double[n];
+        for (int i = 0; i < n; i++) {
+            px[i] = t.points().get(i).x();
+            py[i] = t.points().get(i).y();
+            // In the thesis's proportions the rim bends with sqrt(s) rho (see lowered).
+            wanted[i] = MedialSizing.PER_RADIUS * rho[i] * (ratio == null ? 1 : Math.sqrt(Math.min(1, scale[i])));
+            if (i >= m) {
+                // The distance to the stroke, whose domain rims (even and graded) lie on one polyline.
+                medial.at(px[i], py[i], at);
+                // Beyond the smoothed radius (at a junction, where the distance to the stroke peaks in a
+                // cone) the height levels off at the radius instead of following that cone.
+                double r = rho[i], d = Math.min(at[0], r);
+                heights[i] = ratio == null ? elevation * Math.sqrt(d * (2 * r - d)) : elevation * lowered(d, r, scale[i]);
+            }
+        }
+        return new Raised(RaisedDomain.mirrored(t, m, heights), MedialSizing.of(px, py, wanted));
+    }
+
+    /**
+     * The shortest local spacing of the graded domain, as a share of the even one: a sharp tip's
+     * medial radius goes to 0, and the domain need not be finer than the remesher's shortest edge.
+     */
+    static final double DOMAIN_MIN_RATIO = 0.2;
+
+    /**
+     * The domain, graded to {@link MedialSizing#PER_RADIUS} of the radius the figure will bend
+     * with (the medial radius at the nearest point of the stroke cut to {@code spacing}, lowered
+     * to sqrt(s) of it in the thesis's proportions), within [{@link #DOMAIN_MIN_RATIO}, 1] of
+     * {@code spacing}: the figure the remesher projects onto must be as fine as the edges it
+     * asks for, or a thin limb's edges lie flat on its few wide facets.
+     */
+    private static DoubleBinaryOperator localSpacing(MedialRadius medial, MeasureRatio ratio, double spacing) {
+        double[] at = new double[2];
+        return (x, y) -> {
+            medial.at(x, y, at);
+            double s = ratio == null ? 1 : Math.sqrt(Math.min(1, ratio.nearest(x, y)));
+            return Math.max(DOMAIN_MIN_RATIO * spacing, MedialSizing.PER_RADIUS * at[1] * s);
+        };
+    }
+
+    /**
+     * Whether the local spacing grades the domain anywhere: at a point or a triangle's centroid of
+     * the even domain, or at a point or an edge's middle of the stroke (where the graded domain's
+     * rim is cut). Where it does not, the even domain is the figure's, as it was before grading.
+     */
+    private static boolean isGraded(PoissonDomain even, Stroke rim, double spacing, DoubleBinaryOperator local) {
+        Triangulation t = even.triangulation();
+        double[] x = t.xs(), y = t.ys();
+        for (int i = 0; i < x.length; i++) {
+            if (PoissonDomain.isGraded(local.applyAsDouble(x[i], y[i]), spacing)) {
+                return true;
+            }
+        }
+        int[] tris = t.flatTriangles();
+        for (int c = 0; c < tris.length; c += 3) {
+            double cx = (x[tris[c]] + x[tris[c + 1]] + x[tris[c + 2]]) / 3, cy = (y[tris[c]] + y[tris[c + 1]] + y[tris[c + 2]]) / 3;
+            if (PoissonDomain.isGraded(local.applyAsDouble(cx, cy), spacing)) {
+                return true;
+            }
+        }
+        for (int i = 0; i < rim.size(); i++) {
+            int j = (i + 1) % rim.size();
+            if (PoissonDomain.isGraded(local.applyAsDouble((rim.x(i) + rim.x(j)) / 2, (rim.y(i) + rim.y(j)) / 2), spacing)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** Which of {@code resampled}'s points are {@code rim}'s own, in order (the rest were put on its edges). */
+    private static boolean[] ownPoints(Stroke resampled, Stroke rim) {
+        int m = resampled.size();
+        boolean[] own = new boolean[m];
+        for (int i = 0, next = 0; i < m && next < rim.size(); i++) {
+            if (resampled.point(i).equals(rim.point(next))) {
+                own[i] = true;
+                next++;
+            }
+        }
+        return own;
     }
 
     /**

@@ -13,14 +13,12 @@ import org.teddyx.geometry.inflation.PlanarFigure;
  * It is held at most 1, Teddy's own proportions.
  */
 final class MeasureRatio {
-    private final double[] x;
-    private final double[] y;
     private final double[] ratio;
+    private final NearestPoints points;
 
     private MeasureRatio(double[] x, double[] y, double[] ratio) {
-        this.x = x;
-        this.y = y;
         this.ratio = ratio;
+        this.points = x.length == 0 ? null : new NearestPoints(x, y);
     }
 
     /** The ratio at each chordal point of {@code figure}. */
@@ -46,16 +44,11 @@ final class MeasureRatio {
         return new MeasureRatio(x, y, ratio);
     }
 
-    /** The ratio at the chordal point nearest (px, py): a field over the inside, constant on each point's cell. */
+    /**
+     * The ratio at the chordal point nearest (px, py): a field over the inside, constant on each
+     * point's cell (ties to the first point, as a scan in order gives them).
+     */
     double nearest(double px, double py) {
-        double best = Double.POSITIVE_INFINITY, r = 1;
-        for (int i = 0; i < x.length; i++) {
-            double dx = x[i] - px, dy = y[i] - py, d2 = dx * dx + dy * dy;
-            if (d2 < best) {
-                best = d2;
-                r = ratio[i];
-            }
-        }
-        return r;
+        return points == null ? 1 : ratio[points.nearest(px, py)];
     }
 }

@@ -32,6 +32,8 @@ final class MedialRadius {
     private final boolean[] own;
     /** For each point, the stroke edge it lies on or starts: the index of the own point that starts it. */
     private final int[] edgeStart;
+    /** The polygon's edges bucketed for {@link #nearest}. */
+    private final NearestEdges edges;
 
     private MedialRadius(double[] x, double[] y, boolean[] own) {
         this.n = x.length;
@@ -40,6 +42,7 @@ final class MedialRadius {
         this.own = own;
         this.radius = new double[n];
         this.edgeStart = new int[n];
+        this.edges = new NearestEdges(x, y);
         int start = 0;
         for (int i = 0; i < n; i++) {
             start = own[i] ? i : start;
@@ -187,26 +190,26 @@ final class MedialRadius {
 
     /** Writes the distance from (px, py) to the polygon and the nearest point's x and y into {@code out}. */
     private int nearest(double px, double py, double[] out) {
-        double best = Double.POSITIVE_INFINITY;
-        int edge = 0;
-        double bestT = 0;
-        for (int i = 0; i < n; i++) {
-            int j = i + 1 == n ? 0 : i + 1;
-            double ex = x[j] - x[i], ey = y[j] - y[i], len2 = ex * ex + ey * ey;
-            double t = len2 > 0 ? ((px - x[i]) * ex + (py - y[i]) * ey) / len2 : 0;
-            t = t < 0 ? 0 : t > 1 ? 1 : t;
-            double dx = x[i] + t * ex - px, dy = y[i] + t * ey - py, d2 = dx * dx + dy * dy;
-            if (d2 < best) {
-                best = d2;
-                edge = i;
-                bestT = t;
-            }
-        }
+        double[] best = new double[1];
+        int edge = edges.nearest(px, py, this::squaredDistance, best);
         int j = edge + 1 == n ? 0 : edge + 1;
-        out[0] = Math.sqrt(best);
+        double ex = x[j] - x[edge], ey = y[j] - y[edge], len2 = ex * ex + ey * ey;
+        double bestT = len2 > 0 ? ((px - x[edge]) * ex + (py - y[edge]) * ey) / len2 : 0;
+        bestT = bestT < 0 ? 0 : bestT > 1 ? 1 : bestT;
+        out[0] = Math.sqrt(best[0]);
         out[1] = x[edge] + bestT * (x[j] - x[edge]);
         out[2] = y[edge] + bestT * (y[j] - y[edge]);
         return edge;
+    }
+
+    /** The squared distance from (px, py) to edge i. */
+    private double squaredDistance(int i, double px, double py) {
+        int j = i + 1 == n ? 0 : i + 1;
+        double ex = x[j] - x[i], ey = y[j] - y[i], len2 = ex * ex + ey * ey;
+        double t = len2 > 0 ? ((px - x[i]) * ex + (py - y[i]) * ey) / len2 : 0;
+        t = t < 0 ? 0 : t > 1 ? 1 : t;
+        double dx = x[i] + t * ex - px, dy = y[i] + t * ey - py;
+        return dx * dx + dy * dy;
     }
 
     /**

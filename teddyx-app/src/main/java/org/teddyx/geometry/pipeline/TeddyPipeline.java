@@ -13,6 +13,7 @@ import org.teddyx.geometry.poisson.PoissonInflation;
 import org.teddyx.geometry.refine.QuadricRefiner;
 import org.teddyx.geometry.refine.RefineOptions;
 import org.teddyx.geometry.remesh.IsotropicRemesher;
+import org.teddyx.geometry.remesh.SizeField;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.stroke.StrokePreparation;
 import org.teddyx.geometry.triangulation.Triangulation;
@@ -94,16 +95,19 @@ public final class TeddyPipeline {
     public static Shaped shape(PlanarFigure planar, FigureOptions options) {
         InflationOptions inflation = options.inflation();
         InflatedFigure inflated;
+        SizeField sizing = null;
         if (options.inflationKind() == InflationKind.POISSON) {
             inflated = InflatedFigure.withoutAxis(PoissonInflation.inflate(planar, inflation.elevation()));
         } else if (fromMedialRadius(options)) {
-            inflated = InflatedFigure.withoutAxis(DiscInflation.inflate(planar, inflation.elevation(), inflation.mode()));
+            DiscInflation.Raised raised = DiscInflation.raise(planar, inflation.elevation(), inflation.mode());
+            inflated = InflatedFigure.withoutAxis(raised.mesh());
+            sizing = raised.sizing();
         } else {
             inflated = Inflation.inflate(planar, inflation);
         }
         TriangleMesh mesh = inflated.mesh();
         if (options.route() == Route.BEAUTIFIED) {
-            mesh = IsotropicRemesher.remesh(mesh, options.remesh());
+            mesh = IsotropicRemesher.remesh(mesh, options.remesh(), sizing);
         }
         if (options.refine()) {
             // Thesis Section III: the quadric-surface refinement runs last, on the smoothed mesh.

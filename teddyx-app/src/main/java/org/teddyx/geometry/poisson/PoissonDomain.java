@@ -3,6 +3,7 @@ package org.teddyx.geometry.poisson;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.function.DoubleBinaryOperator;
 import org.teddyx.geometry.Point2;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.geometry.triangulation.Triangle;
@@ -58,6 +59,80 @@ public final class PoissonDomain {
         inner = relaxed(t, rim.size(), lattice[0].length);
         t = withoutRimTriangles(rim, inner);
         return new PoissonDomain(t, rim.size());
+    }
+
+    /**
+     * The domain of a validated stroke graded where {@code local} (the spacing wanted at a point,
+     * at most {@code spacing}) asks for a finer one: a thin limb or a tip, whose figure bends
+     * round in a few of the lattice's spacings. The stroke's edges are cut to the local spacing
+     * and the rim rings set at it; the lattice is the even domain's; then every triangle longer
+     * than {@link #REFINED_EDGE} times the local spacing at its centroid gets its centroid, a few
+     * rounds, before the relaxation. Where {@code local} never falls below
+     * {@link #GRADED_BELOW} of the spacing, this is {@link #of(Stroke, double)}, point for point.
+     */
+    public static PoissonDomain graded(Stroke polygon, double spacing, DoubleBinaryOperator local) {
+        if (!(spacing > 0) || !Double.isFinite(spacing)) {
+            throw new IllegalArgumentException("the spacing must be positive and finite, got " + spacing);
+        }
+        DoubleBinaryOperator h = (x, y) -> Math.min(spacing, local.applyAsDouble(x, y));
+        Stroke rim = resample(polygon, spacing, h);
+        double[][] lattice = lattice(rim, spacing);
+        double[][] rings = rimRings(rim, spacing, h);
+        double[][] movable = lattice;
+        Triangulation t = withoutRimTriangles(rim, join(movable, rings));
+        for (int round = 0; round < REFINEMENT_ROUNDS; round++) {
+            double[][] more = centroidsOfLong(t, spacing, h);
+            if (more[0].length == 0) {
+                break;
+            }
+            movable = join(movable, more);
+            t = withoutRimTriangles(rim, join(movable, rings));
+        }
+        double[][] inner = relaxed(t, rim.size(), movable[0].length);
+        t = withoutRimTriangles(rim, inner);
+        return new PoissonDomain(t, rim.size());
+    }
+
+    /** Below this share of the spacing, the local spacing grades the domain. */
+    static final double GRADED_BELOW = 0.9;
+
+    /** Whether a local spacing of {@code local} grades a domain of {@code spacing} ({@link #graded}). */
+    public static boolean isGraded(double local, double spacing) {
+        return local < GRADED_BELOW * spacing;
+    }
+    /** A graded triangle's longest edge may be this many local spacings long before it gets its centroid. */
+    static final double REFINED_EDGE = 1.4;
+    /** Rounds of centroids: each one halves, about, a graded triangle's edges. */
+    private static final int REFINEMENT_ROUNDS = 6;
+
+    /** The centroids of the triangles whose longest edge is over {@link #REFINED_EDGE} local spacings, where the domain is graded. */
+    private static double[][] centroidsOfLong(Triangulation t, double spacing, DoubleBinaryOperator h) {
+        double[] x = t.xs(), y = t.ys();
+        int[] tris = t.flatTriangles();
+        List<double[]> found = new ArrayList<>();
+        for (int c = 0; c < tris.length; c += 3) {
+            int a = tris[c], b = tris[c + 1], d = tris[c + 2];
+            double cx = (x[a] + x[b] + x[d]) / 3, cy = (y[a] + y[b] + y[d]) / 3;
+            double wanted = h.applyAsDouble(cx, cy);
+            if (wanted >= GRADED_BELOW * spacing) {
+                continue;
+            }
+            double longest = Math.max(Math.hypot(x[b] - x[a], y[b] - y[a]),
+                    Math.max(Math.hypot(x[d] - x[b], y[d] - y[b]), Math.hypot(x[a] - x[d], y[a] - y[d])));
+            if (longest > REFINED_EDGE * wanted) {
+                found.add(new double[] {cx, cy});
+            }
+        }
+        double[][] out = new double[2][found.size()];
+        for (int i = 0; i < found.size(); i++) {
+            out[0][i] = found.get(i)[0];
+            out[1][i] = found.get(i)[1];
+        }
+        return out;
+    }
+
+    private static double[][] join(double[][] a, double[][] b) {
+        return new double[][] {concat(a[0], b[0]), concat(a[1], b[1])};
     }
 
     /** Rounds of the inner points' relaxation: enough to even the seam between lattice and stroke. */
@@ -139,11 +214,19 @@ public final class PoissonDomain {
 
     /** The stroke with every edge longer than the spacing cut into equal pieces no longer than it. */
     static Stroke resample(Stroke polygon, double spacing) {
+        return resample(polygon, spacing, (x, y) -> spacing);
+    }
+
+    /** The stroke with every edge cut into equal pieces no longer than the local spacing at its ends and middle. */
+    public static Stroke resample(Stroke polygon, double spacing, DoubleBinaryOperator local) {
         List<Point2> out = new ArrayList<>();
         int n = polygon.size();
         for (int i = 0; i < n; i++) {
             Point2 a = polygon.point(i), b = polygon.point((i + 1) % n);
-            int pieces = (int) Math.ceil(Math.hypot(b.x() - a.x(), b.y() - a.y()) / spacing);
+            double step = Math.min(local.applyAsDouble(a.x(), a.y()), local.applyAsDouble(b.x(), b.y()));
+            step = Math.min(step, local.applyAsDouble((a.x() + b.x()) / 2, (a.y() + b.y()) / 2));
+            step = step < GRADED_BELOW * spacing ? step : spacing;
+            int pieces = (int) Math.ceil(Math.hypot(b.x() - a.x(), b.y() - a.y()) / step);
             out.add(a);
             for (int k = 1; k < pieces; k++) {
                 double t = k / (double) pieces;
@@ -220,6 +303,11 @@ public final class PoissonDomain {
      * stroke than its own (a narrow neck, a sharp corner).
      */
     static double[][] rimRings(Stroke rim, double spacing) {
+        return rimRings(rim, spacing, (x, y) -> spacing);
+    }
+
+    /** The rim rings at the local spacing of each stroke point (the even domain's where it is not graded). */
+    private static double[][] rimRings(Stroke rim, double spacing, DoubleBinaryOperator local) {
         int n = rim.size();
         double twice = 0;
         for (int i = 0; i < n; i++) {
@@ -237,8 +325,10 @@ public final class PoissonDomain {
                 continue;
             }
             double nx = -dy / len * inward, ny = dx / len * inward;
+            double wanted = local.applyAsDouble(rim.x(i), rim.y(i));
+            double here = wanted < GRADED_BELOW * spacing ? wanted : spacing;
             for (int k = 1; k < RIM_RINGS; k++) {
-                double d = CLEARANCE * spacing * (k / (double) RIM_RINGS) * (k / (double) RIM_RINGS);
+                double d = CLEARANCE * here * (k / (double) RIM_RINGS) * (k / (double) RIM_RINGS);
                 double px = rim.x(i) + d * nx, py = rim.y(i) + d * ny;
                 if (near.distance(px, py) > 0.8 * d && inside(rim, px, py)) {
                     found.add(new double[] {px, py});

@@ -14,7 +14,9 @@ import org.teddyx.mesh.Vec3;
  * figure it started from; a few rounds, then {@link VolumeFairing}. With a triangle budget
  * ({@link RemeshOptions#withAdaptiveTriangles}) the target varies over the figure with its
  * curvature ({@link CurvatureSizing}), and the later rounds project onto the remeshed figure
- * faired, which has none of the inflation's ribs.
+ * faired, which has none of the inflation's ribs. With a {@link SizeField} from the figure's own
+ * shape (the medial radius of the stroke), the target is the field's where it is shorter than the
+ * uniform length, and the rounds project onto the figure as inflated, graded as finely.
  *
  * <p>The silhouette is the stroke: vertices on the rim (z = 0) stay on the rim polyline, rim
  * edges are split on it and collapsed only along it, and no other edge may join two rim vertices,
@@ -56,11 +58,15 @@ public final class IsotropicRemesher {
     /** For each vertex slot, the input vertex it is or was split from (a split takes its edge's origin's). */
     private int[] source;
 
+    /** The figure's own sizes where it asks for shorter edges than {@link #length}, or null. */
+    private final SizeField field;
+
     private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
 
-    private IsotropicRemesher(TriangleMesh input, double length, boolean withRim, boolean adaptive) {
+    private IsotropicRemesher(TriangleMesh input, double length, boolean withRim, boolean adaptive, SizeField field) {
         this.mesh = HalfEdgeMesh.of(input);
         this.length = length;
+        this.field = field;
         this.size = new double[mesh.vertexSlots()];
         Arrays.fill(size, length);
         this.surface = new NearestSurface(input, length);
@@ -76,7 +82,7 @@ public final class IsotropicRemesher {
         }
         // A guard against runaway splitting: far more vertices than the surface needs at the shortest length
         // (bounded, since the derived length never asks for more than MAX_TRIANGLES).
-        double shortest = adaptive ? CurvatureSizing.MIN_RATIO * length : length;
+        double shortest = adaptive ? CurvatureSizing.MIN_RATIO * length : field != null ? FIELD_MIN_RATIO * length : length;
         this.keepHalves = adaptive && withRim;
         this.maxVertices = Math.max(4 * input.vertexCount(), (int) (8 * area(input) / (0.433 * shortest * shortest)));
     }
@@ -86,16 +92,25 @@ public final class IsotropicRemesher {
      * {@code figure}, its rim on the figure's rim.
      */
     public static TriangleMesh remesh(TriangleMesh figure, RemeshOptions options) {
+        return remesh(figure, options, null);
+    }
+
+    /**
+     * The figure remeshed with {@code options}, and where {@code field} (may be null) asks for
+     * shorter edges than the uniform length, at its length, down to {@link #FIELD_MIN_RATIO} of
+     * the uniform one.
+     */
+    public static TriangleMesh remesh(TriangleMesh figure, RemeshOptions options, SizeField field) {
         double length = options.edgeLength() > 0 ? options.edgeLength() : targetEdgeLength(figure);
-        int adaptive = options.edgeLength() > 0 ? 0 : options.triangles();
-        TriangleMesh out = run(new IsotropicRemesher(figure, length, true, adaptive > 0), options, adaptive, figure);
+        int adaptive = options.edgeLength() > 0 || field != null ? 0 : options.triangles();
+        TriangleMesh out = run(new IsotropicRemesher(figure, length, true, adaptive > 0, field), options, adaptive, figure);
         // The derived length can overshoot the budget: on a sliver of a stroke, the rim and the ban
         // on edges across it between rim vertices keep more vertices than its area asks for (and
         // the count falls more slowly than the length's square). Then again, longer in proportion,
         // a few times at most.
         for (int retry = 0; retry < RETRIES && options.edgeLength() <= 0 && out.triangleCount() > BUDGET; retry++) {
             length *= Math.sqrt((double) out.triangleCount() / RETRY_TRIANGLES);
-            out = run(new IsotropicRemesher(figure, length, true, adaptive > 0), options, adaptive, figure);
+            out = run(new IsotropicRemesher(figure, length, true, adaptive > 0, field), options, adaptive, figure);
         }
         return out;
     }
@@ -116,7 +131,7 @@ public final class IsotropicRemesher {
         if (!(options.edgeLength() > 0)) {
             throw new IllegalArgumentException("a surface without a rim needs an edge length, not " + options.edgeLength());
         }
-        return run(new IsotropicRemesher(surface, options.edgeLength(), false, false), options, 0, surface);
+        return run(new IsotropicRemesher(surface, options.edgeLength(), false, false, null), options, 0, surface);
     }
 
     /**
@@ -129,6 +144,9 @@ public final class IsotropicRemesher {
             if (adaptive > 0 && i >= FIRST_ADAPTIVE_ROUND) {
                 r.size = CurvatureSizing.sizes(r.mesh, r.length, adaptive, r.size);
             }
+            if (r.field != null) {
+                r.sizeFromField();
+            }
             if (adaptive > 0 && r.silhouette != null && (i == 2 || i == 4)) {
                 r.fairTheSurface(MeshQuality.volume(figure));
             }
@@ -139,6 +157,28 @@ public final class IsotropicRemesher {
         }
         VolumeFairing.fair(r.mesh, r.rim, options.fairingSteps(), MeshQuality.volume(figure));
         return FoldRepair.repair(r.mesh.toTriangleMesh());
+    }
+
+    /**
+     * The shortest length a {@link SizeField} may ask for, as a fraction of the uniform one: a
+     * thin tip's rounded end, not the figure, sets how short an edge it needs, and below this the
+     * triangles it would take are better spent elsewhere.
+     */
+    static final double FIELD_MIN_RATIO = 0.2;
+
+    /** Each vertex's target from the field, at its place as the last round left it, within the uniform length. */
+    private void sizeFromField() {
+        int slots = mesh.vertexSlots();
+        if (size.length < slots) {
+            size = Arrays.copyOf(size, slots);
+        }
+        double lo = FIELD_MIN_RATIO * length;
+        for (int v = 0; v < slots; v++) {
+            if (!mesh.isVertexDeleted(v)) {
+                double wanted = field.at(mesh.x(v), mesh.y(v), mesh.z(v));
+                size[v] = Double.isNaN(wanted) || wanted >= length ? length : Math.max(lo, wanted);
+            }
+        }
     }
 
     /**
@@ -257,7 +297,7 @@ public final class IsotropicRemesher {
      * onto {@code input} until {@link #projectOnto} gives it another surface.
      */
     static IsotropicRemesher confined(TriangleMesh input, double length, boolean[] held) {
-        IsotropicRemesher r = new IsotropicRemesher(input, length, false, false);
+        IsotropicRemesher r = new IsotropicRemesher(input, length, false, false, null);
         System.arraycopy(held, 0, r.held, 0, held.length);
         r.confined = true;
         return r;

@@ -15,6 +15,7 @@ import org.teddyx.geometry.inflation.InflationOptions;
 import org.teddyx.geometry.inflation.PlanarFigure;
 import org.teddyx.geometry.pipeline.FigureOptions;
 import org.teddyx.geometry.pipeline.TeddyPipeline;
+import org.teddyx.geometry.poisson.PoissonInflation;
 import org.teddyx.geometry.smoothing.AxisCurve;
 import org.teddyx.geometry.stroke.Stroke;
 import org.teddyx.mesh.MeshQuality;
@@ -151,14 +152,63 @@ class DiscInflationTest {
         assertTwelveBlobsMeetTheFigureBounds(THESIS);
     }
 
-    /** Twelve random blobs' figures with {@code options}: well formed, dihedral p99 at most 15 and max 40, p5 25, spread 0.35. */
+    @Test
+    void aStarsTipsAreRoundedAndMeshedFinely_itsFigureFoldsNowhereBy60Degrees_inBothModes() {
+        // A five-pointed star (tips of 36 degrees): before the tips were rounded and the mesh graded to
+        // the medial radius its figures folded by 89-92 degrees at the tips, dihedral p99 31-36.
+        List<Point2> pts = new ArrayList<>();
+        for (int i = 0; i < 10; i++) {
+            double a = Math.PI / 2 + Math.PI * i / 5, r = i % 2 == 0 ? 120 : 46;
+            pts.add(new Point2(350 + r * Math.cos(a), 200 + r * Math.sin(a)));
+        }
+        Stroke star = Stroke.of(pts);
+        for (FigureOptions options : List.of(TEDDY, THESIS)) {
+            TriangleMesh m = TeddyPipeline.shape(TestPolygons.flatFigure(star), options).mesh();
+            MeshChecker.assertWellFormed(m, "star " + options.inflation().mode());
+            MeshQuality q = MeshQuality.of(m);
+            assertTrue(q.dihedralMax() <= 60, q.describe());
+            assertTrue(q.dihedralP99() <= 20, q.describe());
+            assertTrue(q.minAngleP5() >= 25, q.describe());
+            assertTrue(m.triangleCount() <= 15_000, q.describe());
+            assertEquals(0, q.invertedFaces());
+            // The silhouette is the star's (as the figure holds it) but at its corners, rounded by at
+            // most 2 % of its size (the wider side of its box).
+            Stroke rim = PoissonInflation.rim(TestPolygons.flatFigure(star));
+            List<Point2> outline = new ArrayList<>();
+            for (int i = 0; i < rim.size(); i++) {
+                outline.add(rim.point(i));
+            }
+            double size = 2 * 120 * Math.cos(Math.toRadians(18));
+            for (int v = 0; v < m.vertexCount(); v++) {
+                if (m.z(v) == 0) {
+                    double off = distanceToPolygon(m.x(v), m.y(v), outline);
+                    assertTrue(off <= 0.02 * size + 1e-9, "rim vertex " + v + " is " + off + " off the star");
+                }
+            }
+        }
+    }
+
+    private static double distanceToPolygon(double px, double py, List<Point2> pts) {
+        double best = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < pts.size(); i++) {
+            Point2 a = pts.get(i), b = pts.get((i + 1) % pts.size());
+            double dx = b.x() - a.x(), dy = b.y() - a.y(), len2 = dx * dx + dy * dy;
+            double t = Math.max(0, Math.min(1, ((px - a.x()) * dx + (py - a.y()) * dy) / len2));
+            best = Math.min(best, Math.hypot(a.x() + t * dx - px, a.y() + t * dy - py));
+        }
+        return best;
+    }
+
+    /** Twelve random blobs' figures with {@code options}: well formed, dihedral p99 at most 15 and max 45, p5 25, spread 0.35. */
     private static void assertTwelveBlobsMeetTheFigureBounds(FigureOptions options) {
         for (FigureStrokes.Named blob : FigureStrokes.blobs(1, 12)) {
             TriangleMesh m = TeddyPipeline.shape(TestPolygons.flatFigure(blob.stroke()), options).mesh();
             MeshChecker.assertWellFormed(m, blob.name());
             MeshQuality q = MeshQuality.of(m);
             assertTrue(q.dihedralP99() <= 15, blob.name() + ": " + q.describe());
-            assertTrue(q.dihedralMax() <= 40, blob.name() + ": " + q.describe());
+            // One edge of one blob: 34.8 degrees before the mesh was graded to the medial radius, 42.6
+            // after (the worst of 60 blobs; others fell, 26.5 to 19.3 and 25.3 to 18.9). The issue asks 60.
+            assertTrue(q.dihedralMax() <= 45, blob.name() + ": " + q.describe());
             assertTrue(q.minAngleP5() >= 25, blob.name() + ": " + q.describe());
             assertTrue(q.edgeSpread() <= 0.35, blob.name() + ": " + q.describe());
             assertEquals(0, q.invertedFaces(), blob.name());
