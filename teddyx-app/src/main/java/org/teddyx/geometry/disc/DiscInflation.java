@@ -153,12 +153,16 @@ public final class DiscInflation {
         // the figure is raised over a domain graded there, with the radius and the ratio smoothed on
         // the even one as above and carried over: rounds on a finer mesh would smooth over a shorter
         // distance and leave the crease along the axis.
-        DoubleBinaryOperator local = localSpacing(medial, ratio, spacing);
-        if (isGraded(even, rim, spacing, local)) {
+        boolean graded = false;
+        for (int i = 0; i < n && !graded; i++) {
+            graded = wanted(rho[i], ratio == null ? 1 : scale[i]) < GRADING_TRIGGER * spacing;
+        }
+        if (graded) {
             DomainInterpolation carried = new DomainInterpolation(t.xs(), t.ys(), tris);
-            PoissonDomain graded = PoissonDomain.graded(rim, spacing, local);
-            t = graded.triangulation();
-            m = graded.boundaryPoints();
+            DoubleBinaryOperator local = localSpacing(carried, rho, ratio == null ? null : scale, spacing);
+            PoissonDomain fine = PoissonDomain.graded(rim, spacing, local);
+            t = fine.triangulation();
+            m = fine.boundaryPoints();
             n = t.points().size();
             double[] rhoG = new double[n], scaleG = new double[n];
             for (int i = 0; i < n; i++) {
@@ -174,8 +178,7 @@ public final class DiscInflation {
         for (int i = 0; i < n; i++) {
             px[i] = t.points().get(i).x();
             py[i] = t.points().get(i).y();
-            // In the thesis's proportions the rim bends with sqrt(s) rho (see lowered).
-            wanted[i] = MedialSizing.PER_RADIUS * rho[i] * (ratio == null ? 1 : Math.sqrt(Math.min(1, scale[i])));
+            wanted[i] = wanted(rho[i], ratio == null ? 1 : scale[i]);
             if (i >= m) {
                 // The distance to the stroke, whose domain rims (even and graded) lie on one polyline.
                 medial.at(px[i], py[i], at);
@@ -185,7 +188,20 @@ public final class DiscInflation {
                 heights[i] = ratio == null ? elevation * Math.sqrt(d * (2 * r - d)) : elevation * lowered(d, r, scale[i]);
             }
         }
-        return new Raised(RaisedDomain.mirrored(t, m, heights), MedialSizing.of(px, py, wanted));
+        return new Raised(RaisedDomain.mirrored(t, m, heights), graded ? MedialSizing.of(px, py, wanted) : null);
+    }
+
+    /**
+     * The domain is graded, and the remesher sized, only where the figure asks for edges shorter
+     * than this share of the spacing somewhere. A figure with no part thinner than that meets the
+     * figure bounds with one length (the random blobs and the pen strokes: a short-lived bump of
+     * the stroke asks for 0.6-0.9 of it), and grading costs about twice the time.
+     */
+    static final double GRADING_TRIGGER = 0.5;
+
+    /** The edge length a point asks for: {@link MedialSizing#PER_RADIUS} of the radius the figure bends with there, sqrt(s) rho in the thesis's proportions (see lowered). */
+    private static double wanted(double rho, double scale) {
+        return MedialSizing.PER_RADIUS * rho * Math.sqrt(Math.min(1, scale));
     }
 
     /**
@@ -195,48 +211,16 @@ public final class DiscInflation {
     static final double DOMAIN_MIN_RATIO = 0.2;
 
     /**
-     * The domain, graded to {@link MedialSizing#PER_RADIUS} of the radius the figure will bend
-     * with (the medial radius at the nearest point of the stroke cut to {@code spacing}, lowered
-     * to sqrt(s) of it in the thesis's proportions), within [{@link #DOMAIN_MIN_RATIO}, 1] of
-     * {@code spacing}: the figure the remesher projects onto must be as fine as the edges it
-     * asks for, or a thin limb's edges lie flat on its few wide facets.
+     * The local spacing of the graded domain: {@link MedialSizing#PER_RADIUS} of the radius the
+     * figure bends with (the smoothed medial radius of the even domain, lowered to sqrt(s) of it
+     * in the thesis's proportions), at least {@link #DOMAIN_MIN_RATIO} of {@code spacing}: the
+     * figure the remesher projects onto must be as fine as the edges it asks for, or a thin limb's
+     * edges lie flat on its few wide facets. The smoothed radius, not the stroke's own: a small
+     * bump of the stroke has a small medial radius but no thin part behind it, and the figure's
+     * heights follow the smoothed one.
      */
-    private static DoubleBinaryOperator localSpacing(MedialRadius medial, MeasureRatio ratio, double spacing) {
-        double[] at = new double[2];
-        return (x, y) -> {
-            medial.at(x, y, at);
-            double s = ratio == null ? 1 : Math.sqrt(Math.min(1, ratio.nearest(x, y)));
-            return Math.max(DOMAIN_MIN_RATIO * spacing, MedialSizing.PER_RADIUS * at[1] * s);
-        };
-    }
-
-    /**
-     * Whether the local spacing grades the domain anywhere: at a point or a triangle's centroid of
-     * the even domain, or at a point or an edge's middle of the stroke (where the graded domain's
-     * rim is cut). Where it does not, the even domain is the figure's, as it was before grading.
-     */
-    private static boolean isGraded(PoissonDomain even, Stroke rim, double spacing, DoubleBinaryOperator local) {
-        Triangulation t = even.triangulation();
-        double[] x = t.xs(), y = t.ys();
-        for (int i = 0; i < x.length; i++) {
-            if (PoissonDomain.isGraded(local.applyAsDouble(x[i], y[i]), spacing)) {
-                return true;
-            }
-        }
-        int[] tris = t.flatTriangles();
-        for (int c = 0; c < tris.length; c += 3) {
-            double cx = (x[tris[c]] + x[tris[c + 1]] + x[tris[c + 2]]) / 3, cy = (y[tris[c]] + y[tris[c + 1]] + y[tris[c + 2]]) / 3;
-            if (PoissonDomain.isGraded(local.applyAsDouble(cx, cy), spacing)) {
-                return true;
-            }
-        }
-        for (int i = 0; i < rim.size(); i++) {
-            int j = (i + 1) % rim.size();
-            if (PoissonDomain.isGraded(local.applyAsDouble((rim.x(i) + rim.x(j)) / 2, (rim.y(i) + rim.y(j)) / 2), spacing)) {
-                return true;
-            }
-        }
-        return false;
+    private static DoubleBinaryOperator localSpacing(DomainInterpolation even, double[] rho, double[] scale, double spacing) {
+        return (x, y) -> Math.max(DOMAIN_MIN_RATIO * spacing, wanted(even.at(rho, x, y), scale == null ? 1 : even.at(scale, x, y)));
     }
 
     /** Which of {@code resampled}'s points are {@code rim}'s own, in order (the rest were put on its edges). */

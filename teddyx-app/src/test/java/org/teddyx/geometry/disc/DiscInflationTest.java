@@ -199,16 +199,14 @@ class DiscInflationTest {
         return best;
     }
 
-    /** Twelve random blobs' figures with {@code options}: well formed, dihedral p99 at most 15 and max 45, p5 25, spread 0.35. */
+    /** Twelve random blobs' figures with {@code options}: well formed, dihedral p99 at most 15 and max 40, p5 25, spread 0.35. */
     private static void assertTwelveBlobsMeetTheFigureBounds(FigureOptions options) {
         for (FigureStrokes.Named blob : FigureStrokes.blobs(1, 12)) {
             TriangleMesh m = TeddyPipeline.shape(TestPolygons.flatFigure(blob.stroke()), options).mesh();
             MeshChecker.assertWellFormed(m, blob.name());
             MeshQuality q = MeshQuality.of(m);
             assertTrue(q.dihedralP99() <= 15, blob.name() + ": " + q.describe());
-            // One edge of one blob: 34.8 degrees before the mesh was graded to the medial radius, 42.6
-            // after (the worst of 60 blobs; others fell, 26.5 to 19.3 and 25.3 to 18.9). The issue asks 60.
-            assertTrue(q.dihedralMax() <= 45, blob.name() + ": " + q.describe());
+            assertTrue(q.dihedralMax() <= 40, blob.name() + ": " + q.describe());
             assertTrue(q.minAngleP5() >= 25, blob.name() + ": " + q.describe());
             assertTrue(q.edgeSpread() <= 0.35, blob.name() + ": " + q.describe());
             assertEquals(0, q.invertedFaces(), blob.name());

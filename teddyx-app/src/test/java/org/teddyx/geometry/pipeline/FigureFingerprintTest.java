@@ -38,23 +38,23 @@ class FigureFingerprintTest {
     // again when Teddy's mode on the default route took its heights from the medial radius (the
     // disc inflation), a change of the figure on purpose, and the "beautified thesis" ones (with
     // PART, the teddy sample in the thesis's mode on the default route) when the thesis's mode
-    // followed it, its heights lowered by the thesis's measure; all "beautified thesis" and
-    // "beautified teddy" ones (and PART) again when sharp corners were rounded and the figure
-    // graded to the medial radius.
+    // followed it, its heights lowered by the thesis's measure; the beautified chordal ones of the
+    // strokes with a sharp corner or a thin part (and PART) again when sharp corners were rounded
+    // and such figures graded to the medial radius.
     private static final List<String> FIGURES = List.of(
             "ten-point faithful thesis ef7ea7b23a4860b2 d1c39a71fc839859 d1c39a71fc839859",
             "ten-point faithful teddy e214bb7dfffb976d b33b25b4d0f2908d b33b25b4d0f2908d",
             "ten-point faithful poisson 735e014098faf4f5 fdbe60ed8805ca03 fdbe60ed8805ca03",
-            "ten-point beautified thesis 735e014098faf4f5 ce4d389d8d25a304 9d6c7450967f5608",
-            "ten-point beautified teddy 735e014098faf4f5 9893e029c87f4c5e 37167d4bc63e7fb3",
+            "ten-point beautified thesis 735e014098faf4f5 dfd29477f454a2fd 6dd45459e182f804",
+            "ten-point beautified teddy 735e014098faf4f5 1760fddf799b0de3 94e8151b0d68fd32",
             "ten-point beautified poisson 735e014098faf4f5 fdbe60ed8805ca03 9307118182ee406a",
             "ten-point thesis cdt f01dae32fb25151c 7d6b0bf2d437c08a 7d6b0bf2d437c08a",
             "ten-point refined ef7ea7b23a4860b2 d1c39a71fc839859 40b842ec6be3385e",
             "teddy faithful thesis 3e5d2d37ec3a44f2 66b06f63d26199d8 66b06f63d26199d8",
             "teddy faithful teddy 4a28954acfe031eb fd4a9d2fc80edc34 fd4a9d2fc80edc34",
             "teddy faithful poisson 7eb6a7e19b314dda e27dada7331a7b00 e27dada7331a7b00",
-            "teddy beautified thesis 7eb6a7e19b314dda aff50e40d028b628 38232804c4ca325d",
-            "teddy beautified teddy 7eb6a7e19b314dda 8622a2c8fb615265 1f93a17e84598e9e",
+            "teddy beautified thesis 7eb6a7e19b314dda 28ca6b48de7b561a 8d250e475de83a46",
+            "teddy beautified teddy 7eb6a7e19b314dda a7df062fc83de4e6 17cfd356c27fd9a5",
             "teddy beautified poisson 7eb6a7e19b314dda e27dada7331a7b00 7ad93a431265fa71",
             "teddy thesis cdt 1a3be436b470c468 f1e300d6b8302767 f1e300d6b8302767",
             "teddy refined 3e5d2d37ec3a44f2 66b06f63d26199d8 bb40544494066ba7",
@@ -77,16 +77,16 @@ class FigureFingerprintTest {
             "blob.json faithful thesis 7ccd3739c7d1743 d296b6a5a2cc6ab4 d296b6a5a2cc6ab4",
             "blob.json faithful teddy f41e78c8d0a85c27 ad9cdb75c7944974 ad9cdb75c7944974",
             "blob.json faithful poisson e8ff6ec8df0c7407 4523751e67c67b07 4523751e67c67b07",
-            "blob.json beautified thesis e8ff6ec8df0c7407 a1bf758aaf954ede 6d05cb93e253c16e",
-            "blob.json beautified teddy e8ff6ec8df0c7407 fe5a823102ac6353 527af5fb21c370b1",
+            "blob.json beautified thesis e8ff6ec8df0c7407 fb2221ec50044a27 7538a3179e8111a",
+            "blob.json beautified teddy e8ff6ec8df0c7407 75772a43c4335b87 678f18512b0e0c5d",
             "blob.json beautified poisson e8ff6ec8df0c7407 4523751e67c67b07 643e562dadaf05ed",
             "blob.json thesis cdt 58e6dcba04edb836 3654bf06d85ccb22 3654bf06d85ccb22",
             "blob.json refined 7ccd3739c7d1743 d296b6a5a2cc6ab4 6930a181936bd46f",
             "corner-loops.json faithful thesis 2a1c4c67279121d9 30f0f1f9c33109f9 30f0f1f9c33109f9",
             "corner-loops.json faithful teddy 14e5b90d93106deb c1a6c03153a28e9d c1a6c03153a28e9d",
             "corner-loops.json faithful poisson 762e9ccf1e5b672f b8969d5a54fddd9f b8969d5a54fddd9f",
-            "corner-loops.json beautified thesis 762e9ccf1e5b672f 1f0eb025d38cdae e11c5bba2542e2fd",
-            "corner-loops.json beautified teddy 762e9ccf1e5b672f 36aed36349d80a4b 673a77f03ca35338",
+            "corner-loops.json beautified thesis 762e9ccf1e5b672f 9741b43252326164 7606dd131febeaf3",
+            "corner-loops.json beautified teddy 762e9ccf1e5b672f f88ea80be313e844 456c8def676a47dd",
             "corner-loops.json beautified poisson 762e9ccf1e5b672f b8969d5a54fddd9f fb84de6bf57b480a",
             "corner-loops.json thesis cdt 828d1ccfc3024a35 3c8b84db46410b03 3c8b84db46410b03",
             "corner-loops.json refined 2a1c4c67279121d9 30f0f1f9c33109f9 e31da4c72192e2af",
@@ -101,52 +101,51 @@ class FigureFingerprintTest {
             "overshoot.json faithful thesis 4f32a576bcab5192 2e73754eb99cf6e5 2e73754eb99cf6e5",
             "overshoot.json faithful teddy cacf5927c4043fb1 4ca53c1ea7ad4c75 4ca53c1ea7ad4c75",
             "overshoot.json faithful poisson 1700c19a80ab0ec0 e4dfb51ade7c7654 e4dfb51ade7c7654",
-            "overshoot.json beautified thesis 1700c19a80ab0ec0 ebd274721a8efae1 e083d5ceb68d256d",
-            "overshoot.json beautified teddy 1700c19a80ab0ec0 dcf99ef88f07f5b7 5457a1b0ccbcba5b",
+            "overshoot.json beautified thesis 1700c19a80ab0ec0 4a30c9fc83dd3255 a91a13a412026ea6",
+            "overshoot.json beautified teddy 1700c19a80ab0ec0 92a9f3562e2f53b9 87496436f1ccccce",
             "overshoot.json beautified poisson 1700c19a80ab0ec0 e4dfb51ade7c7654 91b5cd20fa15a0a9",
             "overshoot.json thesis cdt b3a16f975b7eff7 4f82a01d675f37c0 4f82a01d675f37c0",
             "overshoot.json refined 4f32a576bcab5192 2e73754eb99cf6e5 69c550c5c1433910",
             "blob 21/0 (218 points) faithful thesis 7c396c0a19e835ce d5837fbf5946c87e d5837fbf5946c87e",
             "blob 21/0 (218 points) faithful teddy e92dcd09394e71eb 528797ca3105e1c6 528797ca3105e1c6",
             "blob 21/0 (218 points) faithful poisson 6c9c7548c8ad5328 29d22cad621f87d4 29d22cad621f87d4",
-            "blob 21/0 (218 points) beautified thesis 6c9c7548c8ad5328 c612d31bd667bbfc 9e1a409b5ae517e0",
-            "blob 21/0 (218 points) beautified teddy 6c9c7548c8ad5328 dac82148a0668f0c 6e11efe2df9a16ac",
+            "blob 21/0 (218 points) beautified thesis 6c9c7548c8ad5328 8a3fa88ce6868acc 80d27edde517374d",
+            "blob 21/0 (218 points) beautified teddy 6c9c7548c8ad5328 da9b4d88a54199a0 ca1627d7443bd257",
             "blob 21/0 (218 points) beautified poisson 6c9c7548c8ad5328 29d22cad621f87d4 6ba206b322bb0c23",
             "blob 21/0 (218 points) thesis cdt fab206a56d202a37 62cbc3855bc685 62cbc3855bc685",
             "blob 21/0 (218 points) refined 7c396c0a19e835ce d5837fbf5946c87e e81d6c26f5f52bb8",
             "blob 21/1 (250 points) faithful thesis 1a550044756fa26a cee19ce242802d89 cee19ce242802d89",
             "blob 21/1 (250 points) faithful teddy e2df1038e3bdafde 558cbfc13bd71c1 558cbfc13bd71c1",
             "blob 21/1 (250 points) faithful poisson b304ae570cf60918 39a07d0a734ccd11 39a07d0a734ccd11",
-            "blob 21/1 (250 points) beautified thesis b304ae570cf60918 15d9b51a57cbf777 817e5860b5a02be3",
-            "blob 21/1 (250 points) beautified teddy b304ae570cf60918 7b0f9c7fe18c0ad7 26a16c75cef33298",
+            "blob 21/1 (250 points) beautified thesis b304ae570cf60918 4151ccc29d342029 e0a28c8a3e5b3440",
+            "blob 21/1 (250 points) beautified teddy b304ae570cf60918 805f3275aa1a8331 4734c2928421e10c",
             "blob 21/1 (250 points) beautified poisson b304ae570cf60918 39a07d0a734ccd11 6348422f3ffe7e48",
             "blob 21/1 (250 points) thesis cdt 2b34692175f26b51 f2ae0b53eaa793fc f2ae0b53eaa793fc",
             "blob 21/1 (250 points) refined 1a550044756fa26a cee19ce242802d89 ac674e2da9796ff",
             "blob 21/2 (223 points) faithful thesis 6d3e6727186ede9c e82281cc0cf23bee e82281cc0cf23bee",
             "blob 21/2 (223 points) faithful teddy 41db336d54f4119c ccb3a70a70382396 ccb3a70a70382396",
             "blob 21/2 (223 points) faithful poisson 576b3a33d30c5b4d e5e72669eebcffab e5e72669eebcffab",
-            "blob 21/2 (223 points) beautified thesis 576b3a33d30c5b4d 584f191ee51e8ed5 ac2788764fc060e5",
-            "blob 21/2 (223 points) beautified teddy 576b3a33d30c5b4d d541c1da0e824fe4 b447dbe61a538516",
+            "blob 21/2 (223 points) beautified thesis 576b3a33d30c5b4d 4f84f9c87df6ed67 d0febb8964968cb6",
+            "blob 21/2 (223 points) beautified teddy 576b3a33d30c5b4d c7fb775262227d1f edf756b08341b95b",
             "blob 21/2 (223 points) beautified poisson 576b3a33d30c5b4d e5e72669eebcffab b6a7c4d2ede991a0",
             "blob 21/2 (223 points) thesis cdt a5c47720673c551f 876490c7125ea8fd 876490c7125ea8fd",
             "blob 21/2 (223 points) refined 6d3e6727186ede9c e82281cc0cf23bee 2139610834ebc03",
             "pen 40 faithful thesis d5209e1bd3582dd1 77599a760e7d4572 77599a760e7d4572",
             "pen 40 faithful teddy 3e227bd98e953f53 82653088378246c2 82653088378246c2",
             "pen 40 faithful poisson c6459faeb1bddfcd 9ec2ddcd731e9efb 9ec2ddcd731e9efb",
-            "pen 40 beautified thesis c6459faeb1bddfcd f3efd9c948d9b44b 9d8a916589ed43e1",
-            "pen 40 beautified teddy c6459faeb1bddfcd 30800d90839db5ab 69036fb7dbb37bf5",
+            "pen 40 beautified thesis c6459faeb1bddfcd bd89c7368f678e35 87db63af6525d159",
+            "pen 40 beautified teddy c6459faeb1bddfcd ec6f264ab6b6aac5 3a73c1ef14642ecc",
             "pen 40 beautified poisson c6459faeb1bddfcd 9ec2ddcd731e9efb b192f0ae894e8bbc",
             "pen 40 thesis cdt 3b1723d3956c8bef bcb12481871b0ec4 bcb12481871b0ec4",
             "pen 40 refined d5209e1bd3582dd1 77599a760e7d4572 3415b186df3c072a",
             "pen 150 faithful thesis a6d37272af38faad cd7bd766a2981063 cd7bd766a2981063",
             "pen 150 faithful teddy 5a0fab5d43f439bd 9916e5361675a7af 9916e5361675a7af",
             "pen 150 faithful poisson 9669492d9c5404b1 b5012da27c967f9d b5012da27c967f9d",
-            "pen 150 beautified thesis 9669492d9c5404b1 e21cb017678b93c2 ff95ac1fc5a7c73c",
-            "pen 150 beautified teddy 9669492d9c5404b1 a50f8a97565e46c7 d7030bfc98437cc8",
+            "pen 150 beautified thesis 9669492d9c5404b1 279ce3438239af54 6bb25c7775a1b657",
+            "pen 150 beautified teddy 9669492d9c5404b1 645076138e6181c e1951cc747761700",
             "pen 150 beautified poisson 9669492d9c5404b1 b5012da27c967f9d 50ba97c6c7506b01",
             "pen 150 thesis cdt a260dc7db05aadc6 49c43e3b7b16cd8c 49c43e3b7b16cd8c",
-            "pen 150 refined a6d37272af38faad cd7bd766a2981063 2e13e8de5eee5599"
-);
+            "pen 150 refined a6d37272af38faad cd7bd766a2981063 2e13e8de5eee5599");
     private static final List<String> PICTURES = List.of(
             "exact/bean-1-stroke.png b8f6e6fa0f5a9100",
             "exact/bean-2-convex-split.png 708eb7b5ebf6a5fc",
@@ -338,7 +337,7 @@ class FigureFingerprintTest {
         assertEquals(PART, Long.toHexString(fingerprint(NewPart.of(Stroke.of(teddy.xs(), y, null), -1))));
     }
 
-    private static final String PART = "38232804c4ca325d";
+    private static final String PART = "8d250e475de83a46";
 
     @Test
     void theFiguresCommandWritesTheSamePicturesByteForByte(@TempDir Path dir) throws IOException, InterruptedException {
