@@ -106,11 +106,13 @@ public final class Cutting {
     }
 
     /**
-     * How many edge rings on each side of the rim are remeshed onto the rounded blend: enough for
-     * the widest crease (a stroke grazing the surface leaves 150 degrees between the face and the
-     * figure) to turn by a few degrees an edge.
+     * How far, in the figure's edges, the rounded blend reaches on each side of the rim where the
+     * face meets the figure at a right angle; a sharper crease (a stroke crossing the figure's
+     * outline at a slant leaves up to 150 degrees between the face and the figure) reaches
+     * further ({@code SeamRemesher}). Six reached a dihedral p99 over the edited region of 14.5-34
+     * degrees on the random cuts, eight 12.5-32.
      */
-    static final int RIM_RINGS = 6;
+    static final int RIM_RINGS = 8;
 
     /** The triangles of the remeshed cut faces: those whose corners all come from a face or its rim. */
     private static int faceTriangles(SeamRemesher.Remeshed blended, boolean[] rim, int figureVertices) {

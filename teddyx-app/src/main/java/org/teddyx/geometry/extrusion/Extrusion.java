@@ -99,10 +99,12 @@ public final class Extrusion {
     }
 
     /**
-     * How many edge rings on each side of the joint are remeshed onto the rounded blend: the
-     * figure's surface and the part's first rings, where it rises out of the hole.
+     * How far, in the figure's edges, the rounded blend reaches on the figure's side of the joint
+     * where the part rises at a right angle (further where the joint is sharper; the part is
+     * remeshed whole): six reached a dihedral p99 over the edited region of 22.5 degrees at worst
+     * on the random extrusions and cavities, eight 18.9.
      */
-    static final int JOINT_RINGS = 6;
+    static final int JOINT_RINGS = 8;
 
     /**
      * Refuses a part that runs into the figure: one of its vertices lies inside the figure as it

@@ -1,19 +1,20 @@
 package org.teddyx.geometry.remesh;
 
-import java.util.ArrayDeque;
 import java.util.Arrays;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
+import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.TriangleMesh;
-import org.teddyx.mesh.VertexRings;
 
 /**
- * The isotropic remeshing ({@link IsotropicRemesher}) confined to the faces within a few edge
- * rings of a seam, such as a cut face's rim or the joint of an extruded part, and projected onto a
- * smooth blend of the two sides instead of the crease between them: each round splits, collapses,
- * flips, relaxes and projects, then places the region's vertices on the thin-plate surface over
- * the rest ({@link ThinPlateFairing}), which the next round projects onto. The crease becomes a
- * rounded fillet a few edges wide, of even triangles; every vertex further from the seam, and
- * every face of such vertices only, is kept exactly. See docs/cutting.md and docs/extrusion.md.
+ * The isotropic remeshing ({@link IsotropicRemesher}) confined to a band round a seam, such as a
+ * cut face's rim or the joint of an extruded part, and projected onto a smooth blend of the two
+ * sides instead of the crease between them: each round splits, collapses, flips, relaxes and
+ * projects, then places the band's vertices on the thin-plate surface over the rest
+ * ({@link ThinPlateFairing}), which the next round projects onto. The band is as wide as the
+ * crease needs ({@link SeamReach}: a few edges where the sides meet at a right angle, more where
+ * they meet at a sharp wedge), so the crease becomes a rounded fillet of even triangles; every
+ * vertex further from the seam, and every face of such vertices only, is kept exactly. See
+ * docs/cutting.md and docs/extrusion.md.
  */
 public final class SeamRemesher {
     /** Remeshing rounds, each followed by the thin-plate blend. */
@@ -33,9 +34,10 @@ public final class SeamRemesher {
     private SeamRemesher() {}
 
     /**
-     * {@code figure}, a closed manifold, remeshed over the vertices fewer than {@code rings} edge
-     * rings from the {@code seam} vertices, at {@link #SHORTER} of the mean length of their edges;
-     * closed, manifold and of the same genus.
+     * {@code figure}, a closed manifold, remeshed over the band round the {@code seam} vertices,
+     * {@code rings} of the figure's edges at the seam wide where the crease is a right angle or
+     * less and wider where it is sharper ({@link SeamReach}), at {@link #SHORTER} of the mean
+     * length of the band's edges; closed, manifold and of the same genus.
      */
     public static Remeshed remesh(TriangleMesh figure, boolean[] seam, int rings) {
         return remesh(figure, seam, rings, new boolean[figure.vertexCount()]);
@@ -48,21 +50,20 @@ public final class SeamRemesher {
      */
     public static Remeshed remesh(TriangleMesh figure, boolean[] seam, int rings, boolean[] alsoFree) {
         int n = figure.vertexCount();
-        int[] ring = distances(figure, seam, rings + 1);
+        double unit = seamEdge(figure, seam);
+        SeamReach reach = SeamReach.of(figure, seam, rings * unit, WIDEST * unit);
+        double[] share = reach.shares(figure, seam, 2);
         boolean[] held = new boolean[n];
         for (int v = 0; v < n; v++) {
-            held[v] = !alsoFree[v] && (ring[v] < 0 || ring[v] >= rings);
-            if (!held[v]) {
-                ring[v] = Math.min(ring[v] < 0 ? rings : ring[v], rings);
-            }
+            held[v] = !alsoFree[v] && !(share[v] < 1);
         }
         double length = SHORTER * meanFreeEdge(figure, held);
         IsotropicRemesher r = IsotropicRemesher.confined(figure, length, held);
-        TriangleMesh raw = near(figure, ring, rings);
+        TriangleMesh raw = near(figure, held);
         r.projectOnto(raw);
         NearestSurface crease = new NearestSurface(raw, length);
-        SeamDistance toSeam = new SeamDistance(figure, seam);
         HalfEdgeMesh mesh = r.mesh();
+        double volume = MeshQuality.volume(figure), pull = 1;
         for (int round = 0; round < ROUNDS + SETTLING_ROUNDS; round++) {
             r.round();
             if (round < ROUNDS) {
@@ -74,10 +75,22 @@ public final class SeamRemesher {
                     free[v] = !mesh.isVertexDeleted(v) && !r.isHeld(v);
                     if (free[v]) {
                         crease.project(anchor, 3 * v);
-                        weight[v] = anchorWeight(toSeam.distance(mesh.x(v), mesh.y(v), mesh.z(v)) / (rings * length));
+                        weight[v] = pull * anchorWeight(reach.share(mesh.x(v), mesh.y(v), mesh.z(v)));
                     }
                 }
+                double[] before = mesh.copyPositions();
                 ThinPlateFairing.fair(mesh, free, anchor, weight);
+                // The blend may take at most VOLUME_BUDGET of the figure's volume: where it takes
+                // more (a small tip cut off, its rim a sharp crease nearly all round), the pull back
+                // to the figure is made stronger, for this round and the next, until it does not.
+                for (int t = 0; t < TIGHTENINGS && MeshQuality.volume(mesh.toTriangleMesh()) < (1 - VOLUME_BUDGET) * volume; t++) {
+                    pull *= TIGHTENING;
+                    for (int v = 0; v < slots; v++) {
+                        weight[v] *= TIGHTENING;
+                    }
+                    mesh.setPositions(before.clone());
+                    ThinPlateFairing.fair(mesh, free, anchor, weight);
+                }
                 r.projectOnto(region(mesh, r));
             }
         }
@@ -95,57 +108,48 @@ public final class SeamRemesher {
     }
 
     /**
-     * How strongly a free vertex keeps to the surface as it was, at {@code share} of the
-     * region's width from the seam: nothing near the seam, where the crease is to be rounded, and
-     * growing as its fourth power, so that the blend stays narrow and the figure's own shape is
-     * kept where the region meets the rest (a weaker or flatter pull, measured on the cut's random
-     * cases, took up to a fifth of the volume of a cut tip; a stronger one left creases of 65
-     * degrees).
+     * How strongly a free vertex keeps to the surface as it was, at {@code share} of the band's
+     * reach from the seam: nothing near the seam, where the crease is to be rounded, and growing
+     * as its sixth power, so that the fillet takes most of the band and the figure's own shape is
+     * kept where the band meets the rest. On the cut's random cases, the worst 1 % of the band's
+     * dihedral angles lay 1-2 of the figure's edges from the rim with a pull growing as the
+     * fourth power from a fifth of it (the fillet a few edges wide however wide the band); the
+     * sixth power, 12 times as strong at the band's edge, spreads the turn over the band.
      */
     static double anchorWeight(double share) {
-        double s2 = Math.min(share, MAX_SHARE) * Math.min(share, MAX_SHARE);
-        return ANCHOR * s2 * s2;
+        double s = Math.min(share, MAX_SHARE), s2 = s * s;
+        return ANCHOR * s2 * s2 * s2;
     }
 
-    /** The pull's weight at the region's width from the seam. */
-    static final double ANCHOR = 5;
-    /** Beyond twice the region's width (on a part remeshed whole) the pull grows no more: it keeps the vertex on the surface already. */
+    /** The pull's weight at the band's reach from the seam. */
+    static final double ANCHOR = 60;
+    /** Beyond twice the band's reach (on a part remeshed whole) the pull grows no more: it keeps the vertex on the surface already. */
     static final double MAX_SHARE = 2;
 
     /**
-     * The region's target edge length over its edges' mean as they were: shorter edges turn a
-     * rounded crease by fewer degrees each, within the figure-quality bound of the edge lengths'
-     * spread (0.19 at most on the cut's random cases, against 0.35 allowed; 0.5 came to 0.35).
+     * The share of the figure's volume the blend may take. A fillet round enough for a sharp
+     * crease takes more where the crease runs nearly all round a small part (a tip cut off, its
+     * rim a wedge): there the pull back to the figure is made {@link #TIGHTENING} times stronger,
+     * at most {@link #TIGHTENINGS} times a round, until the blend keeps the rest, which narrows
+     * the fillet on that part alone.
      */
-    static final double SHORTER = 0.7;
+    static final double VOLUME_BUDGET = 0.07;
+    static final int TIGHTENINGS = 2;
+    static final double TIGHTENING = 4;
 
-    /** Each vertex's distance in edges from the seam, up to {@code limit}; -1 beyond it. */
-    static int[] distances(TriangleMesh figure, boolean[] seam, int limit) {
-        int n = figure.vertexCount();
-        int[][] rings = VertexRings.of(figure.triangles(), n);
-        int[] ring = new int[n];
-        Arrays.fill(ring, -1);
-        ArrayDeque<Integer> queue = new ArrayDeque<>();
-        for (int v = 0; v < n; v++) {
-            if (seam[v]) {
-                ring[v] = 0;
-                queue.add(v);
-            }
-        }
-        while (!queue.isEmpty()) {
-            int v = queue.poll();
-            if (ring[v] == limit) {
-                continue;
-            }
-            for (int w : rings[v]) {
-                if (ring[w] < 0) {
-                    ring[w] = ring[v] + 1;
-                    queue.add(w);
-                }
-            }
-        }
-        return ring;
-    }
+    /**
+     * The widest reach of the band, in the figure's edges at the seam: a crease of 130 degrees
+     * (the sharpest a random cut makes, less a few) would reach 13 at the right angle's 6.
+     */
+    static final double WIDEST = 12;
+
+    /**
+     * The band's target edge length over its edges' mean as they were: shorter edges turn a
+     * rounded crease by fewer degrees each, within the figure-quality bound of the edge lengths'
+     * spread (0.23 at most on the cut's random cases and 0.28 on the extrusions', against 0.35
+     * allowed; 0.6 came to 0.26 on the cuts, 0.5 to 0.35).
+     */
+    static final double SHORTER = 0.65;
 
     /** The mean length of the edges with a free end: the region's own scale. */
     private static double meanFreeEdge(TriangleMesh m, boolean[] held) {
@@ -162,13 +166,19 @@ public final class SeamRemesher {
         return sum / count;
     }
 
-    /** The faces with a corner within {@code rings} of the seam: the region and the held ring round it. */
-    private static TriangleMesh near(TriangleMesh m, int[] ring, int rings) {
+    /** The faces with a free corner and those next to them: the region and the held ring round it. */
+    private static TriangleMesh near(TriangleMesh m, boolean[] held) {
         int[] t = m.triangles();
+        boolean[] touched = new boolean[m.vertexCount()];
+        for (int f = 0; f < t.length; f += 3) {
+            if (!held[t[f]] || !held[t[f + 1]] || !held[t[f + 2]]) {
+                touched[t[f]] = touched[t[f + 1]] = touched[t[f + 2]] = true;
+            }
+        }
         int[] out = new int[t.length];
         int k = 0;
         for (int f = 0; f < t.length; f += 3) {
-            if (within(ring, t[f], rings) || within(ring, t[f + 1], rings) || within(ring, t[f + 2], rings)) {
+            if (touched[t[f]] || touched[t[f + 1]] || touched[t[f + 2]]) {
                 System.arraycopy(t, f, out, k, 3);
                 k += 3;
             }
@@ -176,8 +186,13 @@ public final class SeamRemesher {
         return new TriangleMesh(m.positions(), Arrays.copyOf(out, k));
     }
 
-    private static boolean within(int[] ring, int v, int rings) {
-        return ring[v] >= 0 && ring[v] <= rings;
+    /** The mean length of the figure's edges at the seam: the unit the band's reach is measured in. */
+    private static double seamEdge(TriangleMesh m, boolean[] seam) {
+        boolean[] held = new boolean[seam.length];
+        for (int v = 0; v < held.length; v++) {
+            held[v] = !seam[v];
+        }
+        return meanFreeEdge(m, held);
     }
 
     /** The faces with a free corner, and those next to them, as the mesh is now. */

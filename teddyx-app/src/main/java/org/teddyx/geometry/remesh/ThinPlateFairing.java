@@ -128,11 +128,17 @@ final class ThinPlateFairing {
         for (int i = 0; i < freeCount; i++) {
             r[m + i] = root[i] * (anchor[3 * vertexOf[i] + k] - x[i]);
         }
+        // Preconditioned by the normal equations' diagonal (Jacobi): the pull's weights range
+        // from nothing at the seam to sixty at the band's edge, and the plain iteration took 4.4
+        // times the base's iterations on the cut's random cases.
         double[] s = transposed(r, root);
-        double[] d = s.clone();
-        double gamma = dot(s, s), start = gamma;
+        double[] z = scaled(s, root);
+        double[] d = z.clone();
+        double gamma = dot(s, z), start = gamma;
         double[] q = new double[m + freeCount];
+        int its = 0;
         for (int it = 0; it < MAX_ITERATIONS && gamma > TOLERANCE * TOLERANCE * start && gamma > 0; it++) {
+            its++;
             applied(d, q, root);
             double qq = dot(q, q);
             if (!(qq > 0)) {
@@ -146,17 +152,48 @@ final class ThinPlateFairing {
                 r[i] -= alpha * q[i];
             }
             s = transposed(r, root);
-            double next = dot(s, s);
+            z = scaled(s, root);
+            double next = dot(s, z);
             double beta = next / gamma;
             gamma = next;
             for (int i = 0; i < freeCount; i++) {
-                d[i] = s[i] + beta * d[i];
+                d[i] = z[i] + beta * d[i];
             }
         }
         for (int i = 0; i < freeCount; i++) {
             p[3 * vertexOf[i] + k] = x[i];
         }
     }
+
+    /** s divided by the diagonal of A^T A. */
+    private double[] scaled(double[] s, double[] root) {
+        if (diagonal == null) {
+            diagonal = new double[freeCount];
+            for (int v : rows) {
+                double c = 1.0 / ring[v].length;
+                for (int w : ring[v]) {
+                    if (free[w] >= 0) {
+                        diagonal[free[w]] += c * c;
+                    }
+                }
+                if (free[v] >= 0) {
+                    // v's own coefficient is -1, less c for each time v appears in its own ring (never).
+                    diagonal[free[v]] += 1;
+                }
+            }
+            for (int i = 0; i < freeCount; i++) {
+                diagonal[i] += root[i] * root[i];
+            }
+        }
+        double[] out = new double[freeCount];
+        for (int i = 0; i < freeCount; i++) {
+            out[i] = s[i] / diagonal[i];
+        }
+        return out;
+    }
+
+    /** The diagonal of the normal equations, made on the first solve (the same for the three coordinates). */
+    private double[] diagonal;
 
     private double umbrella(double[] p, int k, int v) {
         double sum = 0;

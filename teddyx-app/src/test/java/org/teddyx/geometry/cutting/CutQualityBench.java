@@ -39,9 +39,9 @@ final class CutQualityBench {
                 bad += formed ? 0 : 1;
                 double kept = MeshQuality.volume(rounded.mesh()) / MeshQuality.volume(sharp.mesh());
                 System.out.printf(Locale.ROOT,
-                        "%-22s own max %5.1f p99 %5.1f | whole max %5.1f p99 %5.1f p5 %4.1f spread %.3f | region max %5.1f p99 %5.1f p5 %4.1f foreign %d | volume %.3f %s %4.0f ms (sharp %3.0f)%n",
+                        "%-22s own max %5.1f p99 %5.1f | whole max %5.1f p99 %5.1f p5 %4.1f spread %.3f | region max %5.1f p99 %5.1f p5 %4.1f foreign %d | volume %.3f of %.3f %s %4.0f ms (sharp %3.0f)%n",
                         blob.name(), own.dihedralMax(), own.dihedralP99(), q.dihedralMax(), q.dihedralP99(), q.minAngleP5(), q.edgeSpread(), r.dihedralMax(), r.dihedralP99(),
-                        r.minAngleP5(), r.foreignKeptFaces(), kept, formed ? "ok" : "BAD", (t2 - t1) / 1e6, (t1 - t0) / 1e6);
+                        r.minAngleP5(), r.foreignKeptFaces(), kept, MeshQuality.volume(sharp.mesh()) / MeshQuality.volume(figure), formed ? "ok" : "BAD", (t2 - t1) / 1e6, (t1 - t0) / 1e6);
                 worst[0] = Math.max(worst[0], q.dihedralMax());
                 worst[1] = Math.max(worst[1], r.dihedralP99());
                 worst[2] = Math.min(worst[2], q.minAngleP5());

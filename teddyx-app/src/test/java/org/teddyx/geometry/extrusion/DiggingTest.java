@@ -53,14 +53,14 @@ class DiggingTest {
                 worstDihedral = Math.max(worstDihedral, q.dihedralMax());
                 worstP5 = Math.min(worstP5, q.minAngleP5());
                 // The cavity and the figure round its lip remeshed onto a rounded blend; measured
-                // over the 39 dug: largest dihedral angle 41.3 at worst (59.8 before), smallest-angle
-                // p5 43.3 at least (21.4), spread 0.24 at most, dihedral p99 over the edited region
-                // 26.6 at worst.
+                // over the 39 dug: largest dihedral angle 37.8 at worst (59.8 before), smallest-angle
+                // p5 43.7 at least (21.4), spread 0.25 at most, dihedral p99 over the edited region
+                // 10.6-18.9 (15.0-26.8 with a blend of six rings whatever the crease).
                 assertTrue(q.dihedralMax() < 45, what + ": largest dihedral angle " + q.dihedralMax());
                 assertTrue(q.minAngleP5() > 40, what + ": smallest-angle p5 " + q.minAngleP5());
                 assertTrue(q.edgeSpread() < 0.3, what + ": edge-length spread " + q.edgeSpread());
                 EditedRegion edited = EditedRegion.of(figure, e.mesh());
-                assertTrue(edited.dihedralP99() < 30, what + ": dihedral p99 over the edited region " + edited.dihedralP99());
+                assertTrue(edited.dihedralP99() < 19.5, what + ": dihedral p99 over the edited region " + edited.dihedralP99());
                 assertEquals(0, edited.foreignKeptFaces(), what + ": faces away from the cavity are the figure's, exactly");
             }
         }

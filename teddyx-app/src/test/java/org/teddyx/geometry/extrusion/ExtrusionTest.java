@@ -55,15 +55,16 @@ class ExtrusionTest {
         // Measured on 40 cases of each kind: within 2.4 % of the figure's size, 4.9 % for the bold ones.
         assertEquals(drawn.reach, drawn.partReach(e), reach * size, what + ": the new part reaches as far as the silhouette");
         // The part and the figure round its joint are remeshed onto a rounded blend. Measured:
-        // largest dihedral angle 43.0 at worst (58.4 before), 31.3 bold (39.2); smallest-angle p5
-        // 42.7 at least (was 15-20), 40.9 bold; spread 0.24 at most, 0.26 bold; dihedral p99 over
-        // the edited region 22.0 at worst, 19.1 bold (the blobs' own p99 is 16-19).
+        // largest dihedral angle 37.2 at worst (58.4 before), 32.9 bold (39.2); smallest-angle p5
+        // 43.8 at least (was 15-20), 43.7 bold; spread 0.26 at most, 0.28 bold; dihedral p99 over
+        // the edited region 11.3-18.4, 11.1-15.7 bold (14.6-21.1 and 13.9-19.3 with a blend of six
+        // rings whatever the crease; the blobs' own p99 is 12-14).
         MeshQuality q = MeshQuality.of(e.mesh());
         assertTrue(q.dihedralMax() < crease, what + ": largest dihedral angle " + q.dihedralMax());
         assertTrue(q.minAngleP5() > smallest, what + ": smallest-angle p5 " + q.minAngleP5());
         assertTrue(q.edgeSpread() < 0.3, what + ": edge-length spread " + q.edgeSpread());
         EditedRegion edited = EditedRegion.of(figure, e.mesh());
-        assertTrue(edited.dihedralP99() < 24, what + ": dihedral p99 over the edited region " + edited.dihedralP99());
+        assertTrue(edited.dihedralP99() < 19, what + ": dihedral p99 over the edited region " + edited.dihedralP99());
         assertEquals(0, edited.foreignKeptFaces(), what + ": faces away from the part are the figure's, exactly");
     }
 
