@@ -74,7 +74,7 @@ class CuttingTest {
             MeshChecker.assertWellFormed(rounded.mesh(), blob.name() + " cut, rim rounded");
             MeshQuality before = MeshQuality.of(sharp.mesh()), after = MeshQuality.of(rounded.mesh());
             assertTrue(before.dihedralMax() > 75, blob.name() + ": a sharp cut's rim is a crease of " + before.dihedralMax());
-            // Measured on these eight: sharp 93-150 degrees; rounded 16-50, dihedral p99 over the
+            // Measured on these eight: sharp 93-150 degrees; rounded 20-50, dihedral p99 over the
             // edited region 12.5-32.1 (the blobs' own is 12.5-13; 16.3-34.7 with a blend of six rings
             // whatever the crease), smallest-angle p5 42.6-45.8, spread 0.10-0.23, 93.1-98.6 % of the
             // volume. The worst p99 is a small tip cut off, its rim a sharp crease nearly all round,

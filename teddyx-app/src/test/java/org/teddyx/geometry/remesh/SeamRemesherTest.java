@@ -46,8 +46,9 @@ class SeamRemesherTest {
         SeamRemesher.Remeshed r = SeamRemesher.remesh(pressed, crease(pressed), 6);
         MeshChecker.assertWellFormed(r.mesh(), "the pressed ball, its crease blended");
         MeshQuality after = MeshQuality.of(r.mesh());
-        // Measured: 66 degrees before, 18.3 after; smallest-angle p5 43.
-        assertTrue(after.dihedralMax() < 25, "the crease of " + before.dihedralMax() + " degrees is " + after.dihedralMax());
+        // Measured: 66 degrees before, 16.3 after (19.0 with the band of six rings and the pull
+        // growing as the fourth power); smallest-angle p5 42.8.
+        assertTrue(after.dihedralMax() < 17.5, "the crease of " + before.dihedralMax() + " degrees is " + after.dihedralMax());
         assertTrue(after.minAngleP5() > 40, "smallest-angle p5 " + after.minAngleP5());
         EditedRegion edited = EditedRegion.of(pressed, r.mesh());
         assertEquals(0, edited.foreignKeptFaces(), "every face away from the crease is the ball's own");
