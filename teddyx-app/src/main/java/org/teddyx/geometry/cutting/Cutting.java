@@ -110,7 +110,7 @@ public final class Cutting {
      * face meets the figure at a right angle; a sharper crease (a stroke crossing the figure's
      * outline at a slant leaves up to 150 degrees between the face and the figure) reaches
      * further ({@code SeamRemesher}). Six reached a dihedral p99 over the edited region of 14.5-34
-     * degrees on the random cuts, eight 12.5-32.
+     * degrees on the random cuts, eight 12.5-30.4.
      */
     static final int RIM_RINGS = 8;
 

@@ -64,15 +64,6 @@ final class SeamReach {
         return reach[v];
     }
 
-    /** The widest reach of the seam. */
-    double widest() {
-        double w = 0;
-        for (double r : seamReach) {
-            w = Math.max(w, r);
-        }
-        return w;
-    }
-
     /** The least distance of a point from a seam vertex over that vertex's reach: under 1 within the band. */
     double share(double x, double y, double z) {
         double best = Double.POSITIVE_INFINITY;

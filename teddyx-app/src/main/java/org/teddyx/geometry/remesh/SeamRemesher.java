@@ -82,7 +82,7 @@ public final class SeamRemesher {
                 ThinPlateFairing.fair(mesh, free, anchor, weight);
                 // The blend may take at most VOLUME_BUDGET of the figure's volume: where it takes
                 // more (a small tip cut off, its rim a sharp crease nearly all round), the pull back
-                // to the figure is made stronger, for this round and the next, until it does not.
+                // to the figure is made stronger, for this round and those after, until it does not.
                 for (int t = 0; t < TIGHTENINGS && MeshQuality.volume(mesh.toTriangleMesh()) < (1 - VOLUME_BUDGET) * volume; t++) {
                     pull *= TIGHTENING;
                     for (int v = 0; v < slots; v++) {
@@ -111,10 +111,10 @@ public final class SeamRemesher {
      * How strongly a free vertex keeps to the surface as it was, at {@code share} of the band's
      * reach from the seam: nothing near the seam, where the crease is to be rounded, and growing
      * as its sixth power, so that the fillet takes most of the band and the figure's own shape is
-     * kept where the band meets the rest. On the cut's random cases, the worst 1 % of the band's
-     * dihedral angles lay 1-2 of the figure's edges from the rim with a pull growing as the
-     * fourth power from a fifth of it (the fillet a few edges wide however wide the band); the
-     * sixth power, 12 times as strong at the band's edge, spreads the turn over the band.
+     * kept where the band meets the rest. With the fourth power, a twelfth of this weight and a
+     * band of six rings, the worst 1 % of the band's dihedral angles on the cut's random cases lay
+     * 1-2 of the figure's edges from the rim (SeamEdgeBench): the pull held all but the band's
+     * first few edges, so the fillet was a few edges wide however wide the band.
      */
     static double anchorWeight(double share) {
         double s = Math.min(share, MAX_SHARE), s2 = s * s;
@@ -138,10 +138,13 @@ public final class SeamRemesher {
     static final double TIGHTENING = 4;
 
     /**
-     * The widest reach of the band, in the figure's edges at the seam: a crease of 130 degrees
-     * (the sharpest a random cut makes, less a few) would reach 13 at the right angle's 6.
+     * The widest reach of the band, in the figure's edges at the seam: a crease of 126 degrees
+     * reaches it from a right angle's eight; a sharper one (up to 150 on the random cuts) is
+     * rounded within it. Twelve left the random cuts' edited region at a dihedral p99 of up to
+     * 22.7 on the cases that keep more than a tip, sixteen 22.4 (and 17.7 where twelve left 22.2),
+     * twenty much the same.
      */
-    static final double WIDEST = 12;
+    static final double WIDEST = 16;
 
     /**
      * The band's target edge length over its edges' mean as they were: shorter edges turn a

@@ -74,15 +74,15 @@ class CuttingTest {
             MeshChecker.assertWellFormed(rounded.mesh(), blob.name() + " cut, rim rounded");
             MeshQuality before = MeshQuality.of(sharp.mesh()), after = MeshQuality.of(rounded.mesh());
             assertTrue(before.dihedralMax() > 75, blob.name() + ": a sharp cut's rim is a crease of " + before.dihedralMax());
-            // Measured on these eight: sharp 93-150 degrees; rounded 20-50, dihedral p99 over the
-            // edited region 12.5-32.1 (the blobs' own is 12.5-13; 16.3-34.7 with a blend of six rings
-            // whatever the crease), smallest-angle p5 42.6-45.8, spread 0.10-0.23, 93.1-98.6 % of the
+            // Measured on these eight: sharp 93-150 degrees; rounded 20-47, dihedral p99 over the
+            // edited region 12.5-30.4 (the blobs' own is 12.5-13; 16.3-34.7 with a blend of six rings
+            // whatever the crease), smallest-angle p5 42.8-45.8, spread 0.10-0.23, 93.2-98.6 % of the
             // volume. The worst p99 is a small tip cut off, its rim a sharp crease nearly all round,
             // where the blend's volume budget narrows the fillet.
             assertTrue(after.dihedralMax() < 60, blob.name() + ": the rim's crease of " + before.dihedralMax()
                     + " degrees is rounded to " + after.dihedralMax() + ", over the bound of 60");
             EditedRegion edited = EditedRegion.of(figure, rounded.mesh());
-            assertTrue(edited.dihedralP99() < 33, blob.name() + ": dihedral p99 over the edited region " + edited.dihedralP99());
+            assertTrue(edited.dihedralP99() < 31, blob.name() + ": dihedral p99 over the edited region " + edited.dihedralP99());
             assertTrue(after.dihedralP99() < 35, blob.name() + ": dihedral p99 " + after.dihedralP99());
             assertTrue(after.minAngleP5() > 40, blob.name() + ": smallest-angle p5 " + after.minAngleP5());
             assertTrue(after.edgeSpread() < 0.25, blob.name() + ": edge-length spread " + after.edgeSpread());
