@@ -38,8 +38,8 @@ import org.teddyx.mesh.Vec3;
  * rounding flips it); the force is the filter's for the order this measure sees.
  *
  * <p>The leaders are collided in one call, on one trimesh of them all ({@link LeaderTrimeshes},
- * kept while they stay the leaders). GIMPACT computes each triangle's contact on its own and then
- * merges the contacts of one call whose points hash alike (two leaders along a shared crease,
+ * kept while they stay the leaders, whatever order the filter ranks them in). GIMPACT computes
+ * each triangle's contact on its own and then merges the contacts of one call whose points hash alike (two leaders along a shared crease,
  * keeping the shallower): so when the call reports one contact per leader they are the leaders'
  * own, and otherwise each leader is collided on a trimesh of its own, every group's contact
  * reported.
@@ -133,6 +133,10 @@ final class ForceShapingFaces {
     private long[] sorted = new long[1024];
     /** The leaders' trimeshes, and a leader's face as the one-entry face map of its trimesh. */
     private final LeaderTrimeshes trimeshes = new LeaderTrimeshes();
+    /** The leaders collided in one call, in the order of their faces ({@link #byFace}). */
+    private final OdeChunk[] togetherChunk = new OdeChunk[CollisionModel.CONTACTS_PER_COLLIDE];
+    private final int[] togetherIndex = new int[CollisionModel.CONTACTS_PER_COLLIDE];
+    private final int[] togetherFaces = new int[CollisionModel.CONTACTS_PER_COLLIDE];
     private final int[] oneFace = new int[1];
     private final double[] centre = new double[3];
     /** {@link GimpactDepth#depth}'s face normal and separating direction (only the depth is used). */
@@ -164,9 +168,14 @@ final class ForceShapingFaces {
             // crease), so the call's contacts are the leaders' own when there is one per leader;
             // otherwise (a merge, or a leader GIMPACT's floats find just out of reach) each leader
             // is collided alone.
-            int n = model.odeCollideGeom(trimeshes.together(keptChunk, keptIndex, k));
+            // In the order of their faces, not the filter's: the leaders of one tick are often
+            // those of the last ranked anew, and the same triangles in the same order are the
+            // kept trimesh. Its contacts are the same in any order of its triangles (each
+            // triangle's own), and the filter's sum does not hang on the order they come in.
+            byFace(k);
+            int n = model.odeCollideGeom(trimeshes.together(togetherChunk, togetherIndex, k));
             if (n == k && eachOnce(model, k)) {
-                model.addContacts(n, keptFaces, null, out);
+                model.addContacts(n, togetherFaces, null, out);
                 return out.count();
             }
         }
@@ -175,6 +184,33 @@ final class ForceShapingFaces {
             model.collideGeom(trimeshes.of(keptChunk[i], keptIndex[i]), oneFace, out);
         }
         return out.count();
+    }
+
+    /** Copies the first {@code k} leaders into {@link #togetherChunk} and its peers, in the order of their faces. */
+    private void byFace(int k) {
+        for (int i = 0; i < k; i++) {
+            int face = keptFaces[i], j = i;
+            while (j > 0 && togetherFaces[j - 1] > face) {
+                togetherFaces[j] = togetherFaces[j - 1];
+                togetherChunk[j] = togetherChunk[j - 1];
+                togetherIndex[j] = togetherIndex[j - 1];
+                j--;
+            }
+            togetherFaces[j] = face;
+            togetherChunk[j] = keptChunk[i];
+            togetherIndex[j] = keptIndex[i];
+        }
+    }
+
+    /** Trimeshes built for the leaders so far ({@link LeaderTrimeshes#builds}). */
+    long trimeshBuilds() {
+        return trimeshes.builds();
+    }
+
+    /** Writes the faces of the leaders the last {@link #select} kept into {@code faces}; returns how many. */
+    int leaderFaces(int[] faces) {
+        System.arraycopy(keptFaces, 0, faces, 0, keptCount);
+        return keptCount;
     }
 
     /** Whether ode4j's first {@code k} contacts in the model's buffer are of triangles 0 to k - 1, one each. */
