@@ -143,6 +143,7 @@ final class ForceShapingFaces {
     private final double[] measured = new double[6];
     private int keptCount;
     private int candidates;
+    private long alone;
 
     ForceShapingFaces(double parallelDegrees) {
         cosParallel = Math.cos(Math.toRadians(parallelDegrees));
@@ -165,25 +166,51 @@ final class ForceShapingFaces {
         if (k > 1 && k <= CollisionModel.CONTACTS_PER_COLLIDE) {
             // All the leaders in one call. GIMPACT computes each triangle's contact on its own and
             // then merges contacts whose points hash alike (two leaders' contacts at a shared
-            // crease), so the call's contacts are the leaders' own when there is one per leader;
-            // otherwise (a merge, or a leader GIMPACT's floats find just out of reach) each leader
-            // is collided alone.
+            // crease), each contact it reports a copy of one triangle's own; so the call's
+            // contacts are the leaders' own, and a leader the merge took out (or one GIMPACT's
+            // floats find just out of reach) is collided alone.
             // In the order of their faces, not the filter's: the leaders of one tick are often
             // those of the last ranked anew, and the same triangles in the same order are the
             // kept trimesh. Its contacts are the same in any order of its triangles (each
             // triangle's own), and the filter's sum does not hang on the order they come in.
             byFace(k);
             int n = model.odeCollideGeom(trimeshes.together(togetherChunk, togetherIndex, k));
-            if (n == k && eachOnce(model, k)) {
+            long reported = reported(model, n, k);
+            if (reported != 0) {
                 model.addContacts(n, togetherFaces, null, out);
+                for (int j = 0; j < k; j++) {
+                    if ((reported & (1L << j)) == 0) {
+                        oneFace[0] = togetherFaces[j];
+                        model.collideGeom(trimeshes.of(togetherChunk[j], togetherIndex[j]), oneFace, out);
+                        alone++;
+                    }
+                }
                 return out.count();
             }
         }
         for (int i = 0; i < k; i++) {
             oneFace[0] = keptFaces[i];
             model.collideGeom(trimeshes.of(keptChunk[i], keptIndex[i]), oneFace, out);
+            alone++;
         }
         return out.count();
+    }
+
+    /**
+     * The triangles of the leaders' trimesh that ode4j's first {@code n} contacts in the model's
+     * buffer are of, one bit each (bit {@code j}: triangle {@code j}), or 0 when they are not
+     * {@code n} different ones of the {@code k}, or none (then each leader is collided alone).
+     */
+    private static long reported(CollisionModel model, int n, int k) {
+        long seen = 0;
+        for (int i = 0; i < n; i++) {
+            int t = model.buffer.get(i).side1;
+            if (t < 0 || t >= k || (seen & (1L << t)) != 0) {
+                return 0;
+            }
+            seen |= 1L << t;
+        }
+        return seen;
     }
 
     /** Copies the first {@code k} leaders into {@link #togetherChunk} and its peers, in the order of their faces. */
@@ -202,6 +229,11 @@ final class ForceShapingFaces {
         }
     }
 
+    /** Leaders collided on a trimesh of their own so far: those of a call that merged, or of ticks not collided together. */
+    long aloneCollides() {
+        return alone;
+    }
+
     /** Trimeshes built for the leaders so far ({@link LeaderTrimeshes#builds}). */
     long trimeshBuilds() {
         return trimeshes.builds();
@@ -211,19 +243,6 @@ final class ForceShapingFaces {
     int leaderFaces(int[] faces) {
         System.arraycopy(keptFaces, 0, faces, 0, keptCount);
         return keptCount;
-    }
-
-    /** Whether ode4j's first {@code k} contacts in the model's buffer are of triangles 0 to k - 1, one each. */
-    private boolean eachOnce(CollisionModel model, int k) {
-        long seen = 0;
-        for (int i = 0; i < k; i++) {
-            int t = model.buffer.get(i).side1;
-            if (t < 0 || t >= k || (seen & (1L << t)) != 0) {
-                return false;
-            }
-            seen |= 1L << t;
-        }
-        return true;
     }
 
     /** Triangles the sphere's bounds reached in the last {@link #collide} (-1: it collided every contact). */
