@@ -8,7 +8,8 @@ import org.teddyx.haptics.collision.OdeChunk;
 /**
  * ode4j trimeshes for the leaders {@link ForceShapingFaces} hands ode4j: one of all a tick's
  * leaders ({@link #together}), kept while the leaders stay the same, and ones of a single
- * triangle each ({@link #of}), for the ticks whose leaders GIMPACT cannot take in one call. The
+ * triangle each ({@link #of}), for the leaders that call did not report (their contacts merged
+ * into another leader's) and for ticks with more leaders than one call takes. The
  * cursor moves a fraction of a triangle per tick, so the leaders of one tick are mostly those of
  * the last: each one-triangle trimesh is built once (a trimesh costs GIMPACT some microseconds and
  * kilobytes to set up) and collided tick after tick, and the least recently used gives way when a
