@@ -38,8 +38,8 @@ import org.teddyx.mesh.Vec3;
  * rounding flips it); the force is the filter's for the order this measure sees.
  *
  * <p>The leaders are collided in one call, on one trimesh of them all ({@link LeaderTrimeshes},
- * kept while they stay the leaders). GIMPACT computes each triangle's contact on its own and then
- * merges the contacts of one call whose points hash alike (two leaders along a shared crease,
+ * kept while they stay the leaders, whatever order the filter ranks them in). GIMPACT computes
+ * each triangle's contact on its own and then merges the contacts of one call whose points hash alike (two leaders along a shared crease,
  * keeping the shallower): so when the call reports one contact per leader they are the leaders'
  * own, and otherwise each leader is collided on a trimesh of its own, every group's contact
  * reported.
@@ -133,12 +133,17 @@ final class ForceShapingFaces {
     private long[] sorted = new long[1024];
     /** The leaders' trimeshes, and a leader's face as the one-entry face map of its trimesh. */
     private final LeaderTrimeshes trimeshes = new LeaderTrimeshes();
+    /** The leaders collided in one call, in the order of their faces ({@link #byFace}). */
+    private final OdeChunk[] togetherChunk = new OdeChunk[CollisionModel.CONTACTS_PER_COLLIDE];
+    private final int[] togetherIndex = new int[CollisionModel.CONTACTS_PER_COLLIDE];
+    private final int[] togetherFaces = new int[CollisionModel.CONTACTS_PER_COLLIDE];
     private final int[] oneFace = new int[1];
     private final double[] centre = new double[3];
     /** {@link GimpactDepth#depth}'s face normal and separating direction (only the depth is used). */
     private final double[] measured = new double[6];
     private int keptCount;
     private int candidates;
+    private long alone;
 
     ForceShapingFaces(double parallelDegrees) {
         cosParallel = Math.cos(Math.toRadians(parallelDegrees));
@@ -161,33 +166,83 @@ final class ForceShapingFaces {
         if (k > 1 && k <= CollisionModel.CONTACTS_PER_COLLIDE) {
             // All the leaders in one call. GIMPACT computes each triangle's contact on its own and
             // then merges contacts whose points hash alike (two leaders' contacts at a shared
-            // crease), so the call's contacts are the leaders' own when there is one per leader;
-            // otherwise (a merge, or a leader GIMPACT's floats find just out of reach) each leader
-            // is collided alone.
-            int n = model.odeCollideGeom(trimeshes.together(keptChunk, keptIndex, k));
-            if (n == k && eachOnce(model, k)) {
-                model.addContacts(n, keptFaces, null, out);
+            // crease), each contact it reports a copy of one triangle's own; so the call's
+            // contacts are the leaders' own, and a leader the merge took out (or one GIMPACT's
+            // floats find just out of reach) is collided alone.
+            // In the order of their faces, not the filter's: the leaders of one tick are often
+            // those of the last ranked anew, and the same triangles in the same order are the
+            // kept trimesh. Its contacts are the same in any order of its triangles (each
+            // triangle's own), and the filter's sum does not hang on the order they come in.
+            byFace(k);
+            int n = model.odeCollideGeom(trimeshes.together(togetherChunk, togetherIndex, k));
+            long reported = reported(model, n, k);
+            if (reported != 0) {
+                model.addContacts(n, togetherFaces, null, out);
+                for (int j = 0; j < k; j++) {
+                    if ((reported & (1L << j)) == 0) {
+                        oneFace[0] = togetherFaces[j];
+                        model.collideGeom(trimeshes.of(togetherChunk[j], togetherIndex[j]), oneFace, out);
+                        alone++;
+                    }
+                }
                 return out.count();
             }
         }
         for (int i = 0; i < k; i++) {
             oneFace[0] = keptFaces[i];
             model.collideGeom(trimeshes.of(keptChunk[i], keptIndex[i]), oneFace, out);
+            alone++;
         }
         return out.count();
     }
 
-    /** Whether ode4j's first {@code k} contacts in the model's buffer are of triangles 0 to k - 1, one each. */
-    private boolean eachOnce(CollisionModel model, int k) {
+    /**
+     * The triangles of the leaders' trimesh that ode4j's first {@code n} contacts in the model's
+     * buffer are of, one bit each (bit {@code j}: triangle {@code j}), or 0 when they are not
+     * {@code n} different ones of the {@code k}, or none (then each leader is collided alone).
+     */
+    private static long reported(CollisionModel model, int n, int k) {
         long seen = 0;
-        for (int i = 0; i < k; i++) {
+        for (int i = 0; i < n; i++) {
             int t = model.buffer.get(i).side1;
             if (t < 0 || t >= k || (seen & (1L << t)) != 0) {
-                return false;
+                return 0;
             }
             seen |= 1L << t;
         }
-        return true;
+        return seen;
+    }
+
+    /** Copies the first {@code k} leaders into {@link #togetherChunk} and its peers, in the order of their faces. */
+    private void byFace(int k) {
+        for (int i = 0; i < k; i++) {
+            int face = keptFaces[i], j = i;
+            while (j > 0 && togetherFaces[j - 1] > face) {
+                togetherFaces[j] = togetherFaces[j - 1];
+                togetherChunk[j] = togetherChunk[j - 1];
+                togetherIndex[j] = togetherIndex[j - 1];
+                j--;
+            }
+            togetherFaces[j] = face;
+            togetherChunk[j] = keptChunk[i];
+            togetherIndex[j] = keptIndex[i];
+        }
+    }
+
+    /** Leaders collided on a trimesh of their own so far: those of a call that merged, or of ticks not collided together. */
+    long aloneCollides() {
+        return alone;
+    }
+
+    /** Trimeshes built for the leaders so far ({@link LeaderTrimeshes#builds}). */
+    long trimeshBuilds() {
+        return trimeshes.builds();
+    }
+
+    /** Writes the faces of the leaders the last {@link #select} kept into {@code faces}; returns how many. */
+    int leaderFaces(int[] faces) {
+        System.arraycopy(keptFaces, 0, faces, 0, keptCount);
+        return keptCount;
     }
 
     /** Triangles the sphere's bounds reached in the last {@link #collide} (-1: it collided every contact). */
