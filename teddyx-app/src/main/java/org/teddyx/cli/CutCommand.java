@@ -83,13 +83,16 @@ final class CutCommand implements Command {
         header.put("input", in.getFileName().toString());
         header.put("stroke", strokeFile.getFileName().toString());
         header.put("kept", keep.word() + " of the stroke");
-        header.put("rim", sharp ? "sharp" : "rounded");
+        header.put("rim", cut.rounded() ? "rounded" : sharp ? "sharp" : "sharp (a rounded one would cross the figure)");
         export.write(cut.mesh(), null, header, target);
         if (report) {
             double v0 = MeshQuality.volume(figure), v1 = MeshQuality.volume(cut.mesh());
             out.printf(Locale.ROOT, "%s: %d triangles; kept the %s of the stroke: %d triangles, %d cut face%s of %d triangles; "
                     + "volume %.6g -> %.6g (%.1f%%)%n", in, figure.triangleCount(), keep.word(), cut.mesh().triangleCount(), cut.faces(),
                     cut.faces() == 1 ? "" : "s", cut.faceTriangles(), v0, v1, 100 * v1 / v0);
+            if (!sharp && !cut.rounded()) {
+                out.println("rim: left sharp, for the rounded one would cross the figure");
+            }
             out.println("quality: " + MeshQuality.of(cut.mesh()).describe());
         }
         return OK;

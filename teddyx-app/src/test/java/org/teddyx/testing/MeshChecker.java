@@ -2,6 +2,7 @@ package org.teddyx.testing;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.teddyx.mesh.SelfIntersections;
 import org.teddyx.mesh.TriangleMesh;
 
 /**

@@ -205,4 +205,37 @@ class FigureOperationsTest {
         assertEquals(0, movedFar, 1e-12, "nothing outside the brush moves");
         assertTrue(movedNear > 1e-3, "the bumps under the scribble move: " + movedNear);
     }
+
+    @Test
+    void cutsAcrossTheTeddysHeadAndArms_keepTheSmallerPartsClosedAndUncrossed_sharpWhereARoundedRimWouldCross() {
+        // Wavy strokes across the sample's head and arms in the three-quarter view, keeping the part
+        // above: two pieces close together, whose rounded rims used to meet (faces crossing on 1-4
+        // of these 21 strokes, as the figure changed).
+        TriangleMesh teddy = org.teddyx.geometry.pipeline.TeddyPipeline.build(
+                org.teddyx.testing.FigureStrokes.samples().get(1).stroke(), -1, true,
+                org.teddyx.geometry.pipeline.FigureOptions.DEFAULT).mesh();
+        int w = 700, h = 560;
+        CameraMatrices cam = CameraMatrices.fit(teddy.bounds(), ViewPose.threeQuarter(), w, h, true);
+        int refused = 0;
+        for (int k = 0; k <= 20; k++) {
+            double share = 0.25 + 0.0125 * k;
+            double[] px = new double[41], py = new double[41];
+            for (int i = 0; i <= 40; i++) {
+                px[i] = (0.03 + 0.94 * i / 40) * w;
+                py[i] = (share + 0.01 * Math.sin(i / 6.0)) * h;
+            }
+            FigureOperations.Applied cut;
+            try {
+                cut = FigureOperations.apply(FigureOperations.Operation.CUT, teddy, px, py, cam, w, h, true);
+            } catch (InvalidCutException e) {
+                refused++; // a rim touching itself at a point: refused in one line, the figure kept
+                continue;
+            }
+            for (String problem : MeshChecker.problems(cut.after())) {
+                assertTrue(!problem.contains("intersect"), "the stroke at " + share + ": " + problem);
+            }
+            assertTrue(cut.status().startsWith("Cut: kept the smaller part"), cut.status());
+        }
+        assertTrue(refused <= 3, refused + " of 21 refused");
+    }
 }

@@ -8,6 +8,7 @@ import java.util.Map;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 import org.teddyx.geometry.halfedge.NonManifoldMeshException;
 import org.teddyx.geometry.remesh.SeamRemesher;
+import org.teddyx.mesh.SelfIntersections;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -98,11 +99,17 @@ public final class Cutting {
         } catch (NonManifoldMeshException e) {
             throw new InvalidCutException("the cut face does not close the figure: " + e.getMessage());
         }
+        Cut sharp = new Cut(result, loops.size(), face.triangles().length / 3, false);
         if (!rounded) {
-            return new Cut(result, loops.size(), face.triangles().length / 3);
+            return sharp;
         }
         SeamRemesher.Remeshed blended = SeamRemesher.remesh(result, rim, RIM_RINGS);
-        return new Cut(blended.mesh(), loops.size(), faceTriangles(blended, rim, vertices));
+        // The blend is checked exactly: where it would cross the figure the sharp rim is kept, for
+        // a figure that crosses itself cannot be printed, felt or cut again.
+        if (SelfIntersections.any(blended.mesh()) && !SelfIntersections.any(result)) {
+            return sharp;
+        }
+        return new Cut(blended.mesh(), loops.size(), faceTriangles(blended, rim, vertices), true);
     }
 
     /**

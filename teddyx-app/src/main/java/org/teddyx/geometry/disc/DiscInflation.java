@@ -75,7 +75,8 @@ public final class DiscInflation {
      * edge lengths its shape asks for ({@link MedialSizing}).
      */
     public static Raised raise(PlanarFigure figure, double elevation, ElevationMode mode) {
-        Stroke rim = rounded(PoissonInflation.rim(figure));
+        Stroke drawn = PoissonInflation.rim(figure);
+        Stroke rim = rounded(drawn, PoissonInflation.spacing(drawn));
         double spacing = PoissonInflation.spacing(rim);
         return inflate(rim, elevation, spacing, mode == ElevationMode.THESIS ? figure : null);
     }
@@ -85,8 +86,16 @@ public final class DiscInflation {
     /** The run over which a corner's turn is measured, as a share of the figure's size. */
     static final double CORNER_WINDOW = 0.05;
 
-    /** The rim with its sharp corners rounded ({@link CornerRounding}). */
-    private static Stroke rounded(Stroke rim) {
+    /**
+     * The narrowest corner arc worth making, in spacings of the domain: a needle's arc under it
+     * would leave a stub the figure's edges cannot follow ({@link CornerRounding}). The closing
+     * overshoot of a test stroke, a needle whose arc is 0.11 spacings, folded by 97-107 degrees
+     * rounded and 44-49 left; the corpus's corners are the same with 0.12 as with none.
+     */
+    static final double CORNER_MIN_RADIUS = 0.12;
+
+    /** The rim with its sharp corners rounded ({@link CornerRounding}), but for needles' under {@link #CORNER_MIN_RADIUS} spacings. */
+    private static Stroke rounded(Stroke rim, double spacing) {
         double minX = Double.POSITIVE_INFINITY, maxX = Double.NEGATIVE_INFINITY, minY = minX, maxY = maxX;
         for (int i = 0; i < rim.size(); i++) {
             minX = Math.min(minX, rim.x(i));
@@ -95,7 +104,7 @@ public final class DiscInflation {
             maxY = Math.max(maxY, rim.y(i));
         }
         double size = Math.max(maxX - minX, maxY - minY);
-        return CornerRounding.rounded(rim, CORNER_DEVIATION * size, CORNER_WINDOW * size);
+        return CornerRounding.rounded(rim, CORNER_DEVIATION * size, CORNER_WINDOW * size, CORNER_MIN_RADIUS * spacing);
     }
 
     /**

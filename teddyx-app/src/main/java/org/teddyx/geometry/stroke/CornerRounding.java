@@ -31,6 +31,16 @@ public final class CornerRounding {
      * turn is measured.
      */
     public static Stroke rounded(Stroke stroke, double deviation, double window) {
+        return rounded(stroke, deviation, window, 0);
+    }
+
+    /**
+     * The same, leaving every corner whose arc would be narrower than {@code minRadius}: a needle
+     * of a stroke rounded by the deviation keeps a stub about as thin as the needle was, which no
+     * mesh of the figure's edge length follows (a closing overshoot's spike folded by 97-107
+     * degrees rounded, 44-49 left as drawn, where the remesher takes it in along the rim).
+     */
+    public static Stroke rounded(Stroke stroke, double deviation, double window, double minRadius) {
         int n = stroke.size();
         if (!(deviation > 0) || !(window > 0) || n < 4) {
             return stroke;
@@ -77,6 +87,9 @@ public final class CornerRounding {
             }
             // The circle tangent to both edges whose middle lies `deviation` inside the apex touches
             // them this far from it; a wide corner's is held to the window measured.
+            if (deviation * Math.sin(half) / (1 - Math.sin(half)) < minRadius) {
+                continue;
+            }
             double tangent = Math.min(window, deviation * Math.cos(half) / (1 - Math.sin(half)));
             // The curve leaves the stroke where it is, a tangent's length before and after the apex,
             // along the stroke's own directions there: a pen's corner is cut by a short edge or two, so

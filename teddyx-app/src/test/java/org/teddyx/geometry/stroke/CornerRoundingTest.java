@@ -92,6 +92,20 @@ class CornerRoundingTest {
         }
     }
 
+    @Test
+    void aNeedlesCornerIsLeftAsDrawn_whenItsArcWouldBeNarrowerThanAsked() {
+        // A square with a needle 40 long and 12 wide at its base on its top side: the needle's tip
+        // turns by 163 degrees, and its arc would have a radius of 0.7.
+        Stroke needle = Stroke.of(List.of(new Point2(0, 0), new Point2(100, 0), new Point2(100, 100), new Point2(56, 100),
+                new Point2(50, 140), new Point2(44, 100), new Point2(0, 100)));
+        Stroke round = CornerRounding.rounded(needle, DEVIATION, WINDOW, 0);
+        Stroke kept = CornerRounding.rounded(needle, DEVIATION, WINDOW, 1);
+        assertTrue(distanceToPoints(new Point2(50, 140), round) > 0.5 * DEVIATION, "the needle's tip is rounded off without a floor");
+        assertEquals(0, distanceToPoints(new Point2(50, 140), kept), 0, "the needle's tip stays with a floor of 1");
+        // The square's own corners are rounded either way.
+        assertTrue(distanceToPoints(new Point2(100, 0), kept) > 0.5 * DEVIATION);
+    }
+
     /** A star of n points, outer radius R and inner r, counter-clockwise. */
     static Stroke star(int n, double outer, double inner) {
         List<Point2> pts = new ArrayList<>();

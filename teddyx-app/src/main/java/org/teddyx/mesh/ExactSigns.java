@@ -1,4 +1,4 @@
-package org.teddyx.testing;
+package org.teddyx.mesh;
 
 /**
  * Signs of orientation determinants for the mesh checker, exact: a floating-point value is

@@ -1,4 +1,4 @@
-package org.teddyx.testing;
+package org.teddyx.mesh;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 

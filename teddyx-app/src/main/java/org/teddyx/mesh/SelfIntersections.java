@@ -1,4 +1,4 @@
-package org.teddyx.testing;
+package org.teddyx.mesh;
 
 import java.util.function.Consumer;
 
@@ -12,7 +12,7 @@ import java.util.function.Consumer;
  * boundary of one or the other, so they meet exactly when an edge of one meets the other; in a
  * common plane the same edge tests, done in 2D, plus a corner inside the other, decide it.
  */
-final class SelfIntersections {
+public final class SelfIntersections {
     private final double[] p;
     private final int[] f;
 
@@ -21,9 +21,16 @@ final class SelfIntersections {
         this.f = f;
     }
 
-    /** Reports each offending pair of faces of positions {@code p} and faces {@code f} to {@code report}. */
-    static void find(double[] p, int[] f, Consumer<String> report) {
+    /** Reports each offending pair of faces of positions {@code p} and faces {@code f} to {@code report} (the first 20). */
+    public static void find(double[] p, int[] f, Consumer<String> report) {
         new SelfIntersections(p, f).scan(report);
+    }
+
+    /** Whether any two faces of {@code mesh} meet where they should not. */
+    public static boolean any(TriangleMesh mesh) {
+        boolean[] found = {false};
+        find(mesh.positions(), mesh.triangles(), problem -> found[0] = true);
+        return found[0];
     }
 
     private void scan(Consumer<String> report) {
