@@ -9,10 +9,7 @@ package org.teddyx.geometry.disc;
 final class DomainInterpolation {
     private final double[] x, y;
     private final int[] tris;
-    private final double minX, minY, cell;
-    private final int columns, rows;
-    /** The triangles whose boxes meet bucket b: order[start[b]] .. order[start[b + 1] - 1]. */
-    private final int[] start, order;
+    private final PlaneBuckets buckets;
 
     DomainInterpolation(double[] x, double[] y, int[] tris) {
         this.x = x;
@@ -26,84 +23,45 @@ final class DomainInterpolation {
             hy = Math.max(hy, y[i]);
         }
         int count = tris.length / 3;
-        double c = Math.max(Math.sqrt((hx - lx) * (hy - ly) / Math.max(1, count)), Math.max(hx - lx, hy - ly) / 1024);
-        this.cell = c > 0 ? c : 1;
-        this.minX = lx;
-        this.minY = ly;
-        this.columns = (int) Math.floor((hx - lx) / cell) + 1;
-        this.rows = (int) Math.floor((hy - ly) / cell) + 1;
-        int[] counts = new int[columns * rows + 1];
-        for (int t = 0; t < count; t++) {
-            forEachBucket(t, b -> counts[b + 1]++);
-        }
-        for (int b = 0; b < columns * rows; b++) {
-            counts[b + 1] += counts[b];
-        }
-        int[] fill = counts.clone();
-        int[] list = new int[counts[columns * rows]];
-        for (int t = 0; t < count; t++) {
-            int tri = t;
-            forEachBucket(t, b -> list[fill[b]++] = tri);
-        }
-        this.start = counts;
-        this.order = list;
-    }
-
-    private void forEachBucket(int t, java.util.function.IntConsumer action) {
-        int a = tris[3 * t], b = tris[3 * t + 1], c = tris[3 * t + 2];
-        int c0 = column(Math.min(x[a], Math.min(x[b], x[c]))), c1 = column(Math.max(x[a], Math.max(x[b], x[c])));
-        int r0 = row(Math.min(y[a], Math.min(y[b], y[c]))), r1 = row(Math.max(y[a], Math.max(y[b], y[c])));
-        for (int r = r0; r <= r1; r++) {
-            for (int cc = c0; cc <= c1; cc++) {
-                action.accept(r * columns + cc);
-            }
-        }
-    }
-
-    private int column(double px) {
-        return Math.min(columns - 1, Math.max(0, (int) Math.floor((px - minX) / cell)));
-    }
-
-    private int row(double py) {
-        return Math.min(rows - 1, Math.max(0, (int) Math.floor((py - minY) / cell)));
+        this.buckets = new PlaneBuckets(count, (t, out) -> {
+            int a = tris[3 * t], b = tris[3 * t + 1], c = tris[3 * t + 2];
+            out[0] = Math.min(x[a], Math.min(x[b], x[c]));
+            out[1] = Math.min(y[a], Math.min(y[b], y[c]));
+            out[2] = Math.max(x[a], Math.max(x[b], x[c]));
+            out[3] = Math.max(y[a], Math.max(y[b], y[c]));
+        }, Math.sqrt((hx - lx) * (hy - ly) / Math.max(1, count)), 1024);
     }
 
     /** {@code values} (one per point) at (px, py). */
     double at(double[] values, double px, double py) {
-        int c = column(px), r = row(py);
-        double bestOut = Double.POSITIVE_INFINITY, best = Double.NaN;
-        // The query's bucket, then its neighbours: a query on the rim may fall just outside its triangle.
-        for (int ring = 0; ring <= 1; ring++) {
-            for (int rr = Math.max(0, r - ring); rr <= Math.min(rows - 1, r + ring); rr++) {
-                for (int cc = Math.max(0, c - ring); cc <= Math.min(columns - 1, c + ring); cc++) {
-                    if (ring == 1 && rr == r && cc == c) {
-                        continue;
-                    }
-                    int b = rr * columns + cc;
-                    for (int k = start[b]; k < start[b + 1]; k++) {
-                        int t = order[k];
-                        int i = tris[3 * t], j = tris[3 * t + 1], l = tris[3 * t + 2];
-                        double det = (x[j] - x[i]) * (y[l] - y[i]) - (x[l] - x[i]) * (y[j] - y[i]);
-                        if (det == 0) {
-                            continue;
-                        }
-                        double u = ((x[j] - px) * (y[l] - py) - (x[l] - px) * (y[j] - py)) / det;
-                        double v = ((x[l] - px) * (y[i] - py) - (x[i] - px) * (y[l] - py)) / det;
-                        double w = 1 - u - v;
-                        double out = Math.max(0, -Math.min(u, Math.min(v, w)));
-                        if (out < bestOut) {
-                            bestOut = out;
-                            double uu = Math.max(0, u), vv = Math.max(0, v), ww = Math.max(0, w), sum = uu + vv + ww;
-                            best = (uu * values[i] + vv * values[j] + ww * values[l]) / sum;
-                            if (out == 0) {
-                                return best;
-                            }
-                        }
-                    }
-                }
-            }
+        // The triangles listed in the query's bucket and its neighbours (a query on the rim may
+        // fall just outside its triangle): the one that holds it, else the one it is least outside.
+        double[] best = {Double.POSITIVE_INFINITY, Double.NaN};
+        for (int rings = 0; rings <= 1 && best[0] > 0; rings++) {
+            buckets.forEachNear(px, py, rings, t -> measure(t, values, px, py, best));
         }
-        return Double.isNaN(best) ? nearestValue(values, px, py) : best;
+        return Double.isNaN(best[1]) ? nearestValue(values, px, py) : best[1];
+    }
+
+    /** Keeps in {@code best} (how far outside, value) triangle t's if the query is less outside it than any before. */
+    private void measure(int t, double[] values, double px, double py, double[] best) {
+        if (best[0] == 0) {
+            return;
+        }
+        int i = tris[3 * t], j = tris[3 * t + 1], l = tris[3 * t + 2];
+        double det = (x[j] - x[i]) * (y[l] - y[i]) - (x[l] - x[i]) * (y[j] - y[i]);
+        if (det == 0) {
+            return;
+        }
+        double u = ((x[j] - px) * (y[l] - py) - (x[l] - px) * (y[j] - py)) / det;
+        double v = ((x[l] - px) * (y[i] - py) - (x[i] - px) * (y[l] - py)) / det;
+        double w = 1 - u - v;
+        double out = Math.max(0, -Math.min(u, Math.min(v, w)));
+        if (out < best[0]) {
+            best[0] = out;
+            double uu = Math.max(0, u), vv = Math.max(0, v), ww = Math.max(0, w);
+            best[1] = (uu * values[i] + vv * values[j] + ww * values[l]) / (uu + vv + ww);
+        }
     }
 
     private double nearestValue(double[] values, double px, double py) {
