@@ -15,13 +15,6 @@ final class DomainInterpolation {
         this.x = x;
         this.y = y;
         this.tris = tris;
-        double lx = Double.POSITIVE_INFINITY, ly = lx, hx = Double.NEGATIVE_INFINITY, hy = hx;
-        for (int i = 0; i < x.length; i++) {
-            lx = Math.min(lx, x[i]);
-            ly = Math.min(ly, y[i]);
-            hx = Math.max(hx, x[i]);
-            hy = Math.max(hy, y[i]);
-        }
         int count = tris.length / 3;
         this.buckets = new PlaneBuckets(count, (t, out) -> {
             int a = tris[3 * t], b = tris[3 * t + 1], c = tris[3 * t + 2];
@@ -29,7 +22,7 @@ final class DomainInterpolation {
             out[1] = Math.min(y[a], Math.min(y[b], y[c]));
             out[2] = Math.max(x[a], Math.max(x[b], x[c]));
             out[3] = Math.max(y[a], Math.max(y[b], y[c]));
-        }, Math.sqrt((hx - lx) * (hy - ly) / Math.max(1, count)), 1024);
+        }, PlaneBuckets.cellFor(x, y, count), 1024);
     }
 
     /** {@code values} (one per point) at (px, py). */

@@ -15,15 +15,8 @@ final class NearestPoints {
         }
         this.x = x.clone();
         this.y = y.clone();
-        double lx = Double.POSITIVE_INFINITY, ly = lx, hx = Double.NEGATIVE_INFINITY, hy = hx;
-        for (int i = 0; i < x.length; i++) {
-            lx = Math.min(lx, x[i]);
-            ly = Math.min(ly, y[i]);
-            hx = Math.max(hx, x[i]);
-            hy = Math.max(hy, y[i]);
-        }
         // About one point to a bucket where they are spread evenly, and never more buckets than points.
-        double cell = Math.sqrt((hx - lx) * (hy - ly) / x.length);
+        double cell = PlaneBuckets.cellFor(x, y, x.length);
         double[] px = this.x, py = this.y;
         this.buckets = new PlaneBuckets(x.length, (i, out) -> {
             out[0] = out[2] = px[i];

@@ -60,6 +60,18 @@ final class PlaneBuckets {
         this.order = list;
     }
 
+    /** A cell for about one of {@code items} items to a bucket over the box of the points (x[i], y[i]). */
+    static double cellFor(double[] x, double[] y, int items) {
+        double lx = Double.POSITIVE_INFINITY, ly = lx, hx = Double.NEGATIVE_INFINITY, hy = hx;
+        for (int i = 0; i < x.length; i++) {
+            lx = Math.min(lx, x[i]);
+            ly = Math.min(ly, y[i]);
+            hx = Math.max(hx, x[i]);
+            hy = Math.max(hy, y[i]);
+        }
+        return Math.sqrt((hx - lx) * (hy - ly) / Math.max(1, items));
+    }
+
     private void forEachBucket(double[] box, IntConsumer action) {
         int c0 = column(box[0]), c1 = column(box[2]), r0 = row(box[1]), r1 = row(box[3]);
         for (int r = r0; r <= r1; r++) {
