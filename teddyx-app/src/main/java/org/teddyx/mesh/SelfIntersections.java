@@ -1,5 +1,6 @@
 package org.teddyx.mesh;
 
+import java.util.Optional;
 import java.util.function.Consumer;
 
 /**
@@ -33,7 +34,36 @@ public final class SelfIntersections {
         return found[0];
     }
 
+    /**
+     * The centroid of the first face numbered {@code first} or later found meeting another face
+     * where it should not, or empty: for a surface grown by faces appended to one already known
+     * sound, which need only be tested against each other and the rest.
+     */
+    public static Optional<double[]> meetingOfAdded(TriangleMesh mesh, int first) {
+        SelfIntersections s = new SelfIntersections(mesh.positions(), mesh.triangles());
+        double[][] found = {null};
+        s.scan(first, (a, b) -> {
+            if (found[0] == null) {
+                found[0] = s.centroid(Math.max(a, b));
+            }
+        }, 1);
+        return Optional.ofNullable(found[0]);
+    }
+
+    private double[] centroid(int t) {
+        double[] c = new double[3];
+        for (int k = 0; k < 3; k++) {
+            c[k] = (p[3 * f[3 * t] + k] + p[3 * f[3 * t + 1] + k] + p[3 * f[3 * t + 2] + k]) / 3;
+        }
+        return c;
+    }
+
     private void scan(Consumer<String> report) {
+        scan(0, (s, t) -> report.accept("faces " + s + " and " + t + " intersect: " + describe(s) + " / " + describe(t)), 20);
+    }
+
+    /** Reports up to {@code limit} offending pairs of which at least one face is numbered {@code first} or later. */
+    private void scan(int first, java.util.function.BiConsumer<Integer, Integer> report, int limit) {
         int faces = f.length / 3;
         double[] box = new double[6 * faces];
         double[] all = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
@@ -92,15 +122,15 @@ public final class SelfIntersections {
             forEachCell(range[t], dims, c -> members[fill[c]++] = face);
         }
         int reported = 0;
-        for (int c = 0; c < cells && reported < 20; c++) {
-            for (int i = countPerCell[c]; i < countPerCell[c + 1]; i++) {
-                for (int j = i + 1; j < countPerCell[c + 1]; j++) {
+        for (int c = 0; c < cells && reported < limit; c++) {
+            for (int i = countPerCell[c]; i < countPerCell[c + 1] && reported < limit; i++) {
+                for (int j = i + 1; j < countPerCell[c + 1] && reported < limit; j++) {
                     int s = members[i], t = members[j];
-                    if (!boxesOverlap(box, s, t) || firstCommonCell(range[s], range[t], dims) != c) {
+                    if (Math.max(s, t) < first || !boxesOverlap(box, s, t) || firstCommonCell(range[s], range[t], dims) != c) {
                         continue;
                     }
                     if (meet(s, t)) {
-                        report.accept("faces " + s + " and " + t + " intersect: " + describe(s) + " / " + describe(t));
+                        report.accept(s, t);
                         reported++;
                     }
                 }

@@ -5,6 +5,7 @@ import java.util.Locale;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 import org.teddyx.geometry.halfedge.NonManifoldMeshException;
 import org.teddyx.geometry.remesh.SeamRemesher;
+import org.teddyx.mesh.SelfIntersections;
 import org.teddyx.mesh.TriangleMesh;
 
 /**
@@ -88,6 +89,7 @@ public final class Extrusion {
         } catch (NonManifoldMeshException e) {
             throw new IllegalStateException("the extruded part does not close the figure: " + e.getMessage(), e);
         }
+        requireClear(joined, hole.triangles.length / 3, dig);
         boolean[] seam = new boolean[old + added];
         for (int v : hole.rim) {
             seam[v] = true;
@@ -121,6 +123,20 @@ public final class Extrusion {
                         "the new part would run into the figure near (%.6g, %.6g, %.6g); draw the silhouette away from the figure", x, y, z));
             }
         }
+    }
+
+    /**
+     * Refuses a part whose faces, the ones from {@code firstPart} on, cross the figure's or each
+     * other: the vertex tests above miss a thin piece of the figure passing between two rings,
+     * and a part bent round onto itself.
+     */
+    private static void requireClear(TriangleMesh joined, int firstPart, boolean dig) {
+        SelfIntersections.meetingOfAdded(joined, firstPart).ifPresent(q -> {
+            throw new InvalidExtrusionException(String.format(Locale.ROOT, dig
+                    ? "the cavity would pass through the figure's surface near (%.6g, %.6g, %.6g); draw it shallower"
+                    : "the new part would pass through the figure near (%.6g, %.6g, %.6g); draw the silhouette away from the figure",
+                    q[0], q[1], q[2]));
+        });
     }
 
     private static int meanColor(int[] color, int[] rim) {

@@ -222,6 +222,35 @@ class ExtrusionTest {
     }
 
     @Test
+    void aPartThatWouldPassThroughAThinPieceOfTheFigureBetweenItsRingsIsRefused() {
+        // A ball and a thin plate over its side, across the way an arm out of the ball's side
+        // goes (out and up at 37 degrees, along the base's facing direction): the plate, a
+        // fortieth of the rings' spacing thick, lies between two rings of the arm, so no vertex
+        // of the arm is inside the figure, yet the arm's faces cross the plate's.
+        TriangleMesh ball = Icosphere.create(4, 1.0), plate = Icosphere.create(3, 0.6);
+        double dx = 0.6, dz = 0.8, thin = 0.003;
+        int n = ball.vertexCount();
+        double[] p = java.util.Arrays.copyOf(ball.positions(), ball.positions().length + plate.positions().length);
+        for (int v = 0; v < plate.vertexCount(); v++) {
+            double along = plate.x(v) * dx + plate.z(v) * dz, squeeze = (thin - 1) * along;
+            p[3 * (n + v)] = plate.x(v) + squeeze * dx + 1.2;
+            p[3 * (n + v) + 1] = plate.y(v);
+            p[3 * (n + v) + 2] = plate.z(v) + squeeze * dz + 1.6;
+        }
+        int[] t = java.util.Arrays.copyOf(ball.triangles(), ball.triangles().length + plate.triangles().length);
+        for (int i = 0; i < plate.triangles().length; i++) {
+            t[ball.triangles().length + i] = plate.triangles()[i] + n;
+        }
+        TriangleMesh two = new TriangleMesh(p, t);
+        MeshChecker.assertWellFormed(ball, "the ball");
+        double[] sx = {0.6, 2.4, 2.6, 2.4, 0.6}, sy = {-0.2, -0.2, 0, 0.2, 0.2};
+        InvalidExtrusionException through = assertThrows(InvalidExtrusionException.class,
+                () -> Extrusion.extrude(two, circleX(0.6, 0, 0.2), circleY(0.6, 0, 0.2), sx, sy, false));
+        assertTrue(through.getMessage().contains("would pass through the figure"), through.getMessage());
+        assertTrue(!through.getMessage().contains("\n"), "one line: " + through.getMessage());
+    }
+
+    @Test
     void aBaseLoopThatMissesTheFigureCrossesItsOutlineOrItselfIsRefusedInOneLine() {
         double[] sx = {-0.2, 0, 0.2}, sy = {0, 1, 0};
         InvalidExtrusionException misses = assertThrows(InvalidExtrusionException.class,
