@@ -1,5 +1,6 @@
 package org.teddyx.cli.bench;
 
+import java.io.OutputStream;
 import java.io.PrintStream;
 import java.lang.management.ManagementFactory;
 import java.nio.file.Files;
@@ -41,6 +42,8 @@ final class HapticsBench implements Command {
     /** A lap at about 0.1 m/s around a figure filling the Falcon's workspace. */
     private static final int LAP_TICKS = 2500;
     private static final double DEPTH = 0.001;
+    /** Ticks of every row on the smallest mesh before the first printed row, for the JIT. */
+    private static final int JIT_WARM_UP_TICKS = 20_000;
 
     @Option(names = "--ticks", paramLabel = "N", converter = OptionValues.Positive.class, description = "ticks per row")
     private int ticks = 3000;
@@ -76,9 +79,15 @@ final class HapticsBench implements Command {
         HapticSettings defaults = HapticSettings.defaults(ForceModel.THESIS);
         out.printf(Locale.ROOT, "haptics bench: %d ticks per row after a half-lap warm-up; cursor %.1f mm, %.1f mm deep, lap %d ticks;%n",
                 ticks, 1000 * defaults.cursorRadius(), 1000 * DEPTH, LAP_TICKS);
+        out.printf(Locale.ROOT, "every row run first for %d ticks on the smallest mesh, unprinted (the JIT's warm-up)%n", JIT_WARM_UP_TICKS);
         out.printf(Locale.ROOT, "figure fitted to the Falcon's workspace (radius %.0f mm); %s, %s%n",
                 800 * DeviceCapabilities.NOVINT_FALCON.workspaceHalfWidth(), System.getProperty("java.vm.name"),
                 System.getProperty("java.version"));
+        // The JIT's warm-up: a half lap before each row is not enough for it to compile the ticks'
+        // code, and the first rows (the smallest mesh's) measured code half interpreted, at up to
+        // twice its time (proxy p50 16.6 us at 1,280 triangles, 7.5 once compiled). Every row
+        // runs first, unprinted, on the smallest mesh.
+        benchMesh("warm-up", (TriangleMesh) meshes.get(0)[1], JIT_WARM_UP_TICKS, rows, new PrintStream(OutputStream.nullOutputStream()));
         out.printf(Locale.ROOT, "%-26s %9s %-28s %9s %9s %9s %9s %10s%n", "mesh", "triangles", "measure", "p50 us", "p99 us", "max us",
                 "contacts", "bytes/tick");
         for (Object[] m : meshes) {
