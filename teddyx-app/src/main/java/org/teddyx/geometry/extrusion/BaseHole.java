@@ -91,23 +91,26 @@ final class BaseHole {
             perimeter += edge(i);
         }
         double step = Math.max(0.5 * meanEdge(), perimeter / MAX_SAMPLES);
-        boolean over = false, missed = false;
-        double missX = Double.NaN, missY = Double.NaN, next = 0, start = 0;
-        for (int i = 0; i < n && !(over && missed); i++) {
+        int samples = Math.max(1, (int) Math.ceil(perimeter / step));
+        step = perimeter / samples;
+        boolean over = false, missed = false, previous = false;
+        int change = -1, j = 0;
+        double start = 0;
+        // The samples walked in order along the loop's edges, the first change from over the
+        // figure to off it (or back) kept.
+        for (int i = 0; i < n && j < samples; i++) {
             double length = edge(i);
             int k = (i + 1) % n;
-            for (; next < start + length && !(over && missed); next += step) {
-                double s = (next - start) / length;
-                double qx = loop.x(i) + s * (loop.x(k) - loop.x(i)), qy = loop.y(i) + s * (loop.y(k) - loop.y(i));
-                if (Double.isNaN(shadow.sheetHeight(qx, qy, back))) {
-                    if (!missed) {
-                        missX = qx;
-                        missY = qy;
-                    }
-                    missed = true;
-                } else {
-                    over = true;
+            for (; j < samples && (j * step < start + length || i == n - 1); j++) {
+                double t = length > 0 ? Math.min(1, (j * step - start) / length) : 0;
+                double qx = loop.x(i) + t * (loop.x(k) - loop.x(i)), qy = loop.y(i) + t * (loop.y(k) - loop.y(i));
+                boolean here = !Double.isNaN(shadow.sheetHeight(qx, qy, back));
+                if (j > 0 && here != previous && change < 0) {
+                    change = j - 1;
                 }
+                over |= here;
+                missed |= !here;
+                previous = here;
             }
             start += length;
         }
@@ -115,9 +118,51 @@ final class BaseHole {
             throw new InvalidExtrusionException("the base loop misses the figure: seen along z, none of it lies over the figure");
         }
         if (missed) {
+            // Where the loop crosses the outline: between the first two samples either side of it
+            // (the last and the first when the change is there), narrowed down along the loop.
+            double lo = change < 0 ? (samples - 1) * step : change * step, hi = lo + step;
+            boolean loOver = overFigure(lo);
+            for (int k = 0; k < 50; k++) {
+                double mid = 0.5 * (lo + hi);
+                if (overFigure(mid) == loOver) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            double[] q = pointAt(hi);
             throw new InvalidExtrusionException(String.format(Locale.ROOT,
-                    "the base loop crosses the figure's outline near (%.6g, %.6g); draw it inside the figure", missX, missY));
+                    "the base loop crosses the figure's outline near (%.6g, %.6g); draw it inside the figure", q[0], q[1]));
         }
+    }
+
+    /** Whether the point {@code along} the loop's length from its first point lies over the figure's sheet. */
+    private boolean overFigure(double along) {
+        double[] q = pointAt(along);
+        return !Double.isNaN(shadow.sheetHeight(q[0], q[1], back));
+    }
+
+    /** The point {@code along} the loop's length from its first point (taken round the loop). */
+    private double[] pointAt(double along) {
+        int n = loop.size();
+        double perimeter = 0;
+        for (int i = 0; i < n; i++) {
+            perimeter += edge(i);
+        }
+        double a = along % perimeter;
+        if (a < 0) {
+            a += perimeter;
+        }
+        for (int i = 0; i < n; i++) {
+            double length = edge(i);
+            if (a <= length || i == n - 1) {
+                int k = (i + 1) % n;
+                double s = length > 0 ? Math.min(1, a / length) : 0;
+                return new double[] {loop.x(i) + s * (loop.x(k) - loop.x(i)), loop.y(i) + s * (loop.y(k) - loop.y(i))};
+            }
+            a -= length;
+        }
+        throw new AssertionError("unreachable");
     }
 
     private double edge(int i) {

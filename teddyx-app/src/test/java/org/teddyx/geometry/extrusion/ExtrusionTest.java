@@ -259,6 +259,17 @@ class ExtrusionTest {
         InvalidExtrusionException outline = assertThrows(InvalidExtrusionException.class,
                 () -> Extrusion.extrude(SPHERE, circleX(0.9, 0, 0.3), circleY(0.9, 0, 0.3), sx, sy, false));
         assertTrue(outline.getMessage().contains("crosses the figure's outline"), outline.getMessage());
+        // The place named is where the loop crosses the outline (the unit circle, seen along z),
+        // not the first point of it found off the figure: a loop 50 times the ball's size leaves
+        // it within an edge of its first corner.
+        InvalidExtrusionException far = assertThrows(InvalidExtrusionException.class,
+                () -> Extrusion.extrude(SPHERE, new double[] {0, 50, 50, 0}, new double[] {0.5, 0.5, 50, 50}, sx, sy, false));
+        for (InvalidExtrusionException e : List.of(outline, far)) {
+            java.util.regex.Matcher m = java.util.regex.Pattern.compile("near \\(([-0-9.e+]+), ([-0-9.e+]+)\\)").matcher(e.getMessage());
+            assertTrue(m.find(), e.getMessage());
+            double r = Math.hypot(Double.parseDouble(m.group(1)), Double.parseDouble(m.group(2)));
+            assertEquals(1, r, 0.01, "the place named lies on the outline: " + e.getMessage());
+        }
         InvalidExtrusionException itself = assertThrows(InvalidExtrusionException.class,
                 () -> Extrusion.extrude(SPHERE, new double[] {-0.2, 0.2, 0.2, -0.2}, new double[] {-0.2, 0.2, -0.2, 0.2}, sx, sy, false));
         assertTrue(itself.getMessage().contains("crosses itself"), itself.getMessage());
