@@ -83,7 +83,9 @@ final class CutCommand implements Command {
         header.put("input", in.getFileName().toString());
         header.put("stroke", strokeFile.getFileName().toString());
         header.put("kept", keep.word() + " of the stroke");
-        header.put("rim", cut.rounded() ? "rounded" : sharp ? "sharp" : "sharp (a rounded one would cross the figure)");
+        header.put("rim", cut.rounded() ? "rounded" : sharp ? "sharp" : cut.roundedFaces() == 0 ? "sharp (a rounded one would cross the figure)"
+                : String.format(Locale.ROOT, "rounded but on %d of the %d cut faces, sharp there (a rounded one would cross the figure)",
+                        cut.faces() - cut.roundedFaces(), cut.faces()));
         export.write(cut.mesh(), null, header, target);
         if (report) {
             double v0 = MeshQuality.volume(figure), v1 = MeshQuality.volume(cut.mesh());
@@ -91,7 +93,7 @@ final class CutCommand implements Command {
                     + "volume %.6g -> %.6g (%.1f%%)%n", in, figure.triangleCount(), keep.word(), cut.mesh().triangleCount(), cut.faces(),
                     cut.faces() == 1 ? "" : "s", cut.faceTriangles(), v0, v1, 100 * v1 / v0);
             if (!sharp && !cut.rounded()) {
-                out.println("rim: left sharp, for the rounded one would cross the figure");
+                out.println("rim: " + cut.sharpNote());
             }
             out.println("quality: " + MeshQuality.of(cut.mesh()).describe());
         }

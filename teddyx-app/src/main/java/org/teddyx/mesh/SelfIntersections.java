@@ -50,6 +50,13 @@ public final class SelfIntersections {
         return Optional.ofNullable(found[0]);
     }
 
+    /** Up to {@code limit} pairs of faces of {@code mesh} that meet where they should not, each as {s, t}. */
+    public static java.util.List<int[]> pairs(TriangleMesh mesh, int limit) {
+        java.util.List<int[]> found = new java.util.ArrayList<>();
+        new SelfIntersections(mesh.positions(), mesh.triangles()).scan(0, (a, b) -> found.add(new int[] {a, b}), limit);
+        return found;
+    }
+
     private double[] centroid(int t) {
         double[] c = new double[3];
         for (int k = 0; k < 3; k++) {

@@ -227,7 +227,7 @@ final class FigureOperations {
         return new Applied(figure, after, String.format(Locale.ROOT,
                 "Cut: kept the %s part (%.0f %% of the volume, %d triangles, %d cut face%s%s). Ctrl+Z undoes it%s.",
                 shift ? "smaller" : "larger", share, after.triangleCount(), kept.faces(), kept.faces() == 1 ? "" : "s",
-                kept.rounded() ? "" : ", its rim left sharp: a rounded one would cross the figure",
+                kept.rounded() ? "" : ", its rim " + kept.sharpNote(),
                 shift ? "" : "; Shift at the stroke's end keeps the smaller part"), "cut");
     }
 }

@@ -8,8 +8,29 @@ import org.teddyx.mesh.TriangleMesh;
  * @param mesh the closed figure
  * @param faces how many cut faces close it (one per rim loop: a stroke across two arms gives two)
  * @param faceTriangles how many of its triangles make the cut faces
- * @param rounded whether the rim was rounded: a rounding asked for is left out, the rim sharp, where
- *     the rounded blend would cross the figure (two pieces of the part kept close together, the
- *     blends of their rims meeting)
+ * @param roundedFaces how many of the cut faces have their rim rounded: a rounding asked for is left
+ *     out, that face's rim sharp, where its blend would cross the figure (a sliver of the part kept,
+ *     or two pieces of it close together, the blends of their rims meeting)
  */
-public record Cut(TriangleMesh mesh, int faces, int faceTriangles, boolean rounded) {}
+public record Cut(TriangleMesh mesh, int faces, int faceTriangles, int roundedFaces) {
+    /** Whether every cut face's rim is rounded. */
+    public boolean rounded() {
+        return roundedFaces == faces;
+    }
+
+    /**
+     * What was left sharp of a rounding asked for, to follow "the rim" or "its rim" in a
+     * message: empty when every rim is rounded.
+     */
+    public String sharpNote() {
+        if (rounded()) {
+            return "";
+        }
+        if (roundedFaces == 0) {
+            return "left sharp: a rounded one would cross the figure";
+        }
+        int sharp = faces - roundedFaces;
+        return String.format(java.util.Locale.ROOT, "left sharp on %d of the %d cut faces: a rounded one would cross the figure there", sharp,
+                faces);
+    }
+}

@@ -99,17 +99,112 @@ public final class Cutting {
         } catch (NonManifoldMeshException e) {
             throw new InvalidCutException("the cut face does not close the figure: " + e.getMessage());
         }
-        Cut sharp = new Cut(result, loops.size(), face.triangles().length / 3, false);
+        Cut sharp = new Cut(result, loops.size(), face.triangles().length / 3, 0);
         if (!rounded) {
             return sharp;
         }
-        SeamRemesher.Remeshed blended = SeamRemesher.remesh(result, rim, RIM_RINGS);
         // The blend is checked exactly: where it would cross the figure the sharp rim is kept, for
-        // a figure that crosses itself cannot be printed, felt or cut again.
-        if (SelfIntersections.any(blended.mesh()) && !SelfIntersections.any(result)) {
-            return sharp;
+        // a figure that crosses itself cannot be printed, felt or cut again; only the rims whose
+        // bands the crossing faces lie in (a sliver of the part kept, cut off at a corner of it,
+        // cannot be rounded, and took the rounding of every other face with it).
+        int[] loopOf = nearestLoop(result, loops);
+        boolean[] round = new boolean[loops.size()];
+        Arrays.fill(round, true);
+        Boolean sharpCrosses = null;
+        for (int attempt = 0; attempt < loops.size(); attempt++) {
+            boolean[] seam = new boolean[rim.length];
+            int roundedFaces = 0;
+            for (int l = 0; l < loops.size(); l++) {
+                if (round[l]) {
+                    roundedFaces++;
+                    for (int v : loops.get(l)) {
+                        seam[v] = true;
+                    }
+                }
+            }
+            if (roundedFaces == 0) {
+                break;
+            }
+            SeamRemesher.Remeshed blended = SeamRemesher.remesh(result, seam, RIM_RINGS);
+            List<int[]> crossings = SelfIntersections.pairs(blended.mesh(), CROSSINGS_LOOKED_AT);
+            if (!crossings.isEmpty()) {
+                sharpCrosses = sharpCrosses != null ? sharpCrosses : SelfIntersections.any(result);
+            }
+            if (crossings.isEmpty() || sharpCrosses) {
+                return new Cut(blended.mesh(), loops.size(), faceTriangles(blended, rim, vertices), roundedFaces);
+            }
+            boolean changed = false;
+            for (int[] pair : crossings) {
+                for (int t : pair) {
+                    for (int k = 0; k < 3; k++) {
+                        int l = loopOf[blended.source()[blended.mesh().corner(t, k)]];
+                        if (l >= 0 && round[l]) {
+                            round[l] = false;
+                            changed = true;
+                        }
+                    }
+                }
+            }
+            if (!changed) {
+                break;
+            }
         }
-        return new Cut(blended.mesh(), loops.size(), faceTriangles(blended, rim, vertices), true);
+        return sharp;
+    }
+
+    /** How many crossing pairs of faces a try at the rounded rims looks at to find the rims to leave sharp. */
+    private static final int CROSSINGS_LOOKED_AT = 64;
+
+    /**
+     * For each vertex of {@code mesh}, the rim loop nearest to it along the mesh's edges (a
+     * multi-source breadth-first search from every loop's vertices), or -1 where none is reached.
+     */
+    private static int[] nearestLoop(TriangleMesh mesh, List<int[]> loops) {
+        int n = mesh.vertexCount();
+        int[] loop = new int[n];
+        Arrays.fill(loop, -1);
+        int[][] neighbours = neighbours(mesh);
+        int[] queue = new int[n];
+        int head = 0, tail = 0;
+        for (int l = 0; l < loops.size(); l++) {
+            for (int v : loops.get(l)) {
+                if (loop[v] < 0) {
+                    loop[v] = l;
+                    queue[tail++] = v;
+                }
+            }
+        }
+        while (head < tail) {
+            int v = queue[head++];
+            for (int w : neighbours[v]) {
+                if (loop[w] < 0) {
+                    loop[w] = loop[v];
+                    queue[tail++] = w;
+                }
+            }
+        }
+        return loop;
+    }
+
+    /** Each vertex's neighbours along the edges of {@code mesh}'s triangles (each edge seen from both faces, so listed twice). */
+    private static int[][] neighbours(TriangleMesh mesh) {
+        int n = mesh.vertexCount();
+        int[] t = mesh.triangles();
+        int[] count = new int[n];
+        for (int v : t) {
+            count[v] += 2;
+        }
+        int[][] out = new int[n][];
+        for (int v = 0; v < n; v++) {
+            out[v] = new int[count[v]];
+        }
+        int[] fill = new int[n];
+        for (int i = 0; i < t.length; i++) {
+            int a = t[i], b = t[i % 3 == 2 ? i - 2 : i + 1];
+            out[a][fill[a]++] = b;
+            out[b][fill[b]++] = a;
+        }
+        return out;
     }
 
     /**

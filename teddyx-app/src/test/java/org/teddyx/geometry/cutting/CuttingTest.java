@@ -133,6 +133,38 @@ class CuttingTest {
     }
 
     @Test
+    void aCutFaceWhoseRoundedRimWouldCrossTheFigureIsLeftSharpAloneTheOthersRounded() {
+        // A U whose left arm ends in a slant, its outer corner sharp; a stroke just off the slant
+        // and across the right arm keeps a sliver of that corner, a wedge too thin to round
+        // without its blend crossing itself, and the right arm's end, which rounds well.
+        double[] x = {0, 100, 100, 70, 70, 30, 30, 0};
+        double[] y = {0, 0, 100, 100, 40, 40, 70, 100};
+        java.util.List<org.teddyx.geometry.Point2> points = new java.util.ArrayList<>();
+        for (int i = 0; i < x.length; i++) {
+            int j = (i + 1) % x.length;
+            int steps = (int) Math.ceil(Math.hypot(x[j] - x[i], y[j] - y[i]) / 2);
+            for (int k = 0; k < steps; k++) {
+                points.add(new org.teddyx.geometry.Point2(x[i] + (x[j] - x[i]) * k / steps, y[i] + (y[j] - y[i]) * k / steps));
+            }
+        }
+        TriangleMesh u = TeddyPipeline.build(org.teddyx.geometry.stroke.Stroke.of(points), FigureOptions.DEFAULT).mesh();
+        // The figure turns y over: the corner is at (0, -100), the slant runs up to the right.
+        double cx = 5 * 0.92, cy = -100 + 5 * 0.38, a = Math.toRadians(55);
+        double[] sx = {cx - 300 * Math.cos(a), cx + 300 * Math.cos(a)}, sy = {cy - 300 * Math.sin(a), cy + 300 * Math.sin(a)};
+        Cut rounded = Cutting.cut(u, sx, sy, CutSide.RIGHT, true), sharp = Cutting.cut(u, sx, sy, CutSide.RIGHT, false);
+        assertEquals(2, rounded.faces(), "the sliver's face and the arm's");
+        assertEquals(1, rounded.roundedFaces(), "the arm's rim rounded, the sliver's left sharp");
+        assertTrue(!rounded.rounded() && rounded.sharpNote().contains("1 of the 2"), rounded.sharpNote());
+        // Two pieces, each a closed sphere: all the checker's tests but the one piece.
+        List<String> problems = MeshChecker.problems(rounded.mesh()).stream()
+                .filter(p -> !p.contains("connected components") && !p.contains("Euler characteristic")).toList();
+        assertTrue(problems.isEmpty(), "the U's two ends, one rim rounded: " + problems);
+        assertTrue(!org.teddyx.mesh.SelfIntersections.any(rounded.mesh()), "crosses itself nowhere");
+        double p99 = MeshQuality.of(rounded.mesh()).dihedralP99(), sharpP99 = MeshQuality.of(sharp.mesh()).dihedralP99();
+        assertTrue(p99 < 0.5 * sharpP99, "the arm's rounded rim is smoother than both sharp: dihedral p99 " + p99 + " against " + sharpP99);
+    }
+
+    @Test
     void theCutFacesTrianglesAreWellShaped() {
         Cut cut = Cutting.cut(SPHERE, new double[] {-2, 0.1, 2}, new double[] {0.2, -0.1, 0.3}, CutSide.LEFT, false);
         TriangleMesh mesh = cut.mesh();
