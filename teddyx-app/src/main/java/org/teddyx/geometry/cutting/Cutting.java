@@ -8,6 +8,7 @@ import java.util.Map;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 import org.teddyx.geometry.halfedge.NonManifoldMeshException;
 import org.teddyx.geometry.remesh.SeamRemesher;
+import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.SelfIntersections;
 import org.teddyx.mesh.TriangleMesh;
 
@@ -111,18 +112,14 @@ public final class Cutting {
         boolean[] round = new boolean[loops.size()];
         Arrays.fill(round, true);
         Boolean sharpCrosses = null;
+        // The first pass: every rim at the full band, then without the rims a crossing lay at.
+        TriangleMesh mesh = result;
+        int[] source = null;
+        boolean[] exact = null;
+        boolean[] rounded = new boolean[loops.size()];
         for (int attempt = 0; attempt < loops.size(); attempt++) {
-            boolean[] seam = new boolean[rim.length];
-            int roundedFaces = 0;
-            for (int l = 0; l < loops.size(); l++) {
-                if (round[l]) {
-                    roundedFaces++;
-                    for (int v : loops.get(l)) {
-                        seam[v] = true;
-                    }
-                }
-            }
-            if (roundedFaces == 0) {
+            boolean[] seam = seamOf(loops, round, rim.length);
+            if (count(round) == 0) {
                 break;
             }
             SeamRemesher.Remeshed blended = SeamRemesher.remesh(result, seam, RIM_RINGS);
@@ -131,7 +128,11 @@ public final class Cutting {
                 sharpCrosses = sharpCrosses != null ? sharpCrosses : SelfIntersections.any(result);
             }
             if (crossings.isEmpty() || sharpCrosses) {
-                return new Cut(blended.mesh(), loops.size(), faceTriangles(blended, rim, vertices), roundedFaces);
+                mesh = blended.mesh();
+                source = blended.source();
+                exact = blended.kept();
+                rounded = round.clone();
+                break;
             }
             boolean changed = false;
             for (int[] pair : crossings) {
@@ -149,7 +150,81 @@ public final class Cutting {
                 break;
             }
         }
-        return sharp;
+        // Then the rims left sharp, on what the first pass made, with a narrower band: a wedge too
+        // thin for the full one (a grazing cut along the figure's side) often rounds within a few
+        // edges. Of the bands that cross nothing, the one whose figure folds least is kept, if it
+        // folds less than the sharp rim. The rims' vertices must have come through the first
+        // pass where they were.
+        boolean[] left = new boolean[loops.size()];
+        for (int l = 0; l < loops.size(); l++) {
+            left[l] = !rounded[l];
+        }
+        if ((sharpCrosses == null || !sharpCrosses) && count(left) > 0) {
+            boolean[] seam = seamOf(loops, left, rim.length);
+            boolean[] seamNow = new boolean[mesh.vertexCount()];
+            int found = 0;
+            for (int v = 0; v < seamNow.length; v++) {
+                int input = source == null ? v : source[v];
+                if ((exact == null || exact[v]) && seam[input]) {
+                    seamNow[v] = true;
+                    found++;
+                }
+            }
+            SeamRemesher.Remeshed best = null;
+            double fold = MeshQuality.of(mesh).dihedralMax();
+            for (int rings : NARROWER_RINGS) {
+                if (found != count(seam)) {
+                    break;
+                }
+                SeamRemesher.Remeshed narrow = SeamRemesher.remesh(mesh, seamNow, rings);
+                double f = MeshQuality.of(narrow.mesh()).dihedralMax();
+                if (f < fold && !SelfIntersections.any(narrow.mesh())) {
+                    best = narrow;
+                    fold = f;
+                }
+            }
+            if (best != null) {
+                int[] composed = new int[best.mesh().vertexCount()];
+                boolean[] stillExact = new boolean[composed.length];
+                for (int v = 0; v < composed.length; v++) {
+                    int before = best.source()[v];
+                    composed[v] = source == null ? before : source[before];
+                    stillExact[v] = best.kept()[v] && (exact == null || exact[before]);
+                }
+                mesh = best.mesh();
+                source = composed;
+                exact = stillExact;
+                Arrays.fill(rounded, true);
+            }
+        }
+        if (source == null) {
+            return sharp;
+        }
+        return new Cut(mesh, loops.size(), faceTriangles(mesh, source, rim, vertices), count(rounded));
+    }
+
+    /** The bands, in the figure's edges at the rim, tried on the rims whose full band would cross the figure. */
+    private static final int[] NARROWER_RINGS = {4, 2};
+
+    /** The vertices of the loops {@code chosen}, on a mesh of {@code vertices}. */
+    private static boolean[] seamOf(List<int[]> loops, boolean[] chosen, int vertices) {
+        boolean[] seam = new boolean[vertices];
+        for (int l = 0; l < loops.size(); l++) {
+            if (chosen[l]) {
+                for (int v : loops.get(l)) {
+                    seam[v] = true;
+                }
+            }
+        }
+        return seam;
+    }
+
+    private static int count(boolean[] flags) {
+        int n = 0;
+        for (boolean b : flags) {
+            n += b ? 1 : 0;
+        }
+        return n;
     }
 
     /** How many crossing pairs of faces a try at the rounded rims looks at to find the rims to leave sharp. */
@@ -216,14 +291,13 @@ public final class Cutting {
      */
     static final int RIM_RINGS = 8;
 
-    /** The triangles of the remeshed cut faces: those whose corners all come from a face or its rim. */
-    private static int faceTriangles(SeamRemesher.Remeshed blended, boolean[] rim, int figureVertices) {
-        TriangleMesh m = blended.mesh();
+    /** The triangles of the remeshed cut faces: those whose corners all come from a face or its rim ({@code source}: each vertex's input vertex). */
+    private static int faceTriangles(TriangleMesh m, int[] source, boolean[] rim, int figureVertices) {
         int count = 0;
         for (int t = 0; t < m.triangleCount(); t++) {
             boolean onFace = true;
             for (int k = 0; k < 3 && onFace; k++) {
-                int s = blended.source()[m.corner(t, k)];
+                int s = source[m.corner(t, k)];
                 onFace = s >= figureVertices || rim[s];
             }
             count += onFace ? 1 : 0;

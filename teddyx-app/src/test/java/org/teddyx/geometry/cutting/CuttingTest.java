@@ -134,12 +134,39 @@ class CuttingTest {
 
     @Test
     void aCutFaceWhoseRoundedRimWouldCrossTheFigureIsLeftSharpAloneTheOthersRounded() {
-        // A U whose left arm ends in a slant, its outer corner sharp; a stroke just off the slant
-        // and across the right arm keeps a sliver of that corner, a wedge too thin to round
-        // without its blend crossing itself, and the right arm's end, which rounds well.
+        // A stroke just off the slanted end of a U's arm and across its other arm keeps a sliver
+        // of the slant's sharp corner, a wedge whose blend crosses itself even within two edges,
+        // and the other arm's end, which rounds well.
+        TriangleMesh u = slantedU();
+        Cut rounded = cutOffCorner(u, 5, 50, true), sharp = cutOffCorner(u, 5, 50, false);
+        assertEquals(2, rounded.faces(), "the sliver's face and the arm's");
+        assertEquals(1, rounded.roundedFaces(), "the arm's rim rounded, the sliver's left sharp");
+        assertTrue(!rounded.rounded() && rounded.sharpNote().contains("1 of the 2"), rounded.sharpNote());
+        requireClosedPieces(rounded.mesh(), "the U's two ends, one rim rounded");
+        double p99 = MeshQuality.of(rounded.mesh()).dihedralP99(), sharpP99 = MeshQuality.of(sharp.mesh()).dihedralP99();
+        assertTrue(p99 < 0.5 * sharpP99, "the arm's rounded rim is smoother than both sharp: dihedral p99 " + p99 + " against " + sharpP99);
+    }
+
+    @Test
+    void aRimWhoseFullBandWouldCrossTheFigureIsRoundedWithinANarrowerOne() {
+        // The same U cut a little further from the corner and more steeply: the sliver's rim
+        // crosses itself rounded over the full band but not over a narrower one, and both rims
+        // are rounded, the figure folding by less than the bound of 60 degrees where the sharp
+        // sliver's wedge folds by over 150.
+        TriangleMesh u = slantedU();
+        Cut rounded = cutOffCorner(u, 8, 55, true), sharp = cutOffCorner(u, 8, 55, false);
+        assertEquals(2, rounded.faces());
+        assertEquals(2, rounded.roundedFaces(), rounded.sharpNote());
+        requireClosedPieces(rounded.mesh(), "the U's two ends, both rims rounded");
+        double max = MeshQuality.of(rounded.mesh()).dihedralMax(), sharpMax = MeshQuality.of(sharp.mesh()).dihedralMax();
+        assertTrue(max < 60 && sharpMax > 150, "largest dihedral angle " + max + ", sharp " + sharpMax);
+    }
+
+    /** A U whose left arm ends in a slant, its outer corner sharp, sampled every 2 units as a pen would. */
+    private static TriangleMesh slantedU() {
         double[] x = {0, 100, 100, 70, 70, 30, 30, 0};
         double[] y = {0, 0, 100, 100, 40, 40, 70, 100};
-        java.util.List<org.teddyx.geometry.Point2> points = new java.util.ArrayList<>();
+        List<org.teddyx.geometry.Point2> points = new java.util.ArrayList<>();
         for (int i = 0; i < x.length; i++) {
             int j = (i + 1) % x.length;
             int steps = (int) Math.ceil(Math.hypot(x[j] - x[i], y[j] - y[i]) / 2);
@@ -147,21 +174,26 @@ class CuttingTest {
                 points.add(new org.teddyx.geometry.Point2(x[i] + (x[j] - x[i]) * k / steps, y[i] + (y[j] - y[i]) * k / steps));
             }
         }
-        TriangleMesh u = TeddyPipeline.build(org.teddyx.geometry.stroke.Stroke.of(points), FigureOptions.DEFAULT).mesh();
-        // The figure turns y over: the corner is at (0, -100), the slant runs up to the right.
-        double cx = 5 * 0.92, cy = -100 + 5 * 0.38, a = Math.toRadians(55);
+        return TeddyPipeline.build(org.teddyx.geometry.stroke.Stroke.of(points), FigureOptions.DEFAULT).mesh();
+    }
+
+    /**
+     * The U cut by a straight stroke through the point {@code in} from the sharp corner along its
+     * bisector (the figure turns y over: the corner is at (0, -100)), at {@code degrees} to the
+     * x axis, keeping its right.
+     */
+    private static Cut cutOffCorner(TriangleMesh u, double in, double degrees, boolean rounded) {
+        double cx = in * 0.92, cy = -100 + in * 0.38, a = Math.toRadians(degrees);
         double[] sx = {cx - 300 * Math.cos(a), cx + 300 * Math.cos(a)}, sy = {cy - 300 * Math.sin(a), cy + 300 * Math.sin(a)};
-        Cut rounded = Cutting.cut(u, sx, sy, CutSide.RIGHT, true), sharp = Cutting.cut(u, sx, sy, CutSide.RIGHT, false);
-        assertEquals(2, rounded.faces(), "the sliver's face and the arm's");
-        assertEquals(1, rounded.roundedFaces(), "the arm's rim rounded, the sliver's left sharp");
-        assertTrue(!rounded.rounded() && rounded.sharpNote().contains("1 of the 2"), rounded.sharpNote());
-        // Two pieces, each a closed sphere: all the checker's tests but the one piece.
-        List<String> problems = MeshChecker.problems(rounded.mesh()).stream()
+        return Cutting.cut(u, sx, sy, CutSide.RIGHT, rounded);
+    }
+
+    /** Two closed pieces, each a sphere, crossing nothing: all the checker's tests but the one piece. */
+    private static void requireClosedPieces(TriangleMesh m, String what) {
+        List<String> problems = MeshChecker.problems(m).stream()
                 .filter(p -> !p.contains("connected components") && !p.contains("Euler characteristic")).toList();
-        assertTrue(problems.isEmpty(), "the U's two ends, one rim rounded: " + problems);
-        assertTrue(!org.teddyx.mesh.SelfIntersections.any(rounded.mesh()), "crosses itself nowhere");
-        double p99 = MeshQuality.of(rounded.mesh()).dihedralP99(), sharpP99 = MeshQuality.of(sharp.mesh()).dihedralP99();
-        assertTrue(p99 < 0.5 * sharpP99, "the arm's rounded rim is smoother than both sharp: dihedral p99 " + p99 + " against " + sharpP99);
+        assertTrue(problems.isEmpty(), what + ": " + problems);
+        assertTrue(!org.teddyx.mesh.SelfIntersections.any(m), what + " crosses itself nowhere");
     }
 
     @Test
