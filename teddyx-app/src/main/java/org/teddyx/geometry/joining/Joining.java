@@ -2,6 +2,7 @@ package org.teddyx.geometry.joining;
 
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 import org.teddyx.geometry.halfedge.NonManifoldMeshException;
+import org.teddyx.geometry.remesh.Grading;
 import org.teddyx.geometry.remesh.IsotropicRemesher;
 import org.teddyx.geometry.remesh.RemeshOptions;
 import org.teddyx.mesh.MeshQuality;
@@ -23,6 +24,10 @@ import org.teddyx.mesh.Vec3;
 public final class Joining {
     /** The triangles the joined figure aims at (a stroke's figure has at most 15,000). */
     static final int TARGET_TRIANGLES = 12_000;
+    /** The most triangles a joined figure may have (a stroke's figure has at most as many). */
+    static final int BUDGET = 15_000;
+    /** How many times the length is made longer to meet the budget. */
+    static final int BUDGET_RETRIES = 3;
     /** Grid points across the smaller part's thinnest side, at least. */
     static final int SAMPLES_ACROSS = 12;
     /** The grid step is at most this share of the final edge length. */
@@ -112,13 +117,103 @@ public final class Joining {
                     + " z %.4g..%.4g); choose another depth or draw over the figure", pb[0], pb[3], pb[1], pb[4], pb[2], pb[5],
                     fb[0], fb[3], fb[1], fb[4], fb[2], fb[5]));
         }
+        double[] figureDistance = a.clone();
         SmoothUnion.into(a, b, blend);
         TriangleMesh surface = MarchingTetrahedra.extract(grid, a);
-        TriangleMesh remeshed = IsotropicRemesher.remeshWithoutRim(surface, RemeshOptions.DEFAULT.withEdgeLength(edge));
+        // The remeshed union lies on each part's own surface away from the seam, and on the
+        // extraction only where both are near: the grid blurs what is finer than its step (a
+        // graded figure's thin tip), and the parts' own triangles are the figure as it was.
+        double near = blend + 2 * h;
+        TriangleMesh target = merge(new TriangleMesh[] {figure, part, surface},
+                new int[][] {kept(figure, grid, b, near), kept(part, grid, figureDistance, near), keptNearBoth(surface, grid, figureDistance, b, near)});
+        Grading grading = Grading.of(edge, figure, part);
+        TriangleMesh remeshed = IsotropicRemesher.remeshWithoutRim(surface, target, RemeshOptions.DEFAULT.withEdgeLength(edge), grading);
+        // A graded part's fine tips add triangles to the union's count: over the budget, the
+        // length is made longer in proportion, a few times at most.
+        for (int retry = 0; retry < BUDGET_RETRIES && remeshed.triangleCount() > BUDGET; retry++) {
+            edge *= Math.sqrt((double) remeshed.triangleCount() / TARGET_TRIANGLES);
+            grading = Grading.of(edge, figure, part);
+            remeshed = IsotropicRemesher.remeshWithoutRim(surface, target, RemeshOptions.DEFAULT.withEdgeLength(edge), grading);
+        }
         if (figure.hasColors() || part.hasColors()) {
             remeshed = NearestColors.paint(remeshed, figure, part);
         }
         return new Join(remeshed, 0, h, grid.points(), surface.triangleCount());
+    }
+
+    /** The triangles of {@code m} whose corners all lie at least {@code near} outside the other part (its distances {@code other}). */
+    private static int[] kept(TriangleMesh m, SampleGrid grid, double[] other, double near) {
+        int[] t = m.triangles();
+        boolean[] far = new boolean[m.vertexCount()];
+        for (int v = 0; v < far.length; v++) {
+            far[v] = sample(grid, other, m.x(v), m.y(v), m.z(v)) >= near;
+        }
+        int[] out = new int[t.length];
+        int k = 0;
+        for (int i = 0; i < t.length; i += 3) {
+            if (far[t[i]] && far[t[i + 1]] && far[t[i + 2]]) {
+                System.arraycopy(t, i, out, k, 3);
+                k += 3;
+            }
+        }
+        return java.util.Arrays.copyOf(out, k);
+    }
+
+    /** The triangles of the extraction {@code m} with a corner within {@code near} of both parts. */
+    private static int[] keptNearBoth(TriangleMesh m, SampleGrid grid, double[] a, double[] b, double near) {
+        int[] t = m.triangles();
+        boolean[] seam = new boolean[m.vertexCount()];
+        for (int v = 0; v < seam.length; v++) {
+            seam[v] = Math.abs(sample(grid, a, m.x(v), m.y(v), m.z(v))) < near && Math.abs(sample(grid, b, m.x(v), m.y(v), m.z(v))) < near;
+        }
+        int[] out = new int[t.length];
+        int k = 0;
+        for (int i = 0; i < t.length; i += 3) {
+            if (seam[t[i]] || seam[t[i + 1]] || seam[t[i + 2]]) {
+                System.arraycopy(t, i, out, k, 3);
+                k += 3;
+            }
+        }
+        return java.util.Arrays.copyOf(out, k);
+    }
+
+    /** One soup of the chosen triangles of each mesh. */
+    private static TriangleMesh merge(TriangleMesh[] meshes, int[][] chosen) {
+        int vertices = 0, corners = 0;
+        for (int m = 0; m < meshes.length; m++) {
+            vertices += meshes[m].vertexCount();
+            corners += chosen[m].length;
+        }
+        double[] p = new double[3 * vertices];
+        int[] t = new int[corners];
+        int v0 = 0, c0 = 0;
+        for (int m = 0; m < meshes.length; m++) {
+            System.arraycopy(meshes[m].positions(), 0, p, 3 * v0, 3 * meshes[m].vertexCount());
+            for (int c = 0; c < chosen[m].length; c++) {
+                t[c0 + c] = chosen[m][c] + v0;
+            }
+            v0 += meshes[m].vertexCount();
+            c0 += chosen[m].length;
+        }
+        return new TriangleMesh(p, t);
+    }
+
+    /** {@code values} on {@code grid} at (x, y, z), trilinear; the nearest side's value beyond the grid. */
+    static double sample(SampleGrid grid, double[] values, double x, double y, double z) {
+        double u = clamp((x - grid.x0()) / grid.h(), grid.nx() - 1), v = clamp((y - grid.y0()) / grid.h(), grid.ny() - 1),
+                w = clamp((z - grid.z0()) / grid.h(), grid.nz() - 1);
+        int i = Math.min((int) u, grid.nx() - 2), j = Math.min((int) v, grid.ny() - 2), k = Math.min((int) w, grid.nz() - 2);
+        double fu = u - i, fv = v - j, fw = w - k, sum = 0;
+        for (int c = 0; c < 8; c++) {
+            int di = c & 1, dj = c >> 1 & 1, dk = c >> 2 & 1;
+            double weight = (di == 1 ? fu : 1 - fu) * (dj == 1 ? fv : 1 - fv) * (dk == 1 ? fw : 1 - fw);
+            sum += weight * values[grid.index(i + di, j + dj, k + dk)];
+        }
+        return sum;
+    }
+
+    private static double clamp(double u, int max) {
+        return Math.max(0, Math.min(max, u));
     }
 
     private static double area(TriangleMesh m) {

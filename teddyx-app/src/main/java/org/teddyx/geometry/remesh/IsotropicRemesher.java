@@ -135,6 +135,21 @@ public final class IsotropicRemesher {
     }
 
     /**
+     * The same, projecting onto {@code target} (any triangles: the surface as it is to be, such
+     * as a joined figure's parts where they are whole and the union's extraction where they
+     * meet) instead of {@code surface}, and where {@code field} (may be null) asks for shorter
+     * edges than the given length, at its length.
+     */
+    public static TriangleMesh remeshWithoutRim(TriangleMesh surface, TriangleMesh target, RemeshOptions options, SizeField field) {
+        if (!(options.edgeLength() > 0)) {
+            throw new IllegalArgumentException("a surface without a rim needs an edge length, not " + options.edgeLength());
+        }
+        IsotropicRemesher r = new IsotropicRemesher(surface, options.edgeLength(), false, false, field);
+        r.projectOnto(target);
+        return run(r, options, 0, surface);
+    }
+
+    /**
      * The rounds; with a budget of {@code adaptive} triangles, every round from
      * {@link #FIRST_ADAPTIVE_ROUND} on sizes the edges from the curvature of the mesh the round
      * before left, which measures the figure's shape at the resolution reached so far.
