@@ -64,6 +64,37 @@ class JoiningTest {
     }
 
     @Test
+    void aGradedFiguresFineTipsStayFineAndSmoothAwayFromTheSeam() {
+        // A five-pointed star, whose figure is meshed finer towards its tips, with a small
+        // ellipse joined over its middle: the union keeps the tips' grading and lies on the
+        // figure's own surface there, so it folds there no more than the figure did (meshed at
+        // the union's one length and laid on the grid's extraction, its tips came out a few
+        // edges across: a dihedral p99 of 25-27 degrees against the figure's 17).
+        int n = 10;
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) {
+            double r = i % 2 == 0 ? 100 : 40, a = Math.PI / 2 + i * Math.PI / 5;
+            x[i] = r * Math.cos(a);
+            y[i] = r * Math.sin(a);
+        }
+        TriangleMesh star = TeddyPipeline.build(Stroke.of(x, y, null), -1, true, FigureOptions.DEFAULT).mesh();
+        int m = 40;
+        double[] ex = new double[m], ey = new double[m];
+        for (int i = 0; i < m; i++) {
+            ex[i] = 25 * Math.cos(2 * Math.PI * i / m);
+            ey[i] = 15 * Math.sin(2 * Math.PI * i / m);
+        }
+        TriangleMesh part = NewPart.of(Stroke.of(ex, ey, null), -1);
+        TriangleMesh union = Joining.join(star, part, JoinDepth.FRONT, Joining.defaultBlend(star)).mesh();
+        MeshChecker.assertWellFormed(union, "the star with a boss");
+        MeshQuality before = MeshQuality.of(star), after = MeshQuality.of(union);
+        assertTrue(after.dihedralP99() < before.dihedralP99() + 3 && after.dihedralMax() < 60,
+                "dihedral p99 / max " + after.dihedralP99() + " / " + after.dihedralMax() + ", the star's " + before.dihedralP99() + " / "
+                        + before.dihedralMax());
+        assertTrue(after.triangles() <= 15_000, after.triangles() + " triangles");
+    }
+
+    @Test
     void aPartBesideTheFigureOrOutOfItsDepthIsRefusedInOneLine() {
         InvalidJoinException beside = assertThrows(InvalidJoinException.class,
                 () -> Joining.join(SPHERE, moved(SPHERE, 3, 0, 0), JoinDepth.FRONT, 0.05));
