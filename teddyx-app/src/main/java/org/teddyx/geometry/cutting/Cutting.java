@@ -197,11 +197,36 @@ public final class Cutting {
                 Arrays.fill(rounded, true);
             }
         }
+        // A rounded rim that crosses nothing may still fold where the stroke leaves a wedge too
+        // thin for the full band (a strip of the figure kept along the cut, a tip cut at a
+        // slant): past the figure-quality bound, and past the figure's own largest angle, the
+        // narrower bands are tried from the sharp cut, and the one that folds least is kept.
+        if (source != null && count(rounded) == loops.size()) {
+            double fold = MeshQuality.of(mesh).dihedralMax();
+            if (fold > FOLD_BOUND && fold > MeshQuality.of(figure).dihedralMax()) {
+                boolean[] everyRim = seamOf(loops, rounded, rim.length);
+                for (int rings : NARROWER_RINGS) {
+                    SeamRemesher.Remeshed narrow = SeamRemesher.remesh(result, everyRim, rings);
+                    MeshQuality q = MeshQuality.of(narrow.mesh());
+                    // A narrower band turns the crease over fewer, smaller triangles: kept only
+                    // while their shapes stay within the smallest-angle bound.
+                    if (q.dihedralMax() < fold && q.minAngleP5() >= MIN_ANGLE_P5_BOUND && !SelfIntersections.any(narrow.mesh())) {
+                        double f = q.dihedralMax();
+                        mesh = narrow.mesh();
+                        source = narrow.source();
+                        fold = f;
+                    }
+                }
+            }
+        }
         if (source == null) {
             return sharp;
         }
         return new Cut(mesh, loops.size(), faceTriangles(mesh, source, rim, vertices), count(rounded));
     }
+
+    /** The figure-quality bounds on the largest dihedral angle and the smallest angle's 5th percentile, degrees (docs/inflation.md). */
+    private static final double FOLD_BOUND = 60, MIN_ANGLE_P5_BOUND = 25;
 
     /** The bands, in the figure's edges at the rim, tried on the rims whose full band would cross the figure. */
     private static final int[] NARROWER_RINGS = {4, 2};

@@ -162,6 +162,20 @@ class CuttingTest {
         assertTrue(max < 60 && sharpMax > 150, "largest dihedral angle " + max + ", sharp " + sharpMax);
     }
 
+    @Test
+    void aRimThatFoldsPastTheBoundOverTheFullBandIsRoundedWithinANarrowerOne() {
+        // The U's slanted end cut along the slant, a little in from it: the strip of the arm
+        // the cut leaves is a wedge the full band folds by 90 degrees, crossing nothing; a
+        // narrower band rounds it under the bound, its triangles still well shaped.
+        Cut rounded = cutOffCorner(slantedU(), 3, 45, true);
+        assertEquals(1, rounded.faces());
+        assertTrue(rounded.rounded());
+        MeshChecker.assertWellFormed(rounded.mesh(), "the U cut along its slant");
+        MeshQuality q = MeshQuality.of(rounded.mesh());
+        assertTrue(q.dihedralMax() < 60 && q.minAngleP5() >= 25, "largest dihedral angle " + q.dihedralMax() + ", smallest-angle p5 "
+                + q.minAngleP5());
+    }
+
     /** A U whose left arm ends in a slant, its outer corner sharp, sampled every 2 units as a pen would. */
     private static TriangleMesh slantedU() {
         double[] x = {0, 100, 100, 70, 70, 30, 30, 0};
