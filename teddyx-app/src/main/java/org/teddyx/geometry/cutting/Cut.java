@@ -29,8 +29,8 @@ public record Cut(TriangleMesh mesh, int faces, int faceTriangles, int roundedFa
         if (roundedFaces == 0) {
             return "left sharp: a rounded one would cross the figure";
         }
-        int sharp = faces - roundedFaces;
-        return String.format(java.util.Locale.ROOT, "left sharp on %d of the %d cut faces: a rounded one would cross the figure there", sharp,
+        // Short: it ends up in the window's status line beside the rest of the cut's report.
+        return String.format(java.util.Locale.ROOT, "left sharp on %d of %d faces (a rounded one would cross the figure)", faces - roundedFaces,
                 faces);
     }
 }

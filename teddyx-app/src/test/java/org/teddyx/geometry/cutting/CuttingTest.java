@@ -141,7 +141,7 @@ class CuttingTest {
         Cut rounded = cutOffCorner(u, 5, 50, true), sharp = cutOffCorner(u, 5, 50, false);
         assertEquals(2, rounded.faces(), "the sliver's face and the arm's");
         assertEquals(1, rounded.roundedFaces(), "the arm's rim rounded, the sliver's left sharp");
-        assertTrue(!rounded.rounded() && rounded.sharpNote().contains("1 of the 2"), rounded.sharpNote());
+        assertTrue(!rounded.rounded() && rounded.sharpNote().contains("1 of 2"), rounded.sharpNote());
         requireClosedPieces(rounded.mesh(), "the U's two ends, one rim rounded");
         double p99 = MeshQuality.of(rounded.mesh()).dihedralP99(), sharpP99 = MeshQuality.of(sharp.mesh()).dihedralP99();
         assertTrue(p99 < 0.5 * sharpP99, "the arm's rounded rim is smoother than both sharp: dihedral p99 " + p99 + " against " + sharpP99);
