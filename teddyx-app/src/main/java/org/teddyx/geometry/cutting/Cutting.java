@@ -104,35 +104,66 @@ public final class Cutting {
         if (!rounded) {
             return sharp;
         }
-        // The blend is checked exactly: where it would cross the figure the sharp rim is kept, for
-        // a figure that crosses itself cannot be printed, felt or cut again; only the rims whose
-        // bands the crossing faces lie in (a sliver of the part kept, cut off at a corner of it,
-        // cannot be rounded, and took the rounding of every other face with it).
+        return roundedCut(result, loops, rim, sharp);
+    }
+
+    /**
+     * A figure remeshed round some of the cut's rims: the mesh, each vertex's vertex of the sharp
+     * cut, whether it is that vertex where it was, and which rims were rounded.
+     */
+    private record Blend(TriangleMesh mesh, int[] source, boolean[] exact, boolean[] rounded) {
+        /** {@code next}, made from this blend's mesh, with its vertices traced back to the sharp cut. */
+        Blend then(SeamRemesher.Remeshed next, boolean[] rounded) {
+            int[] composed = new int[next.mesh().vertexCount()];
+            boolean[] stillExact = new boolean[composed.length];
+            for (int v = 0; v < composed.length; v++) {
+                int before = next.source()[v];
+                composed[v] = source[before];
+                stillExact[v] = next.kept()[v] && exact[before];
+            }
+            return new Blend(next.mesh(), composed, stillExact, rounded);
+        }
+    }
+
+    /**
+     * The sharp cut {@code result} with its rims rounded. The blend is checked exactly: where it
+     * would cross the figure the sharp rim is kept, for a figure that crosses itself cannot be
+     * printed, felt or cut again; only the rims whose bands the crossing faces lie in (a sliver
+     * of the part kept, cut off at a corner of it, cannot be rounded, and took the rounding of
+     * every other face with it), and those are tried again over a narrower band.
+     */
+    private Cut roundedCut(TriangleMesh result, List<int[]> loops, boolean[] rim, Cut sharp) {
+        Blend blend = fullBands(result, loops, rim);
+        if (count(blend.rounded()) < loops.size()) {
+            blend = narrowerOnSharpRims(blend, loops, rim);
+        }
+        if (count(blend.rounded()) == loops.size()) {
+            blend = narrowerWhereFolded(blend, result, loops, rim);
+        }
+        if (count(blend.rounded()) == 0) {
+            return sharp;
+        }
+        return new Cut(blend.mesh(), loops.size(), faceTriangles(blend.mesh(), blend.source(), rim, vertices), count(blend.rounded()));
+    }
+
+    /**
+     * Every rim at the full band, then without the rims a crossing lay at; the sharp cut itself,
+     * no rim rounded, when none is left. A sharp cut that crosses itself already keeps the first
+     * blend (every rim rounded), crossing or not.
+     */
+    private static Blend fullBands(TriangleMesh result, List<int[]> loops, boolean[] rim) {
         int[] loopOf = nearestLoop(result, loops);
         boolean[] round = new boolean[loops.size()];
         Arrays.fill(round, true);
         Boolean sharpCrosses = null;
-        // The first pass: every rim at the full band, then without the rims a crossing lay at.
-        TriangleMesh mesh = result;
-        int[] source = null;
-        boolean[] exact = null;
-        boolean[] rounded = new boolean[loops.size()];
-        for (int attempt = 0; attempt < loops.size(); attempt++) {
-            boolean[] seam = seamOf(loops, round, rim.length);
-            if (count(round) == 0) {
-                break;
-            }
-            SeamRemesher.Remeshed blended = SeamRemesher.remesh(result, seam, RIM_RINGS);
+        while (count(round) > 0) {
+            SeamRemesher.Remeshed blended = SeamRemesher.remesh(result, seamOf(loops, round, rim.length), RIM_RINGS);
             List<int[]> crossings = SelfIntersections.pairs(blended.mesh(), CROSSINGS_LOOKED_AT);
             if (!crossings.isEmpty()) {
                 sharpCrosses = sharpCrosses != null ? sharpCrosses : SelfIntersections.any(result);
             }
             if (crossings.isEmpty() || sharpCrosses) {
-                mesh = blended.mesh();
-                source = blended.source();
-                exact = blended.kept();
-                rounded = round.clone();
-                break;
+                return new Blend(blended.mesh(), blended.source(), blended.kept(), round.clone());
             }
             boolean changed = false;
             for (int[] pair : crossings) {
@@ -150,81 +181,83 @@ public final class Cutting {
                 break;
             }
         }
-        // Then the rims left sharp, on what the first pass made, with a narrower band: a wedge too
-        // thin for the full one (a grazing cut along the figure's side) often rounds within a few
-        // edges. Of the bands that cross nothing, the one whose figure folds least is kept, if it
-        // folds less than the sharp rim. The rims' vertices must have come through the first
-        // pass where they were.
-        boolean[] left = new boolean[loops.size()];
-        for (int l = 0; l < loops.size(); l++) {
-            left[l] = !rounded[l];
-        }
-        if ((sharpCrosses == null || !sharpCrosses) && count(left) > 0) {
-            boolean[] seam = seamOf(loops, left, rim.length);
-            boolean[] seamNow = new boolean[mesh.vertexCount()];
-            int found = 0;
-            for (int v = 0; v < seamNow.length; v++) {
-                int input = source == null ? v : source[v];
-                if ((exact == null || exact[v]) && seam[input]) {
-                    seamNow[v] = true;
-                    found++;
-                }
-            }
-            SeamRemesher.Remeshed best = null;
-            double fold = MeshQuality.of(mesh).dihedralMax();
-            for (int rings : NARROWER_RINGS) {
-                if (found != count(seam)) {
-                    break;
-                }
-                SeamRemesher.Remeshed narrow = SeamRemesher.remesh(mesh, seamNow, rings);
-                double f = MeshQuality.of(narrow.mesh()).dihedralMax();
-                if (f < fold && !SelfIntersections.any(narrow.mesh())) {
-                    best = narrow;
-                    fold = f;
-                }
-            }
-            if (best != null) {
-                int[] composed = new int[best.mesh().vertexCount()];
-                boolean[] stillExact = new boolean[composed.length];
-                for (int v = 0; v < composed.length; v++) {
-                    int before = best.source()[v];
-                    composed[v] = source == null ? before : source[before];
-                    stillExact[v] = best.kept()[v] && (exact == null || exact[before]);
-                }
-                mesh = best.mesh();
-                source = composed;
-                exact = stillExact;
-                Arrays.fill(rounded, true);
-            }
-        }
-        // A rounded rim that crosses nothing may still fold where the stroke leaves a wedge too
-        // thin for the full band (a strip of the figure kept along the cut, a tip cut at a
-        // slant): past the figure-quality bound, and past the figure's own largest angle, the
-        // narrower bands are tried from the sharp cut, and the one that folds least is kept.
-        if (source != null && count(rounded) == loops.size()) {
-            double fold = MeshQuality.of(mesh).dihedralMax();
-            if (fold > FOLD_BOUND && fold > MeshQuality.of(figure).dihedralMax()) {
-                boolean[] everyRim = seamOf(loops, rounded, rim.length);
-                for (int rings : NARROWER_RINGS) {
-                    SeamRemesher.Remeshed narrow = SeamRemesher.remesh(result, everyRim, rings);
-                    MeshQuality q = MeshQuality.of(narrow.mesh());
-                    // A narrower band turns the crease over fewer, smaller triangles: kept only
-                    // while their shapes stay within the smallest-angle bound.
-                    if (q.dihedralMax() < fold && q.minAngleP5() >= MIN_ANGLE_P5_BOUND && !SelfIntersections.any(narrow.mesh())) {
-                        double f = q.dihedralMax();
-                        mesh = narrow.mesh();
-                        source = narrow.source();
-                        fold = f;
-                    }
-                }
-            }
-        }
-        if (source == null) {
-            return sharp;
-        }
-        return new Cut(mesh, loops.size(), faceTriangles(mesh, source, rim, vertices), count(rounded));
+        boolean[] exact = new boolean[result.vertexCount()];
+        Arrays.fill(exact, true);
+        int[] self = new int[result.vertexCount()];
+        Arrays.setAll(self, v -> v);
+        return new Blend(result, self, exact, new boolean[loops.size()]);
     }
 
+    /**
+     * The rims {@code blend} left sharp, on its mesh, with a narrower band: a wedge too thin for
+     * the full one (a grazing cut along the figure's side) often rounds within a few edges. Of
+     * the bands that cross nothing, the one whose figure folds least is kept, if it folds less
+     * than the sharp rim. The rims' vertices must have come through the blend where they were.
+     */
+    private static Blend narrowerOnSharpRims(Blend blend, List<int[]> loops, boolean[] rim) {
+        boolean[] left = new boolean[loops.size()];
+        for (int l = 0; l < loops.size(); l++) {
+            left[l] = !blend.rounded()[l];
+        }
+        boolean[] seam = seamOf(loops, left, rim.length);
+        boolean[] seamNow = new boolean[blend.mesh().vertexCount()];
+        int found = 0;
+        for (int v = 0; v < seamNow.length; v++) {
+            if (blend.exact()[v] && seam[blend.source()[v]]) {
+                seamNow[v] = true;
+                found++;
+            }
+        }
+        if (found != count(seam)) {
+            return blend;
+        }
+        SeamRemesher.Remeshed best = leastFolding(blend.mesh(), seamNow, 0);
+        if (best == null) {
+            return blend;
+        }
+        boolean[] all = new boolean[loops.size()];
+        Arrays.fill(all, true);
+        return blend.then(best, all);
+    }
+
+    /**
+     * {@code blend}, every rim rounded, or where it folds past the figure-quality bound and past
+     * the figure's own largest angle (a wedge too thin for the full band crossing nothing: a strip
+     * of the figure kept along the cut, a tip cut at a slant), the sharp cut {@code result} with
+     * every rim over the narrower band that folds least, its triangles' smallest-angle p5 within
+     * the bound: a narrower band turns the crease over fewer, smaller triangles.
+     */
+    private Blend narrowerWhereFolded(Blend blend, TriangleMesh result, List<int[]> loops, boolean[] rim) {
+        double fold = MeshQuality.of(blend.mesh()).dihedralMax();
+        if (!(fold > FOLD_BOUND && fold > MeshQuality.of(figure).dihedralMax())) {
+            return blend;
+        }
+        SeamRemesher.Remeshed best = leastFolding(result, seamOf(loops, blend.rounded(), rim.length), MIN_ANGLE_P5_BOUND, fold);
+        return best == null ? blend : new Blend(best.mesh(), best.source(), best.kept(), blend.rounded());
+    }
+
+    /** {@link #leastFolding(TriangleMesh, boolean[], double, double)} below the largest angle {@code mesh} has now. */
+    private static SeamRemesher.Remeshed leastFolding(TriangleMesh mesh, boolean[] seam, double minAngleP5) {
+        return leastFolding(mesh, seam, minAngleP5, MeshQuality.of(mesh).dihedralMax());
+    }
+
+    /**
+     * Of {@code mesh} remeshed round {@code seam} over each of the {@link #NARROWER_RINGS}, the
+     * one whose largest dihedral angle is least and under {@code fold}, whose smallest-angle p5 is
+     * at least {@code minAngleP5}, crossing nothing; null when none is.
+     */
+    private static SeamRemesher.Remeshed leastFolding(TriangleMesh mesh, boolean[] seam, double minAngleP5, double fold) {
+        SeamRemesher.Remeshed best = null;
+        for (int rings : NARROWER_RINGS) {
+            SeamRemesher.Remeshed narrow = SeamRemesher.remesh(mesh, seam, rings);
+            MeshQuality q = MeshQuality.of(narrow.mesh());
+            if (q.dihedralMax() < fold && q.minAngleP5() >= minAngleP5 && !SelfIntersections.any(narrow.mesh())) {
+                best = narrow;
+                fold = q.dihedralMax();
+            }
+        }
+        return best;
+    }
     /** The figure-quality bounds on the largest dihedral angle and the smallest angle's 5th percentile, degrees (docs/inflation.md). */
     private static final double FOLD_BOUND = 60, MIN_ANGLE_P5_BOUND = 25;
 
