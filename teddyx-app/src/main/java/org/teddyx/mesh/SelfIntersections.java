@@ -29,9 +29,7 @@ public final class SelfIntersections {
 
     /** Whether any two faces of {@code mesh} meet where they should not. */
     public static boolean any(TriangleMesh mesh) {
-        boolean[] found = {false};
-        find(mesh.positions(), mesh.triangles(), problem -> found[0] = true);
-        return found[0];
+        return !pairs(mesh, 1).isEmpty();
     }
 
     /**

@@ -121,34 +121,30 @@ final class BaseHole {
             // Where the loop crosses the outline: between the first two samples either side of it
             // (the last and the first when the change is there), narrowed down along the loop.
             double lo = change < 0 ? (samples - 1) * step : change * step, hi = lo + step;
-            boolean loOver = overFigure(lo);
+            boolean loOver = overFigure(lo, perimeter);
             for (int k = 0; k < 50; k++) {
                 double mid = 0.5 * (lo + hi);
-                if (overFigure(mid) == loOver) {
+                if (overFigure(mid, perimeter) == loOver) {
                     lo = mid;
                 } else {
                     hi = mid;
                 }
             }
-            double[] q = pointAt(hi);
+            double[] q = pointAt(hi, perimeter);
             throw new InvalidExtrusionException(String.format(Locale.ROOT,
                     "the base loop crosses the figure's outline near (%.6g, %.6g); draw it inside the figure", q[0], q[1]));
         }
     }
 
-    /** Whether the point {@code along} the loop's length from its first point lies over the figure's sheet. */
-    private boolean overFigure(double along) {
-        double[] q = pointAt(along);
+    /** Whether the point {@code along} the loop's length ({@code perimeter}) from its first point lies over the figure's sheet. */
+    private boolean overFigure(double along, double perimeter) {
+        double[] q = pointAt(along, perimeter);
         return !Double.isNaN(shadow.sheetHeight(q[0], q[1], back));
     }
 
-    /** The point {@code along} the loop's length from its first point (taken round the loop). */
-    private double[] pointAt(double along) {
+    /** The point {@code along} the loop's length ({@code perimeter}) from its first point, taken round the loop. */
+    private double[] pointAt(double along, double perimeter) {
         int n = loop.size();
-        double perimeter = 0;
-        for (int i = 0; i < n; i++) {
-            perimeter += edge(i);
-        }
         double a = along % perimeter;
         if (a < 0) {
             a += perimeter;

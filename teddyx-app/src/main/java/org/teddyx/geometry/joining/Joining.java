@@ -143,33 +143,29 @@ public final class Joining {
 
     /** The triangles of {@code m} whose corners all lie at least {@code near} outside the other part (its distances {@code other}). */
     private static int[] kept(TriangleMesh m, SampleGrid grid, double[] other, double near) {
-        int[] t = m.triangles();
         boolean[] far = new boolean[m.vertexCount()];
         for (int v = 0; v < far.length; v++) {
             far[v] = sample(grid, other, m.x(v), m.y(v), m.z(v)) >= near;
         }
-        int[] out = new int[t.length];
-        int k = 0;
-        for (int i = 0; i < t.length; i += 3) {
-            if (far[t[i]] && far[t[i + 1]] && far[t[i + 2]]) {
-                System.arraycopy(t, i, out, k, 3);
-                k += 3;
-            }
-        }
-        return java.util.Arrays.copyOf(out, k);
+        return trianglesWith(m.triangles(), far, true);
     }
 
     /** The triangles of the extraction {@code m} with a corner within {@code near} of both parts. */
     private static int[] keptNearBoth(TriangleMesh m, SampleGrid grid, double[] a, double[] b, double near) {
-        int[] t = m.triangles();
         boolean[] seam = new boolean[m.vertexCount()];
         for (int v = 0; v < seam.length; v++) {
             seam[v] = Math.abs(sample(grid, a, m.x(v), m.y(v), m.z(v))) < near && Math.abs(sample(grid, b, m.x(v), m.y(v), m.z(v))) < near;
         }
+        return trianglesWith(m.triangles(), seam, false);
+    }
+
+    /** The triangles of {@code t} with every corner {@code flagged} ({@code every}), or with any. */
+    private static int[] trianglesWith(int[] t, boolean[] flagged, boolean every) {
         int[] out = new int[t.length];
         int k = 0;
         for (int i = 0; i < t.length; i += 3) {
-            if (seam[t[i]] || seam[t[i + 1]] || seam[t[i + 2]]) {
+            boolean a = flagged[t[i]], b = flagged[t[i + 1]], c = flagged[t[i + 2]];
+            if (every ? a && b && c : a || b || c) {
                 System.arraycopy(t, i, out, k, 3);
                 k += 3;
             }

@@ -64,12 +64,17 @@ public final class IsotropicRemesher {
     private final double[] n0 = new double[3], n1 = new double[3], m0 = new double[3], m1 = new double[3];
 
     private IsotropicRemesher(TriangleMesh input, double length, boolean withRim, boolean adaptive, SizeField field) {
+        this(input, input, length, withRim, adaptive, field);
+    }
+
+    /** The remesher of {@code input}, projecting onto {@code target}. */
+    private IsotropicRemesher(TriangleMesh input, TriangleMesh target, double length, boolean withRim, boolean adaptive, SizeField field) {
         this.mesh = HalfEdgeMesh.of(input);
         this.length = length;
         this.field = field;
         this.size = new double[mesh.vertexSlots()];
         Arrays.fill(size, length);
-        this.surface = new NearestSurface(input, length);
+        this.surface = new NearestSurface(target, length);
         this.lastTriangle = new int[mesh.vertexSlots()];
         Arrays.fill(lastTriangle, -1);
         this.silhouette = withRim ? Silhouette.of(input, length) : null;
@@ -128,10 +133,7 @@ public final class IsotropicRemesher {
      * manifold and of the same genus as {@code surface}, every vertex on it.
      */
     public static TriangleMesh remeshWithoutRim(TriangleMesh surface, RemeshOptions options) {
-        if (!(options.edgeLength() > 0)) {
-            throw new IllegalArgumentException("a surface without a rim needs an edge length, not " + options.edgeLength());
-        }
-        return run(new IsotropicRemesher(surface, options.edgeLength(), false, false, null), options, 0, surface);
+        return remeshWithoutRim(surface, surface, options, null);
     }
 
     /**
@@ -144,9 +146,7 @@ public final class IsotropicRemesher {
         if (!(options.edgeLength() > 0)) {
             throw new IllegalArgumentException("a surface without a rim needs an edge length, not " + options.edgeLength());
         }
-        IsotropicRemesher r = new IsotropicRemesher(surface, options.edgeLength(), false, false, field);
-        r.projectOnto(target);
-        return run(r, options, 0, surface);
+        return run(new IsotropicRemesher(surface, target, options.edgeLength(), false, false, field), options, 0, surface);
     }
 
     /**
