@@ -71,6 +71,40 @@ public final class InputLimits {
      */
     public static final double MAX_COORDINATE = 1e9;
 
+    /**
+     * The smallest a stroke or a mesh may measure across (the larger side of its box), the
+     * smallest {@code --size} writes: below it the figure's own tolerances, which are shares of
+     * its size, come near the doubles' smallest numbers (a star 1e-80 across did not triangulate,
+     * a mesh 1e-100 across came out of {@code refine} with every face of zero area).
+     */
+    public static final double MIN_EXTENT = 1e-6;
+
+    /**
+     * The smallest a stroke or a mesh may measure across as a share of its farthest coordinate
+     * from the origin: a double carries some 16 digits, and a star 6 units across a hundred
+     * million units away came out of {@code inflate} with its faces folded over (10 million away
+     * it creased, a million away it was the figure made at the origin).
+     */
+    public static final double MIN_EXTENT_TO_DISTANCE = 1e-6;
+
+    /**
+     * Why points whose box is {@code extent} across, {@code distance} from the origin at most, are
+     * not accepted ({@link #MIN_EXTENT}, {@link #MIN_EXTENT_TO_DISTANCE}), or null when they are.
+     * An extent of 0 passes: the callers say what a single point or a line lacks.
+     */
+    public static String extentProblem(double extent, double distance) {
+        if (extent > 0 && extent < MIN_EXTENT) {
+            return String.format(java.util.Locale.ROOT, "it is %.3g across, less than %s, the smallest accepted: scale it up",
+                    extent, "1e-6");
+        }
+        if (extent > 0 && extent < MIN_EXTENT_TO_DISTANCE * distance) {
+            return String.format(java.util.Locale.ROOT,
+                    "it is %.3g across but %.3g from the origin, more than a million times its size, where a number's digits"
+                            + " cannot hold its shape: move it nearer the origin", extent, distance);
+        }
+        return null;
+    }
+
     /** {@link #MAX_COORDINATE} as error messages state the range. */
     public static final String COORDINATE_RANGE = "-1e9..1e9";
 

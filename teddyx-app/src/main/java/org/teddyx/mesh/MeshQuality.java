@@ -124,14 +124,23 @@ public record MeshQuality(int triangles, boolean closed, boolean manifold, int e
         return out;
     }
 
-    /** The signed volume enclosed by a closed, outward-oriented mesh (divergence theorem). */
+    /**
+     * The signed volume enclosed by a closed, outward-oriented mesh (divergence theorem), summed
+     * about the middle of its box: about the origin, a figure far from it loses the digits its
+     * volume is made of (a figure 0.01 across a million units away measured a negative volume).
+     */
     public static double volume(TriangleMesh mesh) {
+        if (mesh.vertexCount() == 0) {
+            return 0;
+        }
+        double[] box = mesh.bounds();
+        double ox = (box[0] + box[3]) / 2, oy = (box[1] + box[4]) / 2, oz = (box[2] + box[5]) / 2;
         double sum = 0;
         for (int t = 0; t < mesh.triangleCount(); t++) {
             int a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
-            double ax = mesh.x(a), ay = mesh.y(a), az = mesh.z(a);
-            double bx = mesh.x(b), by = mesh.y(b), bz = mesh.z(b);
-            double cx = mesh.x(c), cy = mesh.y(c), cz = mesh.z(c);
+            double ax = mesh.x(a) - ox, ay = mesh.y(a) - oy, az = mesh.z(a) - oz;
+            double bx = mesh.x(b) - ox, by = mesh.y(b) - oy, bz = mesh.z(b) - oz;
+            double cx = mesh.x(c) - ox, cy = mesh.y(c) - oy, cz = mesh.z(c) - oz;
             sum += ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
         }
         return sum / 6;

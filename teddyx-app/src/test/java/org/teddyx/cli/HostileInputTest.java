@@ -96,6 +96,24 @@ class HostileInputTest {
                 List.of("inf.dat: invalid stroke: point 2", "not a finite number")));
         cases.add(new Case("a mesh vertex near 1e300", () -> refine(write("huge.obj", TETRAHEDRON_OBJ.replace("v 0 0 1", "v 0 0 1e300"))),
                 List.of("huge.obj:4: vertex coordinate '1e300' is outside -1e9..1e9")));
+        // Sizes a double cannot hold the shape at: too small, or too small beside the distance from the origin.
+        cases.add(new Case("a stroke 1e-80 across", () -> inflate(write("speck.dat", "0 0\n1e-80 0\n1e-80 1e-80\n0 1e-80\n")),
+                List.of("speck.dat: invalid stroke: it is 1.00e-80 across, less than 1e-6, the smallest accepted: scale it up")));
+        cases.add(new Case("a stroke 2 across 1e8 from the origin",
+                () -> inflate(write("far.dat", "1e8 1e8\n100000002 1e8\n100000002 100000002\n1e8 100000002\n")),
+                List.of("far.dat: invalid stroke: it is 2.00 across but 1.00e+08 from the origin", "move it nearer the origin")));
+        cases.add(new Case("a mesh 1e-100 across", () -> refine(write("speck.obj",
+                "v 0 0 0\nv 1e-100 0 0\nv 0 1e-100 0\nv 0 0 1e-100\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n")),
+                List.of("speck.obj: the figure is not workable: it is 1.00e-100 across, less than 1e-6")));
+        cases.add(new Case("a mesh 1 across 1e8 from the origin",
+                () -> refine(write("far.obj", TETRAHEDRON_OBJ.replace("v 0 ", "v 100000000 ").replace("v 1 ", "v 100000001 "))),
+                List.of("far.obj: the figure is not workable: it is 1.00 across but 1.00e+08 from the origin")));
+        cases.add(new Case("a cutting stroke beyond 1e9", () -> new String[] {"cut", write("cut-figure.obj", TETRAHEDRON_OBJ).toString(),
+                write("cut-line.dat", "-1e12 0.2\n1e12 0.2\n").toString(), "-o", out()},
+                List.of("the cutting stroke's point 1 (-1.0E12, 0.2) has a coordinate outside -1e9..1e9, the range accepted")));
+        cases.add(new Case("a scribble beyond 1e9", () -> new String[] {"smooth", write("scribble-figure.obj", TETRAHEDRON_OBJ).toString(),
+                write("scribble.dat", "0.2 0.2\n3e9 0.2\n").toString(), "-o", out()},
+                List.of("the scribble's point 2 (3.0E9, 0.2) has a coordinate outside -1e9..1e9, the range accepted")));
         cases.add(new Case("a NaN normal", () -> refine(write("nan.obj", "vn 0 NaN 1\n" + TETRAHEDRON_OBJ)),
                 List.of("nan.obj:1: normal component is not finite: 'NaN'")));
         cases.add(new Case("too many points", () -> triangulate(write("many.dat", manyPoints(1_000_001))),

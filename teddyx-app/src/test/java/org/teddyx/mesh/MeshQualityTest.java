@@ -56,6 +56,18 @@ class MeshQualityTest {
     }
 
     @Test
+    void aFiguresVolumeIsTheSameFarFromTheOrigin() {
+        // About the origin each face's term is some 1e21 here and their sum cancels to 1: the
+        // digits of the unit cube's volume were lost (the sum about the origin was off by 1e5).
+        TriangleMesh cube = TestFigures.box(2);
+        double[] p = cube.positions().clone();
+        for (int i = 0; i < p.length; i++) {
+            p[i] += 1e7;
+        }
+        assertEquals(MeshQuality.volume(cube), MeshQuality.volume(cube.withPositions(p)), 1e-6);
+    }
+
+    @Test
     void aVertexMovedOntoTheOppositeSideMakesExactlyOneZeroAreaFace() {
         double[] p = TestFigures.box(1).positions();
         int[] f = TestFigures.box(1).triangles();

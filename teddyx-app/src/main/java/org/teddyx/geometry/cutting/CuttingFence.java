@@ -2,6 +2,7 @@ package org.teddyx.geometry.cutting;
 
 import java.util.Locale;
 import org.teddyx.geometry.predicates.Predicates;
+import org.teddyx.io.InputLimits;
 
 /**
  * Teddy's cutting stroke (Igarashi et al. 1999, Section 4.3) as a surface: an open polyline in the
@@ -46,7 +47,7 @@ final class CuttingFence {
      * max y).
      *
      * @throws InvalidCutException when the stroke has fewer than two distinct points, a
-     * coordinate that is not finite, or crosses itself (its carried-on ends included)
+     * coordinate that is not finite or out of range, or crosses itself (its carried-on ends included)
      */
     static CuttingFence of(double[] xs, double[] ys, double[] bounds) {
         if (xs.length != ys.length) {
@@ -58,6 +59,10 @@ final class CuttingFence {
             if (!Double.isFinite(xs[i]) || !Double.isFinite(ys[i])) {
                 throw new InvalidCutException(String.format(Locale.ROOT, "the cutting stroke's point %d is not a finite number (%s, %s)",
                         i + 1, xs[i], ys[i]));
+            }
+            if (Math.abs(xs[i]) > InputLimits.MAX_COORDINATE || Math.abs(ys[i]) > InputLimits.MAX_COORDINATE) {
+                throw new InvalidCutException(String.format(Locale.ROOT, "the cutting stroke's point %d (%s, %s) has a coordinate outside %s,"
+                        + " the range accepted", i + 1, xs[i], ys[i], InputLimits.COORDINATE_RANGE));
             }
             if (n > 0 && xs[i] == sx[n - 1] && ys[i] == sy[n - 1]) {
                 continue; // a repeated point adds no segment

@@ -3,6 +3,7 @@ package org.teddyx.geometry.scribble;
 import java.util.Locale;
 import org.teddyx.geometry.halfedge.HalfEdgeMesh;
 import org.teddyx.geometry.halfedge.NonManifoldMeshException;
+import org.teddyx.io.InputLimits;
 import org.teddyx.mesh.TriangleMesh;
 import org.teddyx.mesh.VertexRings;
 
@@ -33,7 +34,7 @@ public final class ScribbleSmoothing {
      * @param radius the brush radius in the figure's units (positive)
      * @param rounds smoothing rounds (each a lambda and a mu step), 1 to 1000
      * @throws IllegalArgumentException for a scribble of fewer than one point, a coordinate that
-     * is not finite, a radius that is not positive or rounds out of range, or a figure that is not
+     * is not finite or out of range, a radius that is not positive or rounds out of range, or a figure that is not
      * a closed manifold; the message is one line
      */
     public static Smoothed smooth(TriangleMesh figure, double[] scribbleX, double[] scribbleY, double radius, int rounds) {
@@ -44,6 +45,10 @@ public final class ScribbleSmoothing {
             if (!Double.isFinite(scribbleX[i]) || !Double.isFinite(scribbleY[i])) {
                 throw new IllegalArgumentException(String.format(Locale.ROOT, "the scribble's point %d is not a finite number (%s, %s)",
                         i + 1, scribbleX[i], scribbleY[i]));
+            }
+            if (Math.abs(scribbleX[i]) > InputLimits.MAX_COORDINATE || Math.abs(scribbleY[i]) > InputLimits.MAX_COORDINATE) {
+                throw new IllegalArgumentException(String.format(Locale.ROOT, "the scribble's point %d (%s, %s) has a coordinate outside %s,"
+                        + " the range accepted", i + 1, scribbleX[i], scribbleY[i], InputLimits.COORDINATE_RANGE));
             }
         }
         if (!(radius > 0) || !Double.isFinite(radius)) {

@@ -39,7 +39,9 @@ public final class StrokeValidator {
 
     /**
      * Checks what the pipeline can take at all: at most {@link InputLimits#MAX_STROKE_POINTS}
-     * points, each coordinate a finite number of magnitude at most {@link InputLimits#MAX_COORDINATE}.
+     * points, each coordinate a finite number of magnitude at most {@link InputLimits#MAX_COORDINATE},
+     * and a size neither too small for the figure's tolerances nor too small beside its distance
+     * from the origin ({@link InputLimits#extentProblem}).
      *
      * @throws InvalidStrokeException naming the first point out of bounds, with its file line
      */
@@ -58,6 +60,19 @@ public final class StrokeValidator {
                 throw new InvalidStrokeException("invalid stroke: " + stroke.describePoint(i)
                         + " has a coordinate outside " + InputLimits.COORDINATE_RANGE + ", the range accepted");
             }
+        }
+        double minX = Double.POSITIVE_INFINITY, minY = minX, maxX = Double.NEGATIVE_INFINITY, maxY = maxX, distance = 0;
+        for (int i = 0; i < stroke.size(); i++) {
+            double x = stroke.x(i), y = stroke.y(i);
+            minX = Math.min(minX, x);
+            maxX = Math.max(maxX, x);
+            minY = Math.min(minY, y);
+            maxY = Math.max(maxY, y);
+            distance = Math.max(distance, Math.max(Math.abs(x), Math.abs(y)));
+        }
+        String problem = stroke.size() == 0 ? null : InputLimits.extentProblem(Math.max(maxX - minX, maxY - minY), distance);
+        if (problem != null) {
+            throw new InvalidStrokeException("invalid stroke: " + problem);
         }
     }
 
