@@ -81,7 +81,7 @@ public final class InputLimits {
 
     /**
      * The smallest a stroke or a mesh may measure across as a share of its farthest coordinate
-     * from the origin: a double carries some 16 digits, and a star 6 units across a hundred
+     * from the origin: a double carries some 16 digits, and a star 2.4 units across a hundred
      * million units away came out of {@code inflate} with its faces folded over (10 million away
      * it creased, a million away it was the figure made at the origin).
      */
