@@ -124,10 +124,17 @@ public record MeshQuality(int triangles, boolean closed, boolean manifold, int e
         return out;
     }
 
+    /** How far from the origin, in sizes of the figure, {@link #volume} sums about the figure instead. */
+    static final double FAR = 100;
+
     /**
-     * The signed volume enclosed by a closed, outward-oriented mesh (divergence theorem), summed
-     * about the middle of its box: about the origin, a figure far from it loses the digits its
-     * volume is made of (a figure 0.01 across a million units away measured a negative volume).
+     * The signed volume enclosed by a closed, outward-oriented mesh (divergence theorem). Summed
+     * about the origin, a figure far from it loses the digits its volume is made of (a unit cube
+     * 1e7 away measured 1e5 off, a figure 0.01 across a million away a negative volume): the
+     * error grows as the cube of the distance over the size. So a figure whose box's middle lies
+     * more than {@link #FAR} times its size from the origin is summed about that middle (a
+     * billionth of the volume lost at most below that); one nearer, as every figure the pipeline
+     * makes, about the origin as before (the remesher's fairing keeps that volume, to the last digit).
      */
     public static double volume(TriangleMesh mesh) {
         if (mesh.vertexCount() == 0) {
@@ -135,6 +142,10 @@ public record MeshQuality(int triangles, boolean closed, boolean manifold, int e
         }
         double[] box = mesh.bounds();
         double ox = (box[0] + box[3]) / 2, oy = (box[1] + box[4]) / 2, oz = (box[2] + box[5]) / 2;
+        double across = Math.max(box[3] - box[0], Math.max(box[4] - box[1], box[5] - box[2]));
+        if (Math.max(Math.abs(ox), Math.max(Math.abs(oy), Math.abs(oz))) <= FAR * across) {
+            ox = oy = oz = 0;
+        }
         double sum = 0;
         for (int t = 0; t < mesh.triangleCount(); t++) {
             int a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
