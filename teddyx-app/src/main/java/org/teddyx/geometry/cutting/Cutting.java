@@ -229,11 +229,80 @@ public final class Cutting {
      */
     private Blend narrowerWhereFolded(Blend blend, TriangleMesh result, List<int[]> loops, boolean[] rim) {
         double fold = MeshQuality.of(blend.mesh()).dihedralMax();
-        if (!(fold > FOLD_BOUND && fold > MeshQuality.of(figure).dihedralMax())) {
+        double own = MeshQuality.of(figure).dihedralMax();
+        if (!(fold > FOLD_BOUND && fold > own)) {
             return blend;
+        }
+        // First the folding rim alone over a narrower band, the others keeping the full one: a
+        // sliver's wedge beside a rim that rounds well (a U's arm cut off at its slanted corner).
+        Blend alone = loops.size() > 1 ? foldingRimNarrower(blend, result, loops, rim) : null;
+        if (alone != null) {
+            MeshQuality q = MeshQuality.of(alone.mesh());
+            if (q.dihedralMax() < fold && q.minAngleP5() >= MIN_ANGLE_P5_BOUND) {
+                blend = alone;
+                fold = q.dihedralMax();
+                if (!(fold > FOLD_BOUND && fold > own)) {
+                    return blend;
+                }
+            }
         }
         SeamRemesher.Remeshed best = leastFolding(result, seamOf(loops, blend.rounded(), rim.length), MIN_ANGLE_P5_BOUND, fold);
         return best == null ? blend : new Blend(best.mesh(), best.source(), best.kept(), blend.rounded());
+    }
+
+    /**
+     * The sharp cut {@code result} with every rim but the one nearest {@code blend}'s sharpest
+     * fold over the full band, crossing nothing, and that one then over the narrower band that
+     * folds least ({@link #narrowerOnSharpRims}); null when the others' full band crosses or no
+     * narrower band folds less than the sharp rim.
+     */
+    private static Blend foldingRimNarrower(Blend blend, TriangleMesh result, List<int[]> loops, boolean[] rim) {
+        int v = sharpestFoldVertex(blend.mesh());
+        int l = v < 0 ? -1 : nearestLoop(result, loops)[blend.source()[v]];
+        if (l < 0) {
+            return null;
+        }
+        boolean[] round = blend.rounded().clone();
+        round[l] = false;
+        SeamRemesher.Remeshed others = SeamRemesher.remesh(result, seamOf(loops, round, rim.length), RIM_RINGS);
+        if (SelfIntersections.any(others.mesh())) {
+            return null;
+        }
+        int[] self = new int[result.vertexCount()];
+        Arrays.setAll(self, u -> u);
+        boolean[] exact = new boolean[result.vertexCount()];
+        Arrays.fill(exact, true);
+        Blend first = new Blend(result, self, exact, new boolean[loops.size()]).then(others, round);
+        Blend narrower = narrowerOnSharpRims(first, loops, rim);
+        return narrower.rounded()[l] ? narrower : null;
+    }
+
+    /** A vertex of the edge across which {@code mesh}'s faces fold the most; -1 for no such edge. */
+    private static int sharpestFoldVertex(TriangleMesh mesh) {
+        Map<Long, Integer> open = new HashMap<>();
+        double[] a = new double[3], b = new double[3];
+        double least = 2;
+        int at = -1;
+        long n = mesh.vertexCount();
+        for (int t = 0; t < mesh.triangleCount(); t++) {
+            for (int k = 0; k < 3; k++) {
+                int u = mesh.corner(t, k), w = mesh.corner(t, (k + 1) % 3);
+                long key = Math.min(u, w) * n + Math.max(u, w);
+                Integer other = open.remove(key);
+                if (other == null) {
+                    open.put(key, t);
+                    continue;
+                }
+                mesh.faceNormal(t, a);
+                mesh.faceNormal(other, b);
+                double cos = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+                if (cos < least) {
+                    least = cos;
+                    at = u;
+                }
+            }
+        }
+        return at;
     }
 
     /** {@link #leastFolding(TriangleMesh, boolean[], double, double)} below the largest angle {@code mesh} has now. */

@@ -189,7 +189,9 @@ public final class IsotropicRemesher {
         }
         double lo = FIELD_MIN_RATIO * length;
         for (int v = 0; v < slots; v++) {
-            if (!mesh.isVertexDeleted(v)) {
+            if (isHeld(v)) {
+                size[v] = length; // not moved, and the field need not be asked (a seam's is a search)
+            } else if (!mesh.isVertexDeleted(v)) {
                 double wanted = field.at(mesh.x(v), mesh.y(v), mesh.z(v));
                 size[v] = Double.isNaN(wanted) || wanted >= length ? length : Math.max(lo, wanted);
             }
@@ -312,7 +314,12 @@ public final class IsotropicRemesher {
      * onto {@code input} until {@link #projectOnto} gives it another surface.
      */
     static IsotropicRemesher confined(TriangleMesh input, double length, boolean[] held) {
-        IsotropicRemesher r = new IsotropicRemesher(input, length, false, false, null);
+        return confined(input, length, held, null);
+    }
+
+    /** The same, where {@code field} (may be null) asks for shorter edges than {@code length}, at its length. */
+    static IsotropicRemesher confined(TriangleMesh input, double length, boolean[] held, SizeField field) {
+        IsotropicRemesher r = new IsotropicRemesher(input, length, false, false, field);
         System.arraycopy(held, 0, r.held, 0, held.length);
         r.confined = true;
         return r;
@@ -320,6 +327,9 @@ public final class IsotropicRemesher {
 
     /** One round: split, collapse, flip, relax and project. */
     void round() {
+        if (field != null) {
+            sizeFromField();
+        }
         splitLongEdges();
         collapseShortEdges();
         equalizeValences();

@@ -58,7 +58,8 @@ public final class SeamRemesher {
             held[v] = !alsoFree[v] && !(share[v] < 1);
         }
         double length = SHORTER * meanFreeEdge(figure, held);
-        IsotropicRemesher r = IsotropicRemesher.confined(figure, length, held);
+        SizeField graded = (x, y, z) -> length * (AT_SEAM + (1 - AT_SEAM) * Math.min(1, reach.share(x, y, z) / GRADED_SHARE));
+        IsotropicRemesher r = IsotropicRemesher.confined(figure, length, held, rings >= GRADED_FROM_RINGS ? graded : null);
         TriangleMesh raw = near(figure, held);
         r.projectOnto(raw);
         NearestSurface crease = new NearestSurface(raw, length);
@@ -153,6 +154,25 @@ public final class SeamRemesher {
      * allowed; 0.6 came to 0.26 on the cuts, 0.5 to 0.35).
      */
     static final double SHORTER = 0.65;
+
+    /**
+     * The band's edges at the seam, as a share of its length ({@link #SHORTER}), growing in
+     * proportion to the distance until {@link #GRADED_SHARE} of the band's reach, where they are
+     * its length: the fillet turns through the crease's angle in more, shorter edges where it
+     * bends most, and the band stays even beyond. On the extrusions' and cavities' 55 random
+     * cases the edited region's dihedral p99 met 15 degrees in 41 (23 at one length) with the
+     * spread at most 0.341 (0.277); 0.5 met it in 45 but three spreads passed 0.35, and reaching
+     * three quarters of the band 43, with two.
+     */
+    static final double AT_SEAM = 0.6;
+    /** The share of the band's reach from the seam at which its edges are back at its length. */
+    static final double GRADED_SHARE = 0.5;
+    /**
+     * Bands of fewer rings are not graded: a narrower band is the cut's fallback where the full
+     * one crosses or folds (a sliver's wedge), and graded in its two rings the slanted U's sliver
+     * folded by 142 degrees where at one length it stays under 60.
+     */
+    static final int GRADED_FROM_RINGS = 6;
 
     /** The mean length of the edges with a free end: the region's own scale. */
     private static double meanFreeEdge(TriangleMesh m, boolean[] held) {

@@ -77,7 +77,8 @@ class CuttingTest {
             // Measured on these eight: sharp 93-150 degrees; rounded 20-47, dihedral p99 over the
             // edited region 12.5-30.4 (the blobs' own is 12.5-13; 16.3-34.7 with a blend of six rings
             // whatever the crease), smallest-angle p5 42.8-45.8, spread 0.10-0.23, 93.2-98.6 % of the
-            // volume. The worst p99 is a small tip cut off, its rim a sharp crease nearly all round,
+            // volume; with the band's edges shorter at the rim (0.6 of its length, SeamRemesher.AT_SEAM)
+            // the spread is 0.15-0.30, under the figure bound of 0.35. The worst p99 is a small tip cut off, its rim a sharp crease nearly all round,
             // where the blend's volume budget narrows the fillet.
             assertTrue(after.dihedralMax() < 60, blob.name() + ": the rim's crease of " + before.dihedralMax()
                     + " degrees is rounded to " + after.dihedralMax() + ", over the bound of 60");
@@ -85,7 +86,7 @@ class CuttingTest {
             assertTrue(edited.dihedralP99() < 31, blob.name() + ": dihedral p99 over the edited region " + edited.dihedralP99());
             assertTrue(after.dihedralP99() < 35, blob.name() + ": dihedral p99 " + after.dihedralP99());
             assertTrue(after.minAngleP5() > 40, blob.name() + ": smallest-angle p5 " + after.minAngleP5());
-            assertTrue(after.edgeSpread() < 0.25, blob.name() + ": edge-length spread " + after.edgeSpread());
+            assertTrue(after.edgeSpread() < 0.35, blob.name() + ": edge-length spread " + after.edgeSpread());
             assertEquals(0, edited.foreignKeptFaces(), blob.name() + ": faces away from the rim are the figure's, exactly");
             double v = MeshQuality.volume(sharp.mesh());
             assertTrue(MeshQuality.volume(rounded.mesh()) > 0.92 * v, blob.name() + ": rounding takes little volume");

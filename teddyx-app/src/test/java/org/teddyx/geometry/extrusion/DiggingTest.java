@@ -25,7 +25,7 @@ class DiggingTest {
         // z, the cavity going along the base's facing direction): the deep ones near a thin edge
         // come near the far side and are refused; the rest are well formed, with no self-intersection.
         Random random = new Random(11);
-        int dug = 0, refused = 0;
+        int dug = 0, refused = 0, smooth = 0;
         double worstDihedral = 0, worstP5 = 180;
         for (FigureStrokes.Named blob : FigureStrokes.blobs(41, 10)) {
             TriangleMesh figure = TeddyPipeline.build(blob.stroke(), -1, true, FigureOptions.DEFAULT).mesh();
@@ -55,17 +55,22 @@ class DiggingTest {
                 // The cavity and the figure round its lip remeshed onto a rounded blend; measured
                 // over the 39 dug: largest dihedral angle 37.8 at worst (59.8 before), smallest-angle
                 // p5 43.7 at least (21.4), spread 0.25 at most, dihedral p99 over the edited region
-                // 10.6-18.9 (15.0-26.8 with a blend of six rings whatever the crease).
+                // 10.6-19.1 (15.0-26.8 with a blend of six rings whatever the crease), 12 of the 39
+                // within the bound of 15. With the band's edges shorter at the lip (0.6 of its length,
+                // SeamRemesher.AT_SEAM) the p99 is 9.4-17.4, 29 of the 39 within 15, and the spread
+                // 0.34 at most, under the figure bound of 0.35.
                 assertTrue(q.dihedralMax() < 45, what + ": largest dihedral angle " + q.dihedralMax());
                 assertTrue(q.minAngleP5() > 40, what + ": smallest-angle p5 " + q.minAngleP5());
-                assertTrue(q.edgeSpread() < 0.3, what + ": edge-length spread " + q.edgeSpread());
+                assertTrue(q.edgeSpread() < 0.35, what + ": edge-length spread " + q.edgeSpread());
                 EditedRegion edited = EditedRegion.of(figure, e.mesh());
-                assertTrue(edited.dihedralP99() < 19.5, what + ": dihedral p99 over the edited region " + edited.dihedralP99());
+                assertTrue(edited.dihedralP99() < 18, what + ": dihedral p99 over the edited region " + edited.dihedralP99());
+                smooth += edited.dihedralP99() <= 15 ? 1 : 0;
                 assertEquals(0, edited.foreignKeptFaces(), what + ": faces away from the cavity are the figure's, exactly");
             }
         }
         System.out.printf("dug %d, refused %d; largest dihedral %.1f, smallest-angle p5 %.1f%n", dug, refused, worstDihedral, worstP5);
         assertTrue(dug >= 30, dug + " of 40 cavities dug, " + refused + " refused");
+        assertTrue(smooth >= 25, smooth + " of " + dug + " cavities within the figure bound of 15 degrees over the edited region");
     }
 
     /**
