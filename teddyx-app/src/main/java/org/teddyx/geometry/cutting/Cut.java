@@ -10,7 +10,8 @@ import org.teddyx.mesh.TriangleMesh;
  * @param faceTriangles how many of its triangles make the cut faces
  * @param roundedFaces how many of the cut faces have their rim rounded: a rounding asked for is left
  *     out, that face's rim sharp, where its blend would cross the figure (a sliver of the part kept,
- *     or two pieces of it close together, the blends of their rims meeting)
+ *     or two pieces of it close together, the blends of their rims meeting) or fold it further than
+ *     the sharp rim does (a sliver's wedge folded flat)
  */
 public record Cut(TriangleMesh mesh, int faces, int faceTriangles, int roundedFaces) {
     /** Whether every cut face's rim is rounded. */
@@ -27,10 +28,10 @@ public record Cut(TriangleMesh mesh, int faces, int faceTriangles, int roundedFa
             return "";
         }
         if (roundedFaces == 0) {
-            return "left sharp: a rounded one would cross the figure";
+            return "left sharp: a rounded one would cross or fold over the figure";
         }
         // Short: it ends up in the window's status line beside the rest of the cut's report.
-        return String.format(java.util.Locale.ROOT, "left sharp on %d of %d faces (a rounded one would cross the figure)", faces - roundedFaces,
+        return String.format(java.util.Locale.ROOT, "left sharp on %d of %d faces (a rounded one would cross or fold over the figure)", faces - roundedFaces,
                 faces);
     }
 }

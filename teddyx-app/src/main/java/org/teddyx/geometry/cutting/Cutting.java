@@ -235,8 +235,9 @@ public final class Cutting {
         }
         // First the folding rim alone over a narrower band, the others keeping the full one: a
         // sliver's wedge beside a rim that rounds well (a U's arm cut off at its slanted corner).
-        Blend alone = loops.size() > 1 ? foldingRimNarrower(blend, result, loops, rim) : null;
-        if (alone != null) {
+        Blend sharpOne = loops.size() > 1 ? foldingRimSharp(blend, result, loops, rim) : null;
+        Blend alone = sharpOne == null ? null : narrowerOnSharpRims(sharpOne, loops, rim);
+        if (alone != null && count(alone.rounded()) == loops.size()) {
             MeshQuality q = MeshQuality.of(alone.mesh());
             if (q.dihedralMax() < fold && q.minAngleP5() >= MIN_ANGLE_P5_BOUND) {
                 blend = alone;
@@ -247,16 +248,37 @@ public final class Cutting {
             }
         }
         SeamRemesher.Remeshed best = leastFolding(result, seamOf(loops, blend.rounded(), rim.length), MIN_ANGLE_P5_BOUND, fold);
-        return best == null ? blend : new Blend(best.mesh(), best.source(), best.kept(), blend.rounded());
+        if (best != null) {
+            blend = new Blend(best.mesh(), best.source(), best.kept(), blend.rounded());
+            fold = MeshQuality.of(blend.mesh()).dihedralMax();
+        }
+        // A rounding that folds more than the sharp rim (a sliver's wedge folded flat, its faces
+        // turned over) is worse than none: that rim is left sharp, the others kept rounded.
+        if (fold > MeshQuality.of(result).dihedralMax()) {
+            return sharpOne != null ? sharpOne : new Blend(result, identity(result.vertexCount()), allTrue(result.vertexCount()),
+                    new boolean[loops.size()]);
+        }
+        return blend;
+    }
+
+    private static int[] identity(int n) {
+        int[] self = new int[n];
+        Arrays.setAll(self, u -> u);
+        return self;
+    }
+
+    private static boolean[] allTrue(int n) {
+        boolean[] all = new boolean[n];
+        Arrays.fill(all, true);
+        return all;
     }
 
     /**
      * The sharp cut {@code result} with every rim but the one nearest {@code blend}'s sharpest
-     * fold over the full band, crossing nothing, and that one then over the narrower band that
-     * folds least ({@link #narrowerOnSharpRims}); null when the others' full band crosses or no
-     * narrower band folds less than the sharp rim.
+     * fold over the full band, crossing nothing, that one left sharp; null when the others' full
+     * band crosses.
      */
-    private static Blend foldingRimNarrower(Blend blend, TriangleMesh result, List<int[]> loops, boolean[] rim) {
+    private static Blend foldingRimSharp(Blend blend, TriangleMesh result, List<int[]> loops, boolean[] rim) {
         int v = sharpestFoldVertex(blend.mesh());
         int l = v < 0 ? -1 : nearestLoop(result, loops)[blend.source()[v]];
         if (l < 0) {
@@ -268,13 +290,8 @@ public final class Cutting {
         if (SelfIntersections.any(others.mesh())) {
             return null;
         }
-        int[] self = new int[result.vertexCount()];
-        Arrays.setAll(self, u -> u);
-        boolean[] exact = new boolean[result.vertexCount()];
-        Arrays.fill(exact, true);
-        Blend first = new Blend(result, self, exact, new boolean[loops.size()]).then(others, round);
-        Blend narrower = narrowerOnSharpRims(first, loops, rim);
-        return narrower.rounded()[l] ? narrower : null;
+        return new Blend(result, identity(result.vertexCount()), allTrue(result.vertexCount()), new boolean[loops.size()])
+                .then(others, round);
     }
 
     /** A vertex of the edge across which {@code mesh}'s faces fold the most; -1 for no such edge. */
