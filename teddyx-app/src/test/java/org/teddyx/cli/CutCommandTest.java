@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.teddyx.geometry.TestPolygons;
 import org.teddyx.geometry.stroke.StrokeFiles;
 import org.teddyx.mesh.Icosphere;
 import org.teddyx.mesh.MeshQuality;
@@ -53,6 +54,26 @@ class CutCommandTest {
         assertEquals("0", r[0], r[2]);
         MeshChecker.assertWellFormed(ObjReader.read(rounded).mesh(), "the rounded right half");
         assertTrue(MeshQuality.of(ObjReader.read(rounded).mesh()).dihedralMax() < 60, "the rounded rim has no crease");
+    }
+
+    @Test
+    void aRimWhoseRoundingWouldFoldFurtherThanTheSharpOneIsLeftSharpAndSaysSo() throws Exception {
+        // The corpus's kzer-za inflated and cut along a slanted line keeps, beside the part meant,
+        // a sliver of a bar's corner: its band, graded finer at the rim, crosses nothing but folds
+        // the wedge flat (179.8 degrees, a face of 0.1 degree) where the sharp wedge folds by 168.
+        Path kzerZa = TestPolygons.corpus("polygons").resolve("kzer-za.dat");
+        Path figure = dir.resolve("kzer-za.obj"), line = dir.resolve("slant.dat"), rounded = dir.resolve("rounded.obj"),
+                sharp = dir.resolve("sharp.obj");
+        assertEquals("0", CliRun.run("inflate", kzerZa.toString(), "-o", figure.toString())[0]);
+        Files.writeString(line, "-1636.0769398923765 -2319.85833680478\n2499.795568976273 2988.1107913001574\n");
+        String[] r = CliRun.run("cut", figure.toString(), line.toString(), "--report", "-o", rounded.toString());
+        assertEquals("0", r[0], r[2]);
+        assertTrue(r[1].contains("left sharp on 1 of 2 faces (a rounded one would cross or fold over the figure)"), r[1]);
+        assertEquals("0", CliRun.run("cut", figure.toString(), line.toString(), "--sharp", "-o", sharp.toString())[0]);
+        MeshQuality q = MeshQuality.of(ObjReader.read(rounded).mesh()), s = MeshQuality.of(ObjReader.read(sharp).mesh());
+        assertTrue(q.dihedralMax() <= s.dihedralMax() + 1e-9 && q.minAngle() > 5,
+                "largest dihedral angle " + q.dihedralMax() + " (sharp " + s.dihedralMax() + "), smallest angle " + q.minAngle());
+        assertTrue(q.dihedralP99() < s.dihedralP99(), "the other face rounded: dihedral p99 " + q.dihedralP99() + " against " + s.dihedralP99());
     }
 
     @Test
