@@ -181,11 +181,17 @@ public final class Cutting {
                 break;
             }
         }
-        boolean[] exact = new boolean[result.vertexCount()];
-        Arrays.fill(exact, true);
-        int[] self = new int[result.vertexCount()];
+        return unrounded(result, loops.size());
+    }
+
+    /** The sharp cut {@code result} as a blend of itself, none of its {@code loops} rims rounded. */
+    private static Blend unrounded(TriangleMesh result, int loops) {
+        int n = result.vertexCount();
+        int[] self = new int[n];
         Arrays.setAll(self, v -> v);
-        return new Blend(result, self, exact, new boolean[loops.size()]);
+        boolean[] exact = new boolean[n];
+        Arrays.fill(exact, true);
+        return new Blend(result, self, exact, new boolean[loops]);
     }
 
     /**
@@ -223,9 +229,11 @@ public final class Cutting {
     /**
      * {@code blend}, every rim rounded, or where it folds past the figure-quality bound and past
      * the figure's own largest angle (a wedge too thin for the full band crossing nothing: a strip
-     * of the figure kept along the cut, a tip cut at a slant), the sharp cut {@code result} with
-     * every rim over the narrower band that folds least, its triangles' smallest-angle p5 within
-     * the bound: a narrower band turns the crease over fewer, smaller triangles.
+     * of the figure kept along the cut, a tip cut at a slant): first the rim nearest the fold
+     * alone over a narrower band, the others keeping the full one; then, if it still folds so,
+     * the sharp cut {@code result} with every rim over the narrower band that folds least, its
+     * triangles' smallest-angle p5 within the bound (a narrower band turns the crease over fewer,
+     * smaller triangles); and if that still folds further than the sharp rim, that rim left sharp.
      */
     private Blend narrowerWhereFolded(Blend blend, TriangleMesh result, List<int[]> loops, boolean[] rim) {
         double fold = MeshQuality.of(blend.mesh()).dihedralMax();
@@ -255,22 +263,9 @@ public final class Cutting {
         // A rounding that folds more than the sharp rim (a sliver's wedge folded flat, its faces
         // turned over) is worse than none: that rim is left sharp, the others kept rounded.
         if (fold > MeshQuality.of(result).dihedralMax()) {
-            return sharpOne != null ? sharpOne : new Blend(result, identity(result.vertexCount()), allTrue(result.vertexCount()),
-                    new boolean[loops.size()]);
+            return sharpOne != null ? sharpOne : unrounded(result, loops.size());
         }
         return blend;
-    }
-
-    private static int[] identity(int n) {
-        int[] self = new int[n];
-        Arrays.setAll(self, u -> u);
-        return self;
-    }
-
-    private static boolean[] allTrue(int n) {
-        boolean[] all = new boolean[n];
-        Arrays.fill(all, true);
-        return all;
     }
 
     /**
@@ -290,8 +285,7 @@ public final class Cutting {
         if (SelfIntersections.any(others.mesh())) {
             return null;
         }
-        return new Blend(result, identity(result.vertexCount()), allTrue(result.vertexCount()), new boolean[loops.size()])
-                .then(others, round);
+        return unrounded(result, loops.size()).then(others, round);
     }
 
     /** A vertex of the edge across which {@code mesh}'s faces fold the most; -1 for no such edge. */
