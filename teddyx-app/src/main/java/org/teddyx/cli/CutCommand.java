@@ -83,8 +83,8 @@ final class CutCommand implements Command {
         header.put("input", in.getFileName().toString());
         header.put("stroke", strokeFile.getFileName().toString());
         header.put("kept", keep.word() + " of the stroke");
-        header.put("rim", cut.rounded() ? "rounded" : sharp ? "sharp" : cut.roundedFaces() == 0 ? "sharp (a rounded one would cross or fold over the figure)"
-                : String.format(Locale.ROOT, "rounded but on %d of the %d cut faces, sharp there (a rounded one would cross or fold over the figure)",
+        header.put("rim", cut.rounded() ? "rounded" : sharp ? "sharp" : cut.roundedFaces() == 0 ? "sharp (rounding would cross or fold the figure)"
+                : String.format(Locale.ROOT, "rounded but on %d of the %d cut faces, sharp there (rounding would cross or fold the figure)",
                         cut.faces() - cut.roundedFaces(), cut.faces()));
         export.write(cut.mesh(), null, header, target);
         if (report) {

@@ -68,7 +68,7 @@ class CutCommandTest {
         Files.writeString(line, "-1636.0769398923765 -2319.85833680478\n2499.795568976273 2988.1107913001574\n");
         String[] r = CliRun.run("cut", figure.toString(), line.toString(), "--report", "-o", rounded.toString());
         assertEquals("0", r[0], r[2]);
-        assertTrue(r[1].contains("left sharp on 1 of 2 faces (a rounded one would cross or fold over the figure)"), r[1]);
+        assertTrue(r[1].contains("left sharp on 1 of 2 faces (rounding would cross or fold the figure)"), r[1]);
         assertEquals("0", CliRun.run("cut", figure.toString(), line.toString(), "--sharp", "-o", sharp.toString())[0]);
         MeshQuality q = MeshQuality.of(ObjReader.read(rounded).mesh()), s = MeshQuality.of(ObjReader.read(sharp).mesh());
         assertTrue(q.dihedralMax() <= s.dihedralMax() + 1e-9 && q.minAngle() > 5,

@@ -28,10 +28,10 @@ public record Cut(TriangleMesh mesh, int faces, int faceTriangles, int roundedFa
             return "";
         }
         if (roundedFaces == 0) {
-            return "left sharp: a rounded one would cross or fold over the figure";
+            return "left sharp: rounding would cross or fold the figure";
         }
         // Short: it ends up in the window's status line beside the rest of the cut's report.
-        return String.format(java.util.Locale.ROOT, "left sharp on %d of %d faces (a rounded one would cross or fold over the figure)", faces - roundedFaces,
+        return String.format(java.util.Locale.ROOT, "left sharp on %d of %d faces (rounding would cross or fold the figure)", faces - roundedFaces,
                 faces);
     }
 }
