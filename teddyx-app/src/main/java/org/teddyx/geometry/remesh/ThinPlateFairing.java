@@ -99,34 +99,40 @@ final class ThinPlateFairing {
                 root[t.free[v]] = Math.sqrt(weight[v]);
             }
         }
-        for (int k = 0; k < 3; k++) {
-            t.solve(p, k, anchor, root);
-        }
+        t.solve(p, anchor, root);
         mesh.setPositions(p);
     }
 
     /**
-     * CGLS on coordinate k: minimise |A x - b|, x the free vertices' coordinate, A's rows the
+     * CGLS on each coordinate k: minimise |A x - b|, x the free vertices' coordinate, A's rows the
      * umbrellas of the rows (b the held vertices' share, negated) and then each free vertex
-     * times the root of its weight (b its anchor's coordinate times the same).
+     * times the root of its weight (b its anchor's coordinate times the same). The three run in
+     * step, each with its own scalars and its own stop, their vectors side by side (x, y, z of a
+     * vertex together) so that one walk of the rings serves all three: the same arithmetic in the
+     * same order as three solves one after the other, so the same positions to the last digit, in
+     * about half the time (the walk, not the arithmetic, is what a solve costs).
      */
-    private void solve(double[] p, int k, double[] anchor, double[] root) {
-        double[] x = new double[freeCount];
-        int[] vertexOf = new int[freeCount];
+    private void solve(double[] p, double[] anchor, double[] root) {
+        int nf = freeCount, m = rows.length;
+        double[] x = new double[3 * nf];
+        int[] vertexOf = new int[nf];
         for (int v = 0; v < free.length; v++) {
             if (free[v] >= 0) {
-                x[free[v]] = p[3 * v + k];
+                System.arraycopy(p, 3 * v, x, 3 * free[v], 3);
                 vertexOf[free[v]] = v;
             }
         }
         // r = b - A x: the umbrellas as they are, negated, then the weighted offsets to the anchors.
-        int m = rows.length;
-        double[] r = new double[m + freeCount];
+        double[] r = new double[3 * (m + nf)];
         for (int i = 0; i < m; i++) {
-            r[i] = -umbrella(p, k, rows[i]);
+            for (int k = 0; k < 3; k++) {
+                r[3 * i + k] = -umbrella(p, k, rows[i]);
+            }
         }
-        for (int i = 0; i < freeCount; i++) {
-            r[m + i] = root[i] * (anchor[3 * vertexOf[i] + k] - x[i]);
+        for (int i = 0; i < nf; i++) {
+            for (int k = 0; k < 3; k++) {
+                r[3 * (m + i) + k] = root[i] * (anchor[3 * vertexOf[i] + k] - x[3 * i + k]);
+            }
         }
         // Preconditioned by the normal equations' diagonal (Jacobi): the pull's weights range
         // from nothing at the seam to sixty at the band's edge, and the plain iteration took 4.4
@@ -134,34 +140,56 @@ final class ThinPlateFairing {
         double[] s = transposed(r, root);
         double[] z = scaled(s, root);
         double[] d = z.clone();
-        double gamma = dot(s, z), start = gamma;
-        double[] q = new double[m + freeCount];
-        int its = 0;
-        for (int it = 0; it < MAX_ITERATIONS && gamma > TOLERANCE * TOLERANCE * start && gamma > 0; it++) {
-            its++;
-            applied(d, q, root);
-            double qq = dot(q, q);
-            if (!(qq > 0)) {
+        double[] gamma = new double[3], start = new double[3];
+        boolean[] active = new boolean[3];
+        for (int k = 0; k < 3; k++) {
+            gamma[k] = dot(s, z, k);
+            start[k] = gamma[k];
+        }
+        double[] q = new double[3 * (m + nf)];
+        for (int it = 0; it < MAX_ITERATIONS; it++) {
+            boolean any = false;
+            for (int k = 0; k < 3; k++) {
+                active[k] = (it == 0 || active[k]) && gamma[k] > TOLERANCE * TOLERANCE * start[k] && gamma[k] > 0;
+                any |= active[k];
+            }
+            if (!any) {
                 break;
             }
-            double alpha = gamma / qq;
-            for (int i = 0; i < freeCount; i++) {
-                x[i] += alpha * d[i];
-            }
-            for (int i = 0; i < r.length; i++) {
-                r[i] -= alpha * q[i];
+            applied(d, q, root);
+            for (int k = 0; k < 3; k++) {
+                if (!active[k]) {
+                    continue;
+                }
+                double qq = dot(q, q, k);
+                if (!(qq > 0)) {
+                    active[k] = false; // stopped, as the solve alone breaks out of its loop here
+                    continue;
+                }
+                double alpha = gamma[k] / qq;
+                for (int i = 0; i < nf; i++) {
+                    x[3 * i + k] += alpha * d[3 * i + k];
+                }
+                for (int i = k; i < r.length; i += 3) {
+                    r[i] -= alpha * q[i];
+                }
             }
             s = transposed(r, root);
             z = scaled(s, root);
-            double next = dot(s, z);
-            double beta = next / gamma;
-            gamma = next;
-            for (int i = 0; i < freeCount; i++) {
-                d[i] = z[i] + beta * d[i];
+            for (int k = 0; k < 3; k++) {
+                if (!active[k]) {
+                    continue;
+                }
+                double next = dot(s, z, k);
+                double beta = next / gamma[k];
+                gamma[k] = next;
+                for (int i = 0; i < nf; i++) {
+                    d[3 * i + k] = z[3 * i + k] + beta * d[3 * i + k];
+                }
             }
         }
-        for (int i = 0; i < freeCount; i++) {
-            p[3 * vertexOf[i] + k] = x[i];
+        for (int i = 0; i < nf; i++) {
+            System.arraycopy(x, 3 * i, p, 3 * vertexOf[i], 3);
         }
     }
 
@@ -185,9 +213,11 @@ final class ThinPlateFairing {
                 diagonal[i] += root[i] * root[i];
             }
         }
-        double[] out = new double[freeCount];
+        double[] out = new double[3 * freeCount];
         for (int i = 0; i < freeCount; i++) {
-            out[i] = s[i] / diagonal[i];
+            for (int k = 0; k < 3; k++) {
+                out[3 * i + k] = s[3 * i + k] / diagonal[i];
+            }
         }
         return out;
     }
@@ -203,47 +233,64 @@ final class ThinPlateFairing {
         return sum / ring[v].length - p[3 * v + k];
     }
 
-    /** q = A d: the umbrellas of a displacement d of the free vertices alone, then d weighted. */
+    /** q = A d: the umbrellas of a displacement d of the free vertices alone, then d weighted (x, y, z side by side). */
     private void applied(double[] d, double[] q, double[] root) {
         for (int i = 0; i < rows.length; i++) {
             int v = rows[i];
-            double sum = 0;
+            double sx = 0, sy = 0, sz = 0;
             for (int w : ring[v]) {
-                if (free[w] >= 0) {
-                    sum += d[free[w]];
+                int f = free[w];
+                if (f >= 0) {
+                    sx += d[3 * f];
+                    sy += d[3 * f + 1];
+                    sz += d[3 * f + 2];
                 }
             }
-            q[i] = sum / ring[v].length - (free[v] >= 0 ? d[free[v]] : 0);
+            int len = ring[v].length, f = free[v];
+            q[3 * i] = sx / len - (f >= 0 ? d[3 * f] : 0);
+            q[3 * i + 1] = sy / len - (f >= 0 ? d[3 * f + 1] : 0);
+            q[3 * i + 2] = sz / len - (f >= 0 ? d[3 * f + 2] : 0);
         }
-        for (int i = 0; i < freeCount; i++) {
-            q[rows.length + i] = root[i] * d[i];
+        for (int i = 0, o = 3 * rows.length; i < freeCount; i++) {
+            for (int k = 0; k < 3; k++) {
+                q[o + 3 * i + k] = root[i] * d[3 * i + k];
+            }
         }
     }
 
-    /** A^T r. */
+    /** A^T r (x, y, z side by side). */
     private double[] transposed(double[] r, double[] root) {
-        double[] out = new double[freeCount];
-        for (int i = 0; i < freeCount; i++) {
-            out[i] = root[i] * r[rows.length + i];
+        double[] out = new double[3 * freeCount];
+        for (int i = 0, o = 3 * rows.length; i < freeCount; i++) {
+            for (int k = 0; k < 3; k++) {
+                out[3 * i + k] = root[i] * r[o + 3 * i + k];
+            }
         }
         for (int i = 0; i < rows.length; i++) {
-            int v = rows[i];
-            double share = r[i] / ring[v].length;
+            int v = rows[i], len = ring[v].length;
+            double shx = r[3 * i] / len, shy = r[3 * i + 1] / len, shz = r[3 * i + 2] / len;
             for (int w : ring[v]) {
-                if (free[w] >= 0) {
-                    out[free[w]] += share;
+                int f = free[w];
+                if (f >= 0) {
+                    out[3 * f] += shx;
+                    out[3 * f + 1] += shy;
+                    out[3 * f + 2] += shz;
                 }
             }
-            if (free[v] >= 0) {
-                out[free[v]] -= r[i];
+            int f = free[v];
+            if (f >= 0) {
+                out[3 * f] -= r[3 * i];
+                out[3 * f + 1] -= r[3 * i + 1];
+                out[3 * f + 2] -= r[3 * i + 2];
             }
         }
         return out;
     }
 
-    private static double dot(double[] a, double[] b) {
+    /** The dot product of coordinate k's entries of a and b (x, y, z side by side). */
+    private static double dot(double[] a, double[] b, int k) {
         double s = 0;
-        for (int i = 0; i < a.length; i++) {
+        for (int i = k; i < a.length; i += 3) {
             s += a[i] * b[i];
         }
         return s;
