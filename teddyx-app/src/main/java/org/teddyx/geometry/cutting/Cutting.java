@@ -11,6 +11,7 @@ import org.teddyx.geometry.remesh.SeamRemesher;
 import org.teddyx.mesh.MeshQuality;
 import org.teddyx.mesh.SelfIntersections;
 import org.teddyx.mesh.TriangleMesh;
+import org.teddyx.mesh.VertexRings;
 
 /**
  * Teddy's cutting (Igarashi et al. 1999, Section 4.3): a stroke drawn across a closed figure, the
@@ -376,7 +377,7 @@ public final class Cutting {
         int n = mesh.vertexCount();
         int[] loop = new int[n];
         Arrays.fill(loop, -1);
-        int[][] neighbours = neighbours(mesh);
+        int[][] neighbours = VertexRings.of(mesh.triangles(), n);
         int[] queue = new int[n];
         int head = 0, tail = 0;
         for (int l = 0; l < loops.size(); l++) {
@@ -397,27 +398,6 @@ public final class Cutting {
             }
         }
         return loop;
-    }
-
-    /** Each vertex's neighbours along the edges of {@code mesh}'s triangles (each edge seen from both faces, so listed twice). */
-    private static int[][] neighbours(TriangleMesh mesh) {
-        int n = mesh.vertexCount();
-        int[] t = mesh.triangles();
-        int[] count = new int[n];
-        for (int v : t) {
-            count[v] += 2;
-        }
-        int[][] out = new int[n][];
-        for (int v = 0; v < n; v++) {
-            out[v] = new int[count[v]];
-        }
-        int[] fill = new int[n];
-        for (int i = 0; i < t.length; i++) {
-            int a = t[i], b = t[i % 3 == 2 ? i - 2 : i + 1];
-            out[a][fill[a]++] = b;
-            out[b][fill[b]++] = a;
-        }
-        return out;
     }
 
     /**
