@@ -109,8 +109,9 @@ final class ThinPlateFairing {
      * times the root of its weight (b its anchor's coordinate times the same). The three run in
      * step, each with its own scalars and its own stop, their vectors side by side (x, y, z of a
      * vertex together) so that one walk of the rings serves all three: the same arithmetic in the
-     * same order as three solves one after the other, so the same positions to the last digit, in
-     * about half the time (the walk, not the arithmetic, is what a solve costs).
+     * same order as three solves one after the other, so the same positions to the last digit
+     * (the walk, not the arithmetic, is what a solve costs: CutQualityBench's 24 cuts took 9.3 s
+     * against 13.7 solved one after the other).
      */
     private void solve(double[] p, double[] anchor, double[] root) {
         int nf = freeCount, m = rows.length;

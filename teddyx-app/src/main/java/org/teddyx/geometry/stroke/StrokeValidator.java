@@ -50,6 +50,7 @@ public final class StrokeValidator {
             throw new InvalidStrokeException("invalid stroke: it has " + stroke.size() + " points, more than the "
                     + InputLimits.MAX_STROKE_POINTS + " a stroke may have");
         }
+        double minX = Double.POSITIVE_INFINITY, minY = minX, maxX = Double.NEGATIVE_INFINITY, maxY = maxX, distance = 0;
         for (int i = 0; i < stroke.size(); i++) {
             double x = stroke.x(i), y = stroke.y(i);
             if (!Double.isFinite(x) || !Double.isFinite(y)) {
@@ -60,10 +61,6 @@ public final class StrokeValidator {
                 throw new InvalidStrokeException("invalid stroke: " + stroke.describePoint(i)
                         + " has a coordinate outside " + InputLimits.COORDINATE_RANGE + ", the range accepted");
             }
-        }
-        double minX = Double.POSITIVE_INFINITY, minY = minX, maxX = Double.NEGATIVE_INFINITY, maxY = maxX, distance = 0;
-        for (int i = 0; i < stroke.size(); i++) {
-            double x = stroke.x(i), y = stroke.y(i);
             minX = Math.min(minX, x);
             maxX = Math.max(maxX, x);
             minY = Math.min(minY, y);
